@@ -1,0 +1,159 @@
+cmake_minimum_required(VERSION 3.22)
+project(uuvsmc VERSION 0.1.0 LANGUAGES CXX)
+
+# ---------------------------------------------------------------------------------------------------------------------
+# Options (all prefixed UUVSMC_)
+option(UUVSMC_BUILD_TESTS "Build the Boost.Test unit tests (label unit)" ON)
+option(UUVSMC_BUILD_VERIFICATION "Build the verification suite (label verification)" ON)
+option(UUVSMC_BUILD_PROOFS "Build the symbolic proof checks (label proofs, needs GiNaC)" ON)
+option(UUVSMC_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(UUVSMC_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+option(UUVSMC_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(UUVSMC_CHECK_RUNTIME_MALLOC "Define EIGEN_RUNTIME_NO_MALLOC so hot paths can assert no allocation" OFF)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+# ---------------------------------------------------------------------------------------------------------------------
+# Dependencies (Debian 12 packages; see scripts/setup.sh)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(SUNDIALS 6.4 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Boost 1.74 REQUIRED)  # header-only parts: Boost.Interval
+
+add_library(uuvsmc_warnings INTERFACE)
+target_compile_options(uuvsmc_warnings INTERFACE -Wall -Wextra -Wpedantic -Wconversion -Wno-sign-conversion
+                                                 -Wshadow -Wnon-virtual-dtor -Wold-style-cast)
+if(UUVSMC_WARNINGS_AS_ERRORS)
+  target_compile_options(uuvsmc_warnings INTERFACE -Werror)
+endif()
+
+if(UUVSMC_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# ---------------------------------------------------------------------------------------------------------------------
+# The library: one target, its sources grouped by area (src/<area>/ mirrors include/uuvsmc/<area>/).
+set(UUVSMC_AREAS core model scenario observer control sim metrics verify tune io)
+set(UUVSMC_SOURCES)
+foreach(area IN LISTS UUVSMC_AREAS)
+  file(GLOB area_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${area}/*.cpp)
+  list(APPEND UUVSMC_SOURCES ${area_sources})
+endforeach()
+
+add_library(uuvsmc SHARED ${UUVSMC_SOURCES})
+add_library(uuvsmc::uuvsmc ALIAS uuvsmc)
+target_compile_features(uuvsmc PUBLIC cxx_std_20)
+target_compile_options(uuvsmc PRIVATE -fno-semantic-interposition)
+target_include_directories(uuvsmc PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                         $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
+                                         $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(uuvsmc PUBLIC Eigen3::Eigen
+                             PRIVATE SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared PkgConfig::IPOPT yaml-cpp
+                                     nlohmann_json::nlohmann_json fmt::fmt Boost::boost
+                                     $<BUILD_INTERFACE:uuvsmc_warnings>)
+if(UUVSMC_CHECK_RUNTIME_MALLOC)
+  target_compile_definitions(uuvsmc PUBLIC EIGEN_RUNTIME_NO_MALLOC)
+endif()
+set_target_properties(uuvsmc PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+
+# Build information recorded in every report.
+execute_process(COMMAND git describe --always --dirty WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
+                OUTPUT_VARIABLE UUVSMC_GIT_DESCRIBE OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT UUVSMC_GIT_DESCRIBE)
+  set(UUVSMC_GIT_DESCRIBE "unknown")
+endif()
+configure_file(cmake/build_info.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/include/uuvsmc/build_info.hpp @ONLY)
+
+# ---------------------------------------------------------------------------------------------------------------------
+# The executable.
+file(GLOB UUVSMC_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.cpp)
+add_executable(uuvsmc_cli ${UUVSMC_CLI_SOURCES})
+set_target_properties(uuvsmc_cli PROPERTIES OUTPUT_NAME uuvsmc)
+target_link_libraries(uuvsmc_cli PRIVATE uuvsmc CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt yaml-cpp
+                                         uuvsmc_warnings)
+
+# ---------------------------------------------------------------------------------------------------------------------
+# Tests: one Boost.Test executable per area (tests/<area>/*_test.cpp), label unit.
+if(UUVSMC_BUILD_TESTS OR UUVSMC_BUILD_VERIFICATION OR UUVSMC_BUILD_PROOFS)
+  enable_testing()
+endif()
+
+if(UUVSMC_BUILD_TESTS OR UUVSMC_BUILD_VERIFICATION)
+  find_package(Boost 1.74 REQUIRED COMPONENTS unit_test_framework)
+  # uuvsmc_add_boost_test(NAME SOURCES... [LABELS ...]): one executable, one ctest entry.
+  function(uuvsmc_add_boost_test name)
+    cmake_parse_arguments(ARG "" "" "SOURCES;LABELS;LIBS" ${ARGN})
+    # One generated translation unit per executable defines BOOST_TEST_MODULE (and so main); test files only
+    # include <boost/test/unit_test.hpp>.
+    set(main_file ${CMAKE_CURRENT_BINARY_DIR}/${name}_main.cpp)
+    file(WRITE ${main_file}.in "#define BOOST_TEST_MODULE ${name}\n#include <boost/test/unit_test.hpp>\n")
+    configure_file(${main_file}.in ${main_file} COPYONLY)
+    add_executable(${name} ${main_file} ${ARG_SOURCES})
+    target_compile_definitions(${name} PRIVATE BOOST_TEST_DYN_LINK
+                                               UUVSMC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                               UUVSMC_CLI_PATH="$<TARGET_FILE:uuvsmc_cli>")
+    target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support ${PROJECT_SOURCE_DIR}/src)
+    target_link_libraries(${name} PRIVATE uuvsmc Boost::unit_test_framework nlohmann_json::nlohmann_json
+                                          yaml-cpp fmt::fmt uuvsmc_warnings ${ARG_LIBS})
+    add_test(NAME ${name} COMMAND ${name} --log_level=warning --report_level=short)
+    set_tests_properties(${name} PROPERTIES LABELS "${ARG_LABELS}")
+  endfunction()
+endif()
+
+if(UUVSMC_BUILD_TESTS)
+  file(GLOB UUVSMC_TEST_AREAS LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/tests
+       ${CMAKE_CURRENT_SOURCE_DIR}/tests/*)
+  foreach(area IN LISTS UUVSMC_TEST_AREAS)
+    if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/tests/${area} AND NOT area MATCHES "^(support|install)$")
+      file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/${area}/*_test.cpp)
+      if(test_sources)
+        uuvsmc_add_boost_test(test_${area} SOURCES ${test_sources} LABELS unit)
+        add_dependencies(test_${area} uuvsmc_cli)
+      endif()
+    endif()
+  endforeach()
+  add_subdirectory(tests/install)
+endif()
+
+if(UUVSMC_BUILD_VERIFICATION AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/verification/CMakeLists.txt)
+  add_subdirectory(verification)
+endif()
+if(UUVSMC_BUILD_PROOFS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/proofs/CMakeLists.txt)
+  add_subdirectory(proofs)
+endif()
+if(UUVSMC_BUILD_BENCHMARKS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/benchmarks/CMakeLists.txt)
+  add_subdirectory(benchmarks)
+endif()
+
+# ---------------------------------------------------------------------------------------------------------------------
+# Install and export: find_package(uuvsmc) gives uuvsmc::uuvsmc.
+install(TARGETS uuvsmc EXPORT uuvsmcTargets LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS uuvsmc_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/uuvsmc DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/include/uuvsmc/build_info.hpp
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/uuvsmc)
+install(EXPORT uuvsmcTargets NAMESPACE uuvsmc:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/uuvsmc)
+configure_package_config_file(cmake/uuvsmcConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/uuvsmcConfig.cmake
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/uuvsmc)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/uuvsmcConfigVersion.cmake
+                                 COMPATIBILITY SameMajorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/uuvsmcConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/uuvsmcConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/uuvsmc)

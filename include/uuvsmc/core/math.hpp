@@ -1,0 +1,73 @@
+/// @file
+/// Scalar and element-wise helpers of the paper's notation: sgn with sgn(0) = 0, the signed power ⌈x⌋^a, and the
+/// smallest signed angle ssa(·) ∈ (−π, π]. All are noexcept, allocation-free and finite for finite input.
+#pragma once
+
+#include <cmath>
+#include <numbers>
+
+#include "uuvsmc/core/types.hpp"
+
+namespace uuvsmc {
+
+/// sgn(x) with sgn(0) = 0 [Paper, notation after Eq. (11)]. NaN maps to 0 so that a bad sample cannot flip a sign
+/// term; callers check finiteness separately.
+[[nodiscard]] constexpr double Sgn(double x) noexcept { return x > 0.0 ? 1.0 : (x < 0.0 ? -1.0 : 0.0); }
+
+/// Signed power ⌈x⌋^a = |x|^a sgn(x) [Paper, notation of Eq. (40)]. For a > 0 it is odd, continuous, 0 at 0, and
+/// finite for every finite x (overflow of |x|^a for huge |x| and a > 1 gives ±inf, as the mathematics does).
+/// For a = 0 it is sgn(x).
+[[nodiscard]] inline double SignedPow(double x, double a) noexcept {
+  if (x == 0.0) return 0.0;
+  const double magnitude = std::pow(std::fabs(x), a);
+  return x > 0.0 ? magnitude : -magnitude;
+}
+
+/// Element-wise sgn of a fixed-size vector.
+template <int N>
+[[nodiscard]] inline Eigen::Matrix<double, N, 1> Sgn(const Eigen::Matrix<double, N, 1>& v) noexcept {
+  Eigen::Matrix<double, N, 1> out;
+  for (int i = 0; i < N; ++i) out[i] = Sgn(v[i]);
+  return out;
+}
+
+/// Element-wise signed power ⌈v⌋^a of a fixed-size vector.
+template <int N>
+[[nodiscard]] inline Eigen::Matrix<double, N, 1> SignedPow(const Eigen::Matrix<double, N, 1>& v, double a) noexcept {
+  Eigen::Matrix<double, N, 1> out;
+  for (int i = 0; i < N; ++i) out[i] = SignedPow(v[i], a);
+  return out;
+}
+
+/// Smallest signed angle: maps an angle (rad) to (−π, π]. [Fossen 2011, ssa]
+[[nodiscard]] inline double WrapAngle(double angle) noexcept {
+  constexpr double kPi = std::numbers::pi;
+  double wrapped = std::remainder(angle, 2.0 * kPi);  // in [−π, π]
+  if (wrapped <= -kPi) wrapped += 2.0 * kPi;
+  return wrapped;
+}
+
+/// Pose error η − η_d with the three angle components wrapped by WrapAngle [equations.md §3.3 item 4].
+[[nodiscard]] inline Vector6 PoseError(const Vector6& eta, const Vector6& eta_d) noexcept {
+  Vector6 e = eta - eta_d;
+  for (int i = 3; i < 6; ++i) e[i] = WrapAngle(e[i]);
+  return e;
+}
+
+/// Skew-symmetric matrix S(a) with S(a) b = a × b.
+[[nodiscard]] inline Matrix3 Skew(const Vector3& a) noexcept {
+  Matrix3 s;
+  s << 0.0, -a.z(), a.y(), a.z(), 0.0, -a.x(), -a.y(), a.x(), 0.0;
+  return s;
+}
+
+[[nodiscard]] constexpr double DegToRad(double deg) noexcept { return deg * std::numbers::pi / 180.0; }
+[[nodiscard]] constexpr double RadToDeg(double rad) noexcept { return rad * 180.0 / std::numbers::pi; }
+
+/// True when every component is finite.
+template <typename Derived>
+[[nodiscard]] inline bool AllFinite(const Eigen::MatrixBase<Derived>& m) noexcept {
+  return m.allFinite();
+}
+
+}  // namespace uuvsmc

@@ -1,0 +1,42 @@
+/// @file
+/// 6-DOF kinematics with ZYX Euler angles [Paper, Eqs. (5)–(7)], [Fossen 2011, Sec. 2.2]:
+///   η̇ = J(η) ν + …,  J(η) = blockdiag(R(Θ), T(Θ)),  Θ = (φ, θ, ψ).
+/// T(Θ), hence J and J̇, carry 1/cos θ; the functions that need it return StepStatus::kEulerSingularity when
+/// |cos θ| ≤ kEulerCosThreshold and leave their outputs untouched. R, Rᵀ and T⁻¹ are regular everywhere.
+#pragma once
+
+#include "uuvsmc/core/status.hpp"
+#include "uuvsmc/core/types.hpp"
+
+namespace uuvsmc::model {
+
+/// |cos θ| at or below which T(Θ) is treated as singular (θ within 0.057° of ±90°).
+inline constexpr double kEulerCosThreshold = 1e-3;
+
+/// R(Θ) = R_z(ψ) R_y(θ) R_x(φ): body-to-NED rotation [equations.md §2].
+[[nodiscard]] Matrix3 Rotation(const Vector3& theta) noexcept;
+
+/// T⁻¹(Θ): Euler-angle rates to body angular velocity, ω = T⁻¹ Θ̇. Regular for every Θ.
+[[nodiscard]] Matrix3 EulerRateMatrixInverse(const Vector3& theta) noexcept;
+
+/// T(Θ): body angular velocity to Euler-angle rates, Θ̇ = T ω. Singular at θ = ±90°.
+[[nodiscard]] StepStatus EulerRateMatrix(const Vector3& theta, Matrix3* t_out) noexcept;
+
+/// J(η) = blockdiag(R, T) [Paper, Eq. (6)].
+[[nodiscard]] StepStatus Jacobian(const Vector6& eta, Matrix6* j_out) noexcept;
+
+/// J(η)⁻¹ = blockdiag(Rᵀ, T⁻¹) in closed form [equations.md §2]. Regular for every η.
+[[nodiscard]] Matrix6 JacobianInverse(const Vector6& eta) noexcept;
+
+/// J̇(η, ν) = blockdiag(R S(ω), Ṫ) with Θ̇ = T(Θ) ω, ω = ν₄…₆ [equations.md §2; no angular current].
+[[nodiscard]] StepStatus JacobianDerivative(const Vector6& eta, const Vector6& nu, Matrix6* jdot_out) noexcept;
+
+/// All three at one η: J, J⁻¹ and J̇ share their trigonometry, so the control step calls this once.
+struct KinematicsTerms {
+  Matrix6 j;
+  Matrix6 j_inv;
+  Matrix6 j_dot;
+};
+[[nodiscard]] StepStatus ComputeKinematics(const Vector6& eta, const Vector6& nu, KinematicsTerms* out) noexcept;
+
+}  // namespace uuvsmc::model

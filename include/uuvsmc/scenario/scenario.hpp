@@ -1,0 +1,68 @@
+/// @file
+/// Scenarios: the reference trajectory, the ocean current, the injected disturbance, measurement noise, the
+/// initial state and the horizon of one closed-loop run [Paper, Sec. 5], readings in equations.md §8.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "uuvsmc/control/controller.hpp"
+#include "uuvsmc/core/types.hpp"
+
+namespace uuvsmc::scenario {
+
+/// η_d(t) and its derivatives. kHelix: x = c_x + R sin(ωt), y = c_y + R cos(ωt), z = c_z + w t, angles = the
+/// centre's angles [Paper, Eq. (54)]. kSetpoint: η_d ≡ centre.
+struct Trajectory {
+  enum class Kind { kHelix, kSetpoint };
+  Kind kind{Kind::kSetpoint};
+  Vector6 center{Vector6::Zero()};  ///< helix centre / set-point (m, rad)
+  double radius{0.0};               ///< R, m
+  double omega{0.0};                ///< ω, rad/s
+  double descent_rate{0.0};         ///< w, m/s (positive is down)
+
+  [[nodiscard]] control::Reference Evaluate(double t) const noexcept;
+  void Validate(const std::string& prefix) const;
+};
+
+/// A 6-vector signal s_i(t) = offset_i + amplitude_i · sin(ω_i t + p_i) · [sin(ω_i t + q_i) if product],
+/// the form of both the paper's current and its lumped disturbance [Paper, Sec. 5.3].
+struct Signal6 {
+  Vector6 offset{Vector6::Zero()};
+  Vector6 amplitude{Vector6::Zero()};
+  Vector6 frequency{Vector6::Zero()};  ///< ω_i, rad/s
+  Vector6 phase{Vector6::Zero()};      ///< p_i, rad
+  Vector6 phase2{Vector6::Zero()};     ///< q_i, rad (used when product)
+  bool product{false};
+
+  [[nodiscard]] Vector6 Evaluate(double t) const noexcept;
+  void Validate(const std::string& prefix) const;
+};
+
+/// One closed-loop experiment. Every reading the paper leaves open is a field here, with the adopted value as
+/// the built-in default, and every report prints it.
+struct Scenario {
+  std::string name;
+  std::string description;
+  Trajectory reference;
+  Signal6 current;      ///< v_f(t), inertial current (m/s), [Paper, Eqs. (6)–(7)]
+  Signal6 disturbance;  ///< τ_E(t) = τ_D(t) in B (N, N·m), [Paper, Eq. (8)], equations.md §3.3 item 2
+  Vector12 noise_sigma{Vector12::Zero()};  ///< σ of η (m, rad) then v_r (m/s, rad/s), [Paper, Sec. 5.2]
+  Vector6 eta0{Vector6::Zero()};           ///< η(0) (m, rad)
+  Vector6 v_r0{Vector6::Zero()};           ///< v_r(0)
+  double t_end{150.0};                     ///< s (not stated in the paper; equations.md §8.1)
+  double dt{1e-3};                         ///< control period, s
+  int observer_substeps{1};                ///< observer steps per control period (equations.md §5.2)
+  std::string default_controller{"pid"};
+  std::string default_observer{"none"};
+
+  /// @throws InputError naming the field (e.g. "scenario.t_end") for a non-finite, out-of-range value.
+  void Validate() const;
+};
+
+/// The built-in scenarios, in listing order.
+[[nodiscard]] const std::vector<Scenario>& BuiltinScenarios();
+/// @throws InputError naming "SCENARIO" when no built-in scenario has that name.
+[[nodiscard]] const Scenario& FindBuiltinScenario(const std::string& name);
+
+}  // namespace uuvsmc::scenario

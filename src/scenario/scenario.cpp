@@ -1,0 +1,200 @@
+#include "uuvsmc/scenario/scenario.hpp"
+
+#include <cmath>
+#include <numbers>
+
+#include "uuvsmc/core/format.hpp"
+#include "uuvsmc/core/math.hpp"
+#include "uuvsmc/core/status.hpp"
+
+namespace uuvsmc::scenario {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+void RequireFiniteVector(const std::string& field, const auto& v) {
+  for (int i = 0; i < v.size(); ++i) {
+    if (!std::isfinite(v[i])) {
+      throw InputError(field + "[" + std::to_string(i) + "]", FormatValue(v[i]), "a finite number");
+    }
+  }
+}
+
+}  // namespace
+
+control::Reference Trajectory::Evaluate(double t) const noexcept {
+  control::Reference ref;
+  ref.eta_d = center;
+  if (kind == Kind::kHelix) {
+    // [Paper, Eq. (54)]: x_d = R sin(ωt), y_d = R cos(ωt), z_d = w t (plus the centre).
+    const double s = std::sin(omega * t);
+    const double c = std::cos(omega * t);
+    ref.eta_d[0] += radius * s;
+    ref.eta_d[1] += radius * c;
+    ref.eta_d[2] += descent_rate * t;
+    ref.eta_d_dot[0] = radius * omega * c;
+    ref.eta_d_dot[1] = -radius * omega * s;
+    ref.eta_d_dot[2] = descent_rate;
+    ref.eta_d_ddot[0] = -radius * omega * omega * s;
+    ref.eta_d_ddot[1] = -radius * omega * omega * c;
+  }
+  return ref;
+}
+
+void Trajectory::Validate(const std::string& prefix) const {
+  RequireFiniteVector(prefix + ".center", center);
+  for (const auto& [name, value] : {std::pair{".radius", radius}, std::pair{".omega", omega},
+                                    std::pair{".descent_rate", descent_rate}}) {
+    if (!std::isfinite(value)) throw InputError(prefix + name, FormatValue(value), "a finite number");
+  }
+  if (radius < 0.0) throw InputError(prefix + ".radius", FormatValue(radius), "a number >= 0");
+  if (std::fabs(center[4]) >= DegToRad(89.0)) {
+    throw InputError(prefix + ".center[4]", FormatValue(center[4]),
+                     "a pitch with |theta| < 89 deg (ZYX Euler angles are singular at +-90 deg)");
+  }
+}
+
+Vector6 Signal6::Evaluate(double t) const noexcept {
+  Vector6 out = offset;
+  for (int i = 0; i < 6; ++i) {
+    if (amplitude[i] == 0.0) continue;
+    double term = amplitude[i] * std::sin(frequency[i] * t + phase[i]);
+    if (product) term *= std::sin(frequency[i] * t + phase2[i]);
+    out[i] += term;
+  }
+  return out;
+}
+
+void Signal6::Validate(const std::string& prefix) const {
+  RequireFiniteVector(prefix + ".offset", offset);
+  RequireFiniteVector(prefix + ".amplitude", amplitude);
+  RequireFiniteVector(prefix + ".frequency", frequency);
+  RequireFiniteVector(prefix + ".phase", phase);
+  RequireFiniteVector(prefix + ".phase2", phase2);
+}
+
+void Scenario::Validate() const {
+  const std::string p = "scenario";
+  reference.Validate(p + ".reference");
+  current.Validate(p + ".current");
+  disturbance.Validate(p + ".disturbance");
+  RequireFiniteVector(p + ".noise_sigma", noise_sigma);
+  for (int i = 0; i < 12; ++i) {
+    if (noise_sigma[i] < 0.0) {
+      throw InputError(p + ".noise_sigma[" + std::to_string(i) + "]", FormatValue(noise_sigma[i]), "a number >= 0");
+    }
+  }
+  RequireFiniteVector(p + ".eta0", eta0);
+  RequireFiniteVector(p + ".v_r0", v_r0);
+  if (std::fabs(eta0[4]) >= DegToRad(89.0)) {
+    throw InputError(p + ".eta0[4]", FormatValue(eta0[4]),
+                     "a pitch with |theta| < 89 deg = 1.553 rad (angles are in rad; ZYX Euler singular at +-90 deg)");
+  }
+  if (!(std::isfinite(dt) && dt > 0.0 && dt <= 1.0)) {
+    throw InputError(p + ".dt", FormatValue(dt), "a control period in (0, 1] s");
+  }
+  if (!(std::isfinite(t_end) && t_end > 0.0 && t_end <= 1e5)) {
+    throw InputError(p + ".t_end", FormatValue(t_end), "a horizon in (0, 1e5] s");
+  }
+  if (t_end < dt) throw InputError(p + ".t_end", FormatValue(t_end), "a horizon of at least one period dt");
+  if (observer_substeps < 1 || observer_substeps > 10000) {
+    throw InputError(p + ".observer_substeps", std::to_string(observer_substeps), "an integer in [1, 10000]");
+  }
+}
+
+namespace {
+
+Scenario PaperS1() {
+  Scenario s;
+  s.name = "paper-s1";
+  s.description = "Scenario 1 (Table 2): helix of Eq. (54), no current, no disturbance";
+  s.reference.kind = Trajectory::Kind::kHelix;
+  s.reference.radius = 5.0;
+  s.reference.omega = 0.05;
+  s.reference.descent_rate = 0.05;
+  // η(0) = [−5, 8, 0.5, −2°, 2°, 2°], angles read as degrees (equations.md §8.1, register item 12).
+  s.eta0 << -5.0, 8.0, 0.5, DegToRad(-2.0), DegToRad(2.0), DegToRad(2.0);
+  s.t_end = 150.0;
+  s.dt = 1e-3;
+  s.default_controller = "fstsmc";
+  s.default_observer = "none";
+  return s;
+}
+
+Scenario PaperS1Noise() {
+  Scenario s = PaperS1();
+  s.name = "paper-s1-noise";
+  s.description = "Scenario 1 with Gaussian measurement noise (Fig. 6; sigma of equations.md §8.2)";
+  const double ang = DegToRad(0.1);
+  s.noise_sigma << 0.01, 0.01, 0.01, ang, ang, ang, 0.01, 0.01, 0.01, ang, ang, ang;
+  return s;
+}
+
+Scenario PaperS2() {
+  Scenario s = PaperS1();
+  s.name = "paper-s2";
+  s.description = "Scenario 2 (Table 3): helix with time-varying current and lumped disturbance";
+  // v_f = [0.3 sin(0.05t + π/3), 0.3 sin(0.05t + π/3), 0, 0, 0, 0] [Paper, Sec. 5.3].
+  s.current.amplitude << 0.3, 0.3, 0.0, 0.0, 0.0, 0.0;
+  s.current.frequency.setConstant(0.05);
+  s.current.phase << kPi / 3.0, kPi / 3.0, 0.0, 0.0, 0.0, 0.0;
+  // τ_D = 1000 [cos(.+π/3) sin(.), cos(.+π/4) cos(.), cos(.+π/6) sin(.+π/4), cos(.+π/3) cos(.+π/10),
+  //            sin(.) sin(.+π/3), sin(.+π/3) cos(.)], with cos(a) = sin(a + π/2) [Paper, Sec. 5.3].
+  s.disturbance.product = true;
+  s.disturbance.amplitude.setConstant(1000.0);
+  s.disturbance.frequency.setConstant(0.05);
+  const double h = kPi / 2.0;
+  s.disturbance.phase << kPi / 3.0 + h, kPi / 4.0 + h, kPi / 6.0 + h, kPi / 3.0 + h, 0.0, kPi / 3.0;
+  s.disturbance.phase2 << 0.0, h, kPi / 4.0, kPi / 10.0 + h, kPi / 3.0, h;
+  s.dt = 1e-3;
+  s.observer_substeps = 10;  // observer at 1e-4 s (equations.md §5.2, §8.3)
+  s.default_observer = "eshsmo";
+  return s;
+}
+
+Scenario PoolHeadingDepth() {
+  Scenario s;
+  s.name = "pool-heading-depth";
+  s.description = "Pool experiment E1 analogue (Fig. 13): heading 316 -> 300 deg, depth 1.86 -> 2.86 m";
+  s.reference.kind = Trajectory::Kind::kSetpoint;
+  s.reference.center << 0.0, 0.0, 2.86, 0.0, 0.0, DegToRad(300.0);
+  s.eta0 << 0.0, 0.0, 1.86, 0.0, 0.0, DegToRad(316.0);
+  s.t_end = 60.0;
+  s.default_controller = "fstsmc";
+  s.default_observer = "none";
+  return s;
+}
+
+Scenario PoolStationKeeping() {
+  Scenario s;
+  s.name = "pool-station-keeping";
+  s.description = "Pool experiment E2 analogue (Figs. 15-16): station keeping at the origin in a 0.35 m/s current";
+  s.reference.kind = Trajectory::Kind::kSetpoint;
+  s.current.offset << 0.35, 0.0, 0.0, 0.0, 0.0, 0.0;
+  s.eta0 << -1.0, -1.0, 0.0, 0.0, 0.0, 0.0;  // initial offset not stated: (−1 m, −1 m) (equations.md §8.4)
+  s.t_end = 60.0;
+  s.observer_substeps = 10;
+  s.default_controller = "fstsmc";
+  s.default_observer = "eshsmo";
+  return s;
+}
+
+}  // namespace
+
+const std::vector<Scenario>& BuiltinScenarios() {
+  static const std::vector<Scenario> kScenarios = {PaperS1(), PaperS1Noise(), PaperS2(), PoolHeadingDepth(),
+                                                   PoolStationKeeping()};
+  return kScenarios;
+}
+
+const Scenario& FindBuiltinScenario(const std::string& name) {
+  for (const Scenario& s : BuiltinScenarios()) {
+    if (s.name == name) return s;
+  }
+  std::string allowed = "one of";
+  for (const Scenario& s : BuiltinScenarios()) allowed += " " + s.name;
+  allowed += ", or a YAML scenario file";
+  throw InputError("SCENARIO", name, allowed);
+}
+
+}  // namespace uuvsmc::scenario

@@ -1,0 +1,6 @@
+cmake_minimum_required(VERSION 3.22)
+project(uuvsmc_consumer LANGUAGES CXX)
+find_package(uuvsmc 0.1 REQUIRED)
+add_executable(consumer main.cpp)
+target_link_libraries(consumer PRIVATE uuvsmc::uuvsmc)
+set_target_properties(consumer PROPERTIES BUILD_RPATH "${uuvsmc_DIR}/../..")
