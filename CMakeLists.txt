@@ -50,7 +50,7 @@ endif()
 
 # ---------------------------------------------------------------------------------------------------------------------
 # The library: one target, its sources grouped by area (src/<area>/ mirrors include/uuvsmc/<area>/).
-set(UUVSMC_AREAS core model scenario observer control sim metrics verify tune io)
+set(UUVSMC_AREAS core model scenario observer control sim metrics verify tune io app)
 set(UUVSMC_SOURCES)
 foreach(area IN LISTS UUVSMC_AREAS)
   file(GLOB area_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${area}/*.cpp)
@@ -86,6 +86,7 @@ configure_file(cmake/build_info.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/include/uuvsm
 file(GLOB UUVSMC_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(uuvsmc_cli ${UUVSMC_CLI_SOURCES})
 set_target_properties(uuvsmc_cli PROPERTIES OUTPUT_NAME uuvsmc)
+target_include_directories(uuvsmc_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(uuvsmc_cli PRIVATE uuvsmc CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt yaml-cpp
                                          uuvsmc_warnings)
 

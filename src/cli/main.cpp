@@ -1,1 +1,106 @@
-int main() { return 0; }
+// The uuvsmc command-line tool. Exit codes (docs/architecture.md): 0 success; 1 a check failed (verify) or a run
+// diverged; 2 bad input, with one line on stderr naming the field, the value and what is allowed.
+#include <CLI/CLI.hpp>
+#include <exception>
+#include <iostream>
+#include <string>
+
+#include "cli/app.hpp"
+#include "cli/commands.hpp"
+#include "uuvsmc/core/status.hpp"
+
+namespace {
+
+constexpr int kExitBadInput = 2;
+
+std::string OneLine(std::string text) {
+  for (char& c : text) {
+    if (c == '\n' || c == '\r') c = ' ';
+  }
+  while (!text.empty() && text.back() == ' ') text.pop_back();
+  return text;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using uuvsmc::cli::SimulateArgs;
+  CLI::App app{"uuvsmc: ESHSMO + FSTSMC trajectory tracking for a 6-DOF UUV, with verification of the paper's "
+               "claims"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("uuvsmc ") + uuvsmc::cli::VersionString());
+
+  SimulateArgs sim;
+  CLI::App* simulate = app.add_subcommand("simulate", "Run one closed-loop scenario");
+  simulate->add_option("SCENARIO", sim.scenario, "built-in scenario name (see `uuvsmc scenarios`) or YAML file")
+      ->required();
+  simulate->add_option("--controller", sim.controller, "fstsmc | stismc | pid (default: the scenario's)");
+  simulate->add_option("--observer", sim.observer, "eshsmo | ffteso | none (default: the scenario's)");
+  simulate->add_option("--gains", sim.gains, "gains YAML file (default: the paper's gains)");
+  simulate->add_option("--integrator", sim.integrator, "cvode (default) | rk4");
+  simulate->add_option("--rtol", sim.rtol, "CVODE relative tolerance (default 1e-8)");
+  simulate->add_option("--atol", sim.atol, "CVODE absolute tolerance (default 1e-10)");
+  simulate->add_option("--dt", sim.dt, "control period in s (default: the scenario's)");
+  simulate->add_option("--t-end", sim.t_end, "horizon in s (default: the scenario's)");
+  simulate->add_option("--seed", sim.seed, "measurement-noise seed (default 1)");
+  simulate->add_option("--observer-substeps", sim.observer_substeps,
+                       "observer steps per control period (default: the scenario's)");
+  simulate->add_option("--csv-every", sim.csv_every, "write every Nth control sample to trajectory.csv (default 10)");
+  simulate->add_option("--out", sim.out, "output directory for trajectory.csv and metrics.json");
+
+  CLI::App* scenarios = app.add_subcommand("scenarios", "List the built-in scenarios");
+
+  std::string reproduce_out;
+  bool reproduce_quick = false;
+  CLI::App* reproduce =
+      app.add_subcommand("reproduce", "Run the paper's scenarios and print Tables 2 and 3, paper beside ours");
+  reproduce->add_option("--out", reproduce_out, "output directory (default out/reproduce)");
+  reproduce->add_flag("--quick", reproduce_quick, "shorter horizons (smoke run; not comparable to the paper)");
+
+  std::string verify_gains;
+  bool verify_json = false;
+  CLI::App* verify = app.add_subcommand("verify", "Check every stability condition of the paper for given gains");
+  verify->add_option("--gains", verify_gains, "gains YAML file (default: the paper's gains)");
+  verify->add_flag("--json", verify_json, "machine-readable output");
+
+  // An unknown command word is named explicitly (CLI11 would only say that a subcommand is required).
+  if (argc > 1 && argv[1][0] != '-') {
+    const std::string word = argv[1];
+    bool known = false;
+    for (const CLI::App* sub : app.get_subcommands({})) known = known || sub->get_name() == word;
+    if (!known) {
+      std::cerr << "uuvsmc: COMMAND = " << word << ": one of simulate, scenarios, reproduce, verify\n";
+      return kExitBadInput;
+    }
+  }
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp&) {
+    std::cout << app.help();
+    return 0;
+  } catch (const CLI::CallForAllHelp&) {
+    std::cout << app.help("", CLI::AppFormatMode::All);
+    return 0;
+  } catch (const CLI::CallForVersion&) {
+    std::cout << "uuvsmc " << uuvsmc::cli::VersionString() << "\n";
+    return 0;
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "uuvsmc: " << OneLine(e.what()) << " (see uuvsmc --help)\n";
+    return kExitBadInput;
+  }
+
+  try {
+    if (*simulate) return uuvsmc::cli::RunSimulateCommand(sim, std::cout, std::cerr);
+    if (*scenarios) return uuvsmc::cli::RunScenariosCommand(std::cout);
+    if (*reproduce) return uuvsmc::cli::RunReproduceCommand(reproduce_out, reproduce_quick, std::cout, std::cerr);
+    if (*verify) return uuvsmc::cli::RunVerifyCommand(verify_gains, verify_json, std::cout, std::cerr);
+  } catch (const uuvsmc::InputError& e) {
+    std::cerr << "uuvsmc: " << OneLine(e.what()) << "\n";
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "uuvsmc: error: " << OneLine(e.what()) << "\n";
+    return kExitBadInput;
+  }
+  return kExitBadInput;
+}

@@ -24,7 +24,8 @@ struct Reference {
 struct ObserverEstimate {
   Vector6 v_f_hat{Vector6::Zero()};      ///< inertial current estimate v̂_f (m/s, rad/s)
   Vector6 tau_md_hat{Vector6::Zero()};   ///< lumped disturbance as acceleration τ̂_MD = M₀⁻¹τ̂_D (m/s², rad/s²)
-  Vector6 v_f_hat_dot{Vector6::Zero()};  ///< the derivative of v̂_f fed to (41), after the feed mode chosen
+  Vector6 v_f_hat_dot{Vector6::Zero()};  ///< dv̂_f/dt as the observer computes it; the controller applies its
+                                         ///< VfDotMode (literal | filtered | omit) before (41)
 };
 
 /// One control sample.

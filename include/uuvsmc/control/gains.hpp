@@ -45,11 +45,17 @@ struct StismcGains {
   void Validate() const;
 };
 
-/// Task-space computed-torque PID baseline: τ = f(v_r, η) + M J⁻¹(η̈_d − J̇ v_r − K_d ė − K_p e − K_i ∫e).
+/// Task-space computed-torque PID baseline (control/pid.hpp):
+/// τ = f(v_r, η) − M₀τ̂_MD + M₀ J⁻¹(η̈_d − J̇ v_r − K_d ė − K_p e − K_i ∫e), error dynamics s³ + K_d s² + K_p s + K_i.
+/// Defaults place the poles at {−0.2, −1, −1} 1/s for x, y, z, i.e. (s + 0.2)(s + 1)², and at {−0.5, −2, −2} 1/s
+/// for φ, θ, ψ, i.e. (s + 0.5)(s + 2)²: the double pole matches FSTSMC's C_s = 1 rate for translations, and the
+/// slow integral pole keeps the integrator wind-up of the saturated start (5 m initial surge error) to an overshoot
+/// of about 1.7 m in paper-s1.
 struct PidGains {
-  Vector6 kp{Vector6::Constant(1.0)};  ///< 1/s²
-  Vector6 ki{Vector6::Constant(0.1)};  ///< 1/s³
-  Vector6 kd{Vector6::Constant(2.0)};  ///< 1/s
+  Vector6 kp{(Vector6() << 1.4, 1.4, 1.4, 6.0, 6.0, 6.0).finished()};  ///< 1/s²
+  Vector6 ki{(Vector6() << 0.2, 0.2, 0.2, 2.0, 2.0, 2.0).finished()};  ///< 1/s³
+  Vector6 kd{(Vector6() << 2.2, 2.2, 2.2, 4.5, 4.5, 4.5).finished()};  ///< 1/s
+  /// @throws InputError ("controller.kp[2]", …) unless every entry is finite and > 0 and kd_i kp_i > ki_i.
   void Validate() const;
 };
 

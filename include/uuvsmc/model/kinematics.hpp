@@ -2,7 +2,8 @@
 /// 6-DOF kinematics with ZYX Euler angles [Paper, Eqs. (5)–(7)], [Fossen 2011, Sec. 2.2]:
 ///   η̇ = J(η) ν + …,  J(η) = blockdiag(R(Θ), T(Θ)),  Θ = (φ, θ, ψ).
 /// T(Θ), hence J and J̇, carry 1/cos θ; the functions that need it return StepStatus::kEulerSingularity when
-/// |cos θ| ≤ kEulerCosThreshold and leave their outputs untouched. R, Rᵀ and T⁻¹ are regular everywhere.
+/// |cos θ| ≤ kEulerCosThreshold and leave their outputs untouched; they return StepStatus::kNonFinite, outputs
+/// untouched too, for a non-finite input. R, Rᵀ and T⁻¹ are regular everywhere. Angles in rad.
 #pragma once
 
 #include "uuvsmc/core/status.hpp"
@@ -31,12 +32,23 @@ inline constexpr double kEulerCosThreshold = 1e-3;
 /// J̇(η, ν) = blockdiag(R S(ω), Ṫ) with Θ̇ = T(Θ) ω, ω = ν₄…₆ [equations.md §2; no angular current].
 [[nodiscard]] StepStatus JacobianDerivative(const Vector6& eta, const Vector6& nu, Matrix6* jdot_out) noexcept;
 
+/// η̇ = J(η) v_r + v_f [Paper, Eq. (6)]: v_r is the body velocity relative to the water, v_f the current in N
+/// (m/s; its angular part is rad/s and zero in every scenario). Singular at θ = ±90° (uses T); on
+/// kEulerSingularity or a non-finite input *eta_dot_out is left untouched.
+[[nodiscard]] StepStatus EtaDot(const Vector6& eta, const Vector6& v_r, const Vector6& v_f,
+                                Vector6* eta_dot_out) noexcept;
+
+/// v_c = J(η)⁻¹ v_f, the current expressed in B [Paper, Eq. (7)], so that ν = v_r + v_c. Regular for every η.
+[[nodiscard]] Vector6 BodyCurrent(const Vector6& eta, const Vector6& v_f) noexcept;
+
 /// All three at one η: J, J⁻¹ and J̇ share their trigonometry, so the control step calls this once.
 struct KinematicsTerms {
   Matrix6 j;
   Matrix6 j_inv;
   Matrix6 j_dot;
 };
+/// Returns kEulerSingularity (|cos θ| ≤ kEulerCosThreshold) or kNonFinite (η or ν not finite) and then leaves *out
+/// untouched, J⁻¹ included; kOk otherwise.
 [[nodiscard]] StepStatus ComputeKinematics(const Vector6& eta, const Vector6& nu, KinematicsTerms* out) noexcept;
 
 }  // namespace uuvsmc::model

@@ -45,7 +45,7 @@ struct Allocation {
   Vector8 u_command{Vector8::Zero()};  ///< B⁺ τ_cmd before saturation, N
   Vector8 u{Vector8::Zero()};          ///< saturated thrusts, N
   Vector6 tau_applied{Vector6::Zero()};///< B u, the wrench the plant and the observer receive
-  std::uint8_t saturated_mask{0};      ///< bit i set when thruster i is at its limit
+  std::uint8_t saturated_mask{0};      ///< bit i set when thruster i was clipped: |u_command,i| > max_thrust
   [[nodiscard]] bool any_saturated() const noexcept { return saturated_mask != 0; }
 };
 

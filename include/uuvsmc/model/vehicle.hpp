@@ -38,8 +38,12 @@ class Vehicle {
 
   /// ½ νᵀ M ν (J).
   [[nodiscard]] double KineticEnergy(const Vector6& nu) const noexcept;
-  /// Potential energy U(η) of the restoring forces, g(η) = J(η)ᵀ ∇U expressed in B (J): U = (W − B) z_N
-  /// − (W r_G − B r_B)·(Rᵀ e_z)… see Vehicle.cpp; U is defined up to a constant.
+  /// Potential energy of the restoring forces (J), with z_N the depth of CO (NED, z down) and e_z = [0, 0, 1]ᵀ:
+  ///   U(η) = −W z_G,N + B z_B,N = −(W − B) z_N − (W r_G − B r_B)ᵀ R(Θ)ᵀ e_z,
+  /// where z_G,N = z_N + e_zᵀ R r_G and z_B,N = z_N + e_zᵀ R r_B are the depths of CG and CB. It is the potential of
+  /// g: g(η) = J(η)ᵀ ∇_η U, so dU/dt = g(η)ᵀ ν along η̇ = J(η) ν (docs/conventions.md). For the paper's W = B,
+  /// r_G = 0 it is the righting potential −B·0.493·cos φ cos θ. Defined up to a constant; U = 0 at η = 0 when
+  /// r_G = r_B = 0.
   [[nodiscard]] double PotentialEnergy(const Vector6& eta) const noexcept;
 
  private:

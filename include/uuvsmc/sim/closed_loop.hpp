@@ -2,82 +2,54 @@
 /// The hybrid closed loop of docs/architecture.md: a continuous plant (η, v_r) integrated by CVODE (adaptive,
 /// error-controlled) or fixed-step RK4, driven by a digital observer + controller + allocator at a fixed period
 /// with zero-order-hold thrust.
+///
+/// The loop itself, RunClosedLoop, is a function template over the controller and observer types (the call on
+/// the control step is static). Its body lives in sim/closed_loop_impl.hpp, which this header includes at its end,
+/// so including closed_loop.hpp is all a caller needs. The plant integrators are in sim/plant.hpp and the
+/// measurement noise in sim/noise.hpp; the option, log and result types in sim/run_types.hpp.
 #pragma once
-
-#include <cstdint>
-#include <string>
-#include <vector>
 
 #include "uuvsmc/core/types.hpp"
 #include "uuvsmc/model/thrusters.hpp"
 #include "uuvsmc/model/vehicle.hpp"
 #include "uuvsmc/scenario/scenario.hpp"
+#include "uuvsmc/sim/run_types.hpp"  // SimOptions, LogRow, RunStatus, IntegratorStats, RunResult
 
 namespace uuvsmc::sim {
 
-enum class IntegratorKind { kCvode, kRk4 };
-
-struct SimOptions {
-  IntegratorKind integrator{IntegratorKind::kCvode};
-  double rtol{1e-8};          ///< CVODE relative tolerance
-  double atol{1e-10};         ///< CVODE absolute tolerance (all components)
-  int rk4_substeps{1};        ///< RK4 steps per control period
-  long cvode_max_steps{100000};  ///< CVODE steps allowed per control period
-  double divergence_limit{1e4};  ///< |η| or |v_r| component above which the run is declared diverged
-  int log_every{1};           ///< log one row every N control samples
-  std::uint64_t seed{1};      ///< measurement-noise seed
-  /// @throws InputError for rtol ∉ (0, 1), atol ≤ 0, non-positive substeps or limits.
-  void Validate() const;
-};
-
-/// One logged control sample.
-struct LogRow {
-  double t{0.0};
-  Vector6 eta{Vector6::Zero()};       ///< true η
-  Vector6 v_r{Vector6::Zero()};       ///< true v_r
-  Vector6 eta_d{Vector6::Zero()};
-  Vector6 error{Vector6::Zero()};     ///< η − η_d, angles wrapped
-  Vector6 v_f{Vector6::Zero()};       ///< true current
-  Vector6 v_f_hat{Vector6::Zero()};
-  Vector6 tau_md{Vector6::Zero()};    ///< true lumped disturbance as acceleration M⁻¹τ_E
-  Vector6 tau_md_hat{Vector6::Zero()};
-  Vector6 tau_command{Vector6::Zero()};
-  Vector6 tau_applied{Vector6::Zero()};
-  Vector8 u{Vector8::Zero()};         ///< thrusts held over [t, t + dt)
-  std::uint8_t saturated_mask{0};
-};
-
-enum class RunStatusCode {
-  kOk = 0,
-  kEulerSingularity,   ///< θ reached ±90° (within model::kEulerCosThreshold)
-  kNonFinite,          ///< a non-finite value in the state, the measurement or the control
-  kDiverged,           ///< a state component exceeded SimOptions::divergence_limit
-  kIntegratorFailure,  ///< CVODE returned an error flag (message says which)
-};
-[[nodiscard]] const char* ToString(RunStatusCode code) noexcept;
-
-/// How a run ended: where (time) and in which state, with a one-line message.
-struct RunStatus {
-  RunStatusCode code{RunStatusCode::kOk};
-  double t{0.0};
-  Vector12 state{Vector12::Zero()};
-  std::string message;
-  [[nodiscard]] bool ok() const noexcept { return code == RunStatusCode::kOk; }
-};
-
-struct IntegratorStats {
-  long steps{0};
-  long rhs_evals{0};
-  long error_test_failures{0};
-  long nonlinear_convergence_failures{0};
-  long reinitialisations{0};
-};
-
-struct RunResult {
-  RunStatus status;
-  std::vector<LogRow> log;
-  IntegratorStats stats;
-  double wall_time_s{0.0};
-};
+/// Runs one closed-loop experiment (docs/architecture.md, "Data flow"); the body is in sim/closed_loop_impl.hpp.
+///
+/// Controller: a class with `void Reset(const control::ControlInput&) noexcept` and `StepStatus
+/// Compute(const control::ControlInput&, double dt, Vector6* tau_out) noexcept` (control/controller.hpp).
+/// Observer: a class with Reset / Step / estimate() as in observer/observer.hpp (observer::NoObserver for none).
+///
+/// At each control sample t_k = k·dt, k = 0 … N with N = ⌊t_end/dt⌋:
+///  1. the true state x(t_k) = [η; v_r] is checked (finite, |x_i| ≤ divergence_limit, |cos θ| >
+///     model::kEulerCosThreshold);
+///  2. y_k = x(t_k) + noise (sim/noise.hpp) is measured; at k = 0 the observer is Reset(y_0), for k ≥ 1 it takes the
+///     last of its `scenario.observer_substeps` = n steps of length dt/n (see 6.);
+///  3. the controller gets ControlInput{t_k, y_k, reference(t_k), observer estimate} (Reset before the first
+///     Compute) and returns τ_cmd; Allocate gives u = sat(B⁺τ_cmd) and τ_applied = B u;
+///  4. a LogRow is stored every log_every samples (true state, η_d, wrapped error, true v_f and M⁻¹τ_E(t_k),
+///     their estimates, τ_cmd, τ_applied, u, saturation mask);
+///  5. for k < N the plant is advanced over [t_k, t_{k+1}] with τ_applied held (ZOH; CVODE is re-initialised at
+///     t_k because the input jumps there);
+///  6. the observer sub-steps: the interval is cut at t_k + j·dt/n, j = 1 … n; after the plant reaches each cut
+///     the state is measured (fresh noise) and the observer steps once over the sub-interval just ended with that
+///     measurement and τ_applied, the wrench actually applied over it (equations.md §4.4). The step that ends at
+///     t_{k+1} uses y_{k+1} and happens in 2. of the next sample, so for n = 1 the observer steps once per period
+///     with the newest measurement and the previous period's applied wrench.
+/// The run stops at the first failure with RunStatus {code, t, state, message naming what failed and when}; the
+/// log then holds the samples before it and contains only finite values.
+///
+/// The per-sample path does not allocate: the log is reserved before the loop (N/log_every + 1 rows) and every
+/// other quantity has a fixed size; only a failure message allocates.
+/// @throws InputError from scenario.Validate() or options.Validate(); numerical failures never throw.
+template <class Controller, class Observer>
+[[nodiscard]] RunResult RunClosedLoop(const scenario::Scenario& scenario, const model::Vehicle& vehicle,
+                                      const model::ThrusterLayout& layout, Controller& controller, Observer& observer,
+                                      const SimOptions& options);
 
 }  // namespace uuvsmc::sim
+
+#include "uuvsmc/sim/closed_loop_impl.hpp"

@@ -1,0 +1,53 @@
+/// @file
+/// One experiment by name: a scenario, a controller and an observer chosen by their CLI names, gains, and
+/// simulator options → the run and its metrics. This is what `uuvsmc simulate` and `uuvsmc reproduce` call, and
+/// what the verification suite re-runs.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "uuvsmc/io/gains_yaml.hpp"
+#include "uuvsmc/io/output.hpp"
+#include "uuvsmc/metrics/metrics.hpp"
+#include "uuvsmc/model/thrusters.hpp"
+#include "uuvsmc/model/vehicle.hpp"
+#include "uuvsmc/scenario/scenario.hpp"
+#include "uuvsmc/sim/closed_loop.hpp"
+
+namespace uuvsmc::app {
+
+inline constexpr const char* kControllerNames = "fstsmc, stismc, pid";
+inline constexpr const char* kObserverNames = "eshsmo, ffteso, none";
+
+struct Experiment {
+  scenario::Scenario scenario;
+  std::string controller{"fstsmc"};  ///< fstsmc | stismc | pid
+  std::string observer{"none"};      ///< eshsmo | ffteso | none
+  io::GainsFile gains;               ///< the paper's gains unless a file was given
+  sim::SimOptions options;
+  metrics::MetricsOptions metrics;
+  /// @throws InputError for an unknown controller/observer name or invalid scenario, gains or options.
+  void Validate() const;
+};
+
+struct ExperimentResult {
+  sim::RunResult run;
+  metrics::RunMetrics metrics;
+};
+
+/// Runs the experiment with the paper's vehicle and thruster layout.
+/// @throws InputError from Validate(); numerical failures are reported in run.status, never thrown.
+[[nodiscard]] ExperimentResult RunExperiment(const Experiment& experiment);
+
+/// The paper readings an experiment relies on, one line each (printed in every report).
+[[nodiscard]] std::string ReadingsSummary(const Experiment& experiment);
+
+/// What a report records of the experiment: identity, integrator settings, gains (YAML) and readings.
+[[nodiscard]] io::RunDescription Describe(const Experiment& experiment);
+
+/// Writes DIR/trajectory.csv (every csv_every-th sample) and DIR/metrics.json atomically; creates DIR.
+void WriteRunOutputs(const std::filesystem::path& dir, const Experiment& experiment, const ExperimentResult& result,
+                     int csv_every);
+
+}  // namespace uuvsmc::app

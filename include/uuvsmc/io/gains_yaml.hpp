@@ -1,0 +1,51 @@
+/// @file
+/// The gains file (YAML, docs/architecture.md "Gains file"): one `controller` and one `observer` section, both
+/// optional, each with a `type` key and that type's gains. Keys and value shapes:
+///   controller: { type: fstsmc, m: 3, C: [6], K1: [6], K2: [6], K3: [6], K4: [6],
+///                 vf_dot_mode: literal|filtered|omit, vf_dot_filter_time_constant: 0.05 }
+///   controller: { type: stismc, variant: ism|reaching|paper_like, lambda: [6], C: [6], k1: [6], k2: [6],
+///                 vf_dot_mode: …, vf_dot_filter_time_constant: … }
+///   controller: { type: pid, kp: [6], ki: [6], kd: [6] }
+///   observer:   { type: eshsmo, l1, l2, beta1, beta2, beta3 }
+///   observer:   { type: ffteso, lambda1, lambda2, k1, k2, alpha }
+///   observer:   { type: none }
+/// Per-DOF lists have exactly six numbers in the order x, y, z, φ, θ, ψ. A key left out keeps its default (the
+/// paper's value); a section left out keeps the default type and gains.
+#pragma once
+
+#include <string>
+
+#include "uuvsmc/control/gains.hpp"
+#include "uuvsmc/observer/gains.hpp"
+
+namespace uuvsmc::io {
+
+/// Everything a gains file can set. Only the gains of the selected types are read from or written to a file;
+/// the others keep their defaults.
+struct GainsFile {
+  std::string controller_type{"fstsmc"};  ///< fstsmc | stismc | pid
+  control::FstsmcGains fstsmc;
+  control::StismcGains stismc;
+  control::PidGains pid;
+  std::string observer_type{"eshsmo"};  ///< eshsmo | ffteso | none
+  observer::EshsmoGains eshsmo;
+  observer::FftesoGains ffteso;
+  bool controller_given{false};  ///< the file had a `controller` section
+  bool observer_given{false};    ///< the file had an `observer` section
+};
+
+/// Parses gains YAML text and validates the selected gains.
+/// @throws InputError naming the field (e.g. "controller.K2", "observer.beta1"), the value and what is allowed:
+///         malformed YAML, an unknown key or type, a non-numeric value, a list without exactly 6 entries, or a
+///         value that the gains' Validate() rejects.
+[[nodiscard]] GainsFile ParseGainsYaml(const std::string& text);
+
+/// Reads and parses a gains file. @throws InputError ("gains file", path, …) if it cannot be read, and as
+/// ParseGainsYaml otherwise.
+[[nodiscard]] GainsFile LoadGainsYaml(const std::string& path);
+
+/// The YAML text of the selected controller and observer sections; numbers in shortest round-trip form, so
+/// ParseGainsYaml(GainsToYaml(g)) reproduces the selected gains exactly.
+[[nodiscard]] std::string GainsToYaml(const GainsFile& gains);
+
+}  // namespace uuvsmc::io

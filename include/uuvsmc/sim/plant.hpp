@@ -1,0 +1,141 @@
+/// @file
+/// The continuous plant of the closed loop and its two integrators.
+///
+/// State x = [η; v_r] ∈ R¹² (NED pose in m and rad, body velocity relative to the water in m/s and rad/s):
+///   η̇   = J(η) v_r + v_f(t)                              [Paper, Eq. (6)]
+///   v̇_r = M⁻¹ (τ_applied + τ_E(t) − f(v_r, η))           [Paper, Eq. (8)], equations.md §3.3 items 1–2
+/// with τ_applied the thrust wrench held constant over each control period (zero-order hold), v_f(t) the
+/// scenario's current and τ_E(t) its disturbance.
+///
+/// Both integrators have the same interface:
+///   Reset(t0, x0);                          // the state at the start of the run
+///   BeginPeriod(tau_applied, t_period_end); // a new held input; CVODE re-initialises here
+///   AdvanceTo(t);                           // t ≤ t_period_end, called one or more times per period
+///   time(), state(), stats()
+/// Every call is noexcept and allocation-free and returns a PlantStatus; Describe() turns a failed one into the
+/// one-line message of a RunStatus (and allocates).
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "uuvsmc/core/status.hpp"
+#include "uuvsmc/core/types.hpp"
+#include "uuvsmc/model/vehicle.hpp"
+#include "uuvsmc/scenario/scenario.hpp"
+#include "uuvsmc/sim/run_types.hpp"
+
+namespace uuvsmc::sim {
+
+/// The right-hand side of (6) + (8). Holds copies of the vehicle and of the two scenario signals.
+class PlantModel {
+ public:
+  PlantModel(const model::Vehicle& vehicle, const scenario::Signal6& current, const scenario::Signal6& disturbance);
+
+  /// ẋ at time t (s) for the held wrench tau_applied (N, N·m).
+  /// @returns kEulerSingularity when |cos θ| ≤ model::kEulerCosThreshold (T(Θ) in J is singular), kNonFinite for a
+  ///          non-finite x, v_f(t), τ_E(t) or result; *x_dot_out is untouched then.
+  [[nodiscard]] StepStatus Derivative(double t, const Vector12& x, const Vector6& tau_applied,
+                                      Vector12* x_dot_out) const noexcept;
+
+  [[nodiscard]] const model::Vehicle& vehicle() const noexcept { return vehicle_; }
+  [[nodiscard]] const scenario::Signal6& current() const noexcept { return current_; }
+  [[nodiscard]] const scenario::Signal6& disturbance() const noexcept { return disturbance_; }
+
+ private:
+  model::Vehicle vehicle_;
+  scenario::Signal6 current_;
+  scenario::Signal6 disturbance_;
+};
+
+/// Outcome of one plant call. On failure `t` and `state` say where it stopped: for a failing right-hand side the
+/// time and state of that evaluation (e.g. θ at the singularity), otherwise the last point reached.
+struct PlantStatus {
+  RunStatusCode code{RunStatusCode::kOk};
+  double t{0.0};
+  Vector12 state{Vector12::Zero()};
+  const char* call{""};             ///< the SUNDIALS function (or "RK4") that failed, a static string
+  int flag{0};                      ///< its return flag (CVODE), 0 for RK4
+  StepStatus rhs{StepStatus::kOk};  ///< the right-hand-side failure behind it, kOk if none
+  double t_target{0.0};             ///< the time the call was integrating to
+  bool rhs_threw{false};            ///< the right-hand side threw (mapped to −1, unrecoverable)
+  const char* note{""};             ///< an extra static explanation for the message, or ""
+  [[nodiscard]] bool ok() const noexcept { return code == RunStatusCode::kOk; }
+};
+
+/// "Euler singularity at t=0.1234 s (theta = 89.95 deg, |cos theta| <= 0.001 in the plant right-hand side); CVode
+/// returned CV_CONV_FAILURE (flag -4) ..." — one line, for RunStatus::message.
+/// @param solver_message the last message CVODE's error handler recorded (may be empty).
+[[nodiscard]] std::string Describe(const PlantStatus& status, const std::string& solver_message = {});
+
+/// Fixed-step classical RK4 (Butcher tableau 0, ½, ½, 1; weights 1/6, 1/3, 1/3, 1/6). AdvanceTo(t) takes
+/// ⌈(t − t_now)/h_max⌉ equal steps, so with one AdvanceTo per period it takes rk4_substeps steps per period, and
+/// with observer sub-intervals it takes at least one step per sub-interval.
+class Rk4Plant {
+ public:
+  /// @param max_step h_max (s), e.g. dt / rk4_substeps; must be finite and positive.
+  /// @throws InputError ("sim.rk4_substeps") for a non-positive or non-finite max_step.
+  Rk4Plant(const PlantModel& model, double max_step);
+
+  [[nodiscard]] PlantStatus Reset(double t0, const Vector12& x0) noexcept;
+  [[nodiscard]] PlantStatus BeginPeriod(const Vector6& tau_applied, double t_period_end) noexcept;
+  [[nodiscard]] PlantStatus AdvanceTo(double t) noexcept;
+
+  [[nodiscard]] double time() const noexcept { return t_; }
+  [[nodiscard]] const Vector12& state() const noexcept { return x_; }
+  [[nodiscard]] const IntegratorStats& stats() const noexcept { return stats_; }
+  [[nodiscard]] const PlantModel& model() const noexcept { return model_; }
+  /// Always empty (RK4 has no solver messages); present for interface symmetry with CvodePlant.
+  [[nodiscard]] std::string solver_message() const { return {}; }
+
+ private:
+  PlantModel model_;
+  double max_step_;
+  double t_{0.0};
+  double t_period_end_{0.0};
+  Vector12 x_{Vector12::Zero()};
+  Vector6 tau_{Vector6::Zero()};
+  IntegratorStats stats_;
+};
+
+/// CVODE (SUNDIALS 6.4) on the serial N_Vector wrapping this object's state storage. Move-only RAII: the
+/// SUNContext, the N_Vector, the CVODE memory, the nonlinear solver and, for BDF, the dense matrix and dense
+/// linear solver are all created once in the constructor and freed in the destructor.
+///
+/// BeginPeriod calls CVodeReInit at the current (t, x) — the held input jumps there, so the multistep history
+/// must restart — and CVodeSetStopTime(t_period_end); AdvanceTo(t) calls CVode(t, CV_NORMAL), which never steps
+/// past the stop time and interpolates at interior t. Every SUNDIALS return flag is checked and a failure is
+/// returned as kIntegratorFailure with the function and CVodeGetReturnFlagName. The right-hand-side trampoline is
+/// noexcept and catches everything: a non-finite or near-singular evaluation returns +1 (recoverable: CVODE cuts
+/// the step), anything else −1; the reason is recorded, so a failure caused by the Euler singularity (or a
+/// non-finite value) is reported as kEulerSingularity (kNonFinite) at the time of that evaluation.
+/// SUNDIALS' own error output is captured by an error handler (solver_message()), never printed.
+class CvodePlant {
+ public:
+  /// @throws std::runtime_error naming the SUNDIALS call and flag if any creation or setup call fails;
+  ///         InputError if options.Validate() does.
+  CvodePlant(const PlantModel& model, const SimOptions& options);
+  ~CvodePlant();
+  CvodePlant(const CvodePlant&) = delete;
+  CvodePlant& operator=(const CvodePlant&) = delete;
+  CvodePlant(CvodePlant&&) noexcept;
+  CvodePlant& operator=(CvodePlant&&) noexcept;
+
+  [[nodiscard]] PlantStatus Reset(double t0, const Vector12& x0) noexcept;
+  [[nodiscard]] PlantStatus BeginPeriod(const Vector6& tau_applied, double t_period_end) noexcept;
+  [[nodiscard]] PlantStatus AdvanceTo(double t) noexcept;
+
+  [[nodiscard]] double time() const noexcept;
+  [[nodiscard]] const Vector12& state() const noexcept;
+  /// Cumulative over all re-initialisations, updated after every CVode call.
+  [[nodiscard]] const IntegratorStats& stats() const noexcept;
+  [[nodiscard]] const PlantModel& model() const noexcept;
+  /// The last message SUNDIALS reported through its error handler (empty if none).
+  [[nodiscard]] std::string solver_message() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;  // stable address: CVODE's user data points into it, so moves are safe
+};
+
+}  // namespace uuvsmc::sim

@@ -1,0 +1,51 @@
+#!/usr/bin/env bash
+# Idempotent setup: install the Debian packages uuvsmc needs (only those missing; nothing when all are there),
+# then configure and build into BUILD_DIR (default: build).
+#
+#   bash scripts/setup.sh                 # Release build in ./build
+#   BUILD_DIR=build-asan UUVSMC_SANITIZE=ON bash scripts/setup.sh   # ASan + UBSan build
+#
+# Environment: BUILD_DIR, BUILD_TYPE (Release), UUVSMC_SANITIZE (OFF), JOBS (nproc), CI (warnings become errors).
+set -euo pipefail
+
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+build_dir=${BUILD_DIR:-$root/build}
+build_type=${BUILD_TYPE:-Release}
+sanitize=${UUVSMC_SANITIZE:-OFF}
+jobs=${JOBS:-$(nproc)}
+
+packages=(
+  build-essential cmake pkg-config git
+  libeigen3-dev              # Eigen 3.4
+  libsundials-dev            # SUNDIALS 6.4 (CVODE, ARKODE)
+  coinor-libipopt-dev        # Ipopt
+  libboost-dev libboost-test-dev   # Boost.Interval (header-only), Boost.Test
+  libbenchmark-dev           # Google Benchmark
+  libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libfmt-dev
+  libginac-dev               # symbolic proof checks (proofs/)
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if ((${#missing[@]})); then
+  echo "setup: installing missing Debian packages: ${missing[*]}"
+  sudo=""
+  if [[ $(id -u) -ne 0 ]]; then sudo="sudo"; fi
+  $sudo apt-get update -q
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -q --no-install-recommends "${missing[@]}"
+else
+  echo "setup: all Debian packages present"
+fi
+
+werror=OFF
+if [[ "${CI:-}" == "true" ]]; then werror=ON; fi
+
+cmake -S "$root" -B "$build_dir" -DCMAKE_BUILD_TYPE="$build_type" -DUUVSMC_WARNINGS_AS_ERRORS="$werror" \
+      -DUUVSMC_SANITIZE="$sanitize" ${UUVSMC_CMAKE_ARGS:-}
+cmake --build "$build_dir" -j "$jobs"
+echo "setup: built $build_dir ($build_type, sanitize=$sanitize)"

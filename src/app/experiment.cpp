@@ -1,0 +1,127 @@
+#include "uuvsmc/app/experiment.hpp"
+
+#include <fmt/format.h>
+
+#include <stdexcept>
+
+#include "uuvsmc/control/fstsmc.hpp"
+#include "uuvsmc/control/pid.hpp"
+#include "uuvsmc/control/stismc.hpp"
+#include "uuvsmc/core/status.hpp"
+#include "uuvsmc/observer/eshsmo.hpp"
+#include "uuvsmc/observer/ffteso.hpp"
+#include "uuvsmc/observer/observer.hpp"
+#include "uuvsmc/sim/closed_loop.hpp"
+
+namespace uuvsmc::app {
+namespace {
+
+template <class Controller>
+ExperimentResult RunWithController(const Experiment& ex, const model::Vehicle& vehicle,
+                                   const model::ThrusterLayout& layout, Controller& controller) {
+  ExperimentResult result;
+  if (ex.observer == "eshsmo") {
+    observer::Eshsmo obs(vehicle, ex.gains.eshsmo);
+    result.run = sim::RunClosedLoop(ex.scenario, vehicle, layout, controller, obs, ex.options);
+  } else if (ex.observer == "ffteso") {
+    observer::Ffteso obs(vehicle, ex.gains.ffteso);
+    result.run = sim::RunClosedLoop(ex.scenario, vehicle, layout, controller, obs, ex.options);
+  } else {
+    observer::NoObserver obs;
+    result.run = sim::RunClosedLoop(ex.scenario, vehicle, layout, controller, obs, ex.options);
+  }
+  return result;
+}
+
+}  // namespace
+
+void Experiment::Validate() const {
+  if (controller != "fstsmc" && controller != "stismc" && controller != "pid") {
+    throw InputError("--controller", controller, std::string("one of ") + kControllerNames);
+  }
+  if (observer != "eshsmo" && observer != "ffteso" && observer != "none") {
+    throw InputError("--observer", observer, std::string("one of ") + kObserverNames);
+  }
+  scenario.Validate();
+  options.Validate();
+  metrics.Validate();
+  if (controller == "fstsmc") gains.fstsmc.Validate();
+  if (controller == "stismc") gains.stismc.Validate();
+  if (controller == "pid") gains.pid.Validate();
+  if (observer == "eshsmo") gains.eshsmo.Validate();
+  if (observer == "ffteso") gains.ffteso.Validate();
+}
+
+ExperimentResult RunExperiment(const Experiment& ex) {
+  ex.Validate();
+  const model::Vehicle vehicle(model::VehicleParams::Paper());
+  const model::ThrusterLayout layout = model::ThrusterLayout::Paper();
+  ExperimentResult result;
+  if (ex.controller == "fstsmc") {
+    control::Fstsmc c(vehicle, ex.gains.fstsmc);
+    result = RunWithController(ex, vehicle, layout, c);
+  } else if (ex.controller == "stismc") {
+    control::Stismc c(vehicle, ex.gains.stismc);
+    result = RunWithController(ex, vehicle, layout, c);
+  } else {
+    control::Pid c(vehicle, ex.gains.pid);
+    result = RunWithController(ex, vehicle, layout, c);
+  }
+  const auto& log = result.run.log;
+  if (!log.empty()) {
+    result.metrics.tracking = metrics::ComputeTracking(log, ex.metrics);
+    result.metrics.thrust = metrics::ComputeThrust(log, ex.scenario.dt);
+    if (ex.observer != "none") result.metrics.observer = metrics::ComputeObserver(log, vehicle.mass_matrix());
+  }
+  return result;
+}
+
+std::string ReadingsSummary(const Experiment& ex) {
+  std::string out;
+  out += "eta(0) angles read as degrees (equations.md §8.1, register 12)\n";
+  out += fmt::format("T_end = {} s, control period dt = {} s, observer sub-steps = {} (register 13)\n",
+                     ex.scenario.t_end, ex.scenario.dt, ex.scenario.observer_substeps);
+  out += "M_A, D_L, D_N positive in Eq. (8); W = B = m g (register 10, 11)\n";
+  out += "thruster matrix B rebuilt from Table 1, positive angle toward starboard (register 14)\n";
+  out += "observer input: applied (saturated) wrench B sat(B+ tau) (register 18)\n";
+  out += fmt::format("metrics: RMSE over the whole run; convergence band {} (alt {}) of |e(0)|; steady state = mean "
+                     "over the last {} of the run (register 15)\n",
+                     ex.metrics.settling_band, ex.metrics.settling_band_alt, ex.metrics.steady_state_fraction);
+  if (ex.controller == "fstsmc") {
+    out += "K2 = diag(0.01,0.01,0.01,100,100,100) (register 1); tau_MD = M0^-1 tau_D (register 6)\n";
+  }
+  if (ex.controller == "stismc") out += "STISMC is a reconstruction (baselines.md §3)\n";
+  if (ex.observer == "ffteso") out += "FFTESO is a reconstruction (baselines.md §4)\n";
+  return out;
+}
+
+io::RunDescription Describe(const Experiment& ex) {
+  io::RunDescription desc;
+  desc.scenario = ex.scenario.name;
+  desc.controller = ex.controller;
+  desc.observer = ex.observer;
+  desc.integrator = ex.options.integrator == sim::IntegratorKind::kCvode ? "cvode" : "rk4";
+  desc.dt = ex.scenario.dt;
+  desc.t_end = ex.scenario.t_end;
+  desc.rtol = ex.options.rtol;
+  desc.atol = ex.options.atol;
+  desc.observer_substeps = ex.scenario.observer_substeps;
+  desc.seed = ex.options.seed;
+  io::GainsFile used = ex.gains;  // record the types that ran, whatever the file said
+  used.controller_type = ex.controller;
+  used.observer_type = ex.observer;
+  desc.gains_yaml = io::GainsToYaml(used);
+  desc.readings = ReadingsSummary(ex);
+  return desc;
+}
+
+void WriteRunOutputs(const std::filesystem::path& dir, const Experiment& ex, const ExperimentResult& result,
+                     int csv_every) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw std::runtime_error("cannot create directory " + dir.string() + ": " + ec.message());
+  io::WriteFileAtomically(dir / "trajectory.csv", io::TrajectoryCsv(result.run.log, csv_every));
+  io::WriteFileAtomically(dir / "metrics.json", io::MetricsJson(Describe(ex), result.metrics, ex.metrics, result.run));
+}
+
+}  // namespace uuvsmc::app

@@ -1,0 +1,124 @@
+#include <fmt/format.h>
+
+#include <filesystem>
+#include <ostream>
+
+#include "cli/app.hpp"
+#include "cli/parse.hpp"
+#include "uuvsmc/app/experiment.hpp"
+#include "uuvsmc/build_info.hpp"
+#include "uuvsmc/core/format.hpp"
+#include "uuvsmc/core/math.hpp"
+#include "uuvsmc/io/gains_yaml.hpp"
+#include "uuvsmc/io/output.hpp"
+#include "uuvsmc/io/scenario_yaml.hpp"
+#include "uuvsmc/scenario/scenario.hpp"
+
+namespace uuvsmc::cli {
+
+const char* VersionString() { return build_info::kVersion; }
+
+namespace {
+
+scenario::Scenario ResolveScenario(const std::string& name) {
+  const std::filesystem::path path(name);
+  if (path.extension() == ".yaml" || path.extension() == ".yml") return io::LoadScenarioYaml(path);
+  return scenario::FindBuiltinScenario(name);
+}
+
+std::string FormatVector(const Vector6& v) {
+  return fmt::format("[{:.4g}, {:.4g}, {:.4g}, {:.4g}, {:.4g}, {:.4g}]", v[0], v[1], v[2], v[3], v[4], v[5]);
+}
+
+}  // namespace
+
+app::Experiment BuildExperiment(const SimulateArgs& args) {
+  app::Experiment ex;
+  ex.scenario = ResolveScenario(args.scenario);
+  ex.controller = args.controller.empty() ? ex.scenario.default_controller : args.controller;
+  ex.observer = args.observer.empty() ? ex.scenario.default_observer : args.observer;
+  if (!args.gains.empty()) {
+    ex.gains = io::LoadGainsYaml(args.gains);
+    // A gains file names its controller and observer types; explicit options win, else the file decides.
+    if (args.controller.empty() && ex.gains.controller_given) ex.controller = ex.gains.controller_type;
+    if (args.observer.empty() && ex.gains.observer_given) ex.observer = ex.gains.observer_type;
+  }
+  if (args.integrator == "cvode") {
+    ex.options.integrator = sim::IntegratorKind::kCvode;
+  } else if (args.integrator == "rk4") {
+    ex.options.integrator = sim::IntegratorKind::kRk4;
+  } else {
+    throw InputError("--integrator", args.integrator, "one of cvode, rk4");
+  }
+  if (!args.rtol.empty()) ex.options.rtol = ParseDouble("--rtol", args.rtol, 1e-14, 0.1, "a number in [1e-14, 0.1]");
+  if (!args.atol.empty()) ex.options.atol = ParseDouble("--atol", args.atol, 1e-16, 1.0, "a number in [1e-16, 1]");
+  if (!args.dt.empty()) ex.scenario.dt = ParseDouble("--dt", args.dt, 1e-6, 1.0, "a control period in [1e-6, 1] s");
+  if (!args.t_end.empty()) {
+    ex.scenario.t_end = ParseDouble("--t-end", args.t_end, 1e-6, 1e5, "a horizon in (0, 1e5] s");
+  }
+  if (ex.scenario.t_end < ex.scenario.dt) {
+    throw InputError("--t-end", FormatValue(ex.scenario.t_end),
+                     "a horizon of at least one control period (dt = " + FormatValue(ex.scenario.dt) + " s)");
+  }
+  if (!args.seed.empty()) {
+    ex.options.seed = ParseUnsigned("--seed", args.seed, 0, UINT64_MAX, "an unsigned 64-bit integer");
+  }
+  if (!args.observer_substeps.empty()) {
+    ex.scenario.observer_substeps =
+        static_cast<int>(ParseUnsigned("--observer-substeps", args.observer_substeps, 1, 10000,
+                                       "an integer in [1, 10000]"));
+  }
+  const double samples = ex.scenario.t_end / ex.scenario.dt;
+  if (samples > 2e7) {
+    throw InputError("--t-end", FormatValue(ex.scenario.t_end),
+                     "at most 2e7 control samples (t_end / dt = " + FormatValue(samples) + ")");
+  }
+  ex.Validate();
+  return ex;
+}
+
+int RunSimulateCommand(const SimulateArgs& args, std::ostream& out, std::ostream& err) {
+  const app::Experiment ex = BuildExperiment(args);
+  int csv_every = 10;
+  if (!args.csv_every.empty()) {
+    csv_every = static_cast<int>(ParseUnsigned("--csv-every", args.csv_every, 1, 1000000, "an integer >= 1"));
+  }
+  std::filesystem::path out_dir;
+  if (!args.out.empty()) {
+    out_dir = args.out;
+    std::error_code ec;
+    std::filesystem::create_directories(out_dir, ec);
+    if (ec || !std::filesystem::is_directory(out_dir)) {
+      throw InputError("--out", args.out, "a directory that can be created and written");
+    }
+  }
+
+  const app::ExperimentResult result = app::RunExperiment(ex);
+  const auto& status = result.run.status;
+  if (!status.ok()) {
+    err << fmt::format("uuvsmc: run failed ({}) at t = {:.6g} s: {}; state = [{}]\n", sim::ToString(status.code),
+                       status.t, status.message,
+                       fmt::format("{:.6g}", fmt::join(status.state.data(), status.state.data() + 12, ", ")));
+    return 1;
+  }
+
+  if (out_dir.empty()) {
+    out << io::MetricsJson(app::Describe(ex), result.metrics, ex.metrics, result.run);
+    return 0;
+  }
+  app::WriteRunOutputs(out_dir, ex, result, csv_every);
+  out << fmt::format("{} / {} / {}: RMSE {} (m, deg); wall {:.3f} s; wrote {}\n", ex.scenario.name, ex.controller,
+                     ex.observer, FormatVector(result.metrics.tracking.rmse), result.run.wall_time_s,
+                     out_dir.string());
+  return 0;
+}
+
+int RunScenariosCommand(std::ostream& out) {
+  for (const scenario::Scenario& s : scenario::BuiltinScenarios()) {
+    out << fmt::format("{:<22} {} [controller {}, observer {}, t_end {} s, dt {} s]\n", s.name, s.description,
+                       s.default_controller, s.default_observer, s.t_end, s.dt);
+  }
+  return 0;
+}
+
+}  // namespace uuvsmc::cli

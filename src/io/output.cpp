@@ -1,0 +1,148 @@
+#include "uuvsmc/io/output.hpp"
+
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+
+#include "uuvsmc/build_info.hpp"
+#include "uuvsmc/core/math.hpp"
+
+namespace uuvsmc::io {
+namespace {
+
+using nlohmann::json;
+
+json ToJson(const Vector6& v) { return json(std::vector<double>(v.data(), v.data() + 6)); }
+json ToJson(const Vector8& v) { return json(std::vector<double>(v.data(), v.data() + 8)); }
+json ToJson(const metrics::Array6& a) {
+  json out = json::array();
+  for (const auto& x : a) out.push_back(x ? json(*x) : json(nullptr));
+  return out;
+}
+
+void AppendAngles(std::string* line, const Vector6& v) {
+  for (int i = 0; i < 6; ++i) {
+    const double x = i < 3 ? v[i] : RadToDeg(v[i]);
+    fmt::format_to(std::back_inserter(*line), ",{:.10g}", x);
+  }
+}
+void AppendSi(std::string* line, const auto& v) {
+  for (int i = 0; i < v.size(); ++i) fmt::format_to(std::back_inserter(*line), ",{:.10g}", v[i]);
+}
+
+}  // namespace
+
+void WriteFileAtomically(const std::filesystem::path& path, const std::string& content) {
+  const std::filesystem::path tmp = path.string() + ".tmp." + std::to_string(::getpid());
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw std::runtime_error("cannot write " + tmp.string());
+    out.write(content.data(), static_cast<std::streamsize>(content.size()));
+    out.flush();
+    if (!out) {
+      std::filesystem::remove(tmp);
+      throw std::runtime_error("cannot write " + tmp.string());
+    }
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) {
+    std::filesystem::remove(tmp);
+    throw std::runtime_error("cannot rename " + tmp.string() + " to " + path.string() + ": " + ec.message());
+  }
+}
+
+std::string TrajectoryCsv(const std::vector<sim::LogRow>& log, int every) {
+  std::string out;
+  out.reserve(log.size() / static_cast<std::size_t>(std::max(every, 1)) * 1200 + 4096);
+  const char* dof[6] = {"x", "y", "z", "phi_deg", "theta_deg", "psi_deg"};
+  const char* vel[6] = {"u", "v", "w", "p", "q", "r"};
+  const char* wrench[6] = {"X", "Y", "Z", "K", "M", "N"};
+  out += "t";
+  for (const char* d : dof) out += fmt::format(",{}", d);
+  for (const char* d : dof) out += fmt::format(",{}_d", d);
+  for (const char* d : dof) out += fmt::format(",e_{}", d);
+  for (const char* v : vel) out += fmt::format(",{}", v);
+  for (int i = 0; i < 6; ++i) out += fmt::format(",v_f_{}", i + 1);
+  for (int i = 0; i < 6; ++i) out += fmt::format(",v_f_hat_{}", i + 1);
+  for (int i = 0; i < 6; ++i) out += fmt::format(",tau_md_{}", i + 1);
+  for (int i = 0; i < 6; ++i) out += fmt::format(",tau_md_hat_{}", i + 1);
+  for (const char* w : wrench) out += fmt::format(",tau_cmd_{}", w);
+  for (const char* w : wrench) out += fmt::format(",tau_{}", w);
+  for (int i = 0; i < 8; ++i) out += fmt::format(",u{}", i + 1);
+  out += ",saturated_mask\n";
+  const std::size_t step = static_cast<std::size_t>(std::max(every, 1));
+  for (std::size_t k = 0; k < log.size(); ++k) {
+    if (k % step != 0 && k + 1 != log.size()) continue;
+    const sim::LogRow& r = log[k];
+    fmt::format_to(std::back_inserter(out), "{:.10g}", r.t);
+    AppendAngles(&out, r.eta);
+    AppendAngles(&out, r.eta_d);
+    AppendAngles(&out, r.error);
+    AppendSi(&out, r.v_r);
+    AppendSi(&out, r.v_f);
+    AppendSi(&out, r.v_f_hat);
+    AppendSi(&out, r.tau_md);
+    AppendSi(&out, r.tau_md_hat);
+    AppendSi(&out, r.tau_command);
+    AppendSi(&out, r.tau_applied);
+    AppendSi(&out, r.u);
+    fmt::format_to(std::back_inserter(out), ",{}\n", static_cast<int>(r.saturated_mask));
+  }
+  return out;
+}
+
+std::string MetricsJson(const RunDescription& run, const metrics::RunMetrics& m,
+                        const metrics::MetricsOptions& options, const sim::RunResult& result) {
+  json j;
+  j["scenario"] = run.scenario;
+  j["controller"] = run.controller;
+  j["observer"] = run.observer;
+  j["integrator"] = run.integrator;
+  j["dt"] = run.dt;
+  j["t_end"] = run.t_end;
+  j["status"] = {{"code", sim::ToString(result.status.code)},
+                 {"t", result.status.t},
+                 {"message", result.status.message}};
+  j["tracking"] = {{"rmse", ToJson(m.tracking.rmse)},
+                   {"convergence_time", ToJson(m.tracking.convergence_time)},
+                   {"convergence_time_alt", ToJson(m.tracking.convergence_time_alt)},
+                   {"steady_state_error", ToJson(m.tracking.steady_state_error)},
+                   {"final_error", ToJson(m.tracking.final_error)},
+                   {"units", "m for x, y, z; deg for phi, theta, psi"},
+                   {"settling_band", options.settling_band},
+                   {"settling_band_alt", options.settling_band_alt},
+                   {"steady_state_fraction", options.steady_state_fraction}};
+  if (m.observer) {
+    j["observer_error"] = {{"current_rmse", ToJson(m.observer->current_rmse)},
+                           {"disturbance_rmse", ToJson(m.observer->disturbance_rmse)},
+                           {"disturbance_rmse_force", ToJson(m.observer->disturbance_rmse_force)},
+                           {"units", "current m/s, rad/s; disturbance m/s^2, rad/s^2 (force: N, N m)"}};
+  }
+  j["thrust"] = {{"saturation_fraction", m.thrust.saturation_fraction},
+                 {"total_variation_per_s", ToJson(m.thrust.total_variation_per_s)},
+                 {"energy", m.thrust.energy}};
+  j["integrator_stats"] = {{"steps", result.stats.steps},
+                           {"rhs_evals", result.stats.rhs_evals},
+                           {"error_test_failures", result.stats.error_test_failures},
+                           {"nonlinear_convergence_failures", result.stats.nonlinear_convergence_failures},
+                           {"reinitialisations", result.stats.reinitialisations}};
+  j["wall_time_s"] = result.wall_time_s;
+  j["settings"] = {{"rtol", run.rtol},
+                   {"atol", run.atol},
+                   {"observer_substeps", run.observer_substeps},
+                   {"seed", run.seed},
+                   {"gains_yaml", run.gains_yaml},
+                   {"readings", run.readings}};
+  j["build"] = {{"version", build_info::kVersion},
+                {"git", build_info::kGitDescribe},
+                {"build_type", build_info::kBuildType},
+                {"compiler", build_info::kCompiler}};
+  return j.dump(2) + "\n";
+}
+
+}  // namespace uuvsmc::io

@@ -1,0 +1,157 @@
+#include "uuvsmc/io/scenario_yaml.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "uuvsmc/core/format.hpp"
+#include "uuvsmc/core/math.hpp"
+#include "uuvsmc/core/status.hpp"
+
+namespace uuvsmc::io {
+namespace {
+
+std::string Describe(const YAML::Node& node) {
+  if (node.IsScalar()) return node.Scalar();
+  if (node.IsSequence()) return "a list of " + std::to_string(node.size());
+  if (node.IsMap()) return "a mapping";
+  return "null";
+}
+
+void RejectUnknownKeys(const YAML::Node& map, const std::string& path, const std::set<std::string>& allowed) {
+  for (const auto& kv : map) {
+    const std::string key = kv.first.as<std::string>();
+    if (!allowed.contains(key)) {
+      std::string list;
+      for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+      throw InputError(path.empty() ? key : path + "." + key, "(unknown key)", "one of " + list);
+    }
+  }
+}
+
+double ReadDouble(const YAML::Node& node, const std::string& field) {
+  if (!node.IsScalar()) throw InputError(field, Describe(node), "a number");
+  try {
+    const double v = node.as<double>();
+    if (!std::isfinite(v)) throw InputError(field, node.Scalar(), "a finite number");
+    return v;
+  } catch (const YAML::Exception&) {
+    throw InputError(field, node.Scalar(), "a number");
+  }
+}
+
+template <int N>
+Eigen::Matrix<double, N, 1> ReadVector(const YAML::Node& node, const std::string& field) {
+  if (!node.IsSequence() || node.size() != static_cast<std::size_t>(N)) {
+    throw InputError(field, Describe(node), "a list of exactly " + std::to_string(N) + " numbers");
+  }
+  Eigen::Matrix<double, N, 1> v;
+  for (int i = 0; i < N; ++i) v[i] = ReadDouble(node[static_cast<std::size_t>(i)], field + "[" + std::to_string(i) + "]");
+  return v;
+}
+
+std::string ReadString(const YAML::Node& node, const std::string& field) {
+  if (!node.IsScalar()) throw InputError(field, Describe(node), "a string");
+  return node.Scalar();
+}
+
+void ReadSignal(const YAML::Node& node, const std::string& path, scenario::Signal6* s) {
+  if (!node.IsMap()) throw InputError(path, Describe(node), "a mapping");
+  RejectUnknownKeys(node, path, {"offset", "amplitude", "frequency", "phase", "phase2", "product"});
+  if (node["offset"]) s->offset = ReadVector<6>(node["offset"], path + ".offset");
+  if (node["amplitude"]) s->amplitude = ReadVector<6>(node["amplitude"], path + ".amplitude");
+  if (node["frequency"]) s->frequency = ReadVector<6>(node["frequency"], path + ".frequency");
+  if (node["phase"]) s->phase = ReadVector<6>(node["phase"], path + ".phase");
+  if (node["phase2"]) s->phase2 = ReadVector<6>(node["phase2"], path + ".phase2");
+  if (node["product"]) {
+    const std::string p = ReadString(node["product"], path + ".product");
+    if (p != "true" && p != "false") throw InputError(path + ".product", p, "true or false");
+    s->product = p == "true";
+  }
+}
+
+}  // namespace
+
+scenario::Scenario ParseScenarioYaml(const std::string& text, const std::string& source) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw InputError(source, "(not valid YAML)", "a YAML mapping; parser says: " + std::string(e.what()));
+  }
+  if (!root.IsMap()) throw InputError(source, Describe(root), "a YAML mapping of scenario keys");
+  RejectUnknownKeys(root, "", {"base", "name", "description", "angle_unit", "reference", "current", "disturbance",
+                               "noise_sigma", "eta0", "v_r0", "t_end", "dt", "observer_substeps", "controller",
+                               "observer"});
+  scenario::Scenario s;
+  if (root["base"]) s = scenario::FindBuiltinScenario(ReadString(root["base"], "base"));
+  if (!root["name"]) throw InputError("name", "(missing)", "a scenario name");
+  s.name = ReadString(root["name"], "name");
+  if (root["description"]) s.description = ReadString(root["description"], "description");
+  double angle_scale = DegToRad(1.0);
+  if (root["angle_unit"]) {
+    const std::string unit = ReadString(root["angle_unit"], "angle_unit");
+    if (unit == "rad") {
+      angle_scale = 1.0;
+    } else if (unit != "deg") {
+      throw InputError("angle_unit", unit, "deg or rad");
+    }
+  }
+  auto scale_angles6 = [angle_scale](Vector6 v) {
+    v.tail<3>() *= angle_scale;
+    return v;
+  };
+  if (const YAML::Node ref = root["reference"]) {
+    if (!ref.IsMap()) throw InputError("reference", Describe(ref), "a mapping");
+    RejectUnknownKeys(ref, "reference", {"kind", "center", "radius", "omega", "descent_rate"});
+    if (ref["kind"]) {
+      const std::string kind = ReadString(ref["kind"], "reference.kind");
+      if (kind == "helix") {
+        s.reference.kind = scenario::Trajectory::Kind::kHelix;
+      } else if (kind == "setpoint") {
+        s.reference.kind = scenario::Trajectory::Kind::kSetpoint;
+      } else {
+        throw InputError("reference.kind", kind, "helix or setpoint");
+      }
+    }
+    if (ref["center"]) s.reference.center = scale_angles6(ReadVector<6>(ref["center"], "reference.center"));
+    if (ref["radius"]) s.reference.radius = ReadDouble(ref["radius"], "reference.radius");
+    if (ref["omega"]) s.reference.omega = ReadDouble(ref["omega"], "reference.omega");
+    if (ref["descent_rate"]) s.reference.descent_rate = ReadDouble(ref["descent_rate"], "reference.descent_rate");
+  }
+  if (root["current"]) ReadSignal(root["current"], "current", &s.current);
+  if (root["disturbance"]) ReadSignal(root["disturbance"], "disturbance", &s.disturbance);
+  if (root["noise_sigma"]) {
+    Vector12 sigma = ReadVector<12>(root["noise_sigma"], "noise_sigma");
+    sigma.segment<3>(3) *= angle_scale;
+    sigma.segment<3>(9) *= angle_scale;
+    s.noise_sigma = sigma;
+  }
+  if (root["eta0"]) s.eta0 = scale_angles6(ReadVector<6>(root["eta0"], "eta0"));
+  if (root["v_r0"]) s.v_r0 = scale_angles6(ReadVector<6>(root["v_r0"], "v_r0"));
+  if (root["t_end"]) s.t_end = ReadDouble(root["t_end"], "t_end");
+  if (root["dt"]) s.dt = ReadDouble(root["dt"], "dt");
+  if (root["observer_substeps"]) {
+    const double n = ReadDouble(root["observer_substeps"], "observer_substeps");
+    if (n != std::floor(n) || n < 1 || n > 10000) {
+      throw InputError("observer_substeps", FormatValue(n), "an integer in [1, 10000]");
+    }
+    s.observer_substeps = static_cast<int>(n);
+  }
+  if (root["controller"]) s.default_controller = ReadString(root["controller"], "controller");
+  if (root["observer"]) s.default_observer = ReadString(root["observer"], "observer");
+  s.Validate();
+  return s;
+}
+
+scenario::Scenario LoadScenarioYaml(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError("SCENARIO", path.string(), "a readable YAML scenario file");
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return ParseScenarioYaml(buffer.str(), path.string());
+}
+
+}  // namespace uuvsmc::io

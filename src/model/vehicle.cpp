@@ -1,0 +1,102 @@
+#include "uuvsmc/model/vehicle.hpp"
+
+#include <cmath>
+
+#include <Eigen/Cholesky>
+#include <Eigen/Geometry>
+
+#include "uuvsmc/core/math.hpp"
+
+namespace uuvsmc::model {
+namespace {
+
+// Rᵀ(Θ) e_z: the NED down axis expressed in B. Only φ and θ enter.
+Vector3 DownInBody(const Vector6& eta) noexcept {
+  const double sphi = std::sin(eta[3]);
+  const double cphi = std::cos(eta[3]);
+  const double sth = std::sin(eta[4]);
+  const double cth = std::cos(eta[4]);
+  return {-sth, cth * sphi, cth * cphi};
+}
+
+}  // namespace
+
+Vehicle::Vehicle(const VehicleParams& params) : params_(params) {
+  params_.Validate();
+  const double m = params_.mass;
+  const Matrix3 s = Skew(params_.r_g);
+  const Matrix3 inertia_g = 0.5 * (params_.inertia_cg + params_.inertia_cg.transpose());
+  // M_RB = [m I, −m S(r_G); m S(r_G), I_g − m S(r_G)²]   [Fossen 2011, Eq. (3.44)]
+  // (I_b = I_g − m S²(r_G) is the parallel-axes inertia about CO.)
+  m_rb_.topLeftCorner<3, 3>() = m * Matrix3::Identity();
+  m_rb_.topRightCorner<3, 3>() = -m * s;
+  m_rb_.bottomLeftCorner<3, 3>() = m * s;
+  m_rb_.bottomRightCorner<3, 3>() = inertia_g - m * s * s;
+  // M = M_RB + M_A   [Paper, Eq. (8)]; M_A symmetrised so that M is exactly symmetric.
+  m_ = m_rb_ + 0.5 * (params_.added_mass + params_.added_mass.transpose());
+  // M is positive definite: M_RB ≻ 0 (its Schur complement is I_g ≻ 0) and M_A ⪰ 0, both checked by Validate().
+  m_inv_ = m_.llt().solve(Matrix6::Identity());
+}
+
+Matrix6 Vehicle::Coriolis(const Vector6& nu) const noexcept {
+  // m2c is linear in the mass matrix, so m2c(M_RB, ν) + m2c(M_A, ν) = m2c(M, ν) with M = M_RB + M_A.
+  // [Fossen 2011, Eqs. (3.46), (6.43)]: a = M₁₁ν₁ + M₁₂ν₂, b = M₂₁ν₁ + M₂₂ν₂, i.e. [a; b] = M ν.
+  const Vector6 p = m_ * nu;
+  const Matrix3 sa = Skew(p.head<3>());
+  Matrix6 c;
+  c.topLeftCorner<3, 3>().setZero();
+  c.topRightCorner<3, 3>() = -sa;
+  c.bottomLeftCorner<3, 3>() = -sa;
+  c.bottomRightCorner<3, 3>() = -Skew(p.tail<3>());
+  return c;
+}
+
+Vector6 Vehicle::CoriolisTimesVelocity(const Vector6& nu) const noexcept {
+  // C(ν)ν = [ν₂ × a; ν₁ × a + ν₂ × b], [a; b] = M ν (equations.md §3.2; Munk moment ν₁ × a included).
+  const Vector6 p = m_ * nu;
+  const Vector3 a = p.head<3>();
+  const Vector3 b = p.tail<3>();
+  const Vector3 nu1 = nu.head<3>();
+  const Vector3 nu2 = nu.tail<3>();
+  Vector6 out;
+  out.head<3>() = nu2.cross(a);
+  out.tail<3>() = nu1.cross(a) + nu2.cross(b);
+  return out;
+}
+
+Matrix6 Vehicle::Damping(const Vector6& nu) const noexcept {
+  // D(ν) = D_L + diag(d_N,i |ν_i|)   [Paper, Sec. 5.1], positive signs (equations.md §3.1)
+  return (params_.linear_damping + params_.quadratic_damping.cwiseProduct(nu.cwiseAbs())).asDiagonal();
+}
+
+Vector6 Vehicle::Restoring(const Vector6& eta) const noexcept {
+  // g(η) = −[f_g + f_b; r_G × f_g + r_B × f_b], f_g = W Rᵀe_z, f_b = −B Rᵀe_z   [Fossen 2011, Eq. (4.6)]
+  const Vector3 f = DownInBody(eta);
+  const Vector3 moment_arm = params_.weight * params_.r_g - params_.buoyancy * params_.r_b;  // W r_G − B r_B
+  Vector6 g;
+  g.head<3>() = -(params_.weight - params_.buoyancy) * f;
+  g.tail<3>() = f.cross(moment_arm);
+  return g;
+}
+
+Vector6 Vehicle::F(const Vector6& nu, const Vector6& eta) const noexcept {
+  // f(ν, η) = C(ν)ν + D(ν)ν + g(η)   [Paper, Eq. (9)]
+  const Vector6 d = params_.linear_damping + params_.quadratic_damping.cwiseProduct(nu.cwiseAbs());
+  return CoriolisTimesVelocity(nu) + d.cwiseProduct(nu) + Restoring(eta);
+}
+
+Vector6 Vehicle::Acceleration(const Vector6& nu, const Vector6& eta, const Vector6& tau) const noexcept {
+  // ν̇_r = M⁻¹ (τ − f(ν_r, η))   [Paper, Eq. (8)]
+  return m_inv_ * (tau - F(nu, eta));
+}
+
+double Vehicle::KineticEnergy(const Vector6& nu) const noexcept { return 0.5 * nu.dot(m_ * nu); }
+
+double Vehicle::PotentialEnergy(const Vector6& eta) const noexcept {
+  // U = −W z_G,N + B z_B,N = −(W − B) z_N − (W r_G − B r_B)ᵀ Rᵀ e_z; g(η) = J(η)ᵀ ∇U (docs/conventions.md).
+  const Vector3 f = DownInBody(eta);
+  const Vector3 moment_arm = params_.weight * params_.r_g - params_.buoyancy * params_.r_b;
+  return -(params_.weight - params_.buoyancy) * eta[2] - moment_arm.dot(f);
+}
+
+}  // namespace uuvsmc::model

@@ -1,0 +1,150 @@
+// No heap allocation on the hot path: Eshsmo::Step, Ffteso::Step, Fstsmc::Compute and Stismc::Compute, 10 000
+// calls each after construction. A replacement global operator new/delete (this executable only, test_alloc)
+// counts every allocation; the count must not change across the loops.
+#include <boost/test/unit_test.hpp>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+#include <vector>
+
+#include "uuvsmc/control/fstsmc.hpp"
+#include "uuvsmc/control/stismc.hpp"
+#include "uuvsmc/model/vehicle.hpp"
+#include "uuvsmc/model/vehicle_params.hpp"
+#include "uuvsmc/observer/eshsmo.hpp"
+#include "uuvsmc/observer/ffteso.hpp"
+
+namespace {
+std::atomic<long> g_allocations{0};
+
+void* CountedAllocate(std::size_t size) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
+  throw std::bad_alloc();
+}
+
+void* CountedAllocateAligned(std::size_t size, std::align_val_t alignment) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  const std::size_t a = static_cast<std::size_t>(alignment);
+  const std::size_t rounded = ((size == 0 ? 1 : size) + a - 1) / a * a;  // aligned_alloc needs a multiple
+  if (void* p = std::aligned_alloc(a, rounded)) return p;
+  throw std::bad_alloc();
+}
+}  // namespace
+
+// Replaceable global allocation functions [new.delete]; every form routes through the counter.
+void* operator new(std::size_t size) { return CountedAllocate(size); }
+void* operator new[](std::size_t size) { return CountedAllocate(size); }
+void* operator new(std::size_t size, const std::nothrow_t&) noexcept {
+  try {
+    return CountedAllocate(size);
+  } catch (...) {
+    return nullptr;
+  }
+}
+void* operator new[](std::size_t size, const std::nothrow_t&) noexcept {
+  try {
+    return CountedAllocate(size);
+  } catch (...) {
+    return nullptr;
+  }
+}
+void* operator new(std::size_t size, std::align_val_t alignment) { return CountedAllocateAligned(size, alignment); }
+void* operator new[](std::size_t size, std::align_val_t alignment) {
+  return CountedAllocateAligned(size, alignment);
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+
+namespace {
+
+using uuvsmc::StepStatus;
+using uuvsmc::Vector6;
+
+constexpr int kSteps = 10000;
+
+uuvsmc::control::ControlInput Input(int k) {
+  uuvsmc::control::ControlInput in;
+  const double t = 1e-3 * k;
+  in.t = t;
+  in.eta << 0.1 * t, -0.2, 0.3, 0.01, -0.02, 0.5 + 0.001 * k;
+  in.v_r << 0.2, -0.1, 0.05, 0.01, 0.02, -0.01;
+  in.ref.eta_d << 0.0, 0.1, 0.2, 0.0, 0.0, 0.4;
+  in.ref.eta_d_dot << 0.25, 0.0, 0.05, 0.0, 0.0, 0.0;
+  in.estimate.v_f_hat << 0.1, -0.1, 0.0, 0.0, 0.0, 0.0;
+  in.estimate.v_f_hat_dot << (k % 2 == 0 ? 20.0 : -20.0), 0.0, 0.0, 0.0, 0.0, 0.0;
+  return in;
+}
+
+template <class Controller>
+long ControllerAllocations(Controller& controller) {
+  controller.Reset(Input(0));
+  Vector6 tau;
+  const long before = g_allocations.load();
+  int failures = 0;
+  for (int k = 0; k < kSteps; ++k) failures += controller.Compute(Input(k), 1e-3, &tau) == StepStatus::kOk ? 0 : 1;
+  const long count = g_allocations.load() - before;
+  BOOST_TEST(failures == 0);
+  return count;
+}
+
+template <class Observer>
+long ObserverAllocations(Observer& observer) {
+  Vector6 eta, v, tau;
+  eta << 1.0, 2.0, 3.0, 0.01, 0.02, 0.3;
+  v << 0.1, 0.0, -0.1, 0.0, 0.01, 0.0;
+  tau << 100.0, -50.0, 20.0, 5.0, -5.0, 10.0;
+  observer.Reset(eta, v);
+  const long before = g_allocations.load();
+  int failures = 0;
+  for (int k = 0; k < kSteps; ++k) {
+    eta[0] += 1e-4;
+    failures += observer.Step(eta, v, tau, 1e-4) == StepStatus::kOk ? 0 : 1;
+  }
+  const long count = g_allocations.load() - before;
+  BOOST_TEST(failures == 0);
+  return count;
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_SUITE(step_allocations)
+
+BOOST_AUTO_TEST_CASE(counter_sees_allocations) {
+  // The replacement is active: a vector allocation is counted (otherwise the zero counts below prove nothing).
+  const long before = g_allocations.load();
+  auto* v = new std::vector<double>(100, 1.0);
+  delete v;
+  BOOST_TEST(g_allocations.load() - before >= 2);
+}
+
+BOOST_AUTO_TEST_CASE(controllers_do_not_allocate) {
+  const uuvsmc::model::Vehicle vehicle(uuvsmc::model::VehicleParams::Paper());
+  uuvsmc::control::Fstsmc fstsmc(vehicle, uuvsmc::control::FstsmcGains{});
+  BOOST_TEST(ControllerAllocations(fstsmc) == 0);
+  for (const auto variant : {uuvsmc::control::StismcGains::Variant::kIsm,
+                             uuvsmc::control::StismcGains::Variant::kReaching,
+                             uuvsmc::control::StismcGains::Variant::kPaperLike}) {
+    uuvsmc::control::StismcGains gains;
+    gains.variant = variant;
+    uuvsmc::control::Stismc stismc(vehicle, gains);
+    BOOST_TEST(ControllerAllocations(stismc) == 0);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(observers_do_not_allocate) {
+  const uuvsmc::model::Vehicle vehicle(uuvsmc::model::VehicleParams::Paper());
+  uuvsmc::observer::Eshsmo eshsmo(vehicle, uuvsmc::observer::EshsmoGains{});
+  BOOST_TEST(ObserverAllocations(eshsmo) == 0);
+  uuvsmc::observer::Ffteso ffteso(vehicle, uuvsmc::observer::FftesoGains{});
+  BOOST_TEST(ObserverAllocations(ffteso) == 0);
+}
+
+BOOST_AUTO_TEST_SUITE_END()

@@ -1,0 +1,126 @@
+// The CLI's input validation: every bad input gets exit code 2, exactly one line on stderr naming the field, the
+// value and what is allowed, and nothing written (docs/architecture.md, exit codes).
+#include <boost/test/unit_test.hpp>
+#include <nlohmann/json.hpp>
+#include <fstream>
+#include <string>
+
+#include "run_cli.hpp"
+
+namespace {
+
+using uuvsmc::test::CliResult;
+using uuvsmc::test::CountEntries;
+using uuvsmc::test::RunCli;
+using uuvsmc::test::ScratchDir;
+
+int CountLines(const std::string& s) {
+  int n = 0;
+  for (char c : s) n += c == '\n' ? 1 : 0;
+  return n;
+}
+
+struct BadInput {
+  const char* args;
+  const char* must_mention;  // the field (and, where it makes sense, the value)
+};
+
+// Each case runs with --out inside the scratch dir, so "nothing written" is checked by counting entries.
+const BadInput kBadInputs[] = {
+    {"simulate no-such-scenario --out o", "SCENARIO"},
+    {"simulate paper-s1 --controller lqr --out o", "--controller"},
+    {"simulate paper-s1 --observer kalman --out o", "--observer"},
+    {"simulate paper-s1 --integrator euler --out o", "--integrator"},
+    {"simulate paper-s1 --rtol abc --out o", "--rtol"},
+    {"simulate paper-s1 --rtol -1 --out o", "--rtol"},
+    {"simulate paper-s1 --rtol 0.5 --out o", "--rtol"},
+    {"simulate paper-s1 --atol 0 --out o", "--atol"},
+    {"simulate paper-s1 --dt 0 --out o", "--dt"},
+    {"simulate paper-s1 --dt nan --out o", "--dt"},
+    {"simulate paper-s1 --t-end -5 --out o", "--t-end"},
+    {"simulate paper-s1 --t-end 1e-4 --out o", "--t-end"},
+    {"simulate paper-s1 --seed -3 --out o", "--seed"},
+    {"simulate paper-s1 --seed 1.5 --out o", "--seed"},
+    {"simulate paper-s1 --csv-every 0 --out o", "--csv-every"},
+    {"simulate paper-s1 --observer-substeps 0 --out o", "--observer-substeps"},
+    {"simulate paper-s1 --gains missing.yaml --out o", "missing.yaml"},
+    {"simulate missing.yaml --out o", "missing.yaml"},
+    {"simulate paper-s1 --no-such-option 1 --out o", "--no-such-option"},
+    {"simulate --out o", "SCENARIO"},
+    {"frobnicate", "frobnicate"},
+};
+
+}  // namespace
+
+BOOST_AUTO_TEST_SUITE(cli_bad_input)
+
+BOOST_AUTO_TEST_CASE(every_bad_input_gets_exit_2_one_line_and_writes_nothing) {
+  ScratchDir dir("cli_bad_input");
+  for (const BadInput& c : kBadInputs) {
+    BOOST_TEST_CONTEXT(c.args) {
+      const CliResult r = RunCli(c.args, dir.path());
+      BOOST_TEST(r.exit_code == 2);
+      BOOST_TEST(CountLines(r.err) == 1);
+      BOOST_TEST(r.err.find(c.must_mention) != std::string::npos, "stderr: " << r.err);
+      BOOST_TEST(r.out.empty());
+      BOOST_TEST(CountEntries(dir.path()) == 0);
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(bad_yaml_files_name_the_field) {
+  ScratchDir dir("cli_bad_yaml");
+  {
+    std::ofstream f(dir.path() / "gains.yaml");
+    // The paper prints seven entries for K2 [Paper, Sec. 5.2]; six are required.
+    f << "controller: { type: fstsmc, m: 3, C: [1,1,1,1,1,1], K1: [0.5,0.5,0.5,0.5,0.5,0.5],\n"
+         "              K2: [0.01,0.01,0.01,100,100,100,100], K3: [0.001,0.001,0.001,0.001,0.001,0.001],\n"
+         "              K4: [0.001,0.001,0.001,0.001,0.001,0.001] }\n";
+  }
+  {
+    std::ofstream f(dir.path() / "scenario.yaml");
+    f << "name: bad\nbase: paper-s1\nt_end: -1\n";
+  }
+  {
+    std::ofstream f(dir.path() / "unknown.yaml");
+    f << "name: bad\nbase: paper-s1\nhorizon: 10\n";
+  }
+  const int before = CountEntries(dir.path());
+  const CliResult k2 = RunCli("simulate paper-s1 --gains gains.yaml --out o", dir.path());
+  BOOST_TEST(k2.exit_code == 2);
+  BOOST_TEST(CountLines(k2.err) == 1);
+  BOOST_TEST(k2.err.find("K2") != std::string::npos, "stderr: " << k2.err);
+  BOOST_TEST(k2.err.find('7') != std::string::npos, "stderr: " << k2.err);
+  const CliResult t_end = RunCli("simulate scenario.yaml --out o", dir.path());
+  BOOST_TEST(t_end.exit_code == 2);
+  BOOST_TEST(CountLines(t_end.err) == 1);
+  BOOST_TEST(t_end.err.find("t_end") != std::string::npos, "stderr: " << t_end.err);
+  const CliResult unknown = RunCli("simulate unknown.yaml --out o", dir.path());
+  BOOST_TEST(unknown.exit_code == 2);
+  BOOST_TEST(unknown.err.find("horizon") != std::string::npos, "stderr: " << unknown.err);
+  BOOST_TEST(CountEntries(dir.path()) == before);
+}
+
+BOOST_AUTO_TEST_CASE(a_good_run_writes_both_files_with_the_documented_keys) {
+  ScratchDir dir("cli_good_run");
+  const CliResult r = RunCli("simulate paper-s1 --controller pid --integrator rk4 --t-end 2 --out o", dir.path());
+  BOOST_TEST_REQUIRE(r.exit_code == 0, "stderr: " << r.err);
+  BOOST_TEST(std::filesystem::exists(dir.path() / "o" / "trajectory.csv"));
+  const auto j = nlohmann::json::parse(uuvsmc::test::ReadAll(dir.path() / "o" / "metrics.json"));
+  for (const char* key : {"scenario", "controller", "observer", "integrator", "dt", "t_end", "tracking", "thrust",
+                          "integrator_stats", "wall_time_s"}) {
+    BOOST_TEST(j.contains(key), key);
+  }
+  BOOST_TEST(j["scenario"] == "paper-s1");
+  BOOST_TEST(j["controller"] == "pid");
+  BOOST_TEST(j["tracking"]["rmse"].size() == 6u);
+  BOOST_TEST(j["thrust"]["total_variation_per_s"].size() == 8u);
+  // 2 s at dt = 1e-3: samples every 10th (default --csv-every) of k = 0…1999 give 200 rows, and the last sample
+  // is always written: 201 rows plus the header.
+  const std::string csv = uuvsmc::test::ReadAll(dir.path() / "o" / "trajectory.csv");
+  BOOST_TEST(CountLines(csv) == 1 + 201);
+  // No temporary file is left behind by the atomic writes.
+  BOOST_TEST(CountEntries(dir.path() / "o") == 2);
+}
+
+BOOST_AUTO_TEST_SUITE_END()

@@ -1,0 +1,113 @@
+// Scenarios against the paper's formulas written out independently [Paper, Eq. (54), Sec. 5.3].
+#include <boost/test/unit_test.hpp>
+#include <cmath>
+#include <numbers>
+
+#include "uuvsmc/core/status.hpp"
+#include "uuvsmc/io/scenario_yaml.hpp"
+#include "uuvsmc/scenario/scenario.hpp"
+
+namespace {
+
+using uuvsmc::Vector6;
+using uuvsmc::scenario::FindBuiltinScenario;
+constexpr double kPi = std::numbers::pi;
+constexpr double kExact = 1e-12;  // same formula, rounding only
+
+}  // namespace
+
+BOOST_AUTO_TEST_SUITE(scenarios)
+
+BOOST_AUTO_TEST_CASE(paper_s1_reference_is_eq_54_with_derivatives) {
+  const auto& s = FindBuiltinScenario("paper-s1");
+  for (double t : {0.0, 1.3, 37.0, 149.9}) {
+    const auto ref = s.reference.Evaluate(t);
+    // [Paper, Eq. (54)]: x_d = 5 sin(0.05 t), y_d = 5 cos(0.05 t), z_d = 0.05 t, angles 0.
+    BOOST_TEST(std::fabs(ref.eta_d[0] - 5.0 * std::sin(0.05 * t)) < kExact);
+    BOOST_TEST(std::fabs(ref.eta_d[1] - 5.0 * std::cos(0.05 * t)) < kExact);
+    BOOST_TEST(std::fabs(ref.eta_d[2] - 0.05 * t) < kExact);
+    BOOST_TEST(ref.eta_d.tail<3>().norm() == 0.0);
+    // Derivatives against central differences of the evaluated reference (h = 1e-4: error O(h²·|x'''|) ~ 1e-11).
+    const double h = 1e-4;
+    const auto ref_p = s.reference.Evaluate(t + h);
+    const auto ref_m = s.reference.Evaluate(t - h);
+    const Vector6 d_fd = (ref_p.eta_d - ref_m.eta_d) / (2 * h);
+    const Vector6 dd_fd = (ref_p.eta_d_dot - ref_m.eta_d_dot) / (2 * h);
+    BOOST_TEST((d_fd - ref.eta_d_dot).norm() < 1e-9);
+    BOOST_TEST((dd_fd - ref.eta_d_ddot).norm() < 1e-9);
+  }
+  // η(0) = [−5, 8, 0.5, −2°, 2°, 2°] (angles in degrees, equations.md §8.1).
+  BOOST_TEST(s.eta0[0] == -5.0);
+  BOOST_TEST(s.eta0[1] == 8.0);
+  BOOST_TEST(s.eta0[2] == 0.5);
+  BOOST_TEST(std::fabs(s.eta0[3] + 2.0 * kPi / 180.0) < kExact);
+  BOOST_TEST(std::fabs(s.eta0[5] - 2.0 * kPi / 180.0) < kExact);
+}
+
+BOOST_AUTO_TEST_CASE(paper_s2_current_and_disturbance_match_the_printed_formulas) {
+  const auto& s = FindBuiltinScenario("paper-s2");
+  for (double t : {0.0, 2.5, 41.0, 120.0}) {
+    const double a = 0.05 * t;
+    const Vector6 vf = s.current.Evaluate(t);
+    BOOST_TEST(std::fabs(vf[0] - 0.3 * std::sin(a + kPi / 3)) < kExact);
+    BOOST_TEST(std::fabs(vf[1] - 0.3 * std::sin(a + kPi / 3)) < kExact);
+    BOOST_TEST(vf.tail<4>().norm() == 0.0);
+    // τ_D as printed [Paper, Sec. 5.3] (equations.md §8.3), with cos written as cos.
+    Vector6 expected;
+    expected << std::cos(a + kPi / 3) * std::sin(a), std::cos(a + kPi / 4) * std::cos(a),
+        std::cos(a + kPi / 6) * std::sin(a + kPi / 4), std::cos(a + kPi / 3) * std::cos(a + kPi / 10),
+        std::sin(a) * std::sin(a + kPi / 3), std::sin(a + kPi / 3) * std::cos(a);
+    expected *= 1000.0;
+    BOOST_TEST((s.disturbance.Evaluate(t) - expected).norm() < 1e-9);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(all_builtins_validate_and_names_are_unique) {
+  const auto& all = uuvsmc::scenario::BuiltinScenarios();
+  BOOST_TEST(all.size() == 5u);
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    BOOST_CHECK_NO_THROW(all[i].Validate());
+    for (std::size_t j = i + 1; j < all.size(); ++j) BOOST_TEST(all[i].name != all[j].name);
+  }
+  BOOST_CHECK_THROW((void)FindBuiltinScenario("paper-s3"), uuvsmc::InputError);
+}
+
+BOOST_AUTO_TEST_CASE(yaml_scenario_overrides_a_base_and_converts_degrees) {
+  const auto s = uuvsmc::io::ParseScenarioYaml(
+      "base: paper-s1\nname: short\nt_end: 12.5\neta0: [1, 2, 3, 10, -20, 30]\n"
+      "current: { offset: [0.1, 0, 0, 0, 0, 0] }\n",
+      "test");
+  BOOST_TEST(s.name == "short");
+  BOOST_TEST(s.t_end == 12.5);
+  BOOST_TEST(s.reference.radius == 5.0);  // from the base
+  BOOST_TEST(std::fabs(s.eta0[4] + 20.0 * kPi / 180.0) < kExact);
+  BOOST_TEST(s.current.Evaluate(3.0)[0] == 0.1);
+  const auto r = uuvsmc::io::ParseScenarioYaml("name: r\nangle_unit: rad\neta0: [0, 0, 0, 0.1, 0.2, 0.3]\n", "t");
+  BOOST_TEST(r.eta0[5] == 0.3);
+}
+
+BOOST_AUTO_TEST_CASE(yaml_errors_name_the_key) {
+  const std::pair<const char*, const char*> cases[] = {
+      {"name: a\nt_end: abc\n", "t_end"},
+      {"name: a\neta0: [1, 2, 3]\n", "eta0"},
+      {"name: a\nreference: { kind: circle }\n", "reference.kind"},
+      {"name: a\ncurrent: { gain: 1 }\n", "current.gain"},
+      {"name: a\ndt: 0\n", "dt"},
+      {"name: a\neta0: [0, 0, 0, 0, 95, 0]\n", "eta0"},  // θ beyond the Euler singularity
+      {"t_end: 5\n", "name"},
+      {"name: a\nobserver_substeps: 2.5\n", "observer_substeps"},
+      {"[1, 2]", "test"},
+  };
+  for (const auto& [text, field] : cases) {
+    BOOST_TEST_CONTEXT(text) {
+      try {
+        (void)uuvsmc::io::ParseScenarioYaml(text, "test");
+        BOOST_ERROR("no InputError");
+      } catch (const uuvsmc::InputError& e) {
+        BOOST_TEST(std::string(e.what()).find(field) != std::string::npos, e.what());
+      }
+    }
+  }
+}
+
+BOOST_AUTO_TEST_SUITE_END()

@@ -1,0 +1,71 @@
+// Runs the uuvsmc executable in a child process and captures its exit code, stdout and stderr.
+#pragma once
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace uuvsmc::test {
+
+struct CliResult {
+  int exit_code{-1};
+  std::string out;
+  std::string err;
+};
+
+inline std::string ReadAll(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+/// Runs `uuvsmc ARGS` (ARGS is shell text) with the working directory `cwd`.
+inline CliResult RunCli(const std::string& args, const std::filesystem::path& cwd) {
+  const std::filesystem::path out_file = cwd / ".cli_stdout";
+  const std::filesystem::path err_file = cwd / ".cli_stderr";
+  const std::string command = "cd '" + cwd.string() + "' && '" + std::string(UUVSMC_CLI_PATH) + "' " + args +
+                              " >'" + out_file.string() + "' 2>'" + err_file.string() + "'";
+  const int status = std::system(command.c_str());
+  CliResult r;
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = ReadAll(out_file);
+  r.err = ReadAll(err_file);
+  std::filesystem::remove(out_file);
+  std::filesystem::remove(err_file);
+  return r;
+}
+
+/// A fresh, empty scratch directory under the system temp dir, removed on destruction.
+class ScratchDir {
+ public:
+  explicit ScratchDir(const std::string& name)
+      : path_(std::filesystem::temp_directory_path() / ("uuvsmc_test_" + name + "_" + std::to_string(::getpid()))) {
+    std::filesystem::remove_all(path_);
+    std::filesystem::create_directories(path_);
+  }
+  ~ScratchDir() { std::filesystem::remove_all(path_); }
+  ScratchDir(const ScratchDir&) = delete;
+  ScratchDir& operator=(const ScratchDir&) = delete;
+  [[nodiscard]] const std::filesystem::path& path() const { return path_; }
+
+ private:
+  std::filesystem::path path_;
+};
+
+/// Number of entries (files and folders, recursively) below dir.
+inline int CountEntries(const std::filesystem::path& dir) {
+  int n = 0;
+  for (auto it = std::filesystem::recursive_directory_iterator(dir); it != std::filesystem::recursive_directory_iterator();
+       ++it) {
+    ++n;
+  }
+  return n;
+}
+
+}  // namespace uuvsmc::test
