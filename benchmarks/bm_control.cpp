@@ -74,6 +74,7 @@ struct FloorInput {
   std::array<double, 3> angles_eta;
   std::array<double, 3> angles_eta_hat;
   std::array<double, 6> s;
+  std::array<double, 6> wrap_args;  ///< the arguments of the 6 angle wraps: η − η̂ (ESHSMO), η − η_d (FSTSMC)
 };
 
 struct SharedData {
@@ -111,6 +112,8 @@ SharedData MakeShared() {
     for (int i = 0; i < 3; ++i) {
       f.angles_eta[static_cast<std::size_t>(i)] = samples[k].eta[3 + i];
       f.angles_eta_hat[static_cast<std::size_t>(i)] = lib.observer().eta_hat()[3 + i];
+      f.wrap_args[static_cast<std::size_t>(i)] = samples[k].eta[3 + i] - lib.observer().eta_hat()[3 + i];
+      f.wrap_args[static_cast<std::size_t>(3 + i)] = samples[k].eta[3 + i] - samples[k].ref.eta_d[3 + i];
     }
     if (lib.Step(samples[k]) != StepStatus::kOk) {
       ReportFailure("library control period failed at sample " + std::to_string(k));
@@ -272,8 +275,8 @@ BENCHMARK_DEFINE_F(ControlFixture, BM_LibmCallsOfLibraryPeriod)(benchmark::State
       out[2 * i + 1] = std::cos(in.angles_eta[i]);
       out[6 + 2 * i] = std::sin(in.angles_eta_hat[i]);
       out[6 + 2 * i + 1] = std::cos(in.angles_eta_hat[i]);
-      out[12 + i] = std::remainder(in.angles_eta[i] - in.angles_eta_hat[i], two_pi);
-      out[15 + i] = std::remainder(in.angles_eta[i] + in.angles_eta_hat[i], two_pi);
+      out[12 + i] = std::remainder(in.wrap_args[i], two_pi);  // WrapAngle in PoseError
+      out[15 + i] = std::remainder(in.wrap_args[3 + i], two_pi);
     }
     for (std::size_t i = 0; i < 2; ++i) {  // g(η̂), g(η): φ and θ again
       out[18 + 2 * i] = std::sin(in.angles_eta[i] + 1e-9);

@@ -90,6 +90,17 @@ std::string ReadingsSummary(const Experiment& ex) {
   if (ex.controller == "fstsmc") {
     out += "K2 = diag(0.01,0.01,0.01,100,100,100) (register 1); tau_MD = M0^-1 tau_D (register 6)\n";
   }
+  if (ex.observer != "none") {
+    const auto mode = ex.controller == "stismc" ? ex.gains.stismc.vf_dot_mode : ex.gains.fstsmc.vf_dot_mode;
+    const char* mode_name = mode == control::VfDotMode::kLiteral    ? "literal"
+                            : mode == control::VfDotMode::kFiltered ? "filtered"
+                                                                    : "omit";
+    out += fmt::format("d/dt v_f_hat in (41): {} (register 9), fed as the {} of the observer's sub-steps\n",
+                       mode_name,
+                       ex.options.vf_dot_feed == sim::SimOptions::VfDotFeed::kPeriodAverage
+                           ? "period average"
+                           : "last right-hand side");
+  }
   if (ex.controller == "stismc") out += "STISMC is a reconstruction (baselines.md §3)\n";
   if (ex.observer == "ffteso") out += "FFTESO is a reconstruction (baselines.md §4)\n";
   return out;

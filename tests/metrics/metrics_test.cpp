@@ -4,6 +4,7 @@
 #include <numbers>
 
 #include "uuvsmc/core/math.hpp"
+#include "uuvsmc/core/status.hpp"
 #include "uuvsmc/metrics/metrics.hpp"
 
 namespace {

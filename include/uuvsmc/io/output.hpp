@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "uuvsmc/metrics/metrics.hpp"
-#include "uuvsmc/sim/closed_loop.hpp"
+#include "uuvsmc/sim/run_types.hpp"
 
 namespace uuvsmc::io {
 

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "uuvsmc/core/types.hpp"
-#include "uuvsmc/sim/closed_loop.hpp"
+#include "uuvsmc/sim/run_types.hpp"
 
 namespace uuvsmc::metrics {
 
