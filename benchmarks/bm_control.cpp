@@ -91,6 +91,18 @@ double RelativeDifference(const Eigen::Ref<const Eigen::VectorXd>& a, const Eige
   return scale > 0.0 ? diff / scale : INFINITY;
 }
 
+/// A run-time value the compiler cannot fold: read once through a volatile. (Not DoNotOptimize(double&): with
+/// GCC, Google Benchmark 1.7.1's "+m,r" constraint can hand back garbage for a floating-point lvalue —
+/// google/benchmark#903, GCC PR 92597 — which turned these exponents into denormals.)
+double Opaque(double value) {
+  volatile double v = value;
+  return v;
+}
+
+/// sin and cos of one angle in one call, as GCC emits for the library's paired std::sin/std::cos (glibc's
+/// sincos); written out so that the floor does not depend on the compiler fusing the pair.
+void SinCos(double x, double* s, double* c) { ::sincos(x, s, c); }
+
 /// Converts the samples, runs the library and the naive period side by side over all of them and checks that
 /// every output agrees to kEquivalenceTolerance; records the floor inputs. Once per process.
 SharedData MakeShared() {
@@ -222,24 +234,21 @@ BENCHMARK_REGISTER_F(ControlFixture, BM_ControlStepNaive);
 
 /// The transcendental calls one period needs, alone: sin and cos of φ, θ, ψ at the measured η (J, J⁻¹, J̇, g in
 /// FSTSMC) and at η̂ (J(η̂), g(η̂) in ESHSMO), 12 in all; and the two signed powers per DOF of FSTSMC,
-/// |s_i|^((m−1)/m) and |s_i|^((m−2)/m), 12 pow calls. (GCC fuses each sin/cos pair into one sincos call, here as
-/// in the library.) The library's period makes more calls than this (see BM_LibmCallsOfLibraryPeriod).
+/// |s_i|^((m−1)/m) and |s_i|^((m−2)/m), 12 pow calls. (GCC fuses each sin/cos pair into one sincos call
+/// in the library; the floor calls sincos directly.) The library's period makes more calls than this (see
+/// BM_LibmCallsOfLibraryPeriod).
 BENCHMARK_DEFINE_F(ControlFixture, BM_TranscendentalFloor)(benchmark::State& state) {
   const std::vector<FloorInput>& inputs = shared_->floor_inputs;
-  double a1 = 2.0 / 3.0;  // (m − 1)/m and (m − 2)/m for m = 3, as run-time values (as in Fstsmc)
-  double a2 = 1.0 / 3.0;
-  benchmark::DoNotOptimize(a1);
-  benchmark::DoNotOptimize(a2);
+  const double a1 = Opaque(2.0 / 3.0);  // (m − 1)/m and (m − 2)/m for m = 3, run-time values as in Fstsmc
+  const double a2 = Opaque(1.0 / 3.0);
   std::size_t k = 0;
   const std::int64_t allocations_before = HeapAllocationCount();
   for (auto _ : state) {
     const FloorInput& in = inputs[k];
     std::array<double, 24> out;
     for (std::size_t i = 0; i < 3; ++i) {
-      out[2 * i] = std::sin(in.angles_eta[i]);
-      out[2 * i + 1] = std::cos(in.angles_eta[i]);
-      out[6 + 2 * i] = std::sin(in.angles_eta_hat[i]);
-      out[6 + 2 * i + 1] = std::cos(in.angles_eta_hat[i]);
+      SinCos(in.angles_eta[i], &out[2 * i], &out[2 * i + 1]);
+      SinCos(in.angles_eta_hat[i], &out[6 + 2 * i], &out[6 + 2 * i + 1]);
     }
     for (std::size_t i = 0; i < 6; ++i) {
       out[12 + 2 * i] = std::pow(std::fabs(in.s[i]), a1);
@@ -258,31 +267,23 @@ BENCHMARK_REGISTER_F(ControlFixture, BM_TranscendentalFloor);
 /// (benchmarks/README.md).
 BENCHMARK_DEFINE_F(ControlFixture, BM_LibmCallsOfLibraryPeriod)(benchmark::State& state) {
   const std::vector<FloorInput>& inputs = shared_->floor_inputs;
-  double a1 = 2.0 / 3.0;
-  double a2 = 1.0 / 3.0;
-  double filter_ratio = -kSampleDt / 0.05;
-  double two_pi = 2.0 * 3.141592653589793;
-  benchmark::DoNotOptimize(a1);
-  benchmark::DoNotOptimize(a2);
-  benchmark::DoNotOptimize(filter_ratio);
-  benchmark::DoNotOptimize(two_pi);
+  const double a1 = Opaque(2.0 / 3.0);
+  const double a2 = Opaque(1.0 / 3.0);
+  const double filter_ratio = Opaque(-kSampleDt / 0.05);
+  const double two_pi = Opaque(2.0 * 3.141592653589793);
   std::size_t k = 0;
   for (auto _ : state) {
     const FloorInput& in = inputs[k];
     std::array<double, 40> out;
     for (std::size_t i = 0; i < 3; ++i) {
-      out[2 * i] = std::sin(in.angles_eta[i]);
-      out[2 * i + 1] = std::cos(in.angles_eta[i]);
-      out[6 + 2 * i] = std::sin(in.angles_eta_hat[i]);
-      out[6 + 2 * i + 1] = std::cos(in.angles_eta_hat[i]);
+      SinCos(in.angles_eta[i], &out[2 * i], &out[2 * i + 1]);
+      SinCos(in.angles_eta_hat[i], &out[6 + 2 * i], &out[6 + 2 * i + 1]);
       out[12 + i] = std::remainder(in.wrap_args[i], two_pi);  // WrapAngle in PoseError
       out[15 + i] = std::remainder(in.wrap_args[3 + i], two_pi);
     }
     for (std::size_t i = 0; i < 2; ++i) {  // g(η̂), g(η): φ and θ again
-      out[18 + 2 * i] = std::sin(in.angles_eta[i] + 1e-9);
-      out[18 + 2 * i + 1] = std::cos(in.angles_eta[i] + 1e-9);
-      out[22 + 2 * i] = std::sin(in.angles_eta_hat[i] + 1e-9);
-      out[22 + 2 * i + 1] = std::cos(in.angles_eta_hat[i] + 1e-9);
+      SinCos(in.angles_eta[i], &out[18 + 2 * i], &out[18 + 2 * i + 1]);
+      SinCos(in.angles_eta_hat[i], &out[22 + 2 * i], &out[22 + 2 * i + 1]);
     }
     for (std::size_t i = 0; i < 6; ++i) {
       out[26 + 2 * i] = std::pow(std::fabs(in.s[i]), a1);

@@ -3,9 +3,6 @@
 // counts every allocation; the count must not change across the loops.
 #include <boost/test/unit_test.hpp>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
 #include <vector>
 
 #include "uuvsmc/control/fstsmc.hpp"
@@ -15,53 +12,8 @@
 #include "uuvsmc/observer/eshsmo.hpp"
 #include "uuvsmc/observer/ffteso.hpp"
 
-namespace {
-std::atomic<long> g_allocations{0};
-
-void* CountedAllocate(std::size_t size) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-
-void* CountedAllocateAligned(std::size_t size, std::align_val_t alignment) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  const std::size_t a = static_cast<std::size_t>(alignment);
-  const std::size_t rounded = ((size == 0 ? 1 : size) + a - 1) / a * a;  // aligned_alloc needs a multiple
-  if (void* p = std::aligned_alloc(a, rounded)) return p;
-  throw std::bad_alloc();
-}
-}  // namespace
-
-// Replaceable global allocation functions [new.delete]; every form routes through the counter.
-void* operator new(std::size_t size) { return CountedAllocate(size); }
-void* operator new[](std::size_t size) { return CountedAllocate(size); }
-void* operator new(std::size_t size, const std::nothrow_t&) noexcept {
-  try {
-    return CountedAllocate(size);
-  } catch (...) {
-    return nullptr;
-  }
-}
-void* operator new[](std::size_t size, const std::nothrow_t&) noexcept {
-  try {
-    return CountedAllocate(size);
-  } catch (...) {
-    return nullptr;
-  }
-}
-void* operator new(std::size_t size, std::align_val_t alignment) { return CountedAllocateAligned(size, alignment); }
-void* operator new[](std::size_t size, std::align_val_t alignment) {
-  return CountedAllocateAligned(size, alignment);
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+#define UUVSMC_DEFINE_COUNTING_NEW
+#include "counting_new.hpp"
 
 namespace {
 
@@ -87,10 +39,10 @@ template <class Controller>
 long ControllerAllocations(Controller& controller) {
   controller.Reset(Input(0));
   Vector6 tau;
-  const long before = g_allocations.load();
+  const long before = uuvsmc::test::AllocationCount();
   int failures = 0;
   for (int k = 0; k < kSteps; ++k) failures += controller.Compute(Input(k), 1e-3, &tau) == StepStatus::kOk ? 0 : 1;
-  const long count = g_allocations.load() - before;
+  const long count = uuvsmc::test::AllocationCount() - before;
   BOOST_TEST(failures == 0);
   return count;
 }
@@ -102,13 +54,13 @@ long ObserverAllocations(Observer& observer) {
   v << 0.1, 0.0, -0.1, 0.0, 0.01, 0.0;
   tau << 100.0, -50.0, 20.0, 5.0, -5.0, 10.0;
   observer.Reset(eta, v);
-  const long before = g_allocations.load();
+  const long before = uuvsmc::test::AllocationCount();
   int failures = 0;
   for (int k = 0; k < kSteps; ++k) {
     eta[0] += 1e-4;
     failures += observer.Step(eta, v, tau, 1e-4) == StepStatus::kOk ? 0 : 1;
   }
-  const long count = g_allocations.load() - before;
+  const long count = uuvsmc::test::AllocationCount() - before;
   BOOST_TEST(failures == 0);
   return count;
 }
@@ -119,10 +71,10 @@ BOOST_AUTO_TEST_SUITE(step_allocations)
 
 BOOST_AUTO_TEST_CASE(counter_sees_allocations) {
   // The replacement is active: a vector allocation is counted (otherwise the zero counts below prove nothing).
-  const long before = g_allocations.load();
+  const long before = uuvsmc::test::AllocationCount();
   auto* v = new std::vector<double>(100, 1.0);
   delete v;
-  BOOST_TEST(g_allocations.load() - before >= 2);
+  BOOST_TEST(uuvsmc::test::AllocationCount() - before >= 2);
 }
 
 BOOST_AUTO_TEST_CASE(controllers_do_not_allocate) {

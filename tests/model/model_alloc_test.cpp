@@ -2,71 +2,23 @@
 // counts allocations, and the count must not change across 10 000 calls of each function after construction.
 #include <boost/test/unit_test.hpp>
 
-#include <atomic>
 #include <cmath>
-#include <cstdlib>
-#include <new>
 
 #include "uuvsmc/model/kinematics.hpp"
 #include "uuvsmc/model/thrusters.hpp"
 #include "uuvsmc/model/vehicle.hpp"
 
-namespace {
-std::atomic<long> g_model_allocations{0};
-
-void* CountedAllocate(std::size_t size) {
-  g_model_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-
-void* CountedAllocateAligned(std::size_t size, std::align_val_t alignment) {
-  g_model_allocations.fetch_add(1, std::memory_order_relaxed);
-  const auto a = static_cast<std::size_t>(alignment);
-  const std::size_t rounded = ((size == 0 ? 1 : size) + a - 1) / a * a;  // aligned_alloc needs a multiple of a
-  if (void* p = std::aligned_alloc(a, rounded)) return p;
-  throw std::bad_alloc();
-}
-}  // namespace
-
-// Replaceable global allocation functions [new.delete]; every form routes through the counter.
-void* operator new(std::size_t size) { return CountedAllocate(size); }
-void* operator new[](std::size_t size) { return CountedAllocate(size); }
-void* operator new(std::size_t size, const std::nothrow_t&) noexcept {
-  try {
-    return CountedAllocate(size);
-  } catch (...) {
-    return nullptr;
-  }
-}
-void* operator new[](std::size_t size, const std::nothrow_t&) noexcept {
-  try {
-    return CountedAllocate(size);
-  } catch (...) {
-    return nullptr;
-  }
-}
-void* operator new(std::size_t size, std::align_val_t alignment) { return CountedAllocateAligned(size, alignment); }
-void* operator new[](std::size_t size, std::align_val_t alignment) {
-  return CountedAllocateAligned(size, alignment);
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+#define UUVSMC_DEFINE_COUNTING_NEW
+#include "counting_new.hpp"
 
 BOOST_AUTO_TEST_SUITE(model_alloc)
 
 BOOST_AUTO_TEST_CASE(counter_sees_allocations) {
   // The counter must be live, or the zero-allocation test below could not fail.
-  const long before = g_model_allocations.load();
+  const long before = uuvsmc::test::AllocationCount();
   auto* p = new double[16];
   delete[] p;
-  BOOST_TEST(g_model_allocations.load() == before + 1);
+  BOOST_TEST(uuvsmc::test::AllocationCount() == before + 1);
 }
 
 BOOST_AUTO_TEST_CASE(hot_path_does_not_allocate) {
@@ -84,7 +36,7 @@ BOOST_AUTO_TEST_CASE(hot_path_does_not_allocate) {
   Vector6 out;
   double sink = 0.0;
 
-  const long before = g_model_allocations.load();
+  const long before = uuvsmc::test::AllocationCount();
   for (int k = 0; k < 10000; ++k) {
     eta[5] += 1e-4;
     nu[0] += 1e-5;
@@ -99,7 +51,7 @@ BOOST_AUTO_TEST_CASE(hot_path_does_not_allocate) {
     const model::Allocation a = model::Allocate(layout, 1e4 * nu);
     sink += a.tau_applied[0] + a.saturated_mask;
   }
-  BOOST_TEST(g_model_allocations.load() == before);
+  BOOST_TEST(uuvsmc::test::AllocationCount() == before);
   BOOST_TEST(std::isfinite(sink));
 }
 

@@ -3,10 +3,6 @@
 // This file replaces the global operator new of the test_sim executable with a counting one.
 #include <boost/test/unit_test.hpp>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
-
 #include "uuvsmc/control/pid.hpp"
 #include "uuvsmc/model/thrusters.hpp"
 #include "uuvsmc/model/vehicle.hpp"
@@ -15,60 +11,8 @@
 #include "uuvsmc/scenario/scenario.hpp"
 #include "uuvsmc/sim/closed_loop.hpp"
 
-namespace {
-std::atomic<long> g_allocations{0};
-
-void* CountedAllocate(std::size_t size) {
-  ++g_allocations;
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-
-void* CountedAllocateAligned(std::size_t size, std::align_val_t align) {
-  ++g_allocations;
-  const std::size_t a = static_cast<std::size_t>(align);
-  const std::size_t rounded = (size + a - 1) / a * a;
-  if (void* p = std::aligned_alloc(a, rounded == 0 ? a : rounded)) return p;
-  throw std::bad_alloc();
-}
-}  // namespace
-
-void* operator new(std::size_t size) {
-  return CountedAllocate(size);
-}
-void* operator new[](std::size_t size) {
-  return CountedAllocate(size);
-}
-void* operator new(std::size_t size, std::align_val_t align) {
-  return CountedAllocateAligned(size, align);
-}
-void* operator new[](std::size_t size, std::align_val_t align) {
-  return CountedAllocateAligned(size, align);
-}
-void operator delete(void* p) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, std::size_t) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p, std::size_t) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, std::align_val_t) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p, std::align_val_t) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p, std::size_t, std::align_val_t) noexcept {
-  std::free(p);
-}
+#define UUVSMC_DEFINE_COUNTING_NEW
+#include "counting_new.hpp"
 
 namespace uuvsmc::sim {
 
@@ -86,9 +30,9 @@ BOOST_AUTO_TEST_CASE(allocations_do_not_grow_with_the_number_of_samples) {
         o.integrator = kind;
         control::Pid pid(vehicle, control::PidGains{});
         observer::NoObserver obs;
-        const long before = g_allocations.load();
+        const long before = uuvsmc::test::AllocationCount();
         const RunResult r = RunClosedLoop(s, vehicle, layout, pid, obs, o);
-        const long after = g_allocations.load();
+        const long after = uuvsmc::test::AllocationCount();
         BOOST_TEST_REQUIRE(r.status.ok(), r.status.message);
         return after - before;
       };
