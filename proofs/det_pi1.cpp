@@ -64,13 +64,13 @@ int main() {
     const uuvsmc::verify::DofGains g{s[0], s[1], s[2], s[3], s[4], 1.0};
     const exmap at = {{m, s[0]}, {k1, s[1]}, {k2, s[2]}, {k3, s[3]}, {k4, s[4]}};
     const std::string tag = std::string(" at m=") + std::to_string(s[0]) + ", k2=" + std::to_string(s[2]);
-    const double scale = uuvsmc_proofs::ToDouble((b + k2 * k2 * a).subs(at));
+    const double scale = uuvsmc_proofs::AsDouble((b + k2 * k2 * a).subs(at));
     ledger.ExpectClose("code GainCondition" + tag, uuvsmc::verify::GainCondition(g) / scale,
-                       uuvsmc_proofs::ToDouble(condition.subs(at)) / scale, 1e-14);
+                       uuvsmc_proofs::AsDouble(condition.subs(at)) / scale, 1e-14);
     ledger.ExpectClose("code PaperInequality" + tag, uuvsmc::verify::PaperInequality(g),
-                       uuvsmc_proofs::ToDouble(printed.subs(at)), 1e-13);
+                       uuvsmc_proofs::AsDouble(printed.subs(at)), 1e-13);
     ledger.ExpectClose("code Lemma4Exponent" + tag, uuvsmc::verify::Lemma4Exponent(s[0]),
-                       uuvsmc_proofs::ToDouble(ex((2 * m - 3) / (2 * m - 2)).subs(at)), 1e-15);
+                       uuvsmc_proofs::AsDouble(ex((2 * m - 3) / (2 * m - 2)).subs(at)), 1e-15);
   }
   return ledger.ExitCode();
 }

@@ -73,9 +73,9 @@ int main() {
     const uuvsmc::verify::Matrix24 pf = uuvsmc::verify::PClosedForm(g, w);
     const exmap at = {{l1, s[0]}, {l2, s[1]}, {lam1, s[2]}, {lam2, s[3]}};
     const std::string tag = std::string(" at l1=") + std::to_string(s[0]) + ", l2=" + std::to_string(s[1]);
-    ledger.ExpectClose("PChannel p11" + tag, pc(0, 0), uuvsmc_proofs::ToDouble(p11.subs(at)), 1e-15);
-    ledger.ExpectClose("PChannel p12" + tag, pc(0, 1), uuvsmc_proofs::ToDouble(p12.subs(at)), 1e-15);
-    ledger.ExpectClose("PChannel p22" + tag, pc(1, 1), uuvsmc_proofs::ToDouble(p22.subs(at)), 1e-15);
+    ledger.ExpectClose("PChannel p11" + tag, pc(0, 0), uuvsmc_proofs::AsDouble(p11.subs(at)), 1e-15);
+    ledger.ExpectClose("PChannel p12" + tag, pc(0, 1), uuvsmc_proofs::AsDouble(p12.subs(at)), 1e-15);
+    ledger.ExpectClose("PChannel p22" + tag, pc(1, 1), uuvsmc_proofs::AsDouble(p22.subs(at)), 1e-15);
     ledger.ExpectClose("PClosedForm block (3, 12+3)" + tag, pf(3, n + 3), pc(0, 1), 0.0);
     ledger.ExpectClose("PClosedForm off-channel (3, 12+4) = 0" + tag, pf(3, n + 4), 0.0, 0.0);
   }

@@ -66,12 +66,12 @@ int main() {
     for (unsigned i = 0; i < 2; ++i) {
       for (unsigned j = 0; j < 2; ++j) {
         const std::string ij = std::string("(") + std::to_string(i) + "," + std::to_string(j) + ")";
-        ledger.ExpectClose("code P1'" + ij + tag, c1(i, j), uuvsmc_proofs::ToDouble(p1(i, j).subs(at)), 1e-14);
-        ledger.ExpectClose("code P2'" + ij + tag, c2(i, j), uuvsmc_proofs::ToDouble(p2(i, j).subs(at)), 1e-14);
-        ledger.ExpectClose("code A'" + ij + tag, ca(i, j), uuvsmc_proofs::ToDouble(a(i, j).subs(at)), 1e-15);
+        ledger.ExpectClose("code P1'" + ij + tag, c1(i, j), uuvsmc_proofs::AsDouble(p1(i, j).subs(at)), 1e-14);
+        ledger.ExpectClose("code P2'" + ij + tag, c2(i, j), uuvsmc_proofs::AsDouble(p2(i, j).subs(at)), 1e-14);
+        ledger.ExpectClose("code A'" + ij + tag, ca(i, j), uuvsmc_proofs::AsDouble(a(i, j).subs(at)), 1e-15);
       }
-      ledger.ExpectClose(std::string("code M' derived ") + std::to_string(i) + tag, cm[i], uuvsmc_proofs::ToDouble(m_derived(0, i).subs(at)), 1e-14);
-      ledger.ExpectClose(std::string("code M' printed ") + std::to_string(i) + tag, cmp[i], uuvsmc_proofs::ToDouble(m_printed(0, i).subs(at)), 1e-14);
+      ledger.ExpectClose(std::string("code M' derived ") + std::to_string(i) + tag, cm[i], uuvsmc_proofs::AsDouble(m_derived(0, i).subs(at)), 1e-14);
+      ledger.ExpectClose(std::string("code M' printed ") + std::to_string(i) + tag, cmp[i], uuvsmc_proofs::AsDouble(m_printed(0, i).subs(at)), 1e-14);
     }
   }
   return ledger.ExitCode();

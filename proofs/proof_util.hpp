@@ -92,9 +92,9 @@ inline ex QuadraticForm(const GiNaC::matrix& m, const ex& x1, const ex& x2, cons
 }
 
 /// Numeric value of a GiNaC expression with every symbol substituted (throws if it is not a real number).
-inline double ToDouble(const ex& e) {
+inline double AsDouble(const ex& e) {
   const ex v = GiNaC::evalf(e);
-  if (!GiNaC::is_a<GiNaC::numeric>(v)) throw std::runtime_error("ToDouble: not numeric");
+  if (!GiNaC::is_a<GiNaC::numeric>(v)) throw std::runtime_error("AsDouble: not numeric");
   return GiNaC::ex_to<GiNaC::numeric>(v).to_double();
 }
 

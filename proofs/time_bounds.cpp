@@ -9,7 +9,7 @@
 using namespace GiNaC;
 using uuvsmc_proofs::Ledger;
 using uuvsmc_proofs::SplitExponent;
-using uuvsmc_proofs::ToDouble;
+using uuvsmc_proofs::AsDouble;
 
 int main() {
   Ledger ledger;
@@ -71,7 +71,7 @@ int main() {
   for (const auto& s : l2s) {
     const uuvsmc::verify::TimeBound tb = uuvsmc::verify::Lemma2Time(s[0], s[1], s[2], s[3]);
     const ex formula = 2 / b * log((b * w0 - c) / (b * c / kappa - c));
-    const double expected = ToDouble(formula.subs(exmap{{b, s[0]}, {c, s[1]}, {kappa, s[2]}, {w0, std::sqrt(s[3])}}));
+    const double expected = AsDouble(formula.subs(exmap{{b, s[0]}, {c, s[1]}, {kappa, s[2]}, {w0, std::sqrt(s[3])}}));
     ledger.ExpectClose(std::string("code Lemma2Time at b=") + std::to_string(s[0]) + ", V0=" + std::to_string(s[3]),
                        tb.value.value_or(-1.0), expected, 1e-13);
   }
@@ -80,7 +80,7 @@ int main() {
     const uuvsmc::verify::TimeBound tb = uuvsmc::verify::Lemma3Time(s[0], s[1], s[2], s[3]);
     const ex formula = log(1 + b / c * z0) / (b * (1 - a));
     const double expected =
-        ToDouble(formula.subs(exmap{{b, s[0]}, {c, s[1]}, {a, s[2]}, {z0, std::pow(s[3], 1.0 - s[2])}}));
+        AsDouble(formula.subs(exmap{{b, s[0]}, {c, s[1]}, {a, s[2]}, {z0, std::pow(s[3], 1.0 - s[2])}}));
     ledger.ExpectClose(std::string("code Lemma3Time at b=") + std::to_string(s[0]) + ", a=" + std::to_string(s[2]),
                        tb.value.value_or(-1.0), expected, 1e-13);
   }
@@ -88,7 +88,7 @@ int main() {
   for (const auto& s : l4s) {
     const uuvsmc::verify::TimeBound tb = uuvsmc::verify::Lemma4Time(s[0], s[1], s[2], s[3], s[4], s[5], s[6]);
     const ex formula = log(((c - kappa2) * y0 + b - kappa1) / (b - kappa1)) / ((c - kappa2) * (1 - a));
-    const double expected = ToDouble(formula.subs(exmap{{b, s[0]}, {c, s[1]}, {a, s[3]}, {kappa1, s[4]}, {kappa2, s[5]},
+    const double expected = AsDouble(formula.subs(exmap{{b, s[0]}, {c, s[1]}, {a, s[3]}, {kappa1, s[4]}, {kappa2, s[5]},
                                                         {y0, std::pow(s[6], 1.0 - s[3])}}));
     ledger.ExpectClose(std::string("code Lemma4Time at a=") + std::to_string(s[3]) + ", V0=" + std::to_string(s[6]),
                        tb.value.value_or(-1.0), expected, 1e-13);

@@ -105,9 +105,9 @@ int main() {
     for (unsigned i = 0; i < 3; ++i) {
       for (unsigned j = 0; j < 3; ++j) {
         const std::string ij = std::string("(") + std::to_string(i) + "," + std::to_string(j) + ")";
-        ledger.ExpectClose("code Pi" + ij + tag, cpi(i, j), uuvsmc_proofs::ToDouble(pi(i, j).subs(at)), 1e-14);
-        ledger.ExpectClose("code Pi1" + ij + tag, cpi1(i, j), uuvsmc_proofs::ToDouble(pi1(i, j).subs(at)), 1e-14);
-        ledger.ExpectClose("code Pi2" + ij + tag, cpi2(i, j), uuvsmc_proofs::ToDouble(pi2(i, j).subs(at)), 1e-14);
+        ledger.ExpectClose("code Pi" + ij + tag, cpi(i, j), uuvsmc_proofs::AsDouble(pi(i, j).subs(at)), 1e-14);
+        ledger.ExpectClose("code Pi1" + ij + tag, cpi1(i, j), uuvsmc_proofs::AsDouble(pi1(i, j).subs(at)), 1e-14);
+        ledger.ExpectClose("code Pi2" + ij + tag, cpi2(i, j), uuvsmc_proofs::AsDouble(pi2(i, j).subs(at)), 1e-14);
       }
     }
     ledger.ExpectClose("code zeta" + tag, czeta[0] + czeta[1] + czeta[2], -smp[1] - smp[2] + 2.0, 1e-15);
