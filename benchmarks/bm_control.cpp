@@ -152,10 +152,9 @@ SharedData MakeShared() {
   d.max_relative_difference = worst;
   d.equivalent = worst <= kEquivalenceTolerance;
   if (!d.equivalent) {
-    char buf[64];
-    std::snprintf(buf, sizeof(buf), "%.3g", worst);
-    ReportFailure("naive and library control periods differ: max relative difference " + std::string(buf) +
-                  " (" + worst_what + ") > 1e-9");
+    char buf[96];
+    std::snprintf(buf, sizeof(buf), "%.3g (%s) > %.3g", worst, worst_what.c_str(), kEquivalenceTolerance);
+    ReportFailure("naive and library control periods differ: max relative difference " + std::string(buf));
   }
   return d;
 }
@@ -233,9 +232,9 @@ BENCHMARK_DEFINE_F(ControlFixture, BM_ControlStepNaive)(benchmark::State& state)
 BENCHMARK_REGISTER_F(ControlFixture, BM_ControlStepNaive);
 
 /// The transcendental calls one period needs, alone: sin and cos of φ, θ, ψ at the measured η (J, J⁻¹, J̇, g in
-/// FSTSMC) and at η̂ (J(η̂), g(η̂) in ESHSMO), 12 in all; and the two signed powers per DOF of FSTSMC,
-/// |s_i|^((m−1)/m) and |s_i|^((m−2)/m), 12 pow calls. (GCC fuses each sin/cos pair into one sincos call
-/// in the library; the floor calls sincos directly.) The library's period makes more calls than this (see
+/// FSTSMC) and at η̂ (J(η̂), g(η̂) in ESHSMO), 12 values from 6 sincos calls; and the two signed powers per DOF of
+/// FSTSMC, |s_i|^((m−1)/m) and |s_i|^((m−2)/m), 12 pow calls. (GCC fuses each sin/cos pair of the library into
+/// one sincos call; the floor calls sincos directly.) The library's period makes more calls than this (see
 /// BM_LibmCallsOfLibraryPeriod).
 BENCHMARK_DEFINE_F(ControlFixture, BM_TranscendentalFloor)(benchmark::State& state) {
   const std::vector<FloorInput>& inputs = shared_->floor_inputs;

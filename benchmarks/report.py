@@ -137,6 +137,19 @@ def targets(m):
     return rows
 
 
+def order_key(name):
+    """Control step first (the targets' benchmarks, then the rest), then the pieces, then the whole runs."""
+    first = ["ControlFixture/BM_ControlStep", "ControlFixture/BM_ControlStepNaive",
+             "ControlFixture/BM_TranscendentalFloor"]
+    if name in first:
+        return (0, first.index(name), name)
+    if name.startswith("ControlFixture/"):
+        return (1, 0, name)
+    if name.startswith("BM_Run/"):
+        return (3, 0, name)
+    return (2, 0, name)
+
+
 def fmt_time(s):
     if s is None:
         return "n/a"
@@ -175,7 +188,7 @@ def markdown(report):
         met = {True: "yes", False: "**no**", None: "n/a"}[t["met"]]
         lines.append(f"| {t['target']} ({t['note']}) | {shown} | {t['op']} {bound} | {met} |")
     lines += ["", "## Medians", "", "| benchmark | CPU time | real time | CV (CPU) | counters |", "|---|---|---|---|---|"]
-    for name, r in report["medians"].items():
+    for name, r in sorted(report["medians"].items(), key=lambda kv: order_key(kv[0])):
         if "error" in r:
             lines.append(f"| {name} | error: {r['error']} | | | |")
             continue
