@@ -2,3 +2,16 @@
 # committed answer; the long variants carry the label verification-long and are skipped by default
 # (UUVSMC_LONG=1 bash scripts/test.sh runs them).
 uuvsmc_add_boost_test(verify_integrators SOURCES integrator_crosscheck_test.cpp LABELS verification)
+
+# Every cell of Tables 2 and 3 of the full reproduction (uuvsmc reproduce at its defaults) against the committed
+# answers of verification/answers/reproduction.json (RK4, 20 steps per period), and the tolerance sweep.
+uuvsmc_add_boost_test(verify_reproduction SOURCES reproduction_answers_test.cpp LABELS verification)
+uuvsmc_add_boost_test(verify_tolerance_sweep SOURCES tolerance_sweep_test.cpp LABELS verification-long)
+set_tests_properties(verify_tolerance_sweep PROPERTIES TIMEOUT 1800)
+
+# Programs run by hand (documented in verification/README.md and docs/reproduction.md), not ctest gates.
+foreach(program generate_answers sensitivity)
+  add_executable(uuvsmc_${program} ${program}.cpp)
+  target_compile_definitions(uuvsmc_${program} PRIVATE UUVSMC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_link_libraries(uuvsmc_${program} PRIVATE uuvsmc nlohmann_json::nlohmann_json fmt::fmt uuvsmc_warnings)
+endforeach()

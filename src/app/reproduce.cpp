@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 #include <nlohmann/json.hpp>
+#include <utility>
 
 #include "uuvsmc/build_info.hpp"
 #include "uuvsmc/core/math.hpp"
@@ -97,9 +98,11 @@ std::vector<ReproductionRun> ReproductionPlan(const ReproduceOptions& options) {
   return plan;
 }
 
-Reproduction RunReproduction(const ReproduceOptions& options) {
+Reproduction RunReproduction(const ReproduceOptions& options) { return RunPlan(ReproductionPlan(options)); }
+
+Reproduction RunPlan(std::vector<ReproductionRun> plan) {
   Reproduction r;
-  r.runs = ReproductionPlan(options);
+  r.runs = std::move(plan);
   for (ReproductionRun& run : r.runs) run.result = RunExperiment(run.experiment);
   for (const PaperRow& row : kPaperRows) {
     const ReproductionRun* run = FindRun(r.runs, row.run_id);

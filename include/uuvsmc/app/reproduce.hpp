@@ -46,6 +46,10 @@ struct ReproduceOptions {
 /// Runs the plan and fills the table cells.
 [[nodiscard]] Reproduction RunReproduction(const ReproduceOptions& options);
 
+/// Runs a given plan (e.g. ReproductionPlan() with other integrator settings or readings, as the answer-file
+/// generator and the sensitivity study in verification/ do) and fills the table cells of the runs it contains.
+[[nodiscard]] Reproduction RunPlan(std::vector<ReproductionRun> plan);
+
 /// Tables 2 and 3 in the paper's layout plus the pool and noise summaries, as text.
 [[nodiscard]] std::string FormatTables(const Reproduction& r);
 [[nodiscard]] std::string TablesCsv(const Reproduction& r);
