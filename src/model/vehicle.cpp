@@ -69,9 +69,11 @@ Matrix6 Vehicle::Damping(const Vector6& nu) const noexcept {
   return (params_.linear_damping + params_.quadratic_damping.cwiseProduct(nu.cwiseAbs())).asDiagonal();
 }
 
-Vector6 Vehicle::Restoring(const Vector6& eta) const noexcept {
+Vector6 Vehicle::Restoring(const Vector6& eta) const noexcept { return RestoringFromDown(DownInBody(eta)); }
+
+Vector6 Vehicle::RestoringFromDown(const Vector3& down_in_body) const noexcept {
   // g(η) = −[f_g + f_b; r_G × f_g + r_B × f_b], f_g = W Rᵀe_z, f_b = −B Rᵀe_z   [Fossen 2011, Eq. (4.6)]
-  const Vector3 f = DownInBody(eta);
+  const Vector3& f = down_in_body;
   const Vector3 moment_arm = params_.weight * params_.r_g - params_.buoyancy * params_.r_b;  // W r_G − B r_B
   Vector6 g;
   g.head<3>() = -(params_.weight - params_.buoyancy) * f;
@@ -79,15 +81,22 @@ Vector6 Vehicle::Restoring(const Vector6& eta) const noexcept {
   return g;
 }
 
-Vector6 Vehicle::F(const Vector6& nu, const Vector6& eta) const noexcept {
+Vector6 Vehicle::F(const Vector6& nu, const Vector6& eta) const noexcept { return FWithDown(nu, DownInBody(eta)); }
+
+Vector6 Vehicle::FWithDown(const Vector6& nu, const Vector3& down_in_body) const noexcept {
   // f(ν, η) = C(ν)ν + D(ν)ν + g(η)   [Paper, Eq. (9)]
   const Vector6 d = params_.linear_damping + params_.quadratic_damping.cwiseProduct(nu.cwiseAbs());
-  return CoriolisTimesVelocity(nu) + d.cwiseProduct(nu) + Restoring(eta);
+  return CoriolisTimesVelocity(nu) + d.cwiseProduct(nu) + RestoringFromDown(down_in_body);
 }
 
 Vector6 Vehicle::Acceleration(const Vector6& nu, const Vector6& eta, const Vector6& tau) const noexcept {
+  return AccelerationWithDown(nu, DownInBody(eta), tau);
+}
+
+Vector6 Vehicle::AccelerationWithDown(const Vector6& nu, const Vector3& down_in_body,
+                                      const Vector6& tau) const noexcept {
   // ν̇_r = M⁻¹ (τ − f(ν_r, η))   [Paper, Eq. (8)]
-  return m_inv_ * (tau - F(nu, eta));
+  return m_inv_ * (tau - FWithDown(nu, down_in_body));
 }
 
 double Vehicle::KineticEnergy(const Vector6& nu) const noexcept { return 0.5 * nu.dot(m_ * nu); }

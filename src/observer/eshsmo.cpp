@@ -46,9 +46,15 @@ StepStatus Eshsmo::Step(const Vector6& eta_meas, const Vector6& v_r_meas, const 
   const Vector6& tau_md_hat = estimate_.tau_md_hat;
 
   // Right-hand side of (12) in component form, at the state before the step [Paper, Eq. (12)], [equations.md §5.2].
-  const Vector6 eta_hat_dot = j_hat * v_r_hat_ + v_f_hat + g.l1 * e_eta + g.beta1 * sgn_eta;  // [Paper, Eq. (12)]
-  const Vector6 v_r_hat_dot = vehicle_.mass_matrix_inverse() * (tau_applied - vehicle_.F(v_r_hat_, eta_hat_)) +
-                              tau_md_hat + g.l1 * e_v + g.beta1 * sgn_v;                       // [Paper, Eq. (12)]
+  // J(η̂) v̂_r block by block (J = blockdiag(R, T)); f₁'s g(η̂) from R's third row, Rᵀe_z, without more trigonometry.
+  Vector6 j_v_r_hat;
+  j_v_r_hat.head<3>().noalias() = j_hat.topLeftCorner<3, 3>() * v_r_hat_.head<3>();
+  j_v_r_hat.tail<3>().noalias() = j_hat.bottomRightCorner<3, 3>() * v_r_hat_.tail<3>();
+  const Vector3 down_hat = j_hat.block<1, 3>(2, 0).transpose();
+  const Vector6 eta_hat_dot = j_v_r_hat + v_f_hat + g.l1 * e_eta + g.beta1 * sgn_eta;  // [Paper, Eq. (12)]
+  const Vector6 v_r_hat_dot =
+      vehicle_.mass_matrix_inverse() * (tau_applied - vehicle_.FWithDown(v_r_hat_, down_hat)) + tau_md_hat +
+      g.l1 * e_v + g.beta1 * sgn_v;  // [Paper, Eq. (12)]
   const Vector6 v_f_hat_dot = g.l2 * e_eta + g.beta2 * sgn_eta + g.beta3 * int_sgn_eta_;      // [Paper, Eq. (12)]
   const Vector6 tau_md_hat_dot = g.l2 * e_v + g.beta2 * sgn_v + g.beta3 * int_sgn_v_;         // [Paper, Eq. (12)]
 

@@ -37,11 +37,19 @@ StepStatus PlantModel::Derivative(double t, const Vector12& x, const Vector6& ta
   const Vector6 v_r = x.tail<6>();
   const Vector6 v_f = current_.Evaluate(t);        // inertial current v_f(t)
   const Vector6 tau_e = disturbance_.Evaluate(t);  // environmental wrench τ_E(t) = τ_D(t), equations.md §3.3
+  if (!v_f.allFinite()) return StepStatus::kNonFinite;
+  // One evaluation of the angles' trigonometry for both equations: J(η) = blockdiag(R, T), and g(η) reads the
+  // down axis Rᵀe_z off R's third row. kEulerSingularity at |cos θ| ≤ kEulerCosThreshold.
+  Matrix6 j;
+  if (const StepStatus s = model::Jacobian(eta, &j); s != StepStatus::kOk) return s;
+  // η̇ = J(η) v_r + v_f   [Paper, Eq. (6)], block by block.
   Vector6 eta_dot;
-  // η̇ = J(η) v_r + v_f   [Paper, Eq. (6)]; kEulerSingularity at |cos θ| ≤ kEulerCosThreshold.
-  if (const StepStatus s = model::EtaDot(eta, v_r, v_f, &eta_dot); s != StepStatus::kOk) return s;
+  eta_dot.head<3>().noalias() = j.topLeftCorner<3, 3>() * v_r.head<3>();
+  eta_dot.tail<3>().noalias() = j.bottomRightCorner<3, 3>() * v_r.tail<3>();
+  eta_dot += v_f;
   // v̇_r = M⁻¹ (τ_applied + τ_E − C(v_r)v_r − D(v_r)v_r − g(η))   [Paper, Eq. (8)]
-  const Vector6 v_r_dot = vehicle_.Acceleration(v_r, eta, tau_applied + tau_e);
+  const Vector3 down = j.block<1, 3>(2, 0).transpose();  // Rᵀe_z = third row of R(Θ)
+  const Vector6 v_r_dot = vehicle_.AccelerationWithDown(v_r, down, tau_applied + tau_e);
   if (!eta_dot.allFinite() || !v_r_dot.allFinite()) return StepStatus::kNonFinite;
   x_dot_out->head<6>() = eta_dot;
   x_dot_out->tail<6>() = v_r_dot;

@@ -3,7 +3,9 @@
 // differences, and a test-local RK4 for the energy balance).
 #include <boost/test/unit_test.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <ostream>
 #include <random>
 
@@ -300,6 +302,41 @@ BOOST_AUTO_TEST_CASE(f_and_acceleration_compose_the_terms) {
     // M ν̇ + f = τ [Paper, Eq. (8)].
     const Vector6 nu_dot = vehicle.Acceleration(nu, eta, tau);
     BOOST_TEST(VectorsClose(vehicle.mass_matrix() * nu_dot + f, tau, kRoundoffRel * 1e5));
+  }
+}
+
+BOOST_AUTO_TEST_CASE(f_from_the_down_axis_in_j_equals_the_trigonometric_path) {
+  // FWithDown, RestoringFromDown and AccelerationWithDown take d = R(Θ)ᵀe_z as the third row of R(Θ) (what the
+  // control step and the plant read out of J(η)) instead of computing sin and cos of φ and θ themselves. Against
+  // F(ν, η), Restoring(η), Acceleration(ν, η, τ): the same products of the same sines and cosines, so equal to the
+  // last ulp; allowed here is 4 ulp of each vector's scale, far below any wrong sign or swapped component.
+  constexpr double kUlps = 4.0 * std::numeric_limits<double>::epsilon();
+  std::mt19937_64 rng(kSeed + 11);
+  for (const bool paper : {true, false}) {
+    const Vehicle vehicle(paper ? VehicleParams::Paper() : GeneralParams(rng));
+    for (int k = 0; k < 200; ++k) {
+      const Vector6 nu = RandomVector<6>(rng, 2.0);
+      Vector6 eta = RandomEta(rng);
+      if (k == 0) eta.tail<3>() << 0.0, 0.0, 0.0;
+      if (k == 1) eta.tail<3>() << -3.0, 1.5, 3.1;  // |θ| near 86°, φ beyond ±π/2
+      const Vector6 tau = RandomVector<6>(rng, 5000.0);
+      Matrix6 j;
+      BOOST_REQUIRE(uuvsmc::model::Jacobian(eta, &j) == uuvsmc::StepStatus::kOk);
+      const Vector3 down = j.block<1, 3>(2, 0).transpose();
+      const Vector3 rotation_row = uuvsmc::model::Rotation(eta.tail<3>()).row(2).transpose();
+      BOOST_TEST((down - rotation_row).cwiseAbs().maxCoeff() == 0.0);
+      // Rᵀe_z written out [Fossen 2011, Eq. (4.6)]: [−sin θ, cos θ sin φ, cos θ cos φ].
+      const Vector3 by_hand(-std::sin(eta[4]), std::cos(eta[4]) * std::sin(eta[3]),
+                            std::cos(eta[4]) * std::cos(eta[3]));
+      BOOST_TEST((down - by_hand).cwiseAbs().maxCoeff() <= kUlps);
+      const Vector6 g = vehicle.Restoring(eta);
+      const Vector6 f = vehicle.F(nu, eta);
+      const Vector6 a = vehicle.Acceleration(nu, eta, tau);
+      const auto scale = [](const Vector6& v) { return std::max(1.0, v.cwiseAbs().maxCoeff()); };
+      BOOST_TEST((vehicle.RestoringFromDown(down) - g).cwiseAbs().maxCoeff() <= kUlps * scale(g));
+      BOOST_TEST((vehicle.FWithDown(nu, down) - f).cwiseAbs().maxCoeff() <= kUlps * scale(f));
+      BOOST_TEST((vehicle.AccelerationWithDown(nu, down, tau) - a).cwiseAbs().maxCoeff() <= kUlps * scale(a));
+    }
   }
 }
 

@@ -8,6 +8,8 @@
 /// makes ṡ = −K₁⌈s⌋^((m−1)/m) − K₂ s − ζ, the reaching law (40). Time stepping: docs/controllers.md.
 #pragma once
 
+#include <limits>
+
 #include "uuvsmc/control/controller.hpp"
 #include "uuvsmc/control/gains.hpp"
 #include "uuvsmc/core/status.hpp"
@@ -34,6 +36,10 @@ class VfDotFeed {
   VfDotMode mode_;
   double time_constant_;
   Vector6 state_{Vector6::Zero()};
+  // The filter gain 1 − exp(−Δt/T_f) for the last Δt seen (a cache, not state: NaN never matches, so the first
+  // call computes it).
+  mutable double gain_dt_{std::numeric_limits<double>::quiet_NaN()};
+  mutable double gain_{0.0};
 };
 
 /// True when every quantity of the sample that a control law reads (η, v_r, reference, estimates) is finite.
@@ -71,8 +77,7 @@ class Fstsmc {
  private:
   model::Vehicle vehicle_;
   FstsmcGains gains_;
-  double exponent1_;  ///< (m − 1)/m
-  double exponent2_;  ///< (m − 2)/m
+  double neg_inv_m_;  ///< −1/m: q = |s|^(−1/m) gives both exponents (m − 1)/m and (m − 2)/m
   VfDotFeed feed_;
   Vector6 zeta_{Vector6::Zero()};
   Vector6 zeta_used_{Vector6::Zero()};

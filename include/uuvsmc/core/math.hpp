@@ -39,9 +39,32 @@ template <int N>
   return out;
 }
 
+/// ⌈x⌋^(1 − 1/m) and ⌈x⌋^(1 − 2/m), the two signed powers of FSTSMC's reaching law and integral term
+/// [Paper, Eqs. (40)–(41)], from one pow: with q = |x|^(−1/m), |x|^((m−1)/m) = |x|·q and |x|^((m−2)/m) = |x|·q·q
+/// (multiplied in that order, so q² is never formed and cannot overflow for m > 2). x = 0 gives 0 for both.
+/// Within a few ulp of SignedPow(x, (m − 1)/m) and SignedPow(x, (m − 2)/m), plus the effect of rounding the
+/// exponents, ≈ |ln|x||·ε (tests/core/math_test.cpp).
+struct SignedPowPair {
+  double first;   ///< ⌈x⌋^((m−1)/m)
+  double second;  ///< ⌈x⌋^((m−2)/m)
+};
+/// @param neg_inv_m −1/m.
+[[nodiscard]] inline SignedPowPair SignedPowsOfM(double x, double neg_inv_m) noexcept {
+  if (x == 0.0) return {0.0, 0.0};
+  const double magnitude = std::fabs(x);
+  const double q = std::pow(magnitude, neg_inv_m);  // |x|^(−1/m)
+  const double first = magnitude * q;               // |x|^((m−1)/m)
+  const double second = first * q;                  // |x|^((m−2)/m)
+  return x > 0.0 ? SignedPowPair{first, second} : SignedPowPair{-first, -second};
+}
+
 /// Smallest signed angle: maps an angle (rad) to (−π, π]. [Fossen 2011, ssa]
+/// An angle already in (−π, π] is returned unchanged, which is what remainder(x, 2π) returns there (|x/2π| ≤ ½,
+/// rounded half to even: n = 0), so the result is bit-identical to the remainder form; the shortcut skips glibc's
+/// remainder, which costs 13 ns at best and hundreds of ns for some ordinary arguments (benchmarks/README.md).
 [[nodiscard]] inline double WrapAngle(double angle) noexcept {
   constexpr double kPi = std::numbers::pi;
+  if (angle > -kPi && angle <= kPi) return angle;     // NaN fails both comparisons and takes the remainder path
   double wrapped = std::remainder(angle, 2.0 * kPi);  // in [−π, π]
   if (wrapped <= -kPi) wrapped += 2.0 * kPi;
   return wrapped;

@@ -31,10 +31,20 @@ class Vehicle {
   [[nodiscard]] Matrix6 Damping(const Vector6& nu) const noexcept;
   /// g(η) for general W, B, r_G, r_B [Fossen 2011, Eq. (4.6)].
   [[nodiscard]] Vector6 Restoring(const Vector6& eta) const noexcept;
+  /// g(η) from d = R(Θ)ᵀ e_z = [−sin θ, cos θ sin φ, cos θ cos φ]ᵀ, the NED down axis in B, which is the third
+  /// row of R(Θ) (so of J(η)): no trigonometry. Restoring(η) is this with d computed from η.
+  [[nodiscard]] Vector6 RestoringFromDown(const Vector3& down_in_body) const noexcept;
   /// f(ν, η) = C(ν)ν + D(ν)ν + g(η) [Paper, Eq. (9)].
   [[nodiscard]] Vector6 F(const Vector6& nu, const Vector6& eta) const noexcept;
+  /// f(ν, η) with g(η) from the down axis in B, d = R(Θ)ᵀ e_z (the third row of R(Θ), transposed), for callers
+  /// that hold J(η) already: the same arithmetic as F(ν, η) without its sin and cos of φ and θ. (A name of its
+  /// own, not an overload of F: an Eigen expression converts implicitly to both Vector6 and Vector3.)
+  [[nodiscard]] Vector6 FWithDown(const Vector6& nu, const Vector3& down_in_body) const noexcept;
   /// ν̇_r = M⁻¹ (τ − f(ν_r, η)) for a total wrench τ (thrust plus environment) [Paper, Eq. (8)].
   [[nodiscard]] Vector6 Acceleration(const Vector6& nu, const Vector6& eta, const Vector6& tau) const noexcept;
+  /// The same with g(η) from d = R(Θ)ᵀ e_z (see FWithDown).
+  [[nodiscard]] Vector6 AccelerationWithDown(const Vector6& nu, const Vector3& down_in_body,
+                                             const Vector6& tau) const noexcept;
 
   /// ½ νᵀ M ν (J).
   [[nodiscard]] double KineticEnergy(const Vector6& nu) const noexcept;
