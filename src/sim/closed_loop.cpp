@@ -4,7 +4,13 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <cstddef>
+#include <cstdint>
 #include <string>
+
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
 
 #include "uuvsmc/core/format.hpp"
 #include "uuvsmc/core/math.hpp"
@@ -111,6 +117,21 @@ RunStatus IntegratorSetupFailure(const std::exception& error, const Vector12& st
 
 RunStatus Completed(double t, const Vector12& state) {
   return RunStatus{RunStatusCode::kOk, t, state, fmt::format("completed at {}", Seconds(t))};
+}
+
+void AdviseHugePages(void* data, std::size_t bytes) noexcept {
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  constexpr std::uintptr_t kHugePage = std::uintptr_t{2} << 20;  // 2 MiB, the x86-64 and arm64 THP size
+  const auto begin = reinterpret_cast<std::uintptr_t>(data);
+  const std::uintptr_t first = (begin + kHugePage - 1) & ~(kHugePage - 1);
+  const std::uintptr_t last = (begin + bytes) & ~(kHugePage - 1);
+  if (data == nullptr || last <= first) return;
+  // A hint; the result is deliberately ignored (EINVAL without THP support, and the log works either way).
+  static_cast<void>(::madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE));
+#else
+  static_cast<void>(data);
+  static_cast<void>(bytes);
+#endif
 }
 
 }  // namespace detail

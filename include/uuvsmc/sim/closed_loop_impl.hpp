@@ -6,6 +6,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstddef>
 #include <exception>
 #include <optional>
 #include <string>
@@ -42,6 +43,12 @@ namespace detail {
 [[nodiscard]] RunStatus IntegratorSetupFailure(const std::exception& error, const Vector12& state);
 [[nodiscard]] RunStatus Completed(double t, const Vector12& state);
 
+/// Asks the kernel to back [data, data + bytes) with transparent huge pages (madvise(MADV_HUGEPAGE) on the 2 MiB
+/// aligned interior; Linux only, elsewhere nothing). A hint: errors are ignored, the memory is the same either way.
+/// The per-sample log of a long run is ~90 MB written once into fresh memory; on 4 KiB pages its page faults
+/// cost more than the simulation itself (benchmarks/README.md).
+void AdviseHugePages(void* data, std::size_t bytes) noexcept;
+
 /// Number of control periods N = ⌊t_end/dt⌋, tolerant of t_end/dt landing a hair below an integer.
 [[nodiscard]] inline long NumberOfPeriods(double t_end, double dt) noexcept {
   return static_cast<long>(std::floor(t_end / dt + 1e-9));
@@ -58,6 +65,7 @@ void RunLoop(const scenario::Scenario& scenario, const model::Vehicle& vehicle, 
   const Matrix6& m_inv = vehicle.mass_matrix_inverse();
 
   result->log.reserve(static_cast<std::size_t>(n_periods / options.log_every + 1));
+  AdviseHugePages(result->log.data(), result->log.capacity() * sizeof(LogRow));
 
   Vector12 x0;
   x0 << scenario.eta0, scenario.v_r0;
