@@ -65,8 +65,8 @@ target_include_directories(uuvsmc PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURC
                                          $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
                                          $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(uuvsmc PUBLIC Eigen3::Eigen
-                             PRIVATE SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared PkgConfig::IPOPT yaml-cpp
-                                     nlohmann_json::nlohmann_json fmt::fmt Boost::boost
+                             PRIVATE SUNDIALS::cvode_shared SUNDIALS::arkode_shared SUNDIALS::nvecserial_shared
+                                     PkgConfig::IPOPT yaml-cpp nlohmann_json::nlohmann_json fmt::fmt Boost::boost
                                      $<BUILD_INTERFACE:uuvsmc_warnings>)
 if(UUVSMC_CHECK_RUNTIME_MALLOC)
   target_compile_definitions(uuvsmc PUBLIC EIGEN_RUNTIME_NO_MALLOC)

@@ -111,7 +111,11 @@ io::RunDescription Describe(const Experiment& ex) {
   desc.scenario = ex.scenario.name;
   desc.controller = ex.controller;
   desc.observer = ex.observer;
-  desc.integrator = ex.options.integrator == sim::IntegratorKind::kCvode ? "cvode" : "rk4";
+  switch (ex.options.integrator) {
+    case sim::IntegratorKind::kCvode: desc.integrator = "cvode"; break;
+    case sim::IntegratorKind::kArkode: desc.integrator = "arkode"; break;
+    case sim::IntegratorKind::kRk4: desc.integrator = "rk4"; break;
+  }
   desc.dt = ex.scenario.dt;
   desc.t_end = ex.scenario.t_end;
   desc.rtol = ex.options.rtol;

@@ -45,10 +45,12 @@ app::Experiment BuildExperiment(const SimulateArgs& args) {
   }
   if (args.integrator == "cvode") {
     ex.options.integrator = sim::IntegratorKind::kCvode;
+  } else if (args.integrator == "arkode") {
+    ex.options.integrator = sim::IntegratorKind::kArkode;
   } else if (args.integrator == "rk4") {
     ex.options.integrator = sim::IntegratorKind::kRk4;
   } else {
-    throw InputError("--integrator", args.integrator, "one of cvode, rk4");
+    throw InputError("--integrator", args.integrator, "one of cvode, arkode, rk4");
   }
   if (!args.rtol.empty()) ex.options.rtol = ParseDouble("--rtol", args.rtol, 1e-14, 0.1, "a number in [1e-14, 0.1]");
   if (!args.atol.empty()) ex.options.atol = ParseDouble("--atol", args.atol, 1e-16, 1.0, "a number in [1e-16, 1]");

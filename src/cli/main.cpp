@@ -37,9 +37,9 @@ int main(int argc, char** argv) {
   simulate->add_option("--controller", sim.controller, "fstsmc | stismc | pid (default: the scenario's)");
   simulate->add_option("--observer", sim.observer, "eshsmo | ffteso | none (default: the scenario's)");
   simulate->add_option("--gains", sim.gains, "gains YAML file (default: the paper's gains)");
-  simulate->add_option("--integrator", sim.integrator, "cvode (default) | rk4");
-  simulate->add_option("--rtol", sim.rtol, "CVODE relative tolerance (default 1e-8)");
-  simulate->add_option("--atol", sim.atol, "CVODE absolute tolerance (default 1e-10)");
+  simulate->add_option("--integrator", sim.integrator, "cvode (default) | arkode | rk4");
+  simulate->add_option("--rtol", sim.rtol, "CVODE/ARKODE relative tolerance (default 1e-8)");
+  simulate->add_option("--atol", sim.atol, "CVODE/ARKODE absolute tolerance (default 1e-10)");
   simulate->add_option("--dt", sim.dt, "control period in s (default: the scenario's)");
   simulate->add_option("--t-end", sim.t_end, "horizon in s (default: the scenario's)");
   simulate->add_option("--seed", sim.seed, "measurement-noise seed (default 1)");

@@ -30,8 +30,9 @@ std::string Seconds(double t) {
 }  // namespace
 
 void SimOptions::Validate() const {
-  if (integrator != IntegratorKind::kCvode && integrator != IntegratorKind::kRk4) {
-    throw InputError("--integrator", std::to_string(static_cast<int>(integrator)), "one of cvode, rk4");
+  if (integrator != IntegratorKind::kCvode && integrator != IntegratorKind::kArkode &&
+      integrator != IntegratorKind::kRk4) {
+    throw InputError("--integrator", std::to_string(static_cast<int>(integrator)), "one of cvode, arkode, rk4");
   }
   if (cvode_method != CvodeMethod::kAdams && cvode_method != CvodeMethod::kBdf) {
     throw InputError("sim.cvode_method", std::to_string(static_cast<int>(cvode_method)), "one of adams, bdf");

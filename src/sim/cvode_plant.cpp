@@ -15,12 +15,26 @@
 #include <cstdlib>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 #include "uuvsmc/core/math.hpp"
 #include "uuvsmc/model/kinematics.hpp"
+#include "sundials_flags.hpp"
 #include "uuvsmc/sim/plant.hpp"
 
 namespace uuvsmc::sim {
+namespace detail {
+
+std::string CvodeFlagName(int flag) {
+  char* name = CVodeGetReturnFlagName(flag);
+  if (name == nullptr) return "flag " + std::to_string(flag);
+  std::string out(name);
+  std::free(name);
+  return out;
+}
+
+}  // namespace detail
+
 namespace {
 
 static_assert(sizeof(sunrealtype) == sizeof(double), "uuvsmc needs SUNDIALS built in double precision");
@@ -31,17 +45,8 @@ static_assert(sizeof(sunrealtype) == sizeof(double), "uuvsmc needs SUNDIALS buil
 /// stop time).
 constexpr double kCvodeMinStep = 1e-10;
 
-/// CVodeGetReturnFlagName returns a malloc'd string (SUNDIALS 6 cvode_io.c); copy it and free it.
-std::string FlagName(int flag) {
-  char* name = CVodeGetReturnFlagName(flag);
-  if (name == nullptr) return "flag " + std::to_string(flag);
-  std::string out(name);
-  std::free(name);
-  return out;
-}
-
 void ThrowIfFailed(int flag, const char* call) {
-  if (flag < 0) throw std::runtime_error(fmt::format("{} returned {} ({})", call, FlagName(flag), flag));
+  if (flag < 0) throw std::runtime_error(fmt::format("{} returned {} ({})", call, detail::CvodeFlagName(flag), flag));
 }
 
 template <typename T>
@@ -315,8 +320,11 @@ std::string Describe(const PlantStatus& status, const std::string& solver_messag
   if (std::string(status.call) == "RK4") {
     where = fmt::format("in RK4 integrating to t={:.9g} s", status.t_target);
   } else if (status.flag != 0) {
-    where = fmt::format("{} returned {} (flag {}) integrating to t={:.9g} s", status.call, FlagName(status.flag),
-                        status.flag, status.t_target);
+    // ARKODE's calls are all ERKStep*; its flags share CVODE's numbers but not their names.
+    const bool arkode = std::string_view(status.call).starts_with("ERKStep");
+    const std::string name = arkode ? detail::ArkodeFlagName(status.flag) : detail::CvodeFlagName(status.flag);
+    where = fmt::format("{} returned {} (flag {}) integrating to t={:.9g} s", status.call, name, status.flag,
+                        status.t_target);
   } else {
     where = fmt::format("in {} (target t={:.9g} s)", status.call, status.t_target);
   }

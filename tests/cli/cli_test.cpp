@@ -31,6 +31,7 @@ const BadInput kBadInputs[] = {
     {"simulate paper-s1 --controller lqr --out o", "--controller"},
     {"simulate paper-s1 --observer kalman --out o", "--observer"},
     {"simulate paper-s1 --integrator euler --out o", "--integrator"},
+    {"simulate paper-s1 --integrator arkode45 --out o", "one of cvode, arkode, rk4"},
     {"simulate paper-s1 --rtol abc --out o", "--rtol"},
     {"simulate paper-s1 --rtol -1 --out o", "--rtol"},
     {"simulate paper-s1 --rtol 0.5 --out o", "--rtol"},
@@ -121,6 +122,18 @@ BOOST_AUTO_TEST_CASE(a_good_run_writes_both_files_with_the_documented_keys) {
   BOOST_TEST(CountLines(csv) == 1 + 201);
   // No temporary file is left behind by the atomic writes.
   BOOST_TEST(CountEntries(dir.path() / "o") == 2);
+}
+
+BOOST_AUTO_TEST_CASE(the_arkode_integrator_is_selectable_and_recorded) {
+  // 1 s at dt = 1e-3: ERKStep is reset at each of the 1000 periods and takes at least one step in each.
+  ScratchDir dir("cli_arkode_run");
+  const CliResult r = RunCli("simulate paper-s1 --integrator arkode --t-end 1 --out o", dir.path());
+  BOOST_TEST_REQUIRE(r.exit_code == 0, "stderr: " << r.err);
+  const auto j = nlohmann::json::parse(uuvsmc::test::ReadAll(dir.path() / "o" / "metrics.json"));
+  BOOST_TEST(j["integrator"] == "arkode");
+  BOOST_TEST(j["integrator_stats"]["reinitialisations"].get<long>() == 1000);
+  BOOST_TEST(j["integrator_stats"]["steps"].get<long>() >= 1000);
+  BOOST_TEST(j["integrator_stats"]["nonlinear_convergence_failures"].get<long>() == 0);
 }
 
 BOOST_AUTO_TEST_SUITE_END()

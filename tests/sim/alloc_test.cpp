@@ -1,6 +1,8 @@
 // The per-sample path of RunClosedLoop does not allocate: a run of 1000 samples makes exactly as many heap
-// allocations as a run of 100 (the log is reserved up front; setup and the final message are the same).
-// This file replaces the global operator new of the test_sim executable with a counting one.
+// allocations as a run of 100 (the log is reserved up front; setup and the final message are the same), with each
+// of the three plant integrators. This file replaces the global operator new of the test_sim executable with a
+// counting one; SUNDIALS allocates with malloc, which this cannot see (the benchmarks' malloc-level counter,
+// heap_allocs_per_run of BM_Run, covers CVODE and ARKODE).
 #include <boost/test/unit_test.hpp>
 
 #include "uuvsmc/control/pid.hpp"
@@ -21,7 +23,7 @@ BOOST_AUTO_TEST_SUITE(allocation)
 BOOST_AUTO_TEST_CASE(allocations_do_not_grow_with_the_number_of_samples) {
   const model::Vehicle vehicle(model::VehicleParams::Paper());
   const model::ThrusterLayout layout = model::ThrusterLayout::Paper();
-  for (const IntegratorKind kind : {IntegratorKind::kCvode, IntegratorKind::kRk4}) {
+  for (const IntegratorKind kind : {IntegratorKind::kCvode, IntegratorKind::kArkode, IntegratorKind::kRk4}) {
     for (const char* name : {"paper-s1", "paper-s1-noise"}) {
       auto count = [&](double t_end) {
         scenario::Scenario s = scenario::FindBuiltinScenario(name);

@@ -123,7 +123,7 @@ bool SameLogs(const std::vector<LogRow>& a, const std::vector<LogRow>& b) {
   return true;
 }
 
-const IntegratorKind kBothIntegrators[] = {IntegratorKind::kCvode, IntegratorKind::kRk4};
+const IntegratorKind kAllIntegrators[] = {IntegratorKind::kCvode, IntegratorKind::kArkode, IntegratorKind::kRk4};
 
 }  // namespace
 
@@ -171,7 +171,7 @@ BOOST_AUTO_TEST_CASE(options_are_validated_with_cli_field_names) {
 }
 
 BOOST_AUTO_TEST_CASE(log_has_one_row_per_sample_and_completes) {
-  for (const IntegratorKind kind : kBothIntegrators) {
+  for (const IntegratorKind kind : kAllIntegrators) {
     SimOptions o;
     o.integrator = kind;
     o.log_every = 3;
@@ -184,7 +184,7 @@ BOOST_AUTO_TEST_CASE(log_has_one_row_per_sample_and_completes) {
     BOOST_TEST(r.status.t == 0.1);
     BOOST_TEST(r.wall_time_s > 0.0);
     BOOST_TEST(r.stats.steps >= 100);
-    if (kind == IntegratorKind::kCvode) BOOST_TEST(r.stats.reinitialisations == 100);
+    if (kind != IntegratorKind::kRk4) BOOST_TEST(r.stats.reinitialisations == 100);
     if (kind == IntegratorKind::kRk4) BOOST_TEST(r.stats.rhs_evals == 4 * r.stats.steps);
   }
 }
@@ -196,7 +196,7 @@ BOOST_AUTO_TEST_CASE(euler_singularity_stops_the_run_with_time_and_state) {
   s.eta0 << 0.0, 0.0, 0.0, 0.0, DegToRad(80.0), 0.0;
   s.v_r0 << 0.0, 0.0, 0.0, 0.0, 0.5, 0.0;
   s.disturbance.offset << 0.0, 0.0, 0.0, 0.0, 2e5, 0.0;
-  for (const IntegratorKind kind : kBothIntegrators) {
+  for (const IntegratorKind kind : kAllIntegrators) {
     SimOptions o;
     o.integrator = kind;
     ZeroController c;
@@ -222,7 +222,7 @@ BOOST_AUTO_TEST_CASE(non_finite_disturbance_stops_the_run) {
   s.disturbance.offset[0] = DBL_MAX;
   s.disturbance.amplitude[0] = DBL_MAX;
   s.disturbance.frequency[0] = 1.0;
-  for (const IntegratorKind kind : kBothIntegrators) {
+  for (const IntegratorKind kind : kAllIntegrators) {
     SimOptions o;
     o.integrator = kind;
     ZeroController c;
@@ -237,7 +237,7 @@ BOOST_AUTO_TEST_CASE(non_finite_disturbance_stops_the_run) {
 }
 
 BOOST_AUTO_TEST_CASE(non_finite_control_stops_the_run) {
-  for (const IntegratorKind kind : kBothIntegrators) {
+  for (const IntegratorKind kind : kAllIntegrators) {
     SimOptions o;
     o.integrator = kind;
     NanAfterController c{0.0105};
@@ -255,7 +255,7 @@ BOOST_AUTO_TEST_CASE(divergence_stops_the_run) {
   // A 100 MN surge force accelerates at ≈ 1.3e4 m/s², past |u| = 50 m/s within 4 ms.
   scenario::Scenario s = Short("paper-s1", 1.0);
   s.disturbance.offset[0] = 1e8;
-  for (const IntegratorKind kind : kBothIntegrators) {
+  for (const IntegratorKind kind : kAllIntegrators) {
     SimOptions o;
     o.integrator = kind;
     o.divergence_limit = 50.0;
@@ -438,7 +438,7 @@ BOOST_AUTO_TEST_CASE(observer_sub_steps_see_the_applied_wrench_and_fresh_measure
   // logged state at t_{k+1}); the other three get distinct intermediate states.
   scenario::Scenario s = Short("paper-s1", 0.01);
   s.observer_substeps = 4;
-  for (const IntegratorKind kind : kBothIntegrators) {
+  for (const IntegratorKind kind : kAllIntegrators) {
     SimOptions o;
     o.integrator = kind;
     control::Pid pid(PaperVehicle(), control::PidGains{});

@@ -54,7 +54,7 @@ void AdviseHugePages(void* data, std::size_t bytes) noexcept;
   return static_cast<long>(std::floor(t_end / dt + 1e-9));
 }
 
-/// The loop for one plant type (Rk4Plant or CvodePlant); see RunClosedLoop.
+/// The loop for one plant type (Rk4Plant, CvodePlant or ArkodePlant); see RunClosedLoop.
 template <class Plant, class Controller, class Observer>
 void RunLoop(const scenario::Scenario& scenario, const model::Vehicle& vehicle, const model::ThrusterLayout& layout,
              Controller& controller, Observer& observer, const SimOptions& options, Plant& plant, RunResult* result) {
@@ -189,6 +189,25 @@ void RunLoop(const scenario::Scenario& scenario, const model::Vehicle& vehicle, 
   result->status = Completed(plant.time(), plant.state());
 }
 
+/// Builds a SUNDIALS plant (CvodePlant or ArkodePlant; setup failures become the run's status) and runs the loop.
+template <class Plant, class Controller, class Observer>
+void RunWithSundialsPlant(const scenario::Scenario& scenario, const model::Vehicle& vehicle,
+                          const model::ThrusterLayout& layout, Controller& controller, Observer& observer,
+                          const SimOptions& options, const PlantModel& plant_model, RunResult* result) {
+  std::optional<Plant> plant;
+  try {
+    plant.emplace(plant_model, options);
+  } catch (const std::exception& error) {
+    Vector12 x0;
+    x0 << scenario.eta0, scenario.v_r0;
+    result->status = IntegratorSetupFailure(error, x0);
+  }
+  if (plant) {
+    RunLoop(scenario, vehicle, layout, controller, observer, options, *plant, result);
+    result->stats = plant->stats();
+  }
+}
+
 }  // namespace detail
 
 template <class Controller, class Observer>
@@ -204,19 +223,12 @@ RunResult RunClosedLoop(const scenario::Scenario& scenario, const model::Vehicle
     Rk4Plant plant(plant_model, scenario.dt / static_cast<double>(options.rk4_substeps));
     detail::RunLoop(scenario, vehicle, layout, controller, observer, options, plant, &result);
     result.stats = plant.stats();
+  } else if (options.integrator == IntegratorKind::kArkode) {
+    detail::RunWithSundialsPlant<ArkodePlant>(scenario, vehicle, layout, controller, observer, options, plant_model,
+                                              &result);
   } else {
-    std::optional<CvodePlant> plant;
-    try {
-      plant.emplace(plant_model, options);
-    } catch (const std::exception& error) {
-      Vector12 x0;
-      x0 << scenario.eta0, scenario.v_r0;
-      result.status = detail::IntegratorSetupFailure(error, x0);
-    }
-    if (plant) {
-      detail::RunLoop(scenario, vehicle, layout, controller, observer, options, *plant, &result);
-      result.stats = plant->stats();
-    }
+    detail::RunWithSundialsPlant<CvodePlant>(scenario, vehicle, layout, controller, observer, options, plant_model,
+                                             &result);
   }
   result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;

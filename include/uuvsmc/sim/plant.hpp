@@ -1,5 +1,6 @@
 /// @file
-/// The continuous plant of the closed loop and its two integrators.
+/// The continuous plant of the closed loop and its three integrators: CVODE (adaptive multistep, the default),
+/// ARKODE's ERKStep (adaptive explicit Runge–Kutta) and fixed-step RK4.
 ///
 /// State x = [η; v_r] ∈ R¹² (NED pose in m and rad, body velocity relative to the water in m/s and rad/s):
 ///   η̇   = J(η) v_r + v_f(t)                              [Paper, Eq. (6)]
@@ -7,9 +8,9 @@
 /// with τ_applied the thrust wrench held constant over each control period (zero-order hold), v_f(t) the
 /// scenario's current and τ_E(t) its disturbance.
 ///
-/// Both integrators have the same interface:
+/// All integrators have the same interface:
 ///   Reset(t0, x0);                          // the state at the start of the run
-///   BeginPeriod(tau_applied, t_period_end); // a new held input; CVODE re-initialises here
+///   BeginPeriod(tau_applied, t_period_end); // a new held input; CVODE re-initialises here, ARKODE resets
 ///   AdvanceTo(t);                           // t ≤ t_period_end, called one or more times per period
 ///   time(), state(), stats()
 /// Every call is noexcept and allocation-free and returns a PlantStatus; Describe() turns a failed one into the
@@ -55,7 +56,7 @@ struct PlantStatus {
   double t{0.0};
   Vector12 state{Vector12::Zero()};
   const char* call{""};             ///< the SUNDIALS function (or "RK4") that failed, a static string
-  int flag{0};                      ///< its return flag (CVODE), 0 for RK4
+  int flag{0};                      ///< its return flag (CVODE or ARKODE), 0 for RK4
   StepStatus rhs{StepStatus::kOk};  ///< the right-hand-side failure behind it, kOk if none
   double t_target{0.0};             ///< the time the call was integrating to
   bool rhs_threw{false};            ///< the right-hand side threw (mapped to −1, unrecoverable)
@@ -136,6 +137,51 @@ class CvodePlant {
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;  // stable address: CVODE's user data points into it, so moves are safe
+};
+
+/// ARKODE's ERKStep (SUNDIALS 6.4): an embedded explicit Runge–Kutta pair with error control, by default
+/// Zonneveld 5-3-4 (ARKODE_ZONNEVELD_5_3_4: 5 stages, order 4, embedded order 3), with the same rtol and atol as
+/// CVODE (SimOptions) and at most SimOptions::cvode_max_steps steps per ERKStepEvolve call. Move-only RAII like
+/// CvodePlant: the SUNContext, the N_Vector (wrapping this object's state storage) and the ERKStep memory are
+/// created once in the constructor and freed in the destructor.
+///
+/// BeginPeriod calls ERKStepReset at the current (t, x) — a one-step method loses nothing at the input jump —
+/// then ERKStepSetInitStep(t_period_end − t), so that the first step tries the whole period, and
+/// ERKStepSetStopTime(t_period_end). AdvanceTo(t) calls ERKStepEvolve(t, ARK_NORMAL), which never steps past the
+/// stop time and interpolates at interior t (observer sub-samples). Every SUNDIALS return flag is checked and a
+/// failure is returned as kIntegratorFailure with the function and ERKStepGetReturnFlagName. The right-hand-side
+/// trampoline is CvodePlant's: a non-finite or near-singular evaluation returns +1, a throwing one −1, and the
+/// cause is recorded; ERKStep cannot retry a step after a refusal (ARK_UNREC_RHSFUNC_ERR, or ARK_RHSFUNC_FAIL at
+/// the first evaluation), and such a failure is reported as kEulerSingularity (kNonFinite) at the time and state
+/// of the refusing evaluation. Any other failure reports the last accepted step's time and state. Statistics are
+/// cumulative over the run (ERKStepReset keeps ARKODE's counters); SUNDIALS' messages go to solver_message().
+class ArkodePlant {
+ public:
+  /// @throws std::runtime_error naming the SUNDIALS call and flag if any creation or setup call fails;
+  ///         InputError if options.Validate() does.
+  ArkodePlant(const PlantModel& model, const SimOptions& options);
+  ~ArkodePlant();
+  ArkodePlant(const ArkodePlant&) = delete;
+  ArkodePlant& operator=(const ArkodePlant&) = delete;
+  ArkodePlant(ArkodePlant&&) noexcept;
+  ArkodePlant& operator=(ArkodePlant&&) noexcept;
+
+  [[nodiscard]] PlantStatus Reset(double t0, const Vector12& x0) noexcept;
+  [[nodiscard]] PlantStatus BeginPeriod(const Vector6& tau_applied, double t_period_end) noexcept;
+  [[nodiscard]] PlantStatus AdvanceTo(double t) noexcept;
+
+  [[nodiscard]] double time() const noexcept;
+  [[nodiscard]] const Vector12& state() const noexcept;
+  /// Accepted steps, right-hand-side evaluations and error-test failures since Reset, updated after every
+  /// ERKStepEvolve call; `reinitialisations` counts the resets (one per BeginPeriod).
+  [[nodiscard]] const IntegratorStats& stats() const noexcept;
+  [[nodiscard]] const PlantModel& model() const noexcept;
+  /// The last message SUNDIALS reported through its error handler (empty if none).
+  [[nodiscard]] std::string solver_message() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;  // stable address: ARKODE's user data points into it, so moves are safe
 };
 
 }  // namespace uuvsmc::sim

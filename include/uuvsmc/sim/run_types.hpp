@@ -12,7 +12,9 @@
 
 namespace uuvsmc::sim {
 
-enum class IntegratorKind { kCvode, kRk4 };
+/// The plant integrator: CVODE (adaptive Adams or BDF, the default and the reproduction's), ARKODE's ERKStep
+/// (adaptive explicit Runge–Kutta, the same tolerances) or fixed-step RK4 (sim/plant.hpp).
+enum class IntegratorKind { kCvode, kRk4, kArkode };
 
 /// CVODE's linear multistep method. The plant is not stiff (its fastest mode is the pitch/roll restoring
 /// oscillation, |λ| ≈ 2.3 rad/s, and the damping rates D_ii/M_ii are ≤ 2.7 1/s), so the default is Adams–Moulton
@@ -23,10 +25,10 @@ enum class CvodeMethod { kAdams, kBdf };
 struct SimOptions {
   IntegratorKind integrator{IntegratorKind::kCvode};
   CvodeMethod cvode_method{CvodeMethod::kAdams};
-  double rtol{1e-8};             ///< CVODE relative tolerance (CLI --rtol)
-  double atol{1e-10};            ///< CVODE absolute tolerance, all components (CLI --atol)
+  double rtol{1e-8};             ///< CVODE and ARKODE relative tolerance (CLI --rtol)
+  double atol{1e-10};            ///< CVODE and ARKODE absolute tolerance, all components (CLI --atol)
   int rk4_substeps{1};           ///< RK4 steps per control period: step ≤ dt / rk4_substeps
-  long cvode_max_steps{100000};  ///< CVODE steps allowed per CVode call (one observer sub-interval)
+  long cvode_max_steps{100000};  ///< CVODE (ARKODE) steps allowed per CVode (ERKStepEvolve) call
   double divergence_limit{1e4};  ///< |η| or |v_r| component above which the run is declared diverged
   int log_every{1};              ///< log one row every N control samples
   std::uint64_t seed{1};         ///< measurement-noise seed (sim/noise.hpp)
@@ -78,8 +80,9 @@ struct RunStatus {
   [[nodiscard]] bool ok() const noexcept { return code == RunStatusCode::kOk; }
 };
 
-/// Cumulative integrator work over a run. For CVODE the counters are summed over all re-initialisations (one per
-/// control period); for RK4 `steps` counts RK4 steps and `rhs_evals` = 4·steps.
+/// Cumulative integrator work over a run. For CVODE and ARKODE the counters are summed over all
+/// re-initialisations (one per control period; ARKODE has no nonlinear solver, so no convergence failures); for
+/// RK4 `steps` counts RK4 steps and `rhs_evals` = 4·steps.
 struct IntegratorStats {
   long steps{0};
   long rhs_evals{0};
