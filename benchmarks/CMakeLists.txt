@@ -27,6 +27,11 @@ endfunction()
 uuvsmc_add_benchmark(uuvsmc_bench_step bm_control.cpp bm_pieces.cpp)
 uuvsmc_add_benchmark(uuvsmc_bench_runs bm_runs.cpp)
 
+# Accuracy and work of each plant integrator against a fine RK4 reference (not a benchmark, not in the dry run:
+# about a minute; scripts/bench.sh runs it with ACCURACY=1).
+add_executable(uuvsmc_bench_accuracy accuracy.cpp)
+target_link_libraries(uuvsmc_bench_accuracy PRIVATE uuvsmc uuvsmc_warnings)
+
 # The guard probe: the guard compiled without optimisation and without NDEBUG must refuse to run.
 add_executable(uuvsmc_bench_guard_probe support/guard_probe.cpp)
 target_include_directories(uuvsmc_bench_guard_probe PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,7 @@
 #include "support/bench_common.hpp"
 #include "support/fixtures.hpp"
 #include "support/naive_control.hpp"
+#include "uuvsmc/core/math.hpp"
 #include "uuvsmc/model/vehicle_params.hpp"
 
 namespace uuvsmc::bench {
@@ -234,8 +236,8 @@ BENCHMARK_REGISTER_F(ControlFixture, BM_ControlStepNaive);
 /// The transcendental calls one period needs, alone: sin and cos of φ, θ, ψ at the measured η (J, J⁻¹, J̇, g in
 /// FSTSMC) and at η̂ (J(η̂), g(η̂) in ESHSMO), 12 values from 6 sincos calls; and the two signed powers per DOF of
 /// FSTSMC, |s_i|^((m−1)/m) and |s_i|^((m−2)/m), 12 pow calls. (GCC fuses each sin/cos pair of the library into
-/// one sincos call; the floor calls sincos directly.) The library's period makes more calls than this (see
-/// BM_LibmCallsOfLibraryPeriod).
+/// one sincos call; the floor calls sincos directly.) The library's period now needs 6 of the 12 pow (see
+/// BM_LibmCallsOfLibraryPeriod, the stricter floor).
 BENCHMARK_DEFINE_F(ControlFixture, BM_TranscendentalFloor)(benchmark::State& state) {
   const std::vector<FloorInput>& inputs = shared_->floor_inputs;
   const double a1 = Opaque(2.0 / 3.0);  // (m − 1)/m and (m − 2)/m for m = 3, run-time values as in Fstsmc
@@ -260,39 +262,36 @@ BENCHMARK_DEFINE_F(ControlFixture, BM_TranscendentalFloor)(benchmark::State& sta
 }
 BENCHMARK_REGISTER_F(ControlFixture, BM_TranscendentalFloor);
 
-/// Not a target: the libm calls the library's period makes today, alone — 10 sin/cos pairs (J(η̂) 3, g(η̂) 2 in
-/// ESHSMO; J/J⁻¹/J̇(η) 3, g(η) 2 in FSTSMC), 12 pow, 6 remainder (angle wrapping of e_η in both), 1 expm1 (the
-/// v̂̇_f filter gain). The difference to BM_TranscendentalFloor is what sharing the trigonometry would save
-/// (benchmarks/README.md).
+/// Not a target: the libm calls the library's period makes today, alone — 6 sincos (J(η̂) in ESHSMO, J/J⁻¹/J̇(η) in
+/// FSTSMC; g reads R's third row, no calls of its own), 6 pow (one per DOF: q = |s_i|^(−1/m) gives both signed
+/// powers, core/math.hpp SignedPowsOfM), and the 6 angle wraps of e_η done as WrapAngle does them (remainder only
+/// for an argument outside (−π, π], none in these samples). The v̂̇_f filter gain is cached (no expm1). This is
+/// BM_TranscendentalFloor with 6 pow instead of 12: the stricter floor, since the library shows 6 are enough.
 BENCHMARK_DEFINE_F(ControlFixture, BM_LibmCallsOfLibraryPeriod)(benchmark::State& state) {
   const std::vector<FloorInput>& inputs = shared_->floor_inputs;
-  const double a1 = Opaque(2.0 / 3.0);
-  const double a2 = Opaque(1.0 / 3.0);
-  const double filter_ratio = Opaque(-kSampleDt / 0.05);
-  const double two_pi = Opaque(2.0 * 3.141592653589793);
+  const double neg_inv_m = Opaque(-1.0 / 3.0);  // −1/m for m = 3, a run-time value as in Fstsmc
+  constexpr double kPi = std::numbers::pi;
   std::size_t k = 0;
   for (auto _ : state) {
     const FloorInput& in = inputs[k];
-    std::array<double, 40> out;
+    std::array<double, 24> out;
     for (std::size_t i = 0; i < 3; ++i) {
       SinCos(in.angles_eta[i], &out[2 * i], &out[2 * i + 1]);
       SinCos(in.angles_eta_hat[i], &out[6 + 2 * i], &out[6 + 2 * i + 1]);
-      out[12 + i] = std::remainder(in.wrap_args[i], two_pi);  // WrapAngle in PoseError
-      out[15 + i] = std::remainder(in.wrap_args[3 + i], two_pi);
-    }
-    for (std::size_t i = 0; i < 2; ++i) {  // g(η̂), g(η): φ and θ again
-      SinCos(in.angles_eta[i], &out[18 + 2 * i], &out[18 + 2 * i + 1]);
-      SinCos(in.angles_eta_hat[i], &out[22 + 2 * i], &out[22 + 2 * i + 1]);
     }
     for (std::size_t i = 0; i < 6; ++i) {
-      out[26 + 2 * i] = std::pow(std::fabs(in.s[i]), a1);
-      out[26 + 2 * i + 1] = std::pow(std::fabs(in.s[i]), a2);
+      out[12 + i] = WrapAngle(in.wrap_args[i]);  // PoseError in ESHSMO (i < 3) and FSTSMC (i ≥ 3)
+      out[18 + i] = std::pow(std::fabs(in.s[i]), neg_inv_m);
     }
-    out[38] = std::expm1(filter_ratio);
-    out[39] = 0.0;
     benchmark::DoNotOptimize(out);
     if (++k == inputs.size()) k = 0;
   }
+  // How many of the samples' wraps take the remainder path at all (the claim above, checked).
+  double outside = 0.0;
+  for (const FloorInput& in : inputs) {
+    for (const double x : in.wrap_args) outside += (x > -kPi && x <= kPi) ? 0.0 : 1.0;
+  }
+  state.counters["wraps_outside_pi"] = outside;
 }
 BENCHMARK_REGISTER_F(ControlFixture, BM_LibmCallsOfLibraryPeriod);
 

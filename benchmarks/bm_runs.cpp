@@ -1,7 +1,8 @@
 // Whole closed-loop runs, as `uuvsmc simulate` / `uuvsmc reproduce` run them (sim::RunClosedLoop with the
 // paper's vehicle, layout and gains, the log kept at every sample): paper-s1 150 s at 1 kHz with RK4 (one RK4
-// step per period) and with CVODE at the reproduction's tolerances (SimOptions defaults: Adams, rtol 1e-8,
-// atol 1e-10), and paper-s2 with ESHSMO-FSTSMC at its reproduction settings (CVODE, observer at 1e-4 s).
+// step per period), with CVODE at the reproduction's tolerances (SimOptions defaults: Adams, rtol 1e-8,
+// atol 1e-10) and with ARKODE's ERKStep at the same tolerances, and paper-s2 with ESHSMO-FSTSMC at its
+// reproduction settings (CVODE, observer at 1e-4 s), with ARKODE and with RK4.
 #include <benchmark/benchmark.h>
 
 #include <cstdint>
@@ -70,6 +71,7 @@ void BM_Run(benchmark::State& state, const char* scenario_name, sim::IntegratorK
 
 constexpr auto kRk4 = sim::IntegratorKind::kRk4;
 constexpr auto kCvode = sim::IntegratorKind::kCvode;
+constexpr auto kArkode = sim::IntegratorKind::kArkode;
 constexpr auto kNone = ObserverChoice::kNone;
 constexpr auto kEshsmo = ObserverChoice::kEshsmo;
 /// One row per second instead of per millisecond: the simulation without (almost all of) the log.
@@ -77,7 +79,9 @@ constexpr int kSparseLog = 1000;
 
 BENCHMARK_CAPTURE(BM_Run, paper_s1_rk4, "paper-s1", kRk4, kNone, 0)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Run, paper_s1_cvode, "paper-s1", kCvode, kNone, 0)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Run, paper_s1_arkode, "paper-s1", kArkode, kNone, 0)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Run, paper_s2_eshsmo_cvode, "paper-s2", kCvode, kEshsmo, 0)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Run, paper_s2_eshsmo_arkode, "paper-s2", kArkode, kEshsmo, 0)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Run, paper_s2_eshsmo_rk4, "paper-s2", kRk4, kEshsmo, 0)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Run, paper_s1_rk4_sparse_log, "paper-s1", kRk4, kNone, kSparseLog)
     ->Unit(benchmark::kMillisecond);

@@ -132,6 +132,11 @@ def targets(m):
     add("paper-s1 150 s at 1 kHz, CVODE", cvode["cpu_time_s"] if cvode else None, "<", 0.6, "s", "median CPU time")
     add("CVODE steps per control period (paper-s1)", counter("BM_Run/paper_s1_cvode", "steps_per_period"), "<=", 1.5,
         "", "rtol 1e-8, atol 1e-10 (SimOptions defaults, as in the reproduction)")
+    arkode = get("BM_Run/paper_s1_arkode")
+    add("paper-s1 150 s at 1 kHz, ARKODE ERKStep (the adaptive SUNDIALS plant that meets the CVODE targets)",
+        arkode["cpu_time_s"] if arkode else None, "<", 0.6, "s", "median CPU time")
+    add("ARKODE steps per control period (paper-s1)", counter("BM_Run/paper_s1_arkode", "steps_per_period"), "<=",
+        1.5, "", "same rtol and atol as CVODE")
     add("heap allocations per control step", counter("ControlFixture/BM_ControlStep", "heap_allocs_per_step"), "==",
         0.0, "", "malloc-family interposition, counted over the timed loop")
     return rows
