@@ -6,6 +6,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstddef>
 #include <exception>
 #include <optional>
 #include <string>
@@ -42,12 +43,18 @@ namespace detail {
 [[nodiscard]] RunStatus IntegratorSetupFailure(const std::exception& error, const Vector12& state);
 [[nodiscard]] RunStatus Completed(double t, const Vector12& state);
 
+/// Asks the kernel to back [data, data + bytes) with transparent huge pages (madvise(MADV_HUGEPAGE) on the 2 MiB
+/// aligned interior; Linux only, elsewhere nothing). A hint: errors are ignored, the memory is the same either way.
+/// The per-sample log of a long run is ~90 MB written once into fresh memory; on 4 KiB pages its page faults
+/// cost more than the simulation itself (benchmarks/README.md).
+void AdviseHugePages(void* data, std::size_t bytes) noexcept;
+
 /// Number of control periods N = ⌊t_end/dt⌋, tolerant of t_end/dt landing a hair below an integer.
 [[nodiscard]] inline long NumberOfPeriods(double t_end, double dt) noexcept {
   return static_cast<long>(std::floor(t_end / dt + 1e-9));
 }
 
-/// The loop for one plant type (Rk4Plant or CvodePlant); see RunClosedLoop.
+/// The loop for one plant type (Rk4Plant, CvodePlant or ArkodePlant); see RunClosedLoop.
 template <class Plant, class Controller, class Observer>
 void RunLoop(const scenario::Scenario& scenario, const model::Vehicle& vehicle, const model::ThrusterLayout& layout,
              Controller& controller, Observer& observer, const SimOptions& options, Plant& plant, RunResult* result) {
@@ -58,6 +65,7 @@ void RunLoop(const scenario::Scenario& scenario, const model::Vehicle& vehicle, 
   const Matrix6& m_inv = vehicle.mass_matrix_inverse();
 
   result->log.reserve(static_cast<std::size_t>(n_periods / options.log_every + 1));
+  AdviseHugePages(result->log.data(), result->log.capacity() * sizeof(LogRow));
 
   Vector12 x0;
   x0 << scenario.eta0, scenario.v_r0;
@@ -181,6 +189,25 @@ void RunLoop(const scenario::Scenario& scenario, const model::Vehicle& vehicle, 
   result->status = Completed(plant.time(), plant.state());
 }
 
+/// Builds a SUNDIALS plant (CvodePlant or ArkodePlant; setup failures become the run's status) and runs the loop.
+template <class Plant, class Controller, class Observer>
+void RunWithSundialsPlant(const scenario::Scenario& scenario, const model::Vehicle& vehicle,
+                          const model::ThrusterLayout& layout, Controller& controller, Observer& observer,
+                          const SimOptions& options, const PlantModel& plant_model, RunResult* result) {
+  std::optional<Plant> plant;
+  try {
+    plant.emplace(plant_model, options);
+  } catch (const std::exception& error) {
+    Vector12 x0;
+    x0 << scenario.eta0, scenario.v_r0;
+    result->status = IntegratorSetupFailure(error, x0);
+  }
+  if (plant) {
+    RunLoop(scenario, vehicle, layout, controller, observer, options, *plant, result);
+    result->stats = plant->stats();
+  }
+}
+
 }  // namespace detail
 
 template <class Controller, class Observer>
@@ -196,19 +223,12 @@ RunResult RunClosedLoop(const scenario::Scenario& scenario, const model::Vehicle
     Rk4Plant plant(plant_model, scenario.dt / static_cast<double>(options.rk4_substeps));
     detail::RunLoop(scenario, vehicle, layout, controller, observer, options, plant, &result);
     result.stats = plant.stats();
+  } else if (options.integrator == IntegratorKind::kArkode) {
+    detail::RunWithSundialsPlant<ArkodePlant>(scenario, vehicle, layout, controller, observer, options, plant_model,
+                                              &result);
   } else {
-    std::optional<CvodePlant> plant;
-    try {
-      plant.emplace(plant_model, options);
-    } catch (const std::exception& error) {
-      Vector12 x0;
-      x0 << scenario.eta0, scenario.v_r0;
-      result.status = detail::IntegratorSetupFailure(error, x0);
-    }
-    if (plant) {
-      detail::RunLoop(scenario, vehicle, layout, controller, observer, options, *plant, &result);
-      result.stats = plant->stats();
-    }
+    detail::RunWithSundialsPlant<CvodePlant>(scenario, vehicle, layout, controller, observer, options, plant_model,
+                                             &result);
   }
   result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
