@@ -63,7 +63,8 @@ Outcome Run(const uuvsmc::scenario::Scenario& scenario, bool eshsmo, const Setti
 }
 
 int Report(const char* scenario_name, bool eshsmo, const std::vector<Setting>& settings) {
-  const uuvsmc::scenario::Scenario& scenario = uuvsmc::scenario::FindBuiltinScenario(scenario_name);
+  uuvsmc::scenario::Scenario scenario = uuvsmc::scenario::FindBuiltinScenario(scenario_name);
+  scenario.t_end = 150.0;  // the benchmarks' horizon (bm_runs.cpp), not the scenario's default
   const Outcome reference = Run(scenario, eshsmo, {"RK4, h = 1e-5 s", IntegratorKind::kRk4, 0.0, 100});
   if (!reference.run.status.ok()) {
     std::fprintf(stderr, "%s: reference run failed: %s\n", scenario_name, reference.run.status.message.c_str());

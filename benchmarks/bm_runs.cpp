@@ -22,11 +22,16 @@ namespace {
 
 enum class ObserverChoice { kNone, kEshsmo };
 
+/// The whole runs are timed over 150 s at 1 kHz (the benchmark's definition, fixed so that numbers stay comparable),
+/// not over the scenarios' current default horizon (200 s, docs/reproduction.md).
+constexpr double kBenchmarkHorizon = 150.0;
+
 /// log_every = 0: the reproduction's log of every sample (SimOptions default 1); otherwise one row every
 /// `log_every` samples, to separate the cost of the log from that of the simulation.
 void BM_Run(benchmark::State& state, const char* scenario_name, sim::IntegratorKind integrator,
             ObserverChoice observer_choice, int log_every) {
-  const scenario::Scenario& scenario = scenario::FindBuiltinScenario(scenario_name);
+  scenario::Scenario scenario = scenario::FindBuiltinScenario(scenario_name);
+  scenario.t_end = kBenchmarkHorizon;
   sim::SimOptions options;  // the reproduction's settings (app/reproduce.cpp changes only the integrator)
   options.integrator = integrator;
   if (log_every > 0) options.log_every = log_every;

@@ -273,8 +273,8 @@ int main() {
   // 2. Horizon (S7, register 13), with the horizon at which each running RMSE equals the paper's.
   {
     std::vector<Variant> vs;
-    for (double t : {150.0, 100.0, 180.0, 190.0, 200.0, 250.0, 300.0}) {
-      Variant v{"T_end (s)", fmt::format("{:g}{}", t, t == 150.0 ? " (adopted)" : ""), s1};
+    for (double t : {200.0, 100.0, 150.0, 180.0, 190.0, 250.0, 300.0}) {
+      Variant v{"T_end (s)", fmt::format("{:g}{}", t, t == 200.0 ? " (adopted)" : ""), s1};
       v.ex.scenario.t_end = t;
       vs.push_back(v);
     }
@@ -287,15 +287,15 @@ int main() {
       std::cout << fmt::format(" {} {}", uuvsmc::kDofNames[i], t ? fmt::format("{:.0f} s", *t) : "> 300 s");
       std::cout << (i < 5 ? "," : "\n");
     }
-    // 3. Convergence-time definition and band (S12), on the same 150 s run.
-    const std::vector<sim::LogRow>& log150 = kept.front().log;
-    std::cout << "\n### Convergence-time definition and band — paper-s1, FSTSMC, T_end = 150 s\n\n";
+    // 3. Convergence-time definition and band (S12), on the same run at the adopted horizon.
+    const std::vector<sim::LogRow>& log_adopted = kept.front().log;
+    std::cout << "\n### Convergence-time definition and band — paper-s1, FSTSMC, T_end = 200 s\n\n";
     std::cout << "| definition | band | t_c " << kHeader6 << " |\n" << Sep(8);
     for (bool first : {false, true}) {
-      for (double band : {0.02, 0.05, 0.01, 0.1}) {
+      for (double band : {0.05, 0.02, 0.01, 0.1}) {
         std::string row = fmt::format("| {} | {:g} %{} |", first ? "first entry into the band" : "last exit (adopted)",
-                                      100.0 * band, (!first && band == 0.02) ? " (adopted)" : "");
-        for (int i = 0; i < 6; ++i) row += fmt::format(" {} |", Opt(Settling(log150, i, band, first), kPaperTcS1, i));
+                                      100.0 * band, (!first && band == 0.05) ? " (adopted)" : "");
+        for (int i = 0; i < 6; ++i) row += fmt::format(" {} |", Opt(Settling(log_adopted, i, band, first), kPaperTcS1, i));
         std::cout << row << "\n";
       }
     }
@@ -334,8 +334,8 @@ int main() {
     }
     Variant noise{"measurement noise", "σ of §5.2 (paper-s1-noise, seed 1)", Base("paper-s1-noise", "fstsmc", "none")};
     vs.push_back(noise);
-    Variant noise_t{"measurement noise, T_end = 200 s", "σ of §5.2", noise.ex};
-    noise_t.ex.scenario.t_end = 200.0;
+    Variant noise_t{"measurement noise, T_end = 150 s", "σ of §5.2", noise.ex};
+    noise_t.ex.scenario.t_end = 150.0;
     vs.push_back(noise_t);
     PrintTable2("Thrusters, initial velocity, integrator tolerance, noise — paper-s1, FSTSMC", vs, kPaperRmseS1,
                 kPaperTcS1);
@@ -372,10 +372,10 @@ int main() {
       one.scenario.observer_substeps = 1;
       labels.emplace_back("observer rate", "1 ms (1 sub-step; adopted 0.1 ms)");
       exps.push_back(one);
-      Experiment t200 = Base("paper-s2", "fstsmc", obs);
-      t200.scenario.t_end = 200.0;
-      labels.emplace_back("T_end (s)", "200");
-      exps.push_back(t200);
+      Experiment t150 = Base("paper-s2", "fstsmc", obs);
+      t150.scenario.t_end = 150.0;
+      labels.emplace_back("T_end (s)", "150 (adopted 200)");
+      exps.push_back(t150);
     }
     Table3("v̂̇_f mode, observer rate and horizon — paper-s2 (Table 3)", labels, exps);
   }

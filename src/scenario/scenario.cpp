@@ -114,7 +114,10 @@ Scenario PaperS1() {
   s.reference.descent_rate = 0.05;
   // η(0) = [−5, 8, 0.5, −2°, 2°, 2°], angles read as degrees (equations.md §8.1, register item 12).
   s.eta0 << -5.0, 8.0, 0.5, DegToRad(-2.0), DegToRad(2.0), DegToRad(2.0);
-  s.t_end = 150.0;
+  // T_end is not stated; 200 s is read off the paper's own numbers (docs/reproduction.md, register S7): its x, y, z
+  // steady-state errors are a ~5.7 ms tracking lag e = −d·η̇_d(t) at t = 200.7 s (Table 3: 202.1 s), and the
+  // running RMSE of all six DOFs meets Table 2 at 179–210 s. `t_end: 150` in YAML or `--t-end` restores the former.
+  s.t_end = 200.0;
   s.dt = 1e-3;
   s.default_controller = "fstsmc";
   s.default_observer = "none";

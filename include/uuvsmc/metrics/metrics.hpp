@@ -15,9 +15,10 @@ namespace uuvsmc::metrics {
 
 struct MetricsOptions {
   /// Settling band of the convergence time, relative to |e_i(0)|: the smallest t_c with |e_i(t)| ≤ band·|e_i(0)|
-  /// for all t ≥ t_c. The paper's Table 2 x, y times fit 2 % (equations.md §9); 5 % is reported beside it.
-  double settling_band{0.02};
-  double settling_band_alt{0.05};
+  /// for all t ≥ t_c. The paper's Table 2 FSTSMC times fit 5 % in the 6-DOF model (x, y, z within −3 … 0 %;
+  /// 2 % gives +9 … +20 %: docs/reproduction.md, register S12); 2 % is reported beside it.
+  double settling_band{0.05};
+  double settling_band_alt{0.02};
   /// Steady-state error: mean of the signed error over the last fraction of the run.
   double steady_state_fraction{0.5};
   /// Validates both bands ∈ (0, 1) and the fraction ∈ (0, 1]; throws InputError.

@@ -50,7 +50,7 @@ struct Scenario {
   Vector12 noise_sigma{Vector12::Zero()};  ///< σ of η (m, rad) then v_r (m/s, rad/s), [Paper, Sec. 5.2]
   Vector6 eta0{Vector6::Zero()};           ///< η(0) (m, rad)
   Vector6 v_r0{Vector6::Zero()};           ///< v_r(0)
-  double t_end{150.0};                     ///< s (not stated in the paper; equations.md §8.1)
+  double t_end{200.0};                     ///< s (not stated in the paper; docs/reproduction.md, register S7)
   double dt{1e-3};                         ///< control period, s
   int observer_substeps{1};                ///< observer steps per control period (equations.md §5.2)
   std::string default_controller{"pid"};
