@@ -18,6 +18,7 @@
 
 #include "uuvsmc/app/reproduce.hpp"
 #include "uuvsmc/core/types.hpp"
+#include "uuvsmc/metrics/metrics.hpp"
 
 namespace uuvsmc::verification {
 
@@ -202,10 +203,12 @@ inline double Tolerance(const AnswerCell& answer, double rtol, double atol, doub
       // the last half of the run: |Δ| ≤ max|e − e'| too. Both at most the state error bound.
       return IsSwitchingStatistic(answer) ? std::max(state, switching_floor) : state;
     case CellKind::kConvergenceTime: {
-      // The last exit from the 2 % band moves by δ/|ė| ≤ δ/(λ·0.02·|e(0)|) (near the band |ė| ≈ λ|e|), plus one
-      // 1 ms sample of quantisation; |e(0)| of paper-s1/s2: 5, 3, 0.5 m, 2° (η(0) − η_d(0)).
+      // The last exit from the band b (the reproduction's default, 5 %) moves by δ/|ė| ≤ δ/(λ·b·|e(0)|) (near the
+      // band |ė| ≈ λ|e|), plus one 1 ms sample of quantisation; |e(0)| of paper-s1/s2: 5, 3, 0.5 m, 2°
+      // (η(0) − η_d(0)).
       constexpr double kE0[4] = {5.0, 3.0, 0.5, 2.0};
-      return 1e-3 + state / (1.0 * 0.02 * kE0[dof]) + 1e-9;
+      const double band = uuvsmc::metrics::MetricsOptions{}.settling_band;
+      return 1e-3 + state / (1.0 * band * kE0[dof]) + 1e-9;
     }
     case CellKind::kObserverRmse:
       // ESHSMO's and FFTESO's sign terms switch on the discrete observer samples: a state perturbation flips
