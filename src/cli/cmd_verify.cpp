@@ -1,4 +1,5 @@
-// `uuvsmc verify [--gains FILE] [--json]` (docs/verification.md).
+// `uuvsmc verify [--gains FILE] [--json]` (docs/verification.md). A gains file with no observer section, or with
+// observer `none`, describes a loop with measured state: only Theorem 2 (controller scope) is evaluated.
 #include <fmt/format.h>
 
 #include <cmath>
@@ -86,6 +87,9 @@ void PrintTable(const verify::VerifyReport& r, const verify::VerifyOptions& o, c
                 std::ostream& out) {
   const verify::BoundAssumptions& a = o.assumptions;
   out << "uuvsmc verify: " << source << "\n";
+  if (r.scope == verify::VerifyScope::kController) {
+    out << "scope: controller (Theorem 2) — the gains file has no observer; Theorem 1 not evaluated\n";
+  }
   out << fmt::format(
       "assumptions: Λ = blockdiag({} I, {} I), L_k = {}, M_D = {}, W = {} s, assumed ē = {}, Y = {}, κ = {}·b\n\n",
       G(a.weights.lambda1), G(a.weights.lambda2), G(a.lipschitz), G(a.xdot2_bound), G(a.sgn_integral_bound),
@@ -127,9 +131,14 @@ void PrintTable(const verify::VerifyReport& r, const verify::VerifyOptions& o, c
       failing_ids += (failing_ids.empty() ? "" : ", ") + name;
     }
   }
-  out << "\n" << fmt::format("Theorem 1 (ESHSMO) required checks: {}; Theorem 2 (FSTSMC) required checks: {}\n",
-                              r.theorem1_hold ? "all hold" : "NOT all hold",
-                              r.theorem2_hold ? "all hold" : "NOT all hold");
+  if (r.scope == verify::VerifyScope::kController) {
+    out << "\n" << fmt::format("Theorem 2 (FSTSMC) required checks: {} (Theorem 1 not evaluated)\n",
+                                r.theorem2_hold ? "all hold" : "NOT all hold");
+  } else {
+    out << "\n" << fmt::format("Theorem 1 (ESHSMO) required checks: {}; Theorem 2 (FSTSMC) required checks: {}\n",
+                                r.theorem1_hold ? "all hold" : "NOT all hold",
+                                r.theorem2_hold ? "all hold" : "NOT all hold");
+  }
   if (r.all_hold) {
     out << fmt::format("all {} required checks hold\n", required);
   } else {
@@ -143,23 +152,28 @@ int RunVerifyCommand(const std::string& gains_path_or_empty, bool json, std::ost
   control::FstsmcGains controller;
   observer::EshsmoGains observer;
   std::string source = "the paper's gains (Sec. 5.2–5.3; equations.md §5.2, §6.1)";
+  verify::VerifyOptions options;
   if (!gains_path_or_empty.empty()) {
     const io::GainsFile file = io::LoadGainsYaml(gains_path_or_empty);
     if (file.controller_type != "fstsmc") {
       throw InputError("controller.type", file.controller_type, "verify checks the FSTSMC proof: fstsmc");
     }
-    if (file.observer_type != "eshsmo") {
-      throw InputError("observer.type", file.observer_type, "verify checks the ESHSMO proof: eshsmo");
+    const bool measured_state = !file.observer_given || file.observer_type == "none";
+    if (!measured_state && file.observer_type != "eshsmo") {
+      throw InputError("observer.type", file.observer_type,
+                       "verify checks the ESHSMO proof: eshsmo (or none / no observer section: Theorem 2 only)");
     }
     controller = file.fstsmc;
     observer = file.eshsmo;
+    if (measured_state) options.scope = verify::VerifyScope::kController;
     source = "gains from " + gains_path_or_empty;
   }
-  const verify::VerifyOptions options;
   const verify::VerifyReport report = verify::RunVerification(controller, observer, options);
   if (json) {
+    const bool full = report.scope == verify::VerifyScope::kFull;
     ordered_json j{{"all_hold", report.all_hold},
-                   {"theorem1_hold", report.theorem1_hold},
+                   {"scope", verify::ToString(report.scope)},
+                   {"theorem1_hold", full ? ordered_json(report.theorem1_hold) : ordered_json(nullptr)},
                    {"theorem2_hold", report.theorem2_hold},
                    {"gains", gains_path_or_empty.empty() ? ordered_json("paper") : ordered_json(gains_path_or_empty)},
                    {"checks", ChecksJson(report.checks)},

@@ -1,4 +1,5 @@
-// Entry point of `uuvsmc verify` (the other subcommands are declared in app.hpp), called by main.cpp.
+// Entry points of `uuvsmc verify` and `uuvsmc tune` (the other subcommands are declared in app.hpp), called by
+// main.cpp.
 #pragma once
 
 #include <ostream>
@@ -8,11 +9,32 @@ namespace uuvsmc::cli {
 
 /// `uuvsmc verify [--gains FILE] [--json]`: every hypothesis of the paper's proofs for the gains in FILE (the
 /// paper's gains when gains_path_or_empty is empty), as a table or, with json, as
-///   { "all_hold": bool, "checks": [ { "id", "dof", "equation", "required", "holds", "value", "margin",
+///   { "all_hold": bool, "scope": "full" | "controller", "checks": [ { "id", "dof", "equation", "required", "holds", "value", "margin",
 ///     "certified", "certificate", "note" } ], "bounds": [ … ], … }
-/// on `out`. @returns 0 when every required check holds, 1 otherwise.
+/// on `out`. A file with no observer section or observer `none` is checked in controller scope (Theorem 2 only).
+/// @returns 0 when every required check in scope holds, 1 otherwise.
 /// @throws InputError for an unreadable or invalid gains file, or one whose controller is not fstsmc or whose
-///         observer is not eshsmo (the CLI maps it to exit code 2).
+///         observer is neither eshsmo nor none (the CLI maps it to exit code 2).
 int RunVerifyCommand(const std::string& gains_path_or_empty, bool json, std::ostream& out, std::ostream& err);
+
+/// Raw option text of `uuvsmc tune`; every value is validated in RunTuneCommand.
+struct TuneArgs {
+  std::string objective{"tracking"};
+  std::string scenario{"paper-s1"};
+  std::string margin;    // empty: 1e-3
+  std::string out;       // empty: tuned_gains.yaml
+  std::string max_iter;  // empty: the library default
+  std::string threads;   // empty: 2
+  std::string ipopt_print_level;  // empty: 0
+  std::string thrust_fraction;    // empty: the paper gains' smooth saturated fraction
+  bool free_m{false};
+  bool quiet{false};
+};
+
+/// `uuvsmc tune` (docs/tuning.md): progress and a report on `out`; writes the controller-only gains YAML only
+/// when the returned point passes verify in controller scope. @returns 0 written, 1 the point fails verify
+/// (the failing checks and margins on `err`, nothing written).
+/// @throws InputError for bad options (exit code 2, nothing written).
+int RunTuneCommand(const TuneArgs& args, std::ostream& out, std::ostream& err);
 
 }  // namespace uuvsmc::cli

@@ -63,13 +63,29 @@ int main(int argc, char** argv) {
   verify->add_option("--gains", verify_gains, "gains YAML file (default: the paper's gains)");
   verify->add_flag("--json", verify_json, "machine-readable output");
 
+  uuvsmc::cli::TuneArgs tune_args;
+  CLI::App* tune = app.add_subcommand("tune", "Synthesise FSTSMC gains that satisfy Theorem 2's conditions (Ipopt)");
+  tune->add_option("--objective", tune_args.objective, "bound | tracking (default tracking)");
+  tune->add_option("--scenario", tune_args.scenario, "built-in scenario name or YAML file (default paper-s1)");
+  tune->add_option("--margin", tune_args.margin, "margin of every constraint (default 1e-3)");
+  tune->add_option("--out", tune_args.out, "gains YAML to write (default tuned_gains.yaml)");
+  tune->add_option("--max-iter", tune_args.max_iter,
+                   "Ipopt iterations of the main solve (default 40 tracking, 500 bound)");
+  tune->add_option("--threads", tune_args.threads, "threads for the finite differences (default 2)");
+  tune->add_option("--thrust-fraction", tune_args.thrust_fraction,
+                   "tracking: largest (smooth) fraction of samples with a saturated thruster (default: the paper "
+                   "gains')");
+  tune->add_flag("--free-m", tune_args.free_m, "let m vary (m >= 2 + margin); default m fixed at 3");
+  tune->add_flag("--quiet", tune_args.quiet, "no per-iteration progress");
+  tune->add_option("--ipopt-print-level", tune_args.ipopt_print_level, "Ipopt's own log level (default 0: none)");
+
   // An unknown command word is named explicitly (CLI11 would only say that a subcommand is required).
   if (argc > 1 && argv[1][0] != '-') {
     const std::string word = argv[1];
     bool known = false;
     for (const CLI::App* sub : app.get_subcommands({})) known = known || sub->get_name() == word;
     if (!known) {
-      std::cerr << "uuvsmc: COMMAND = " << word << ": one of simulate, scenarios, reproduce, verify\n";
+      std::cerr << "uuvsmc: COMMAND = " << word << ": one of simulate, scenarios, reproduce, verify, tune\n";
       return kExitBadInput;
     }
   }
@@ -95,6 +111,7 @@ int main(int argc, char** argv) {
     if (*scenarios) return uuvsmc::cli::RunScenariosCommand(std::cout);
     if (*reproduce) return uuvsmc::cli::RunReproduceCommand(reproduce_out, reproduce_quick, std::cout, std::cerr);
     if (*verify) return uuvsmc::cli::RunVerifyCommand(verify_gains, verify_json, std::cout, std::cerr);
+    if (*tune) return uuvsmc::cli::RunTuneCommand(tune_args, std::cout, std::cerr);
   } catch (const uuvsmc::InputError& e) {
     std::cerr << "uuvsmc: " << OneLine(e.what()) << "\n";
     return kExitBadInput;

@@ -447,7 +447,7 @@ const Check* FindCheck(const std::vector<Check>& checks, const std::string& id, 
 std::vector<Check> VerifyGains(const control::FstsmcGains& controller, const observer::EshsmoGains& observer,
                                const VerifyOptions& options) {
   std::vector<Check> checks;
-  ObserverChecks(observer, options, &checks);
+  if (options.scope == VerifyScope::kFull) ObserverChecks(observer, options, &checks);
   ControllerChecks(controller, options, &checks);
   return checks;
 }
@@ -455,61 +455,65 @@ std::vector<Check> VerifyGains(const control::FstsmcGains& controller, const obs
 VerifyReport RunVerification(const control::FstsmcGains& controller, const observer::EshsmoGains& observer,
                              const VerifyOptions& options) {
   VerifyReport report;
+  report.scope = options.scope;
   report.checks = VerifyGains(controller, observer, options);
   report.all_hold = AllRequiredHold(report.checks);
-  report.theorem1_hold = AllRequiredHoldWithPrefix(report.checks, {"observer.", "lemma2."});
+  const bool full = options.scope == VerifyScope::kFull;
+  report.theorem1_hold = full && AllRequiredHoldWithPrefix(report.checks, {"observer.", "lemma2."});
   report.theorem2_hold = AllRequiredHoldWithPrefix(report.checks, {"controller.", "lemma4."});
   const BoundAssumptions& as = options.assumptions;
   const TimeBounds tb = ComputeTimeBounds(controller, observer, as, options.initial);
 
-  report.bounds.push_back(MakeBoundReport("T0", std::nullopt, "Lemma 2", "(26)", tb.t0, tb.t0_printed,
-                                          "e enters Q₀ = {V₀ < (c₀/κ₀)²}; checked against its comparison ODE "
-                                          "(tests), not simulated"));
-  report.bounds.push_back(MakeBoundReport("T1", std::nullopt, "Lemma 3", "(29)", tb.t1, kNaN,
-                                          "e₁ = 0 from Q₀ (the proof's chain); see T1_assumed_e2 for simulation"));
-  report.bounds.push_back(MakeBoundReport("T2", std::nullopt, "Lemma 2", "(33)", tb.t2, tb.t2_printed,
-                                          "e′ enters Q₂ = {V₂ < (c₂/κ₂)²} after e₁ = 0; simulated with "
-                                          "T1_assumed_e2"));
+  if (full) {
+    report.bounds.push_back(MakeBoundReport("T0", std::nullopt, "Lemma 2", "(26)", tb.t0, tb.t0_printed,
+                                            "e enters Q₀ = {V₀ < (c₀/κ₀)²}; checked against its comparison ODE "
+                                            "(tests), not simulated"));
+    report.bounds.push_back(MakeBoundReport("T1", std::nullopt, "Lemma 3", "(29)", tb.t1, kNaN,
+                                            "e₁ = 0 from Q₀ (the proof's chain); see T1_assumed_e2 for simulation"));
+    report.bounds.push_back(MakeBoundReport("T2", std::nullopt, "Lemma 2", "(33)", tb.t2, tb.t2_printed,
+                                            "e′ enters Q₂ = {V₂ < (c₂/κ₂)²} after e₁ = 0; simulated with "
+                                            "T1_assumed_e2"));
 
-  // Observer error channel (13) with the assumed ē: T₁ (Lemma 3) and T₂ (Lemma 2 on (31)).
-  {
-    const ObserverConstants k = ComputeObserverConstants(observer, as, kObserverChannels);
-    double v1 = 0.0;
-    for (int i = 0; i < kObserverChannels; ++i) {
-      v1 += k.p11_max * options.initial.observer_e1[i] * options.initial.observer_e1[i];
-    }
-    BoundReport r = MakeBoundReport("T1_assumed_e2", std::nullopt, "Lemma 3", "(29)",
-                                    Lemma3Time(k.b1, k.c1_assumed, 0.5, v1), kNaN, "");
-    if (options.simulate_bounds && r.bound.defined()) {
-      ObserverChannelOptions o;
-      o.e2_bound = as.e2_bound_assumed;
-      o.lipschitz = as.lipschitz;
-      o.xdot2_amplitude = as.xdot2_bound;
-      o.kappa_fraction = as.kappa_fraction;
-      const double a = 0.02 * std::max(as.e2_bound_assumed, 1e-3);
-      const double b = 0.25 * as.e2_bound_assumed;
-      const std::vector<Vector2> spread{Vector2(a, 0.0), Vector2(-a, 0.0), Vector2(a, b), Vector2(-a, -b),
-                                        Vector2(2.0 * a, -b), Vector2(-2.0 * a, b)};
-      const std::vector<ObserverChannelRun> runs = CompareObserverChannelWithBounds(observer, o, spread);
-      r.simulated = true;
-      int valid = 0, violated = 0;
-      for (const ObserverChannelRun& run : runs) {
-        if (!run.e2_assumption_held) continue;
-        ++valid;
-        if (!(std::isfinite(run.t1_measured) && run.t1_measured <= run.t1_bound)) ++violated;
-        r.max_ratio = std::max(r.max_ratio, run.t1_ratio);
-        if (std::isfinite(run.t2_bound)) r.max_ratio = std::max(r.max_ratio, run.t2_ratio);
+    // Observer error channel (13) with the assumed ē: T₁ (Lemma 3) and T₂ (Lemma 2 on (31)).
+    {
+      const ObserverConstants k = ComputeObserverConstants(observer, as, kObserverChannels);
+      double v1 = 0.0;
+      for (int i = 0; i < kObserverChannels; ++i) {
+        v1 += k.p11_max * options.initial.observer_e1[i] * options.initial.observer_e1[i];
       }
-      r.runs = valid;
-      r.all_within = valid > 0 && violated == 0;
-      r.simulation_note = fmt::format(
-          "one channel of (13), f_e1 = L_k e₁, ẋ₂ = M_D sin t, RK4 Δt = {} s; {} of {} runs kept |e₂| ≤ ē on the "
-          "reaching phase (the hypothesis) and count; max ratio covers T₁ and, after reaching, T₂",
-          G(o.dt), valid, runs.size());
-    } else if (options.simulate_bounds) {
-      r.simulation_note = "not run: the bound is not defined";
+      BoundReport r = MakeBoundReport("T1_assumed_e2", std::nullopt, "Lemma 3", "(29)",
+                                      Lemma3Time(k.b1, k.c1_assumed, 0.5, v1), kNaN, "");
+      if (options.simulate_bounds && r.bound.defined()) {
+        ObserverChannelOptions o;
+        o.e2_bound = as.e2_bound_assumed;
+        o.lipschitz = as.lipschitz;
+        o.xdot2_amplitude = as.xdot2_bound;
+        o.kappa_fraction = as.kappa_fraction;
+        const double a = 0.02 * std::max(as.e2_bound_assumed, 1e-3);
+        const double b = 0.25 * as.e2_bound_assumed;
+        const std::vector<Vector2> spread{Vector2(a, 0.0), Vector2(-a, 0.0), Vector2(a, b), Vector2(-a, -b),
+                                          Vector2(2.0 * a, -b), Vector2(-2.0 * a, b)};
+        const std::vector<ObserverChannelRun> runs = CompareObserverChannelWithBounds(observer, o, spread);
+        r.simulated = true;
+        int valid = 0, violated = 0;
+        for (const ObserverChannelRun& run : runs) {
+          if (!run.e2_assumption_held) continue;
+          ++valid;
+          if (!(std::isfinite(run.t1_measured) && run.t1_measured <= run.t1_bound)) ++violated;
+          r.max_ratio = std::max(r.max_ratio, run.t1_ratio);
+          if (std::isfinite(run.t2_bound)) r.max_ratio = std::max(r.max_ratio, run.t2_ratio);
+        }
+        r.runs = valid;
+        r.all_within = valid > 0 && violated == 0;
+        r.simulation_note = fmt::format(
+            "one channel of (13), f_e1 = L_k e₁, ẋ₂ = M_D sin t, RK4 Δt = {} s; {} of {} runs kept |e₂| ≤ ē on the "
+            "reaching phase (the hypothesis) and count; max ratio covers T₁ and, after reaching, T₂",
+            G(o.dt), valid, runs.size());
+      } else if (options.simulate_bounds) {
+        r.simulation_note = "not run: the bound is not defined";
+      }
+      report.bounds.push_back(std::move(r));
     }
-    report.bounds.push_back(std::move(r));
   }
 
   for (int i = 0; i < kDof; ++i) {

@@ -92,7 +92,8 @@ BOOST_AUTO_TEST_CASE(table_and_a_gains_file) {
   {
     std::ofstream f(dir.path() / "good.yaml");
     f << "controller: { type: fstsmc, m: 3, C: [1,1,1,1,1,1], K1: [1,1,1,1,1,1], K2: [1,1,1,1,1,1],\n"
-         "              K3: [1,1,1,1,1,1], K4: [10,10,10,10,10,10] }\n";
+         "              K3: [1,1,1,1,1,1], K4: [10,10,10,10,10,10] }\n"
+         "observer: { type: eshsmo }\n";  // with an observer: full scope (scope_test.cpp has controller-only)
   }
   const auto g = RunCli("verify --gains good.yaml --json", dir.path());
   BOOST_TEST(g.exit_code == 1);

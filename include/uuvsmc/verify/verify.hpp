@@ -17,6 +17,16 @@
 
 namespace uuvsmc::verify {
 
+/// Which theorem's hypotheses a run evaluates (docs/verification.md "Scope").
+enum class VerifyScope {
+  kFull,        ///< Theorems 1 and 2: observer.*, lemma2.*, controller.*, lemma4.* checks, bounds T₀…T₃
+  kController,  ///< Theorem 2 only (a loop with measured state, no observer): controller.*, lemma4.*, T₃
+};
+
+[[nodiscard]] constexpr const char* ToString(VerifyScope s) noexcept {
+  return s == VerifyScope::kController ? "controller" : "full";
+}
+
 /// Options of a verification run. Defaults are documented in docs/verification.md "Options".
 struct VerifyOptions {
   BoundAssumptions assumptions;
@@ -27,6 +37,8 @@ struct VerifyOptions {
   /// Run the bound-against-simulation comparisons for the bounds that are defined.
   bool simulate_bounds{true};
   double reduced_loop_dt{1e-3};  ///< s, RK4 step of (44); reduced further for stiff gains (see .cpp)
+  /// kController: the observer's checks and bounds are not evaluated (the observer argument is ignored).
+  VerifyScope scope{VerifyScope::kFull};
 };
 
 /// A bound with its comparison against simulation, for reporting.
@@ -45,10 +57,12 @@ struct BoundReport {
 };
 
 struct VerifyReport {
+  VerifyScope scope{VerifyScope::kFull};  ///< the scope the checks and bounds were evaluated in
   std::vector<Check> checks;
   std::vector<BoundReport> bounds;
-  bool all_hold{false};       ///< AllRequiredHold(checks)
-  bool theorem1_hold{false};  ///< the required observer.* and lemma2.* checks (Theorem 1, ESHSMO)
+  bool all_hold{false};       ///< AllRequiredHold(checks): every required check in scope
+  bool theorem1_hold{false};  ///< the required observer.* and lemma2.* checks (Theorem 1, ESHSMO); false in
+                              ///< controller scope (not evaluated)
   bool theorem2_hold{false};  ///< the required controller.* and lemma4.* checks (Theorem 2, FSTSMC)
 };
 
@@ -57,12 +71,13 @@ struct VerifyReport {
 [[nodiscard]] bool AllRequiredHoldWithPrefix(const std::vector<Check>& checks,
                                              const std::vector<std::string>& prefixes);
 
-/// All checks for one gain set, in a fixed order (observer, controller, lemmas; per-DOF checks by DOF).
+/// All checks for one gain set, in a fixed order (observer, controller, lemmas; per-DOF checks by DOF); in
+/// controller scope only the controller.* and lemma4.* checks (the observer argument is not used).
 /// Never throws for finite gains: a gain set that makes a quantity undefined fails the check that needs it.
 [[nodiscard]] std::vector<Check> VerifyGains(const control::FstsmcGains& controller,
                                              const observer::EshsmoGains& observer, const VerifyOptions& options);
 
-/// Checks, bounds and (if options.simulate_bounds) bound-vs-simulation.
+/// Checks, bounds and (if options.simulate_bounds) bound-vs-simulation; in controller scope only T₃.
 [[nodiscard]] VerifyReport RunVerification(const control::FstsmcGains& controller,
                                            const observer::EshsmoGains& observer, const VerifyOptions& options);
 

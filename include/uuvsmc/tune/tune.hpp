@@ -1,0 +1,229 @@
+/// @file
+/// Gain synthesis for FSTSMC with Ipopt (docs/tuning.md): gains that satisfy every required controller-scope
+/// check of `verify` (Theorem 2) with a margin, and minimise either the corrected Lemma 4 convergence-time bound
+/// or a simulated tracking cost.
+///
+/// Decision variables, n = 31: per DOF i (x, y, z, φ, θ, ψ) the logarithms of C_i, K₁ᵢ, K₂ᵢ, K₃ᵢ, K₄ᵢ at
+/// x[5i + j] (j = 0 … 4, in that order), and m at x[30] (not logarithmic; fixed at the start value unless free).
+/// Log variables make every gain positive by construction (controller.gains_positive) and put gains that span
+/// 10⁻³ … 10⁷ on one scale; ∂/∂ log k = k ∂/∂k.
+///
+/// Constraints, 6 per DOF (row 6i + r), each g ≥ 0 [Paper, Eqs. (41), (45), (46), (53)]:
+///   r = 0  λ_min(Π) − X_eig                          controller.Pi_pd
+///   r = 1  λ_min(Π₁) − X_eig                         controller.Pi1_pd
+///   r = 2  λ_min(Π₂) − X_eig                         controller.Pi2_pd
+///   r = 3  GC / (m²K₃K₄) − X_gc                      controller.gain_condition, GC = m²K₃K₄ − K₂²[m³K₃/(m−1)
+///                                                    + (2m−1)²K₁²] (dimensionless: 1 − K₄*/K₄, K₄* the
+///                                                    threshold), equations.md §7.4
+///   r = 4  b₃ − X_lemma4                             lemma4.b_pos
+///   r = 5  c₃ − X_lemma4                             lemma4.c_pos
+/// and the bound m ≥ 2 + X_m (controller.m_gt_2; lemma4.exponent_range_corrected holds for every m > 2).
+/// Jacobians are exact: matrix entries in forward-mode automatic differentiation (Eigen AutoDiff) and simple
+/// eigenvalues differentiated as ∂λ = vᵀ(∂A)v.
+#pragma once
+
+#include <array>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "uuvsmc/control/gains.hpp"
+#include "uuvsmc/core/types.hpp"
+#include "uuvsmc/scenario/scenario.hpp"
+#include "uuvsmc/verify/verify.hpp"
+
+namespace uuvsmc::tune {
+
+inline constexpr int kGainsPerDof = 5;                     ///< C, K₁, K₂, K₃, K₄
+inline constexpr int kVariables = kDof * kGainsPerDof + 1;  ///< 30 log-gains and m
+inline constexpr int kMIndex = kDof * kGainsPerDof;
+inline constexpr int kConstraintsPerDof = 6;
+inline constexpr int kConstraints = kDof * kConstraintsPerDof;
+
+/// The verify check each constraint row r (0 … 5) of a DOF stands for.
+inline constexpr std::array<const char*, kConstraintsPerDof> kConstraintCheckIds = {
+    "controller.Pi_pd", "controller.Pi1_pd", "controller.Pi2_pd",
+    "controller.gain_condition", "lemma4.b_pos", "lemma4.c_pos"};
+
+enum class Objective {
+  kBound,       ///< Σᵢ T₃ᵢ, the corrected Lemma 4 time formula at the scenario's initial state (analytic gradient)
+  kTracking,    ///< weighted, normalised tracking cost of one simulated scenario (finite-difference gradient)
+  kGainSum,     ///< Σ of the free gains (natural units): the smallest gains the proof admits (analytic)
+  kProjection,  ///< Σ (log k − log k_ref)² + (m − m_ref)²: the nearest feasible point to `reference` (analytic)
+};
+
+[[nodiscard]] const char* ToString(Objective o) noexcept;
+
+/// Margins of the constraints (one CLI --margin sets all four).
+struct Margins {
+  double eigen{1e-3};    ///< X_eig: λ_min(Π), λ_min(Π₁), λ_min(Π₂) ≥ X_eig
+  double gain_condition{1e-3};  ///< X_gc: 1 − K₄*/K₄ ≥ X_gc
+  double lemma4{1e-3};   ///< X_lemma4: b₃, c₃ ≥ X_lemma4
+  double m{1e-3};        ///< m ≥ 2 + X_m
+  [[nodiscard]] static Margins All(double x) noexcept { return {x, x, x, x}; }
+};
+
+/// Box bounds on the gains (natural units), per DOF. lower = upper fixes a gain.
+struct GainBounds {
+  std::array<Vector6, kGainsPerDof> lower{Vector6::Constant(0.05), Vector6::Constant(1e-3), Vector6::Constant(1e-3),
+                                          Vector6::Constant(1e-4), Vector6::Constant(1e-4)};
+  std::array<Vector6, kGainsPerDof> upper{Vector6::Constant(20.0), Vector6::Constant(1e3), Vector6::Constant(1e3),
+                                          Vector6::Constant(1e4), Vector6::Constant(1e8)};
+  double m_upper{10.0};
+  /// Fixes every gain of kind j (0 C … 4 K₄) of every DOF at its value in `gains`.
+  void Fix(int j, const control::FstsmcGains& gains);
+};
+
+/// Weights of the tracking objective. Every term is normalised by its value for the reference (paper's) gains,
+/// so the paper's gains score the sum of the weights:
+///   J = w_pos·⅓Σ_{x,y,z} RMSEᵢ/RMSEᵢ⁰ + w_ang·⅓Σ_{φ,θ,ψ} RMSEᵢ/RMSEᵢ⁰ + w_conv·⅙Σᵢ ITSEᵢ/ITSEᵢ⁰
+///       + w_chat·TV/TV⁰ + w_sat·S/S⁰,
+/// ITSEᵢ = ∫ t eᵢ² dt (a continuous convergence-time measure), TV = Σ_k Σ_thr |u(k+1) − u(k)| / T (the
+/// chattering index of docs/metrics.md), S = (1/N)Σ_k σ((max_thr |u_cmd| − u_max)/w_σ), a smooth count of
+/// saturated samples (σ logistic, w_σ = saturation_width).
+struct TrackingWeights {
+  double position{1.0};
+  double angle{0.5};
+  double convergence{0.5};
+  double chattering{0.2};
+  double saturation{0.25};
+  double saturation_width{20.0};  ///< N
+};
+
+/// The unnormalised terms of one tracking evaluation.
+/// Terms from the samples of a tracking run (every 5th control period: RMSE, ITSE and the thrust indices of
+/// these samples; docs/tuning.md).
+struct TrackingTerms {
+  Vector6 rmse{Vector6::Zero()};  ///< m, rad
+  Vector6 itse{Vector6::Zero()};  ///< m²s², rad²s²
+  double total_variation{0.0};    ///< N/s
+  double smooth_saturation{0.0};  ///< smooth fraction of saturated samples
+  double saturation_fraction{0.0};  ///< fraction of samples with a thruster at its limit (docs/metrics.md)
+};
+
+struct TuneOptions {
+  Objective objective{Objective::kTracking};
+  scenario::Scenario scenario;  ///< default: paper-s1 (set by the constructor)
+  Margins margins;
+  GainBounds bounds;
+  bool free_m{false};
+  /// Start of the synthesis; projected into the feasible set first (Objective::kProjection from it) unless
+  /// project_start is false. Default: the paper's gains.
+  control::FstsmcGains start;
+  bool project_start{true};
+  /// Reference gains: normalisation of the tracking terms and target of kProjection. Default: the paper's.
+  control::FstsmcGains reference;
+  TrackingWeights weights;
+  /// kTracking: performance constraints from the same runs as the objective (finite-difference Jacobian):
+  /// RMSEᵢ ≤ rmse_limit · RMSEᵢ⁰ for x, y, z and S ≤ thrust_fraction (S the smooth saturated fraction; default
+  /// S⁰ of the reference gains).
+  bool performance_constraints{true};
+  double rmse_limit{1.02};
+  std::optional<double> thrust_fraction;
+  /// Forward-difference step in the log variables for the tracking gradient (docs/tuning.md: chosen from the
+  /// measured noise of the objective) and in m.
+  double fd_step{1e-5};
+  int threads{2};  ///< worker threads of the finite differences (results do not depend on it)
+  /// Ipopt iterations of the main solve; default 40 for kTracking (each iteration costs ≈ 31 simulations), 500
+  /// for the analytic objectives.
+  std::optional<int> max_iter;
+  double tol{1e-8};             ///< Ipopt tol (kTracking uses max(tol, 1e-5): its gradient is accurate to ~1e-6)
+  double constr_viol_tol{1e-10};
+  int ipopt_print_level{0};     ///< Ipopt's own console output (0: none; 5: its iteration log)
+  verify::VerifyOptions verify;  ///< assumptions (Y, κ fraction) for b₃, c₃, d₃; initial states are the scenario's
+  TuneOptions();
+  /// @throws InputError for a margin ≤ 0 or ≥ 1, bounds with lower > upper or ≤ 0, a start outside the bounds'
+  ///         domain (non-positive gains), max_iter < 0, fd_step ∉ (0, 0.1], or an invalid scenario.
+  void Validate() const;
+};
+
+/// One Ipopt iteration as reported by its intermediate callback.
+struct IterationInfo {
+  int iteration{0};
+  double objective{0.0};
+  double constraint_violation{0.0};  ///< inf_pr
+  double dual_infeasibility{0.0};
+  int evaluations{0};  ///< objective evaluations so far (simulations for kTracking)
+  bool projection{false};  ///< the start-point projection phase
+};
+
+/// The constraint values of one gain set, with the check each stands for.
+struct ConstraintReport {
+  std::array<double, kConstraints> value{};  ///< g (margins subtracted): ≥ 0 feasible
+  double min_value{0.0};
+  int argmin{0};  ///< row of min_value
+};
+
+struct TuneResult {
+  control::FstsmcGains start;      ///< the projected start (or options.start when not projected)
+  control::FstsmcGains gains;      ///< the returned point: the lowest objective among the evaluated points whose
+                                   ///< constraints hold (to 1e-9); Ipopt's last iterate if none did
+  int ipopt_status{0};             ///< Ipopt::ApplicationReturnStatus of the main solve
+  std::string ipopt_status_text;
+  int iterations{0};               ///< main solve
+  int projection_iterations{0};
+  int evaluations{0};              ///< objective evaluations (simulations for kTracking), both phases
+  double wall_time_s{0.0};
+  double objective_start{0.0};     ///< at the projected start
+  double objective_final{0.0};
+  /// true when the returned point is not Ipopt's last iterate but the best feasible evaluated point
+  bool returned_best_feasible{false};
+  std::optional<TrackingTerms> tracking_start;   ///< kTracking only
+  std::optional<TrackingTerms> tracking_final;
+  std::optional<TrackingTerms> tracking_reference;
+  ConstraintReport constraints;    ///< at the returned point
+  std::vector<IterationInfo> history;
+  /// The returned point re-checked by verify::RunVerification in controller scope (interval certificate
+  /// included), with the default VerifyOptions of `uuvsmc verify`.
+  verify::VerifyReport verification;
+  bool verified{false};            ///< verification.all_hold
+};
+
+using ProgressCallback = std::function<void(const IterationInfo&)>;
+
+/// Runs the synthesis. Deterministic: the same options give the same result bit for bit.
+/// @throws InputError from options.Validate(); never throws for numerical trouble (reported in the result).
+[[nodiscard]] TuneResult Tune(const TuneOptions& options, const ProgressCallback& progress = {});
+
+// ---------------------------------------------------------------------------------------------------------------
+// The pieces, for tests and tools.
+
+/// x of a gain set (log-gains and m).
+[[nodiscard]] Eigen::VectorXd VariablesOf(const control::FstsmcGains& gains);
+/// The gain set of x (the other fields of `base`, e.g. vf_dot_mode, kept).
+[[nodiscard]] control::FstsmcGains GainsOf(const Eigen::VectorXd& x, const control::FstsmcGains& base);
+
+/// g(x) with the margins subtracted, and its exact Jacobian (kConstraints × kVariables, dense) if jac ≠ nullptr.
+void EvaluateConstraints(const Eigen::VectorXd& x, const Margins& margins, const verify::BoundAssumptions& as,
+                         Eigen::VectorXd* g, Eigen::MatrixXd* jac);
+
+/// The bound objective Σᵢ T₃ᵢ at x and its exact gradient (if grad ≠ nullptr); e(0), ė(0) per DOF. Returns NaN
+/// where a T₃ᵢ is not defined (b₃ ≤ 0 or c₃ ≤ 0).
+[[nodiscard]] double BoundObjective(const Eigen::VectorXd& x, const Vector6& e0, const Vector6& e0_dot,
+                                    const verify::BoundAssumptions& as, Eigen::VectorXd* grad);
+
+/// e(0) = η(0) − η_d(0) (angles wrapped) and ė(0) = J(η(0))v_r(0) + v_f(0) − η̇_d(0) of a scenario.
+void InitialTrackingError(const scenario::Scenario& s, Vector6* e0, Vector6* e0_dot);
+
+/// One tracking simulation (RK4, one step per control period, the scenario's observer) of FSTSMC with `gains`;
+/// nullopt when the run fails (diverged, non-finite).
+[[nodiscard]] std::optional<TrackingTerms> SimulateTracking(const scenario::Scenario& s,
+                                                            const control::FstsmcGains& gains,
+                                                            const TrackingWeights& w);
+/// J of the tracking objective from terms and the reference terms.
+[[nodiscard]] double TrackingCost(const TrackingTerms& t, const TrackingTerms& reference, const TrackingWeights& w);
+
+/// Ipopt's own derivative checker (derivative_test first-order, no iterations) on the problem of `options` at
+/// `at`: the number of entries it flags and its report.
+struct DerivativeCheck {
+  int errors{-1};          ///< entries flagged by Ipopt (its "*" lines); −1 if the checker did not run
+  bool no_errors_line{false};  ///< Ipopt printed "No errors detected by derivative checker."
+  std::string report;      ///< Ipopt's output
+};
+[[nodiscard]] DerivativeCheck RunIpoptDerivativeCheck(const TuneOptions& options, const control::FstsmcGains& at,
+                                                      double perturbation = 1e-7, double tolerance = 1e-5);
+
+}  // namespace uuvsmc::tune

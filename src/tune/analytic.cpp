@@ -1,0 +1,198 @@
+// The analytic parts of the gain-synthesis problem (docs/tuning.md): the controller-scope constraints of verify and
+// the Lemma 4 bound objective, with exact derivatives. Per DOF the six local variables are
+// (log C, log K₁, log K₂, log K₃, log K₄, m); matrix entries are forward-mode dual numbers (Eigen AutoDiff) in
+// them, and a simple eigenvalue λ of a symmetric A(θ) with unit eigenvector v has ∂λ/∂θ = vᵀ(∂A/∂θ)v.
+#include <Eigen/Eigenvalues>
+#include <cmath>
+#include <limits>
+#include <unsupported/Eigen/AutoDiff>
+
+#include "uuvsmc/core/math.hpp"
+#include "uuvsmc/tune/tune.hpp"
+#include "uuvsmc/verify/matrices.hpp"
+
+namespace uuvsmc::tune {
+namespace {
+
+constexpr int kLocal = 6;  // log C, log K₁ … log K₄, m
+using Derivs = Eigen::Matrix<double, kLocal, 1>;
+using Ad = Eigen::AutoDiffScalar<Derivs>;
+using AdMatrix3 = Eigen::Matrix<Ad, 3, 3>;
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+struct AdGains {
+  Ad c, k1, k2, k3, k4, m;
+};
+
+Ad Variable(double value, int index) { return Ad(value, kLocal, index); }
+Ad Constant(double value) { return Ad(value, Derivs::Zero()); }
+
+/// The gains of DOF i as dual numbers in the local variables: k = exp(log k), so ∂k/∂log k = k.
+AdGains LocalGains(const Eigen::VectorXd& x, int i) {
+  AdGains g;
+  Ad* k[kGainsPerDof] = {&g.c, &g.k1, &g.k2, &g.k3, &g.k4};
+  for (int j = 0; j < kGainsPerDof; ++j) {
+    const double v = std::exp(x[kGainsPerDof * i + j]);
+    *k[j] = Ad(v, Derivs::Unit(kLocal, j) * v);
+  }
+  g.m = Variable(x[kMIndex], 5);
+  return g;
+}
+
+// The matrices of verify/matrices.hpp, templated on the scalar (tests compare them at doubles).
+AdMatrix3 PiAd(const AdGains& g) {
+  const Ad& m = g.m;
+  AdMatrix3 p;
+  // [Paper, Eq. (45)]
+  p(0, 0) = 0.5 * (2.0 * m / (m - 1.0) * g.k3 + g.k1 * g.k1);
+  p(0, 1) = 0.5 * g.k1 * g.k2;
+  p(0, 2) = -0.5 * g.k1;
+  p(1, 1) = 0.5 * (2.0 * g.k4 + g.k2 * g.k2);
+  p(1, 2) = -0.5 * g.k2;
+  p(2, 2) = Constant(1.0);
+  p(1, 0) = p(0, 1);
+  p(2, 0) = p(0, 2);
+  p(2, 1) = p(1, 2);
+  return p;
+}
+
+AdMatrix3 Pi1Ad(const AdGains& g) {
+  const Ad& m = g.m;
+  AdMatrix3 p;
+  // [Paper, Eq. (46)], reconstructed in equations.md §7.4
+  p(0, 0) = g.k1 * (m * g.k3 + (m - 1.0) * g.k1 * g.k1) / m;
+  p(0, 1) = Constant(0.0);
+  p(0, 2) = -(m - 1.0) * g.k1 * g.k1 / m;
+  p(1, 1) = g.k1 * ((3.0 * m - 1.0) * g.k2 * g.k2 + m * g.k4) / m;
+  p(1, 2) = -(2.0 * m - 1.0) * g.k1 * g.k2 / m;
+  p(2, 2) = (m - 1.0) * g.k1 / m;
+  p(1, 0) = p(0, 1);
+  p(2, 0) = p(0, 2);
+  p(2, 1) = p(1, 2);
+  return p;
+}
+
+AdMatrix3 Pi2Ad(const AdGains& g) {
+  const Ad& m = g.m;
+  AdMatrix3 p;
+  // [Paper, Eq. (46)], reconstructed in equations.md §7.4
+  p(0, 0) = g.k2 * (g.k3 + (3.0 * m - 2.0) / m * g.k1 * g.k1);
+  p(0, 1) = Constant(0.0);
+  p(0, 2) = Constant(0.0);
+  p(1, 1) = g.k2 * (g.k2 * g.k2 + g.k4);
+  p(1, 2) = -g.k2 * g.k2;
+  p(2, 2) = g.k2;
+  p(1, 0) = p(0, 1);
+  p(2, 0) = p(0, 2);
+  p(2, 1) = p(1, 2);
+  return p;
+}
+
+struct Extremes {
+  Ad min, max;
+};
+
+/// λ_min and λ_max of a symmetric matrix of dual numbers: values by the symmetric eigen solver, derivatives
+/// ∂λ = vᵀ(∂A)v (exact where the eigenvalue is simple).
+Extremes EigenExtremes(const AdMatrix3& a) {
+  Matrix3 v;
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) v(r, c) = a(r, c).value();
+  }
+  const Eigen::SelfAdjointEigenSolver<Matrix3> es(v);
+  Extremes out;
+  for (int which = 0; which < 2; ++which) {
+    const int col = which == 0 ? 0 : 2;
+    const Vector3 u = es.eigenvectors().col(col);
+    Derivs d = Derivs::Zero();
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 3; ++c) d += u[r] * u[c] * a(r, c).derivatives();
+    }
+    (which == 0 ? out.min : out.max) = Ad(es.eigenvalues()[col], d);
+  }
+  return out;
+}
+
+struct DofQuantities {
+  Extremes pi, pi1, pi2;
+  Ad gain_condition_relative;  // GC/(m²K₃K₄)
+  Ad b3, c3;
+};
+
+DofQuantities Quantities(const AdGains& g) {
+  DofQuantities q;
+  q.pi = EigenExtremes(PiAd(g));
+  q.pi1 = EigenExtremes(Pi1Ad(g));
+  q.pi2 = EigenExtremes(Pi2Ad(g));
+  const Ad& m = g.m;
+  // equations.md §7.4 (boxed), divided by m²K₃K₄: 1 − K₂²[m³K₃/(m−1) + (2m−1)²K₁²]/(m²K₃K₄)
+  const Ad rhs = g.k2 * g.k2 * (m * m * m / (m - 1.0) * g.k3 + (2.0 * m - 1.0) * (2.0 * m - 1.0) * g.k1 * g.k1);
+  q.gain_condition_relative = 1.0 - rhs / (m * m * g.k3 * g.k4);
+  // b₃ = λ_min(Π)^(1/(2m−2)) λ_min(Π₁)/λ_max(Π), c₃ = λ_min(Π₂)/λ_max(Π)  [Paper, after Eq. (53)], corrected (50)
+  if (q.pi.min.value() > 0.0) {
+    q.b3 = exp(log(q.pi.min) / (2.0 * m - 2.0)) * q.pi1.min / q.pi.max;
+  } else {
+    q.b3 = Ad(kNaN, Derivs::Constant(kNaN));
+  }
+  q.c3 = q.pi2.min / q.pi.max;
+  return q;
+}
+
+/// The six local variables of DOF i in x: columns of the global Jacobian.
+int GlobalIndex(int i, int local) { return local < kGainsPerDof ? kGainsPerDof * i + local : kMIndex; }
+
+}  // namespace
+
+void EvaluateConstraints(const Eigen::VectorXd& x, const Margins& margins, const verify::BoundAssumptions& as,
+                         Eigen::VectorXd* g, Eigen::MatrixXd* jac) {
+  (void)as;  // b₃, c₃ do not depend on the assumptions (Y and κ enter d₃ and the bound only)
+  g->resize(kConstraints);
+  if (jac != nullptr) jac->setZero(kConstraints, kVariables);
+  for (int i = 0; i < kDof; ++i) {
+    const DofQuantities q = Quantities(LocalGains(x, i));
+    const Ad rows[kConstraintsPerDof] = {q.pi.min - margins.eigen,  q.pi1.min - margins.eigen,
+                                         q.pi2.min - margins.eigen, q.gain_condition_relative - margins.gain_condition,
+                                         q.b3 - margins.lemma4,     q.c3 - margins.lemma4};
+    for (int r = 0; r < kConstraintsPerDof; ++r) {
+      const int row = kConstraintsPerDof * i + r;
+      (*g)[row] = rows[r].value();
+      if (jac != nullptr) {
+        for (int l = 0; l < kLocal; ++l) (*jac)(row, GlobalIndex(i, l)) += rows[r].derivatives()[l];
+      }
+    }
+  }
+}
+
+double BoundObjective(const Eigen::VectorXd& x, const Vector6& e0, const Vector6& e0_dot,
+                      const verify::BoundAssumptions& as, Eigen::VectorXd* grad) {
+  if (grad != nullptr) grad->setZero(kVariables);
+  double total = 0.0;
+  for (int i = 0; i < kDof; ++i) {
+    const AdGains g = LocalGains(x, i);
+    const DofQuantities q = Quantities(g);
+    if (!(q.b3.value() > 0.0 && q.c3.value() > 0.0)) return kNaN;
+    const Ad& m = g.m;
+    // s(0) = ė(0) + C e(0) [Paper, Eq. (36)], z(0) = 0; V = ξᵀΠξ, ξ = [⌈s⌋^((m−1)/m), s, 0]  [Paper, Eq. (45)]
+    const Ad s = e0_dot[i] + g.c * e0[i];
+    if (s.value() == 0.0) continue;  // V(0) = 0: T₃ = 0 with zero gradient
+    const Ad abs_s = s.value() > 0.0 ? s : Ad(-s);
+    const Ad sp = exp((m - 1.0) / m * log(abs_s)) * (s.value() > 0.0 ? 1.0 : -1.0);
+    const AdMatrix3 pi = PiAd(g);
+    const Ad v0 = pi(0, 0) * sp * sp + 2.0 * pi(0, 1) * sp * s + pi(1, 1) * s * s;
+    // Lemma 4 (corrected), a = (2m−3)/(2m−2), κ₁ = f·b₃, κ₂ = f·c₃:
+    //   T₃ = ln[1 + (c−κ₂)V₀^(1−a)/(b−κ₁)] / ((c−κ₂)(1−a))  [Paper, Lemma 4], equations.md §7.6
+    const Ad one_minus_a = 1.0 / (2.0 * m - 2.0);
+    const Ad cc = (1.0 - as.kappa_fraction) * q.c3;
+    const Ad bb = (1.0 - as.kappa_fraction) * q.b3;
+    const Ad ratio = cc * exp(one_minus_a * log(v0)) / bb;
+    using std::log1p;
+    const Ad t = Ad(log1p(ratio.value()), ratio.derivatives() / (1.0 + ratio.value())) / (cc * one_minus_a);
+    total += t.value();
+    if (grad != nullptr) {
+      for (int l = 0; l < kLocal; ++l) (*grad)[GlobalIndex(i, l)] += t.derivatives()[l];
+    }
+  }
+  return total;
+}
+
+}  // namespace uuvsmc::tune

@@ -1,0 +1,40 @@
+// Internal: the tracking objective's simulator, set up once (vehicle, thruster layout, scenario, options) and run
+// once per evaluation.
+#pragma once
+
+#include <atomic>
+#include <optional>
+
+#include "uuvsmc/io/gains_yaml.hpp"
+#include "uuvsmc/model/thrusters.hpp"
+#include "uuvsmc/model/vehicle.hpp"
+#include "uuvsmc/scenario/scenario.hpp"
+#include "uuvsmc/sim/run_types.hpp"
+#include "uuvsmc/tune/tune.hpp"
+
+namespace uuvsmc::tune {
+
+/// Log stride of the tracking runs (samples of the terms: every kTrackingLogStride-th control period).
+inline constexpr int kTrackingLogStride = 5;
+
+class TrackingEvaluator {
+ public:
+  /// @throws InputError from scenario.Validate().
+  TrackingEvaluator(scenario::Scenario scenario, TrackingWeights weights);
+  /// One run of FSTSMC with `gains` and the scenario's default observer (paper's observer gains); nullopt when
+  /// the gains are invalid or the run fails.
+  /// Thread-safe: the members are only read.
+  [[nodiscard]] std::optional<TrackingTerms> Simulate(const control::FstsmcGains& gains);
+  [[nodiscard]] int simulations() const noexcept { return simulations_.load(); }
+
+ private:
+  scenario::Scenario scenario_;
+  TrackingWeights weights_;
+  model::Vehicle vehicle_;
+  model::ThrusterLayout layout_;
+  sim::SimOptions options_;
+  io::GainsFile observer_gains_;  ///< the paper's observer gains
+  std::atomic<int> simulations_{0};  ///< Simulate is called from several threads (finite differences)
+};
+
+}  // namespace uuvsmc::tune

@@ -1,0 +1,324 @@
+// Gain synthesis (docs/tuning.md): project the start into the feasible set, solve, and re-check the returned point
+// with verify in controller scope, interval certificate included.
+#include "uuvsmc/tune/tune.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include "gain_nlp.hpp"
+#include "tracking.hpp"
+#include "uuvsmc/core/format.hpp"
+#include "uuvsmc/core/status.hpp"
+
+namespace uuvsmc::tune {
+namespace {
+
+const Vector6& GainVector(const control::FstsmcGains& g, int j) {
+  switch (j) {
+    case 0: return g.C;
+    case 1: return g.K1;
+    case 2: return g.K2;
+    case 3: return g.K3;
+    default: return g.K4;
+  }
+}
+
+Vector6& GainVector(control::FstsmcGains& g, int j) {
+  switch (j) {
+    case 0: return g.C;
+    case 1: return g.K1;
+    case 2: return g.K2;
+    case 3: return g.K3;
+    default: return g.K4;
+  }
+}
+
+constexpr const char* kGainNames[kGainsPerDof] = {"C", "K1", "K2", "K3", "K4"};
+
+void RequireMargin(const char* field, double x) {
+  if (!(std::isfinite(x) && x > 0.0 && x < 1.0)) throw InputError(field, FormatValue(x), "a margin in (0, 1)");
+}
+
+ConstraintReport ReportConstraints(const Eigen::VectorXd& x, const Margins& margins,
+                                   const verify::BoundAssumptions& as) {
+  Eigen::VectorXd g;
+  EvaluateConstraints(x, margins, as, &g, nullptr);
+  ConstraintReport r;
+  r.min_value = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < kConstraints; ++k) {
+    r.value[k] = g[k];
+    if (!(g[k] >= r.min_value)) {
+      r.min_value = g[k];
+      r.argmin = k;
+    }
+  }
+  return r;
+}
+
+/// The starting point clipped into the box bounds (log space), m into its bounds.
+Eigen::VectorXd Clip(Eigen::VectorXd x, const Eigen::VectorXd& lo, const Eigen::VectorXd& hi) {
+  for (Eigen::Index j = 0; j < x.size(); ++j) x[j] = std::clamp(x[j], lo[j], hi[j]);
+  return x;
+}
+
+}  // namespace
+
+const char* ToString(Objective o) noexcept {
+  switch (o) {
+    case Objective::kBound: return "bound";
+    case Objective::kTracking: return "tracking";
+    case Objective::kGainSum: return "gain-sum";
+    case Objective::kProjection: return "projection";
+  }
+  return "unknown";
+}
+
+void GainBounds::Fix(int j, const control::FstsmcGains& gains) {
+  lower[j] = GainVector(gains, j);
+  upper[j] = GainVector(gains, j);
+}
+
+TuneOptions::TuneOptions() : scenario(scenario::FindBuiltinScenario("paper-s1")) {}
+
+void TuneOptions::Validate() const {
+  RequireMargin("--margin", margins.eigen);
+  RequireMargin("--margin", margins.gain_condition);
+  RequireMargin("--margin", margins.lemma4);
+  RequireMargin("--margin", margins.m);
+  scenario.Validate();
+  start.Validate();
+  reference.Validate();
+  for (int j = 0; j < kGainsPerDof; ++j) {
+    for (int i = 0; i < kDof; ++i) {
+      const std::string field = std::string("bounds.") + kGainNames[j] + "[" + std::to_string(i) + "]";
+      if (!(std::isfinite(bounds.lower[j][i]) && bounds.lower[j][i] > 0.0 && std::isfinite(bounds.upper[j][i]) &&
+            bounds.upper[j][i] >= bounds.lower[j][i])) {
+        throw InputError(field, FormatValue(bounds.lower[j][i]) + ".." + FormatValue(bounds.upper[j][i]),
+                         "finite bounds 0 < lower ≤ upper");
+      }
+    }
+  }
+  if (!(std::isfinite(bounds.m_upper) && bounds.m_upper > 2.0 + margins.m)) {
+    throw InputError("bounds.m_upper", FormatValue(bounds.m_upper), "a number > 2 + margin");
+  }
+  if (free_m && !(start.m <= bounds.m_upper)) {
+    throw InputError("start.m", FormatValue(start.m), "m ≤ bounds.m_upper");
+  }
+  if (max_iter && (*max_iter < 0 || *max_iter > 100000)) {
+    throw InputError("--max-iter", std::to_string(*max_iter), "an integer in [0, 100000]");
+  }
+  if (!(std::isfinite(rmse_limit) && rmse_limit > 0.0)) {
+    throw InputError("rmse_limit", FormatValue(rmse_limit), "a positive ratio");
+  }
+  if (thrust_fraction && !(std::isfinite(*thrust_fraction) && *thrust_fraction > 0.0 && *thrust_fraction <= 1.0)) {
+    throw InputError("--thrust-fraction", FormatValue(*thrust_fraction), "a fraction in (0, 1]");
+  }
+  if (threads < 1 || threads > 64) throw InputError("--threads", std::to_string(threads), "an integer in [1, 64]");
+  if (!(std::isfinite(fd_step) && fd_step > 0.0 && fd_step <= 0.1)) {
+    throw InputError("fd_step", FormatValue(fd_step), "a step in (0, 0.1]");
+  }
+  if (!(std::isfinite(tol) && tol > 0.0) || !(std::isfinite(constr_viol_tol) && constr_viol_tol > 0.0)) {
+    throw InputError("tol", FormatValue(tol), "positive tolerances");
+  }
+  if (!(weights.saturation_width > 0.0 && weights.position >= 0.0 && weights.angle >= 0.0 &&
+        weights.convergence >= 0.0 && weights.chattering >= 0.0 && weights.saturation >= 0.0)) {
+    throw InputError("weights", "", "non-negative weights and a positive saturation width");
+  }
+}
+
+Eigen::VectorXd VariablesOf(const control::FstsmcGains& gains) {
+  Eigen::VectorXd x(kVariables);
+  for (int i = 0; i < kDof; ++i) {
+    for (int j = 0; j < kGainsPerDof; ++j) x[kGainsPerDof * i + j] = std::log(GainVector(gains, j)[i]);
+  }
+  x[kMIndex] = gains.m;
+  return x;
+}
+
+control::FstsmcGains GainsOf(const Eigen::VectorXd& x, const control::FstsmcGains& base) {
+  control::FstsmcGains g = base;
+  for (int i = 0; i < kDof; ++i) {
+    for (int j = 0; j < kGainsPerDof; ++j) GainVector(g, j)[i] = std::exp(x[kGainsPerDof * i + j]);
+  }
+  g.m = x[kMIndex];
+  return g;
+}
+
+namespace {
+
+ProblemSetup BaseSetup(const TuneOptions& o, double m_fixed) {
+  ProblemSetup s;
+  s.margins = o.margins;
+  s.assumptions = o.verify.assumptions;
+  s.x_lower.resize(kVariables);
+  s.x_upper.resize(kVariables);
+  for (int i = 0; i < kDof; ++i) {
+    for (int j = 0; j < kGainsPerDof; ++j) {
+      s.x_lower[kGainsPerDof * i + j] = std::log(o.bounds.lower[j][i]);
+      s.x_upper[kGainsPerDof * i + j] = std::log(o.bounds.upper[j][i]);
+    }
+  }
+  if (o.free_m) {
+    s.x_lower[kMIndex] = 2.0 + o.margins.m;
+    s.x_upper[kMIndex] = o.bounds.m_upper;
+  } else {
+    s.x_lower[kMIndex] = m_fixed;
+    s.x_upper[kMIndex] = m_fixed;
+  }
+  InitialTrackingError(o.scenario, &s.e0, &s.e0_dot);
+  s.weights = o.weights;
+  s.fd_step = o.fd_step;
+  s.threads = o.threads;
+  s.base = o.start;
+  return s;
+}
+
+SolveSettings Settings(const TuneOptions& o, Objective objective, bool projection) {
+  SolveSettings st;
+  st.max_iter = projection ? 200 : o.max_iter.value_or(objective == Objective::kTracking ? 40 : 500);
+  st.tol = objective == Objective::kTracking ? std::max(o.tol, 1e-5) : o.tol;
+  st.acceptable_tol = objective == Objective::kTracking ? std::max(100.0 * st.tol, 1e-3) : 100.0 * st.tol;
+  st.constr_viol_tol = o.constr_viol_tol;
+  st.projection = projection;
+  st.print_level = o.ipopt_print_level;
+  return st;
+}
+
+}  // namespace
+
+TuneResult Tune(const TuneOptions& options, const ProgressCallback& progress) {
+  options.Validate();
+  const auto t0 = std::chrono::steady_clock::now();
+  TuneResult result;
+  const double m_fixed = options.start.m;
+  if (!options.free_m && !(m_fixed > 2.0 + options.margins.m)) {
+    throw InputError("start.m", FormatValue(m_fixed), "m > 2 + margin (m is fixed; use --free-m to move it)");
+  }
+  ProblemSetup base = BaseSetup(options, m_fixed);
+  Eigen::VectorXd x = Clip(VariablesOf(options.start), base.x_lower, base.x_upper);
+
+  // 1. Projection: the nearest feasible point to the start in the log-gains (analytic, cheap). Ipopt starts it
+  //    from a point known to be feasible with wide slack for every margin ≤ 0.01 (K₁ = K₂ = K₃ = 1, K₄ = 10, the
+  //    start's C and m; docs/tuning.md), so that every iterate stays near the feasible set.
+  if (options.project_start) {
+    ProblemSetup p = base;
+    p.objective = Objective::kProjection;
+    p.x_reference = x;
+    control::FstsmcGains safe = options.start;
+    safe.K1.setConstant(1.0);
+    safe.K2.setConstant(1.0);
+    safe.K3.setConstant(1.0);
+    safe.K4.setConstant(10.0);
+    p.x_start = Clip(VariablesOf(safe), base.x_lower, base.x_upper);
+    GainProblem problem(p);
+    const SolveOutcome out = SolveWithIpopt(&problem, Settings(options, Objective::kProjection, true), progress);
+    result.projection_iterations = out.iterations;
+    result.evaluations += problem.evaluations();
+    result.history.insert(result.history.end(), out.history.begin(), out.history.end());
+    x = out.x;
+  }
+  result.start = GainsOf(x, options.start);
+
+  // 2. The objective. For kBound, C is held at the start's value: T₃ measures only the reaching phase of s and
+  //    falls monotonically as C → 0 (s(0) = ė(0) + C e(0) shrinks), while the sliding phase e → 0 at rate C,
+  //    which the bound does not see, slows down (docs/tuning.md).
+  ProblemSetup s = base;
+  if (options.objective == Objective::kBound) {
+    for (int i = 0; i < kDof; ++i) s.x_lower[kGainsPerDof * i] = s.x_upper[kGainsPerDof * i] = x[kGainsPerDof * i];
+  }
+  s.objective = options.objective;
+  s.x_start = x;
+  s.x_reference = VariablesOf(options.reference);
+  std::optional<TrackingEvaluator> tracking;
+  if (options.objective == Objective::kTracking) {
+    tracking.emplace(options.scenario, options.weights);
+    s.tracking = &*tracking;
+    const std::optional<TrackingTerms> ref = tracking->Simulate(options.reference);
+    if (!ref) throw InputError("reference", "gains", "reference gains whose tracking run succeeds");
+    s.tracking_reference = *ref;
+    result.tracking_reference = *ref;
+    s.performance_constraints = options.performance_constraints;
+    s.rmse_limit = options.rmse_limit;
+    s.saturation_limit = options.thrust_fraction.value_or(ref->smooth_saturation);
+  }
+  GainProblem problem(s);
+  {
+    double f0 = 0.0;
+    result.objective_start = problem.Objective(x, &f0) ? f0 : std::numeric_limits<double>::quiet_NaN();
+    if (tracking) result.tracking_start = problem.last_terms();
+  }
+  const SolveOutcome out = SolveWithIpopt(&problem, Settings(options, options.objective, false), progress);
+  result.ipopt_status = out.status;
+  result.ipopt_status_text = out.status_text;
+  result.iterations = out.iterations;
+  result.history.insert(result.history.end(), out.history.begin(), out.history.end());
+  // The returned point: the evaluated point with the lowest objective among the feasible ones (Ipopt's last
+  // iterate when it converged; with finite-difference gradients the iterates need not settle on a feasible point
+  // within max_iter, and every evaluation is a candidate). Ipopt's own point if none was feasible.
+  Eigen::VectorXd x_final = out.x;
+  result.returned_best_feasible = false;
+  {
+    double f = 0.0;
+    result.objective_final = problem.Objective(out.x, &f) ? f : std::numeric_limits<double>::quiet_NaN();
+    if (tracking) result.tracking_final = problem.last_terms();
+  }
+  if (const auto& best = problem.best_feasible(); best && !(best->x == out.x)) {
+    x_final = best->x;
+    result.objective_final = best->f;
+    result.tracking_final = best->terms;
+    result.returned_best_feasible = true;
+  }
+  result.gains = GainsOf(x_final, options.start);
+  result.evaluations += problem.evaluations();
+  result.constraints = ReportConstraints(x_final, options.margins, options.verify.assumptions);
+
+  // 3. Trust, then verify: the returned point against verify's own checks, with its interval certificate.
+  verify::VerifyOptions vo;  // the defaults of `uuvsmc verify`
+  vo.scope = verify::VerifyScope::kController;
+  result.verification = verify::RunVerification(result.gains, observer::EshsmoGains{}, vo);
+  result.verified = result.verification.all_hold;
+  result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return result;
+}
+
+DerivativeCheck RunIpoptDerivativeCheck(const TuneOptions& options, const control::FstsmcGains& at,
+                                        double perturbation, double tolerance) {
+  options.Validate();
+  ProblemSetup s = BaseSetup(options, at.m);
+  if (options.free_m) {
+    s.x_lower[kMIndex] = 2.0 + options.margins.m;
+    s.x_upper[kMIndex] = options.bounds.m_upper;
+  }
+  s.objective = options.objective;
+  s.x_start = VariablesOf(at);
+  s.x_reference = VariablesOf(options.reference);
+  std::optional<TrackingEvaluator> tracking;
+  if (options.objective == Objective::kTracking) {
+    tracking.emplace(options.scenario, options.weights);
+    s.tracking = &*tracking;
+    const std::optional<TrackingTerms> ref = tracking->Simulate(options.reference);
+    if (ref) s.tracking_reference = *ref;
+  }
+  GainProblem problem(s);
+  SolveSettings st;
+  st.derivative_test = true;
+  st.derivative_test_perturbation = perturbation;
+  st.derivative_test_tol = tolerance;
+  const SolveOutcome out = SolveWithIpopt(&problem, st, {});
+  DerivativeCheck c;
+  c.report = out.journal;
+  c.no_errors_line = out.journal.find("No errors detected by derivative checker.") != std::string::npos;
+  if (out.journal.find("Starting derivative checker") != std::string::npos) {
+    c.errors = 0;
+    std::size_t pos = 0;
+    while ((pos = out.journal.find('\n', pos)) != std::string::npos) {
+      ++pos;
+      if (pos < out.journal.size() && out.journal[pos] == '*') ++c.errors;
+    }
+  }
+  return c;
+}
+
+}  // namespace uuvsmc::tune

@@ -1,0 +1,83 @@
+// `uuvsmc tune` end to end: bad input is exit 2 with one stderr line and nothing written; a bound-objective run
+// writes a controller-only gains file that `verify --gains` passes (exit 0) and `simulate --gains` runs with the
+// scenario's observer.
+#include <boost/test/unit_test.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "run_cli.hpp"
+#include "uuvsmc/io/gains_yaml.hpp"
+
+namespace {
+
+using uuvsmc::test::CountEntries;
+using uuvsmc::test::RunCli;
+using uuvsmc::test::ScratchDir;
+
+int Lines(const std::string& s) {
+  int n = 0;
+  for (char c : s) n += c == '\n' ? 1 : 0;
+  return n;
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_SUITE(tune_cli)
+
+BOOST_AUTO_TEST_CASE(bad_input_is_exit_2_and_writes_nothing) {
+  ScratchDir dir("tune_bad");
+  const struct {
+    const char* args;
+    const char* field;
+  } cases[] = {
+      {"tune --objective speed --out g.yaml", "--objective"},
+      {"tune --margin -1 --out g.yaml", "--margin"},
+      {"tune --margin 0.9 --out g.yaml", "--margin"},
+      {"tune --margin abc --out g.yaml", "--margin"},
+      {"tune --max-iter -3 --out g.yaml", "--max-iter"},
+      {"tune --threads 0 --out g.yaml", "--threads"},
+      {"tune --thrust-fraction 2 --out g.yaml", "--thrust-fraction"},
+      {"tune --scenario no-such-scenario --out g.yaml", "SCENARIO"},
+      {"tune --out missing_dir/g.yaml", "--out"},
+  };
+  for (const auto& c : cases) {
+    const auto r = RunCli(c.args, dir.path());
+    BOOST_TEST(r.exit_code == 2, c.args);
+    BOOST_TEST(Lines(r.err) == 1, c.args << ": " << r.err);
+    BOOST_TEST(r.err.find(c.field) != std::string::npos, c.args << ": " << r.err);
+    BOOST_TEST(CountEntries(dir.path()) == 0, c.args);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(bound_run_writes_a_file_verify_passes) {
+  ScratchDir dir("tune_bound");
+  const auto r = RunCli("tune --objective bound --margin 1e-3 --out g.yaml", dir.path());
+  BOOST_TEST_REQUIRE(r.exit_code == 0, r.out << r.err);
+  BOOST_TEST(r.out.find("objective") != std::string::npos);
+  BOOST_TEST(r.out.find("constraint violation") != std::string::npos);  // per-iteration progress
+  const uuvsmc::io::GainsFile file = uuvsmc::io::LoadGainsYaml((dir.path() / "g.yaml").string());
+  BOOST_TEST(file.controller_given);
+  BOOST_TEST(!file.observer_given);  // controller-only: simulate keeps the scenario's observer
+  const auto v = RunCli("verify --gains g.yaml --json", dir.path());
+  BOOST_TEST(v.exit_code == 0, v.out);
+  const nlohmann::json j = nlohmann::json::parse(v.out);
+  BOOST_TEST(j.at("scope") == "controller");
+  BOOST_TEST(j.at("all_hold") == true);
+  // The paper's gains fail verify (full scope, and controller scope alike).
+  BOOST_TEST(RunCli("verify", dir.path()).exit_code == 1);
+  // simulate --gains with the controller-only file on paper-s2 keeps the scenario's observer (eshsmo).
+  const auto s = RunCli("simulate paper-s2 --gains g.yaml --t-end 0.05 --out s2", dir.path());
+  BOOST_TEST_REQUIRE(s.exit_code == 0, s.err);
+  const nlohmann::json m = nlohmann::json::parse(uuvsmc::test::ReadAll(dir.path() / "s2" / "metrics.json"));
+  BOOST_TEST(m.at("observer") == "eshsmo");
+  // Deterministic: a second run writes the same file.
+  const std::string first = uuvsmc::test::ReadAll(dir.path() / "g.yaml");
+  BOOST_TEST_REQUIRE(RunCli("tune --objective bound --margin 1e-3 --quiet --out g2.yaml", dir.path())
+                         .exit_code == 0);
+  BOOST_TEST(uuvsmc::test::ReadAll(dir.path() / "g2.yaml") == first);
+}
+
+BOOST_AUTO_TEST_SUITE_END()
