@@ -15,17 +15,9 @@
 namespace uuvsmc::tune {
 namespace {
 
-const Vector6& GainVector(const control::FstsmcGains& g, int j) {
-  switch (j) {
-    case 0: return g.C;
-    case 1: return g.K1;
-    case 2: return g.K2;
-    case 3: return g.K3;
-    default: return g.K4;
-  }
-}
-
-Vector6& GainVector(control::FstsmcGains& g, int j) {
+/// The j-th gain vector of g (C, K1, K2, K3, K4 for j = 0..4), const if g is.
+template <typename Gains>
+auto& GainVector(Gains& g, int j) {
   switch (j) {
     case 0: return g.C;
     case 1: return g.K1;

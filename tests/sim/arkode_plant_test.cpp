@@ -4,18 +4,16 @@
 #include <boost/test/unit_test.hpp>
 
 #include <algorithm>
-#include <cfloat>
 #include <cmath>
 #include <string>
-#include <utility>
 #include <vector>
 
+#include "plant_fixtures.hpp"
 #include "uuvsmc/control/fstsmc.hpp"
 #include "uuvsmc/core/math.hpp"
 #include "uuvsmc/model/kinematics.hpp"
 #include "uuvsmc/model/thrusters.hpp"
 #include "uuvsmc/model/vehicle.hpp"
-#include "uuvsmc/model/vehicle_params.hpp"
 #include "uuvsmc/observer/observer.hpp"
 #include "uuvsmc/scenario/scenario.hpp"
 #include "uuvsmc/sim/closed_loop.hpp"
@@ -24,32 +22,11 @@
 namespace uuvsmc::sim {
 namespace {
 
-const model::Vehicle& PaperVehicle() {
-  static const model::Vehicle kVehicle(model::VehicleParams::Paper());
-  return kVehicle;
-}
-
-// The smooth open-loop manoeuvre of plant_test.cpp: a held wrench, a sinusoidal environmental wrench, a slowly
-// varying current, all six velocities and all three angles non-zero at t = 0.
-PlantModel SmoothManoeuvre() {
-  scenario::Signal6 current;
-  current.amplitude << 0.2, -0.1, 0.05, 0.0, 0.0, 0.0;
-  current.frequency.setConstant(0.3);
-  current.phase << 0.0, 0.5, 1.0, 0.0, 0.0, 0.0;
-  scenario::Signal6 disturbance;
-  disturbance.amplitude << 2000.0, 1500.0, 1000.0, 500.0, 800.0, 1000.0;
-  disturbance.frequency << 0.7, 0.9, 0.5, 1.1, 0.6, 0.8;
-  disturbance.phase << 0.1, 0.2, 0.3, 0.4, 0.5, 0.6;
-  return PlantModel(PaperVehicle(), current, disturbance);
-}
-
-const Vector6 kHeldWrench = (Vector6() << 500.0, -300.0, 200.0, 100.0, -150.0, 250.0).finished();
-
-Vector12 SmoothInitialState() {
-  Vector12 x0;
-  x0 << 0.0, 0.0, 0.0, DegToRad(10.0), DegToRad(-5.0), DegToRad(20.0), 0.5, -0.2, 0.1, 0.05, -0.05, 0.1;
-  return x0;
-}
+// The smooth open-loop manoeuvre of plant_test.cpp.
+using plant_fixtures::kHeldWrench;
+using plant_fixtures::PaperVehicle;
+using plant_fixtures::SmoothInitialState;
+using plant_fixtures::SmoothManoeuvre;
 
 std::string Message(const PlantStatus& s, const ArkodePlant& plant) { return Describe(s, plant.solver_message()); }
 
@@ -147,11 +124,7 @@ BOOST_AUTO_TEST_CASE(a_non_finite_right_hand_side_is_reported_with_its_time) {
   // τ_E,x(t) = DBL_MAX + DBL_MAX sin(t): finite at t = 0, +inf for t > 1e-16. ERKStep cannot retry after the
   // refusal of a later stage; the failure must name the non-finite right-hand side at the stage's time, and the
   // plant stays at the last accepted point (t = 0).
-  scenario::Signal6 disturbance;
-  disturbance.offset[0] = DBL_MAX;
-  disturbance.amplitude[0] = DBL_MAX;
-  disturbance.frequency[0] = 1.0;
-  const PlantModel model(PaperVehicle(), scenario::Signal6{}, disturbance);
+  const PlantModel model = plant_fixtures::OverflowingDisturbance();
   ArkodePlant plant(model, SimOptions{});
   BOOST_REQUIRE(plant.Reset(0.0, Vector12::Zero()).ok());
   BOOST_REQUIRE(plant.BeginPeriod(Vector6::Zero(), 1e-3).ok());
@@ -273,28 +246,7 @@ BOOST_AUTO_TEST_CASE(statistics_accumulate_over_resets) {
 }
 
 BOOST_AUTO_TEST_CASE(arkode_plant_survives_a_move) {
-  // ARKODE's user data points into the wrapper's heap block, so moving the wrapper must not change a result.
-  const PlantModel model = SmoothManoeuvre();
-  const SimOptions o;
-  ArkodePlant original(model, o);
-  ArkodePlant witness(model, o);
-  for (ArkodePlant* p : {&original, &witness}) {
-    BOOST_REQUIRE(p->Reset(0.0, SmoothInitialState()).ok());
-    BOOST_REQUIRE(p->BeginPeriod(kHeldWrench, 0.5).ok());
-    BOOST_REQUIRE(p->AdvanceTo(0.25).ok());
-  }
-  ArkodePlant moved(std::move(original));
-  ArkodePlant assigned(model, o);
-  BOOST_REQUIRE(moved.AdvanceTo(0.5).ok());
-  BOOST_REQUIRE(witness.AdvanceTo(0.5).ok());
-  BOOST_TEST((moved.state() - witness.state()).cwiseAbs().maxCoeff() == 0.0);
-  assigned = std::move(moved);
-  BOOST_REQUIRE(assigned.BeginPeriod(kHeldWrench, 1.0).ok());
-  BOOST_REQUIRE(witness.BeginPeriod(kHeldWrench, 1.0).ok());
-  BOOST_REQUIRE(assigned.AdvanceTo(1.0).ok());
-  BOOST_REQUIRE(witness.AdvanceTo(1.0).ok());
-  BOOST_TEST((assigned.state() - witness.state()).cwiseAbs().maxCoeff() == 0.0);
-  BOOST_TEST(assigned.stats().steps == witness.stats().steps);
+  plant_fixtures::CheckSurvivesAMove<ArkodePlant>();
 }
 
 BOOST_AUTO_TEST_SUITE_END()

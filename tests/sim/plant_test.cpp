@@ -2,12 +2,11 @@
 // dissipation along CVODE solutions, SUNDIALS error flags, and the move-only RAII wrapper.
 #include <boost/test/unit_test.hpp>
 
-#include <cfloat>
 #include <cmath>
 #include <string>
-#include <utility>
 #include <vector>
 
+#include "plant_fixtures.hpp"
 #include "uuvsmc/core/math.hpp"
 #include "uuvsmc/model/kinematics.hpp"
 #include "uuvsmc/model/vehicle.hpp"
@@ -18,25 +17,10 @@
 namespace uuvsmc::sim {
 namespace {
 
-const model::Vehicle& PaperVehicle() {
-  static const model::Vehicle kVehicle(model::VehicleParams::Paper());
-  return kVehicle;
-}
-
-// A smooth open-loop manoeuvre that exercises every term of (6) + (8) without any input jump: a constant held
-// wrench, a gentle sinusoidal environmental wrench, a slowly varying current, and an initial state with all six
-// velocities and all three angles non-zero. No thruster saturation is involved (the wrench is given directly).
-PlantModel SmoothManoeuvre(const model::Vehicle& vehicle = PaperVehicle()) {
-  scenario::Signal6 current;
-  current.amplitude << 0.2, -0.1, 0.05, 0.0, 0.0, 0.0;
-  current.frequency.setConstant(0.3);
-  current.phase << 0.0, 0.5, 1.0, 0.0, 0.0, 0.0;
-  scenario::Signal6 disturbance;
-  disturbance.amplitude << 2000.0, 1500.0, 1000.0, 500.0, 800.0, 1000.0;
-  disturbance.frequency << 0.7, 0.9, 0.5, 1.1, 0.6, 0.8;
-  disturbance.phase << 0.1, 0.2, 0.3, 0.4, 0.5, 0.6;
-  return PlantModel(vehicle, current, disturbance);
-}
+using plant_fixtures::kHeldWrench;
+using plant_fixtures::PaperVehicle;
+using plant_fixtures::SmoothInitialState;
+using plant_fixtures::SmoothManoeuvre;
 
 // The paper's vehicle without quadratic damping: D_N(v)v = diag(d_i|v_i|)v has a discontinuous second derivative
 // where a velocity crosses zero, which lowers RK4's observed order; the order test needs a C^∞ right-hand side.
@@ -47,14 +31,6 @@ const model::Vehicle& SmoothVehicle() {
     return model::Vehicle(p);
   }();
   return kVehicle;
-}
-
-const Vector6 kHeldWrench = (Vector6() << 500.0, -300.0, 200.0, 100.0, -150.0, 250.0).finished();
-
-Vector12 SmoothInitialState() {
-  Vector12 x0;
-  x0 << 0.0, 0.0, 0.0, DegToRad(10.0), DegToRad(-5.0), DegToRad(20.0), 0.5, -0.2, 0.1, 0.05, -0.05, 0.1;
-  return x0;
 }
 
 constexpr double kHorizon = 10.0;  // s
@@ -271,11 +247,7 @@ BOOST_AUTO_TEST_CASE(a_right_hand_side_that_refuses_fails_the_step_instead_of_pa
   // τ_E,x(t) = DBL_MAX + DBL_MAX sin(t): finite (and enormous) at t = 0, +inf for t > 1e-16. Neither integrator
   // may return success over [0, 1 ms] (CVODE 6.4 would, after a zero first step, without the h_min and
   // internal-time checks of CvodePlant); both must name the non-finite right-hand side.
-  scenario::Signal6 disturbance;
-  disturbance.offset[0] = DBL_MAX;
-  disturbance.amplitude[0] = DBL_MAX;
-  disturbance.frequency[0] = 1.0;
-  const PlantModel model(PaperVehicle(), scenario::Signal6{}, disturbance);
+  const PlantModel model = plant_fixtures::OverflowingDisturbance();
   SimOptions o;
   CvodePlant cvode(model, o);
   Rk4Plant rk4(model, 1e-3);
@@ -345,28 +317,7 @@ BOOST_AUTO_TEST_CASE(cvode_statistics_accumulate_over_reinitialisations) {
 }
 
 BOOST_AUTO_TEST_CASE(cvode_plant_survives_a_move) {
-  // CVODE's user data points into the wrapper's heap block, so moving the wrapper must not change a result.
-  const PlantModel model = SmoothManoeuvre();
-  SimOptions o;
-  CvodePlant original(model, o);
-  CvodePlant witness(model, o);
-  for (CvodePlant* p : {&original, &witness}) {
-    BOOST_REQUIRE(p->Reset(0.0, SmoothInitialState()).ok());
-    BOOST_REQUIRE(p->BeginPeriod(kHeldWrench, 0.5).ok());
-    BOOST_REQUIRE(p->AdvanceTo(0.25).ok());
-  }
-  CvodePlant moved(std::move(original));
-  CvodePlant assigned(model, o);
-  BOOST_REQUIRE(moved.AdvanceTo(0.5).ok());
-  BOOST_REQUIRE(witness.AdvanceTo(0.5).ok());
-  BOOST_TEST((moved.state() - witness.state()).cwiseAbs().maxCoeff() == 0.0);
-  assigned = std::move(moved);
-  BOOST_REQUIRE(assigned.BeginPeriod(kHeldWrench, 1.0).ok());
-  BOOST_REQUIRE(witness.BeginPeriod(kHeldWrench, 1.0).ok());
-  BOOST_REQUIRE(assigned.AdvanceTo(1.0).ok());
-  BOOST_REQUIRE(witness.AdvanceTo(1.0).ok());
-  BOOST_TEST((assigned.state() - witness.state()).cwiseAbs().maxCoeff() == 0.0);
-  BOOST_TEST(assigned.stats().steps == witness.stats().steps);
+  plant_fixtures::CheckSurvivesAMove<CvodePlant>();
 }
 
 BOOST_AUTO_TEST_SUITE_END()

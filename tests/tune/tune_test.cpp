@@ -34,6 +34,17 @@ FstsmcGains Generic() {
 
 double Rel(double a, double b) { return std::abs(a - b) / std::max({std::abs(a), std::abs(b), 1e-300}); }
 
+/// Minimises Σ K₄ from start with C, K₁, K₂, K₃ fixed there (no projection of the start) under the given margins.
+tune::TuneResult MinimiseK4Sum(const FstsmcGains& start, const tune::Margins& margins) {
+  tune::TuneOptions o;
+  o.objective = tune::Objective::kGainSum;
+  o.start = start;
+  o.project_start = false;
+  o.margins = margins;
+  for (int j = 0; j < 4; ++j) o.bounds.Fix(j, start);
+  return tune::Tune(o);
+}
+
 }  // namespace
 
 BOOST_AUTO_TEST_SUITE(tune_analytic)
@@ -158,13 +169,7 @@ BOOST_AUTO_TEST_CASE(gain_sum_closed_form_gain_condition_binding) {
   start.K2 << 1.0, 0.5, 2.0, 1.0, 0.3, 1.5;
   start.K3 << 1.0, 2.0, 0.5, 3.0, 1.0, 1.0;
   start.K4.setConstant(40.0);
-  tune::TuneOptions o;
-  o.objective = tune::Objective::kGainSum;
-  o.start = start;
-  o.project_start = false;
-  o.margins = {1e-9, 1e-3, 1e-9, 1e-3};
-  for (int j = 0; j < 4; ++j) o.bounds.Fix(j, start);
-  const tune::TuneResult r = tune::Tune(o);
+  const tune::TuneResult r = MinimiseK4Sum(start, {1e-9, 1e-3, 1e-9, 1e-3});
   BOOST_TEST(r.verified);
   const double m = 3.0, x = 1e-3;
   for (int i = 0; i < uuvsmc::kDof; ++i) {
@@ -185,13 +190,7 @@ BOOST_AUTO_TEST_CASE(gain_sum_closed_form_pi1_eigenvalue_binding) {
   start.K2.setConstant(1.0);
   start.K3.setConstant(1.0);
   start.K4.setConstant(40.0);
-  tune::TuneOptions o;
-  o.objective = tune::Objective::kGainSum;
-  o.start = start;
-  o.project_start = false;
-  o.margins = {1e-3, 1e-9, 1e-9, 1e-3};
-  for (int j = 0; j < 4; ++j) o.bounds.Fix(j, start);
-  const tune::TuneResult r = tune::Tune(o);
+  const tune::TuneResult r = MinimiseK4Sum(start, {1e-3, 1e-9, 1e-9, 1e-3});
   BOOST_TEST(r.verified);
   const double x = 1e-3, k4 = 40.0;
   uuvsmc_verify_test::Sym3 a = uuvsmc_verify_test::HandPi1(3.0, 1.0, 1.0, 1.0, k4);

@@ -99,6 +99,37 @@ class Rk4Plant {
   IntegratorStats stats_;
 };
 
+namespace detail {
+
+struct SundialsCore;  // src/sim/sundials_common.hpp
+
+/// What CvodePlant and ArkodePlant share: their SUNDIALS state in one heap block, which the solver's user data
+/// points into (a stable address, so moves are safe), and the accessors. Move-only.
+class SundialsPlant {
+ public:
+  [[nodiscard]] double time() const noexcept;
+  [[nodiscard]] const Vector12& state() const noexcept;
+  /// Steps, right-hand-side evaluations and error-test failures since Reset, cumulative over all
+  /// re-initialisations (`reinitialisations` counts them, one per BeginPeriod), updated after every CVode or
+  /// ERKStepEvolve call. CVODE also counts nonlinear convergence failures.
+  [[nodiscard]] const IntegratorStats& stats() const noexcept;
+  [[nodiscard]] const PlantModel& model() const noexcept;
+  /// The last message SUNDIALS reported through its error handler (empty if none).
+  [[nodiscard]] std::string solver_message() const;
+
+ protected:
+  explicit SundialsPlant(std::unique_ptr<SundialsCore> core) noexcept;
+  ~SundialsPlant();
+  SundialsPlant(const SundialsPlant&) = delete;
+  SundialsPlant& operator=(const SundialsPlant&) = delete;
+  SundialsPlant(SundialsPlant&&) noexcept;
+  SundialsPlant& operator=(SundialsPlant&&) noexcept;
+
+  std::unique_ptr<SundialsCore> core_;  ///< the derived class's Impl
+};
+
+}  // namespace detail
+
 /// CVODE (SUNDIALS 6.4) on the serial N_Vector wrapping this object's state storage. Move-only RAII: the
 /// SUNContext, the N_Vector, the CVODE memory, the nonlinear solver and, for BDF, the dense matrix and dense
 /// linear solver are all created once in the constructor and freed in the destructor.
@@ -111,32 +142,18 @@ class Rk4Plant {
 /// the step), anything else −1; the reason is recorded, so a failure caused by the Euler singularity (or a
 /// non-finite value) is reported as kEulerSingularity (kNonFinite) at the time of that evaluation.
 /// SUNDIALS' own error output is captured by an error handler (solver_message()), never printed.
-class CvodePlant {
+class CvodePlant : public detail::SundialsPlant {
  public:
   /// @throws std::runtime_error naming the SUNDIALS call and flag if any creation or setup call fails;
   ///         InputError if options.Validate() does.
   CvodePlant(const PlantModel& model, const SimOptions& options);
-  ~CvodePlant();
-  CvodePlant(const CvodePlant&) = delete;
-  CvodePlant& operator=(const CvodePlant&) = delete;
-  CvodePlant(CvodePlant&&) noexcept;
-  CvodePlant& operator=(CvodePlant&&) noexcept;
 
   [[nodiscard]] PlantStatus Reset(double t0, const Vector12& x0) noexcept;
   [[nodiscard]] PlantStatus BeginPeriod(const Vector6& tau_applied, double t_period_end) noexcept;
   [[nodiscard]] PlantStatus AdvanceTo(double t) noexcept;
 
-  [[nodiscard]] double time() const noexcept;
-  [[nodiscard]] const Vector12& state() const noexcept;
-  /// Cumulative over all re-initialisations, updated after every CVode call.
-  [[nodiscard]] const IntegratorStats& stats() const noexcept;
-  [[nodiscard]] const PlantModel& model() const noexcept;
-  /// The last message SUNDIALS reported through its error handler (empty if none).
-  [[nodiscard]] std::string solver_message() const;
-
  private:
   struct Impl;
-  std::unique_ptr<Impl> impl_;  // stable address: CVODE's user data points into it, so moves are safe
 };
 
 /// ARKODE's ERKStep (SUNDIALS 6.4): an embedded explicit Runge–Kutta pair with error control, by default
@@ -155,33 +172,18 @@ class CvodePlant {
 /// the first evaluation), and such a failure is reported as kEulerSingularity (kNonFinite) at the time and state
 /// of the refusing evaluation. Any other failure reports the last accepted step's time and state. Statistics are
 /// cumulative over the run (ERKStepReset keeps ARKODE's counters); SUNDIALS' messages go to solver_message().
-class ArkodePlant {
+class ArkodePlant : public detail::SundialsPlant {
  public:
   /// @throws std::runtime_error naming the SUNDIALS call and flag if any creation or setup call fails;
   ///         InputError if options.Validate() does.
   ArkodePlant(const PlantModel& model, const SimOptions& options);
-  ~ArkodePlant();
-  ArkodePlant(const ArkodePlant&) = delete;
-  ArkodePlant& operator=(const ArkodePlant&) = delete;
-  ArkodePlant(ArkodePlant&&) noexcept;
-  ArkodePlant& operator=(ArkodePlant&&) noexcept;
 
   [[nodiscard]] PlantStatus Reset(double t0, const Vector12& x0) noexcept;
   [[nodiscard]] PlantStatus BeginPeriod(const Vector6& tau_applied, double t_period_end) noexcept;
   [[nodiscard]] PlantStatus AdvanceTo(double t) noexcept;
 
-  [[nodiscard]] double time() const noexcept;
-  [[nodiscard]] const Vector12& state() const noexcept;
-  /// Accepted steps, right-hand-side evaluations and error-test failures since Reset, updated after every
-  /// ERKStepEvolve call; `reinitialisations` counts the resets (one per BeginPeriod).
-  [[nodiscard]] const IntegratorStats& stats() const noexcept;
-  [[nodiscard]] const PlantModel& model() const noexcept;
-  /// The last message SUNDIALS reported through its error handler (empty if none).
-  [[nodiscard]] std::string solver_message() const;
-
  private:
   struct Impl;
-  std::unique_ptr<Impl> impl_;  // stable address: ARKODE's user data points into it, so moves are safe
 };
 
 }  // namespace uuvsmc::sim
