@@ -178,6 +178,18 @@ SolveSettings Settings(const TuneOptions& o, Objective objective, bool projectio
   return st;
 }
 
+/// Builds the tracking evaluator of o.scenario into *tracking, points the setup at it and simulates the reference
+/// gains once: the terms every tracking objective value is normalised by.
+/// @throws InputError when the reference gains' run fails (there is nothing to normalise by).
+TrackingTerms AttachTracking(const TuneOptions& o, std::optional<TrackingEvaluator>* tracking, ProblemSetup* s) {
+  tracking->emplace(o.scenario, o.weights);
+  s->tracking = &**tracking;
+  const std::optional<TrackingTerms> ref = (*tracking)->Simulate(o.reference);
+  if (!ref) throw InputError("reference", "gains", "reference gains whose tracking run succeeds");
+  s->tracking_reference = *ref;
+  return *ref;
+}
+
 }  // namespace
 
 TuneResult Tune(const TuneOptions& options, const ProgressCallback& progress) {
@@ -225,15 +237,11 @@ TuneResult Tune(const TuneOptions& options, const ProgressCallback& progress) {
   s.x_reference = VariablesOf(options.reference);
   std::optional<TrackingEvaluator> tracking;
   if (options.objective == Objective::kTracking) {
-    tracking.emplace(options.scenario, options.weights);
-    s.tracking = &*tracking;
-    const std::optional<TrackingTerms> ref = tracking->Simulate(options.reference);
-    if (!ref) throw InputError("reference", "gains", "reference gains whose tracking run succeeds");
-    s.tracking_reference = *ref;
-    result.tracking_reference = *ref;
+    const TrackingTerms ref = AttachTracking(options, &tracking, &s);
+    result.tracking_reference = ref;
     s.performance_constraints = options.performance_constraints;
     s.rmse_limit = options.rmse_limit;
-    s.saturation_limit = options.thrust_fraction.value_or(ref->smooth_saturation);
+    s.saturation_limit = options.thrust_fraction.value_or(ref.smooth_saturation);
   }
   GainProblem problem(s);
   {
@@ -288,10 +296,7 @@ DerivativeCheck RunIpoptDerivativeCheck(const TuneOptions& options, const contro
   s.x_reference = VariablesOf(options.reference);
   std::optional<TrackingEvaluator> tracking;
   if (options.objective == Objective::kTracking) {
-    tracking.emplace(options.scenario, options.weights);
-    s.tracking = &*tracking;
-    const std::optional<TrackingTerms> ref = tracking->Simulate(options.reference);
-    if (ref) s.tracking_reference = *ref;
+    AttachTracking(options, &tracking, &s);
   }
   GainProblem problem(s);
   SolveSettings st;

@@ -217,7 +217,8 @@ void InitialTrackingError(const scenario::Scenario& s, Vector6* e0, Vector6* e0_
 [[nodiscard]] double TrackingCost(const TrackingTerms& t, const TrackingTerms& reference, const TrackingWeights& w);
 
 /// Ipopt's own derivative checker (derivative_test first-order, no iterations) on the problem of `options` at
-/// `at`: the number of entries it flags and its report.
+/// `at`: the number of entries it flags and its report. @throws InputError like Tune (invalid options, or a
+/// tracking objective whose reference run fails).
 struct DerivativeCheck {
   int errors{-1};          ///< entries flagged by Ipopt (its "*" lines); −1 if the checker did not run
   bool no_errors_line{false};  ///< Ipopt printed "No errors detected by derivative checker."
