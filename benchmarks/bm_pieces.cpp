@@ -124,7 +124,7 @@ BENCHMARK(BM_EshsmoStep);
 
 void BM_FstsmcCompute(benchmark::State& state) {
   control::Fstsmc controller(PaperVehicle(), control::FstsmcGains{});
-  control::ControlInput in;
+  signals::ControlInput in;
   const std::vector<Sample>& samples = RealisticSamples();
   in.eta = samples[0].eta;
   in.v_r = samples[0].v_r;
@@ -151,7 +151,7 @@ BENCHMARK(BM_FstsmcCompute);
 void BM_ReferenceEvaluate(benchmark::State& state) {
   const scenario::Trajectory& helix = scenario::FindBuiltinScenario("paper-s1").reference;
   OverSamples(state, [&](const Sample& smp) {
-    const control::Reference ref = helix.Evaluate(smp.t);  // η_d, η̇_d, η̈_d of Eq. (54)
+    const signals::Reference ref = helix.Evaluate(smp.t);  // η_d, η̇_d, η̈_d of Eq. (54)
     benchmark::DoNotOptimize(ref);
   });
 }

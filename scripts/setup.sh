@@ -23,6 +23,7 @@ packages=(
   libbenchmark-dev           # Google Benchmark
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libfmt-dev
   libginac-dev               # symbolic proof checks (proofs/)
+  ccache                     # compiler cache: rebuilds of unchanged sources (CI's second build, other clones)
 )
 
 missing=()
@@ -45,7 +46,14 @@ fi
 werror=OFF
 if [[ "${CI:-}" == "true" ]]; then werror=ON; fi
 
+# ccache keys on paths relative to the checkout, so clones in other folders share its entries.
+launcher=()
+if command -v ccache >/dev/null; then
+  export CCACHE_BASEDIR="$root"
+  launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+fi
+
 cmake -S "$root" -B "$build_dir" -DCMAKE_BUILD_TYPE="$build_type" -DUUVSMC_WARNINGS_AS_ERRORS="$werror" \
-      -DUUVSMC_SANITIZE="$sanitize" ${UUVSMC_CMAKE_ARGS:-}
+      -DUUVSMC_SANITIZE="$sanitize" "${launcher[@]}" ${UUVSMC_CMAKE_ARGS:-}
 cmake --build "$build_dir" -j "$jobs"
 echo "setup: built $build_dir ($build_type, sanitize=$sanitize)"

@@ -19,7 +19,7 @@ struct Sample {
   double t{0.0};
   Vector6 eta{Vector6::Zero()};
   Vector6 v_r{Vector6::Zero()};
-  control::Reference ref;
+  signals::Reference ref;
   Vector6 tau_applied{Vector6::Zero()};  ///< the wrench the closed loop applied after this sample
 };
 
@@ -50,7 +50,7 @@ class LibraryControlPeriod {
 
   [[nodiscard]] const Vector6& tau_command() const noexcept { return tau_command_; }
   [[nodiscard]] const model::Allocation& allocation() const noexcept { return allocation_; }
-  [[nodiscard]] const control::ObserverEstimate& estimate() const noexcept { return observer_.estimate(); }
+  [[nodiscard]] const signals::ObserverEstimate& estimate() const noexcept { return observer_.estimate(); }
   [[nodiscard]] const control::Fstsmc& controller() const noexcept { return controller_; }
   [[nodiscard]] const observer::Eshsmo& observer() const noexcept { return observer_; }
 
@@ -58,7 +58,7 @@ class LibraryControlPeriod {
   const model::ThrusterLayout& layout_;
   observer::Eshsmo observer_;
   control::Fstsmc controller_;
-  control::ControlInput in_;
+  signals::ControlInput in_;
   Vector6 tau_command_{Vector6::Zero()};
   model::Allocation allocation_;
 };

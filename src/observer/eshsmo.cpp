@@ -24,7 +24,7 @@ void Eshsmo::Reset(const Vector6& eta0, const Vector6& v_r0) noexcept {
   v_r_hat_ = v_r0;
   int_sgn_eta_.setZero();
   int_sgn_v_.setZero();
-  estimate_ = control::ObserverEstimate{};
+  estimate_ = signals::ObserverEstimate{};
 }
 
 StepStatus Eshsmo::Step(const Vector6& eta_meas, const Vector6& v_r_meas, const Vector6& tau_applied,

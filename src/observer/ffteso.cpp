@@ -22,7 +22,7 @@ void Ffteso::Reset(const Vector6& eta0, const Vector6& v_r0) noexcept {
   // x̂₁(0) = x₁(0), x̂₂(0) = 0 [baselines.md §4.6].
   eta_hat_ = eta0;
   v_r_hat_ = v_r0;
-  estimate_ = control::ObserverEstimate{};
+  estimate_ = signals::ObserverEstimate{};
 }
 
 StepStatus Ffteso::Step(const Vector6& eta_meas, const Vector6& v_r_meas, const Vector6& tau_applied,

@@ -22,8 +22,8 @@ void RequireFiniteVector(const std::string& field, const auto& v) {
 
 }  // namespace
 
-control::Reference Trajectory::Evaluate(double t) const noexcept {
-  control::Reference ref;
+signals::Reference Trajectory::Evaluate(double t) const noexcept {
+  signals::Reference ref;
   ref.eta_d = center;
   if (kind == Kind::kHelix) {
     // [Paper, Eq. (54)]: x_d = R sin(ωt), y_d = R cos(ωt), z_d = w t (plus the centre).

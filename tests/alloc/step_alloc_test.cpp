@@ -22,8 +22,8 @@ using uuvsmc::Vector6;
 
 constexpr int kSteps = 10000;
 
-uuvsmc::control::ControlInput Input(int k) {
-  uuvsmc::control::ControlInput in;
+uuvsmc::signals::ControlInput Input(int k) {
+  uuvsmc::signals::ControlInput in;
   const double t = 1e-3 * k;
   in.t = t;
   in.eta << 0.1 * t, -0.2, 0.3, 0.01, -0.02, 0.5 + 0.001 * k;

@@ -20,7 +20,7 @@ namespace {
 using uuvsmc::StepStatus;
 using uuvsmc::Vector12;
 using uuvsmc::Vector6;
-using uuvsmc::control::ControlInput;
+using uuvsmc::signals::ControlInput;
 using uuvsmc::control::Fstsmc;
 using uuvsmc::control::FstsmcGains;
 using uuvsmc::control::VfDotMode;
@@ -93,8 +93,8 @@ struct Plant {
 };
 
 /// The paper's helix (54), written out.
-uuvsmc::control::Reference Helix(double t) {
-  uuvsmc::control::Reference r;
+uuvsmc::signals::Reference Helix(double t) {
+  uuvsmc::signals::Reference r;
   r.eta_d = V6(5.0 * std::sin(0.05 * t), 5.0 * std::cos(0.05 * t), 0.05 * t, 0.0, 0.0, 0.0);
   r.eta_d_dot = V6(0.25 * std::cos(0.05 * t), -0.25 * std::sin(0.05 * t), 0.05, 0.0, 0.0, 0.0);
   r.eta_d_ddot = V6(-0.0125 * std::sin(0.05 * t), -0.0125 * std::cos(0.05 * t), 0.0, 0.0, 0.0, 0.0);

@@ -13,7 +13,7 @@
 
 namespace uuvsmc_test {
 
-using uuvsmc::control::ControlInput;
+using uuvsmc::signals::ControlInput;
 
 inline Vector6 V6(double a, double b, double c, double d, double e, double f) {
   Vector6 v;

@@ -14,7 +14,7 @@ namespace {
 
 using uuvsmc::StepStatus;
 using uuvsmc::Vector6;
-using uuvsmc::control::ControlInput;
+using uuvsmc::signals::ControlInput;
 using uuvsmc::control::Stismc;
 using uuvsmc::control::StismcGains;
 using uuvsmc::control::VfDotMode;

@@ -35,8 +35,8 @@ const model::ThrusterLayout& PaperLayout() {
 
 /// Open loop: τ_cmd = 0.
 struct ZeroController {
-  void Reset(const control::ControlInput& /*first*/) noexcept {}
-  [[nodiscard]] StepStatus Compute(const control::ControlInput& /*in*/, double /*dt*/, Vector6* tau_out) noexcept {
+  void Reset(const signals::ControlInput& /*first*/) noexcept {}
+  [[nodiscard]] StepStatus Compute(const signals::ControlInput& /*in*/, double /*dt*/, Vector6* tau_out) noexcept {
     tau_out->setZero();
     return StepStatus::kOk;
   }
@@ -45,8 +45,8 @@ struct ZeroController {
 /// Open loop that keeps every measurement it is given (capacity reserved by the test).
 struct RecordingController {
   std::vector<Vector12>* measurements;
-  void Reset(const control::ControlInput& /*first*/) noexcept {}
-  [[nodiscard]] StepStatus Compute(const control::ControlInput& in, double /*dt*/, Vector6* tau_out) noexcept {
+  void Reset(const signals::ControlInput& /*first*/) noexcept {}
+  [[nodiscard]] StepStatus Compute(const signals::ControlInput& in, double /*dt*/, Vector6* tau_out) noexcept {
     Vector12 y;
     y << in.eta, in.v_r;
     measurements->push_back(y);
@@ -58,8 +58,8 @@ struct RecordingController {
 /// A constant wrench until t_nan, then NaN.
 struct NanAfterController {
   double t_nan;
-  void Reset(const control::ControlInput& /*first*/) noexcept {}
-  [[nodiscard]] StepStatus Compute(const control::ControlInput& in, double /*dt*/, Vector6* tau_out) noexcept {
+  void Reset(const signals::ControlInput& /*first*/) noexcept {}
+  [[nodiscard]] StepStatus Compute(const signals::ControlInput& in, double /*dt*/, Vector6* tau_out) noexcept {
     tau_out->setConstant(in.t >= t_nan ? std::numeric_limits<double>::quiet_NaN() : 100.0);
     return StepStatus::kOk;
   }
@@ -71,7 +71,7 @@ struct RecordingObserver {
   std::vector<double> h;
   std::vector<Vector6> tau;
   std::vector<Vector12> y;
-  control::ObserverEstimate est;
+  signals::ObserverEstimate est;
   void Reset(const Vector6& /*eta0*/, const Vector6& /*v_r0*/) noexcept { ++resets; }
   [[nodiscard]] StepStatus Step(const Vector6& eta, const Vector6& v_r, const Vector6& tau_applied,
                                 double dt) noexcept {
@@ -82,7 +82,7 @@ struct RecordingObserver {
     tau.push_back(tau_applied);
     return StepStatus::kOk;
   }
-  [[nodiscard]] const control::ObserverEstimate& estimate() const noexcept { return est; }
+  [[nodiscard]] const signals::ObserverEstimate& estimate() const noexcept { return est; }
 };
 
 scenario::Scenario Short(const std::string& name, double t_end) {

@@ -19,20 +19,20 @@ class RecordingController {
   RecordingController(const uuvsmc::model::Vehicle& v, const uuvsmc::control::FstsmcGains& g) : inner_(v, g) {
     received_.reserve(4000);
   }
-  void Reset(const uuvsmc::control::ControlInput& first) noexcept { inner_.Reset(first); }
-  [[nodiscard]] uuvsmc::StepStatus Compute(const uuvsmc::control::ControlInput& in, double dt,
+  void Reset(const uuvsmc::signals::ControlInput& first) noexcept { inner_.Reset(first); }
+  [[nodiscard]] uuvsmc::StepStatus Compute(const uuvsmc::signals::ControlInput& in, double dt,
                                            Vector6* tau_out) noexcept {
     received_.push_back(in.estimate);
     return inner_.Compute(in, dt, tau_out);
   }
-  const std::vector<uuvsmc::control::ObserverEstimate>& received() const { return received_; }
+  const std::vector<uuvsmc::signals::ObserverEstimate>& received() const { return received_; }
 
  private:
   uuvsmc::control::Fstsmc inner_;
-  std::vector<uuvsmc::control::ObserverEstimate> received_;
+  std::vector<uuvsmc::signals::ObserverEstimate> received_;
 };
 
-std::vector<uuvsmc::control::ObserverEstimate> Run(int substeps, uuvsmc::sim::SimOptions::VfDotFeed feed) {
+std::vector<uuvsmc::signals::ObserverEstimate> Run(int substeps, uuvsmc::sim::SimOptions::VfDotFeed feed) {
   const uuvsmc::model::Vehicle vehicle(uuvsmc::model::VehicleParams::Paper());
   const auto layout = uuvsmc::model::ThrusterLayout::Paper();
   uuvsmc::scenario::Scenario s = uuvsmc::scenario::FindBuiltinScenario("paper-s2");

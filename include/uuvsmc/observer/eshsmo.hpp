@@ -10,7 +10,7 @@
 /// One Step is one forward-Euler step of this 36-state system (docs/controllers.md).
 #pragma once
 
-#include "uuvsmc/control/controller.hpp"
+#include "uuvsmc/core/signals.hpp"
 #include "uuvsmc/core/status.hpp"
 #include "uuvsmc/core/types.hpp"
 #include "uuvsmc/model/vehicle.hpp"
@@ -34,7 +34,7 @@ class Eshsmo {
   [[nodiscard]] StepStatus Step(const Vector6& eta_meas, const Vector6& v_r_meas, const Vector6& tau_applied,
                                 double dt) noexcept;
 
-  [[nodiscard]] const control::ObserverEstimate& estimate() const noexcept { return estimate_; }
+  [[nodiscard]] const signals::ObserverEstimate& estimate() const noexcept { return estimate_; }
   /// η̂ (m, rad) and v̂_r (m/s, rad/s).
   [[nodiscard]] const Vector6& eta_hat() const noexcept { return eta_hat_; }
   [[nodiscard]] const Vector6& v_r_hat() const noexcept { return v_r_hat_; }
@@ -56,7 +56,7 @@ class Eshsmo {
   Vector6 v_r_hat_{Vector6::Zero()};
   Vector6 int_sgn_eta_{Vector6::Zero()};
   Vector6 int_sgn_v_{Vector6::Zero()};
-  control::ObserverEstimate estimate_;
+  signals::ObserverEstimate estimate_;
 };
 
 }  // namespace uuvsmc::observer

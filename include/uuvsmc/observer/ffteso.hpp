@@ -9,7 +9,7 @@
 /// Same interface and time stepping (forward Euler) as Eshsmo.
 #pragma once
 
-#include "uuvsmc/control/controller.hpp"
+#include "uuvsmc/core/signals.hpp"
 #include "uuvsmc/core/status.hpp"
 #include "uuvsmc/core/types.hpp"
 #include "uuvsmc/model/vehicle.hpp"
@@ -29,7 +29,7 @@ class Ffteso {
   [[nodiscard]] StepStatus Step(const Vector6& eta_meas, const Vector6& v_r_meas, const Vector6& tau_applied,
                                 double dt) noexcept;
 
-  [[nodiscard]] const control::ObserverEstimate& estimate() const noexcept { return estimate_; }
+  [[nodiscard]] const signals::ObserverEstimate& estimate() const noexcept { return estimate_; }
   [[nodiscard]] const Vector6& eta_hat() const noexcept { return eta_hat_; }
   [[nodiscard]] const Vector6& v_r_hat() const noexcept { return v_r_hat_; }
   [[nodiscard]] const Vector6& v_f_hat() const noexcept { return estimate_.v_f_hat; }
@@ -43,7 +43,7 @@ class Ffteso {
   FftesoGains gains_;
   Vector6 eta_hat_{Vector6::Zero()};
   Vector6 v_r_hat_{Vector6::Zero()};
-  control::ObserverEstimate estimate_;
+  signals::ObserverEstimate estimate_;
 };
 
 }  // namespace uuvsmc::observer

@@ -3,11 +3,11 @@
 ///   void Reset(const Vector6& eta0, const Vector6& v_r0) noexcept;     // x̂₁(0) = x₁(0), x̂₂(0) = 0
 ///   [[nodiscard]] StepStatus Step(const Vector6& eta_meas, const Vector6& v_r_meas,
 ///                                 const Vector6& tau_applied, double dt) noexcept;   // one period dt
-///   [[nodiscard]] const control::ObserverEstimate& estimate() const noexcept;
+///   [[nodiscard]] const signals::ObserverEstimate& estimate() const noexcept;
 /// tau_applied is the wrench B·sat(B⁺τ) actually applied over the period (equations.md §4.4).
 #pragma once
 
-#include "uuvsmc/control/controller.hpp"
+#include "uuvsmc/core/signals.hpp"
 #include "uuvsmc/core/status.hpp"
 #include "uuvsmc/core/types.hpp"
 
@@ -21,10 +21,10 @@ class NoObserver {
                                 const Vector6& /*tau_applied*/, double /*dt*/) noexcept {
     return StepStatus::kOk;
   }
-  [[nodiscard]] const control::ObserverEstimate& estimate() const noexcept { return estimate_; }
+  [[nodiscard]] const signals::ObserverEstimate& estimate() const noexcept { return estimate_; }
 
  private:
-  control::ObserverEstimate estimate_;
+  signals::ObserverEstimate estimate_;
 };
 
 }  // namespace uuvsmc::observer

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "uuvsmc/control/controller.hpp"
+#include "uuvsmc/core/signals.hpp"
 #include "uuvsmc/core/types.hpp"
 
 namespace uuvsmc::scenario {
@@ -21,7 +21,7 @@ struct Trajectory {
   double omega{0.0};                ///< ω, rad/s
   double descent_rate{0.0};         ///< w, m/s (positive is down)
 
-  [[nodiscard]] control::Reference Evaluate(double t) const noexcept;
+  [[nodiscard]] signals::Reference Evaluate(double t) const noexcept;
   void Validate(const std::string& prefix) const;
 };
 

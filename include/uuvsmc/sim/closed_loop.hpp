@@ -19,8 +19,8 @@ namespace uuvsmc::sim {
 
 /// Runs one closed-loop experiment (docs/architecture.md, "Data flow"); the body is in sim/closed_loop_impl.hpp.
 ///
-/// Controller: a class with `void Reset(const control::ControlInput&) noexcept` and `StepStatus
-/// Compute(const control::ControlInput&, double dt, Vector6* tau_out) noexcept` (control/controller.hpp).
+/// Controller: a class with `void Reset(const signals::ControlInput&) noexcept` and `StepStatus
+/// Compute(const signals::ControlInput&, double dt, Vector6* tau_out) noexcept` (control/controller.hpp).
 /// Observer: a class with Reset / Step / estimate() as in observer/observer.hpp (observer::NoObserver for none).
 ///
 /// At each control sample t_k = k·dt, k = 0 … N with N = ⌊t_end/dt⌋:

@@ -77,7 +77,7 @@ void RunLoop(const scenario::Scenario& scenario, const model::Vehicle& vehicle, 
   MeasurementNoise noise(scenario.noise_sigma, options.seed);
   Vector12 y = noise.Measure(x0);  // y_0
   Vector6 tau_previous = Vector6::Zero();
-  control::ControlInput in;
+  signals::ControlInput in;
   Vector6 tau_command = Vector6::Zero();
   Vector6 v_f_hat_previous = Vector6::Zero();  // v̂_f at the previous control sample
 
