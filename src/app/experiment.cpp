@@ -4,69 +4,35 @@
 
 #include <stdexcept>
 
-#include "uuvsmc/control/fstsmc.hpp"
-#include "uuvsmc/control/pid.hpp"
-#include "uuvsmc/control/stismc.hpp"
 #include "uuvsmc/core/status.hpp"
-#include "uuvsmc/observer/eshsmo.hpp"
-#include "uuvsmc/observer/ffteso.hpp"
-#include "uuvsmc/observer/observer.hpp"
-#include "uuvsmc/sim/closed_loop.hpp"
+#include "uuvsmc/io/gains_yaml.hpp"
+#include "uuvsmc/registry/registry.hpp"
 
 namespace uuvsmc::app {
-namespace {
-
-template <class Controller>
-ExperimentResult RunWithController(const Experiment& ex, const model::Vehicle& vehicle,
-                                   const model::ThrusterLayout& layout, Controller& controller) {
-  ExperimentResult result;
-  if (ex.observer == "eshsmo") {
-    observer::Eshsmo obs(vehicle, ex.gains.eshsmo);
-    result.run = sim::RunClosedLoop(ex.scenario, vehicle, layout, controller, obs, ex.options);
-  } else if (ex.observer == "ffteso") {
-    observer::Ffteso obs(vehicle, ex.gains.ffteso);
-    result.run = sim::RunClosedLoop(ex.scenario, vehicle, layout, controller, obs, ex.options);
-  } else {
-    observer::NoObserver obs;
-    result.run = sim::RunClosedLoop(ex.scenario, vehicle, layout, controller, obs, ex.options);
-  }
-  return result;
-}
-
-}  // namespace
 
 void Experiment::Validate() const {
-  if (controller != "fstsmc" && controller != "stismc" && controller != "pid") {
-    throw InputError("--controller", controller, std::string("one of ") + kControllerNames);
+  const registry::GainsKind* controller_kind = registry::FindController(controller);
+  if (controller_kind == nullptr) {
+    throw InputError("--controller", controller, "one of " + registry::Names(registry::Controllers(), ", "));
   }
-  if (observer != "eshsmo" && observer != "ffteso" && observer != "none") {
-    throw InputError("--observer", observer, std::string("one of ") + kObserverNames);
+  const registry::GainsKind* observer_kind = registry::FindObserver(observer);
+  if (observer_kind == nullptr) {
+    throw InputError("--observer", observer, "one of " + registry::Names(registry::Observers(), ", "));
   }
   scenario.Validate();
   options.Validate();
   metrics.Validate();
-  if (controller == "fstsmc") gains.fstsmc.Validate();
-  if (controller == "stismc") gains.stismc.Validate();
-  if (controller == "pid") gains.pid.Validate();
-  if (observer == "eshsmo") gains.eshsmo.Validate();
-  if (observer == "ffteso") gains.ffteso.Validate();
+  controller_kind->validate(gains);
+  observer_kind->validate(gains);
 }
 
 ExperimentResult RunExperiment(const Experiment& ex) {
   ex.Validate();
-  const model::Vehicle vehicle(model::VehicleParams::Paper());
-  const model::ThrusterLayout layout = model::ThrusterLayout::Paper();
+  const registry::VehicleEntry& platform = *registry::FindVehicle(registry::kDefaultVehicle);
+  const model::Vehicle vehicle(platform.params());
+  const model::ThrusterLayout layout = platform.layout();
   ExperimentResult result;
-  if (ex.controller == "fstsmc") {
-    control::Fstsmc c(vehicle, ex.gains.fstsmc);
-    result = RunWithController(ex, vehicle, layout, c);
-  } else if (ex.controller == "stismc") {
-    control::Stismc c(vehicle, ex.gains.stismc);
-    result = RunWithController(ex, vehicle, layout, c);
-  } else {
-    control::Pid c(vehicle, ex.gains.pid);
-    result = RunWithController(ex, vehicle, layout, c);
-  }
+  result.run = registry::RunClosedLoop(ex.controller, ex.observer, ex.gains, ex.scenario, vehicle, layout, ex.options);
   const auto& log = result.run.log;
   if (!log.empty()) {
     result.metrics.tracking = metrics::ComputeTracking(log, ex.metrics);
@@ -111,20 +77,18 @@ io::RunDescription Describe(const Experiment& ex) {
   desc.scenario = ex.scenario.name;
   desc.controller = ex.controller;
   desc.observer = ex.observer;
-  switch (ex.options.integrator) {
-    case sim::IntegratorKind::kCvode: desc.integrator = "cvode"; break;
-    case sim::IntegratorKind::kArkode: desc.integrator = "arkode"; break;
-    case sim::IntegratorKind::kRk4: desc.integrator = "rk4"; break;
-  }
+  desc.integrator = registry::FindIntegrator(ex.options.integrator)->name;
   desc.dt = ex.scenario.dt;
   desc.t_end = ex.scenario.t_end;
   desc.rtol = ex.options.rtol;
   desc.atol = ex.options.atol;
   desc.observer_substeps = ex.scenario.observer_substeps;
   desc.seed = ex.options.seed;
-  io::GainsFile used = ex.gains;  // record the types that ran, whatever the file said
+  registry::GainSet used = ex.gains;  // record the types that ran, whatever the file said, and both sections
   used.controller_type = ex.controller;
   used.observer_type = ex.observer;
+  used.controller_given = true;
+  used.observer_given = true;
   desc.gains_yaml = io::GainsToYaml(used);
   desc.readings = ReadingsSummary(ex);
   return desc;

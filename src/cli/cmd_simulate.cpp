@@ -12,6 +12,7 @@
 #include "uuvsmc/io/gains_yaml.hpp"
 #include "uuvsmc/io/output.hpp"
 #include "uuvsmc/io/scenario_yaml.hpp"
+#include "uuvsmc/registry/registry.hpp"
 #include "uuvsmc/scenario/scenario.hpp"
 
 namespace uuvsmc::cli {
@@ -43,15 +44,11 @@ app::Experiment BuildExperiment(const SimulateArgs& args) {
     if (args.controller.empty() && ex.gains.controller_given) ex.controller = ex.gains.controller_type;
     if (args.observer.empty() && ex.gains.observer_given) ex.observer = ex.gains.observer_type;
   }
-  if (args.integrator == "cvode") {
-    ex.options.integrator = sim::IntegratorKind::kCvode;
-  } else if (args.integrator == "arkode") {
-    ex.options.integrator = sim::IntegratorKind::kArkode;
-  } else if (args.integrator == "rk4") {
-    ex.options.integrator = sim::IntegratorKind::kRk4;
-  } else {
-    throw InputError("--integrator", args.integrator, "one of cvode, arkode, rk4");
+  const registry::IntegratorEntry* integrator = registry::FindIntegrator(args.integrator);
+  if (integrator == nullptr) {
+    throw InputError("--integrator", args.integrator, "one of " + registry::Names(registry::Integrators(), ", "));
   }
+  ex.options.integrator = integrator->kind;
   if (!args.rtol.empty()) ex.options.rtol = ParseDouble("--rtol", args.rtol, 1e-14, 0.1, "a number in [1e-14, 0.1]");
   if (!args.atol.empty()) ex.options.atol = ParseDouble("--atol", args.atol, 1e-16, 1.0, "a number in [1e-16, 1]");
   if (!args.dt.empty()) ex.scenario.dt = ParseDouble("--dt", args.dt, 1e-6, 1.0, "a control period in [1e-6, 1] s");

@@ -5,8 +5,8 @@
 
 #include <filesystem>
 #include <ostream>
+#include <stdexcept>
 #include <string>
-#include <yaml-cpp/yaml.h>
 
 #include "cli/commands.hpp"
 #include "cli/parse.hpp"
@@ -34,20 +34,15 @@ std::string GainsText(const control::FstsmcGains& g) {
          Row("K4", g.K4);
 }
 
-/// The gains file of `gains` with a controller section only (no observer section): `simulate --gains` keeps the
-/// scenario's observer and `verify --gains` checks it in controller scope. io::GainsToYaml always writes both
-/// sections; the observer section is dropped from its YAML tree (scalars keep their shortest round-trip text).
+/// The gains file of `gains` with a controller section only (no observer section: `simulate --gains` keeps the
+/// scenario's observer and `verify --gains` checks it in controller scope), written by io::GainsToYaml.
 std::string ControllerOnlyYaml(const control::FstsmcGains& gains) {
   io::GainsFile file;
   file.controller_type = "fstsmc";
   file.fstsmc = gains;
-  file.controller_given = true;
-  YAML::Node root = YAML::Load(io::GainsToYaml(file));
-  root.remove("observer");
-  YAML::Emitter e;
-  e << root;
-  std::string text = std::string("# uuvsmc tune: FSTSMC gains satisfying Theorem 2's conditions (controller scope)\n") +
-                     e.c_str() + "\n";
+  file.controller_given = true;  // and observer_given false: no observer section
+  const std::string text =
+      "# uuvsmc tune: FSTSMC gains satisfying Theorem 2's conditions (controller scope)\n" + io::GainsToYaml(file);
   // Round trip: what is written must parse back to exactly these gains, with no observer section.
   const io::GainsFile back = io::ParseGainsYaml(text);
   if (back.observer_given || back.fstsmc.m != gains.m || back.fstsmc.C != gains.C || back.fstsmc.K1 != gains.K1 ||

@@ -8,6 +8,7 @@
 #include "cli/app.hpp"
 #include "cli/commands.hpp"
 #include "uuvsmc/core/status.hpp"
+#include "uuvsmc/registry/registry.hpp"
 
 namespace {
 
@@ -21,10 +22,21 @@ std::string OneLine(std::string text) {
   return text;
 }
 
+/// "cvode (default) | arkode | rk4": the integrator registry, the default marked.
+std::string IntegratorChoices() {
+  const uuvsmc::sim::IntegratorKind default_kind = uuvsmc::sim::SimOptions{}.integrator;
+  std::string out;
+  for (const uuvsmc::registry::IntegratorEntry& e : uuvsmc::registry::Integrators()) {
+    out += (out.empty() ? "" : " | ") + std::string(e.name) + (e.kind == default_kind ? " (default)" : "");
+  }
+  return out;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   using uuvsmc::cli::SimulateArgs;
+  using uuvsmc::registry::Names;
   CLI::App app{"uuvsmc: ESHSMO + FSTSMC trajectory tracking for a 6-DOF UUV, with verification of the paper's "
                "claims"};
   app.require_subcommand(1);
@@ -34,10 +46,12 @@ int main(int argc, char** argv) {
   CLI::App* simulate = app.add_subcommand("simulate", "Run one closed-loop scenario");
   simulate->add_option("SCENARIO", sim.scenario, "built-in scenario name (see `uuvsmc scenarios`) or YAML file")
       ->required();
-  simulate->add_option("--controller", sim.controller, "fstsmc | stismc | pid (default: the scenario's)");
-  simulate->add_option("--observer", sim.observer, "eshsmo | ffteso | none (default: the scenario's)");
+  simulate->add_option("--controller", sim.controller,
+                       Names(uuvsmc::registry::Controllers(), " | ") + " (default: the scenario's)");
+  simulate->add_option("--observer", sim.observer,
+                       Names(uuvsmc::registry::Observers(), " | ") + " (default: the scenario's)");
   simulate->add_option("--gains", sim.gains, "gains YAML file (default: the paper's gains)");
-  simulate->add_option("--integrator", sim.integrator, "cvode (default) | arkode | rk4");
+  simulate->add_option("--integrator", sim.integrator, IntegratorChoices());
   simulate->add_option("--rtol", sim.rtol, "CVODE/ARKODE relative tolerance (default 1e-8)");
   simulate->add_option("--atol", sim.atol, "CVODE/ARKODE absolute tolerance (default 1e-10)");
   simulate->add_option("--dt", sim.dt, "control period in s (default: the scenario's)");

@@ -5,6 +5,7 @@
 #include <charconv>
 #include <fstream>
 #include <set>
+#include <span>
 #include <sstream>
 #include <string>
 #include <string_view>
@@ -14,16 +15,11 @@
 #include "uuvsmc/core/format.hpp"
 #include "uuvsmc/core/status.hpp"
 #include "uuvsmc/core/types.hpp"
+#include "uuvsmc/registry/fields.hpp"
+#include "uuvsmc/registry/registry.hpp"
 
 namespace uuvsmc::io {
 namespace {
-
-using control::FstsmcGains;
-using control::PidGains;
-using control::StismcGains;
-using control::VfDotMode;
-using observer::EshsmoGains;
-using observer::FftesoGains;
 
 // ------------------------------------------------------------------------------------------------- reading helpers
 
@@ -83,30 +79,20 @@ std::string ParseWord(const YAML::Node& node, const std::string& field, const st
   throw InputError(field, Describe(node), allowed_text);
 }
 
-VfDotMode ParseVfDotMode(const YAML::Node& node, const std::string& field) {
-  const std::string word = ParseWord(node, field, {"literal", "filtered", "omit"});
-  if (word == "literal") return VfDotMode::kLiteral;
-  if (word == "omit") return VfDotMode::kOmit;
-  return VfDotMode::kFiltered;
-}
-
-StismcGains::Variant ParseVariant(const YAML::Node& node, const std::string& field) {
-  const std::string word = ParseWord(node, field, {"ism", "reaching", "paper_like"});
-  if (word == "reaching") return StismcGains::Variant::kReaching;
-  if (word == "paper_like") return StismcGains::Variant::kPaperLike;
-  return StismcGains::Variant::kIsm;
-}
-
-/// Checks the section is a mapping with a `type` among `types`, no duplicate key and no key outside
-/// `allowed_keys(type)`; returns the type.
-template <typename AllowedKeys>
-std::string ReadSectionType(const YAML::Node& section, const std::string& name, const std::vector<std::string>& types,
-                            AllowedKeys allowed_keys) {
+/// Checks the section is a mapping with a `type` among the kinds, no duplicate key and no key outside the kind's
+/// field table; returns the kind.
+const registry::GainsKind& ReadSectionType(const YAML::Node& section, const std::string& name,
+                                           std::span<const registry::GainsKind> kinds) {
+  std::vector<std::string> types;
+  for (const registry::GainsKind& kind : kinds) types.emplace_back(kind.name);
   if (!section.IsMap()) throw InputError(name, Describe(section), "a mapping with a type key");
   const YAML::Node type_node = section["type"];
   if (!type_node.IsDefined()) throw InputError(name + ".type", "(missing)", "one of " + JoinKeys(types));
   const std::string type = ParseWord(type_node, name + ".type", types);
-  const std::vector<std::string> allowed = allowed_keys(type);
+  const registry::GainsKind* kind = nullptr;
+  for (const registry::GainsKind& k : kinds) kind = k.name == type ? &k : kind;
+  std::vector<std::string> allowed;
+  for (const registry::GainField& f : kind->fields) allowed.emplace_back(f.key);
   std::set<std::string> seen;
   for (const auto& entry : section) {
     const std::string key = KeyText(entry.first, name);
@@ -119,88 +105,40 @@ std::string ReadSectionType(const YAML::Node& section, const std::string& name, 
                        "unknown key; allowed for type " + type + ": type, " + JoinKeys(allowed));
     }
   }
-  return type;
+  return *kind;
 }
 
-std::vector<std::string> ControllerKeys(const std::string& type) {
-  if (type == "fstsmc") return {"m", "C", "K1", "K2", "K3", "K4", "vf_dot_mode", "vf_dot_filter_time_constant"};
-  if (type == "stismc") return {"variant", "lambda", "C", "k1", "k2", "vf_dot_mode", "vf_dot_filter_time_constant"};
-  return {"kp", "ki", "kd"};
-}
-
-std::vector<std::string> ObserverKeys(const std::string& type) {
-  if (type == "eshsmo") return {"l1", "l2", "beta1", "beta2", "beta3"};
-  if (type == "ffteso") return {"lambda1", "lambda2", "k1", "k2", "alpha"};
-  return {};
-}
-
-void ParseController(const YAML::Node& section, GainsFile* out) {
-  const std::string type = ReadSectionType(section, "controller", {"fstsmc", "stismc", "pid"}, ControllerKeys);
-  out->controller_type = type;
-  out->controller_given = true;
-  for (const auto& entry : section) {
-    const std::string key = entry.first.Scalar();
-    const std::string field = "controller." + key;
-    const YAML::Node& value = entry.second;
-    if (key == "type") continue;
-    if (type == "fstsmc") {
-      FstsmcGains& g = out->fstsmc;
-      if (key == "m") g.m = ParseNumber(value, field);
-      else if (key == "C") g.C = ParseVector6(value, field);
-      else if (key == "K1") g.K1 = ParseVector6(value, field);
-      else if (key == "K2") g.K2 = ParseVector6(value, field);
-      else if (key == "K3") g.K3 = ParseVector6(value, field);
-      else if (key == "K4") g.K4 = ParseVector6(value, field);
-      else if (key == "vf_dot_mode") g.vf_dot_mode = ParseVfDotMode(value, field);
-      else g.vf_dot_filter_time_constant = ParseNumber(value, field);
-    } else if (type == "stismc") {
-      StismcGains& g = out->stismc;
-      if (key == "variant") g.variant = ParseVariant(value, field);
-      else if (key == "lambda") g.lambda = ParseVector6(value, field);
-      else if (key == "C") g.C = ParseVector6(value, field);
-      else if (key == "k1") g.k1 = ParseVector6(value, field);
-      else if (key == "k2") g.k2 = ParseVector6(value, field);
-      else if (key == "vf_dot_mode") g.vf_dot_mode = ParseVfDotMode(value, field);
-      else g.vf_dot_filter_time_constant = ParseNumber(value, field);
-    } else {
-      PidGains& g = out->pid;
-      if (key == "kp") g.kp = ParseVector6(value, field);
-      else if (key == "ki") g.ki = ParseVector6(value, field);
-      else g.kd = ParseVector6(value, field);
+/// Reads one field of the kind's table from `value` into `out`.
+void ParseField(const registry::GainField& f, const YAML::Node& value, const std::string& field,
+                registry::GainSet* out) {
+  switch (f.shape) {
+    case registry::FieldShape::kScalar: f.set_scalar(*out, ParseNumber(value, field)); break;
+    case registry::FieldShape::kPerDof: f.set_per_dof(*out, ParseVector6(value, field)); break;
+    case registry::FieldShape::kEnum: {
+      const std::vector<std::string> words(f.choices.begin(), f.choices.end());
+      const std::string word = ParseWord(value, field, words);
+      for (std::size_t i = 0; i < words.size(); ++i) {
+        if (words[i] == word) f.set_choice(*out, i);
+      }
+      break;
     }
   }
-  if (type == "fstsmc") out->fstsmc.Validate();
-  else if (type == "stismc") out->stismc.Validate();
-  else out->pid.Validate();
 }
 
-void ParseObserver(const YAML::Node& section, GainsFile* out) {
-  const std::string type = ReadSectionType(section, "observer", {"eshsmo", "ffteso", "none"}, ObserverKeys);
-  out->observer_type = type;
-  out->observer_given = true;
+/// Reads a `controller` or `observer` section into `out`, then validates the selected kind's gains; returns
+/// the kind.
+const registry::GainsKind& ParseSection(const YAML::Node& section, const std::string& name,
+                                        std::span<const registry::GainsKind> kinds, registry::GainSet* out) {
+  const registry::GainsKind& kind = ReadSectionType(section, name, kinds);
   for (const auto& entry : section) {
     const std::string key = entry.first.Scalar();
-    const std::string field = "observer." + key;
-    const YAML::Node& value = entry.second;
     if (key == "type") continue;
-    if (type == "eshsmo") {
-      EshsmoGains& g = out->eshsmo;
-      if (key == "l1") g.l1 = ParseNumber(value, field);
-      else if (key == "l2") g.l2 = ParseNumber(value, field);
-      else if (key == "beta1") g.beta1 = ParseNumber(value, field);
-      else if (key == "beta2") g.beta2 = ParseNumber(value, field);
-      else g.beta3 = ParseNumber(value, field);
-    } else {
-      FftesoGains& g = out->ffteso;
-      if (key == "lambda1") g.lambda1 = ParseNumber(value, field);
-      else if (key == "lambda2") g.lambda2 = ParseNumber(value, field);
-      else if (key == "k1") g.k1 = ParseNumber(value, field);
-      else if (key == "k2") g.k2 = ParseNumber(value, field);
-      else g.alpha = ParseNumber(value, field);
+    for (const registry::GainField& f : kind.fields) {
+      if (f.key == key) ParseField(f, entry.second, name + "." + key, out);
     }
   }
-  if (type == "eshsmo") out->eshsmo.Validate();
-  else if (type == "ffteso") out->ffteso.Validate();
+  kind.validate(*out);
+  return kind;
 }
 
 // ------------------------------------------------------------------------------------------------- writing helpers
@@ -215,22 +153,21 @@ void EmitVector(YAML::Emitter& e, const char* key, const Vector6& v) {
   e << YAML::EndSeq;
 }
 
-const char* ToWord(VfDotMode mode) {
-  switch (mode) {
-    case VfDotMode::kLiteral: return "literal";
-    case VfDotMode::kFiltered: return "filtered";
-    case VfDotMode::kOmit: return "omit";
+/// Writes one section: `type` and every field of the kind's table, in table order.
+void EmitSection(YAML::Emitter& e, const char* name, const registry::GainsKind& kind, const GainsFile& gains) {
+  e << YAML::Key << name << YAML::Value << YAML::BeginMap;
+  e << YAML::Key << "type" << YAML::Value << std::string(kind.name);
+  for (const registry::GainField& f : kind.fields) {
+    const std::string key(f.key);
+    switch (f.shape) {
+      case registry::FieldShape::kScalar: EmitNumber(e, key.c_str(), f.get_scalar(gains)); break;
+      case registry::FieldShape::kPerDof: EmitVector(e, key.c_str(), f.get_per_dof(gains)); break;
+      case registry::FieldShape::kEnum:
+        e << YAML::Key << key << YAML::Value << std::string(f.choices[f.get_choice(gains)]);
+        break;
+    }
   }
-  return "filtered";
-}
-
-const char* ToWord(StismcGains::Variant variant) {
-  switch (variant) {
-    case StismcGains::Variant::kIsm: return "ism";
-    case StismcGains::Variant::kReaching: return "reaching";
-    case StismcGains::Variant::kPaperLike: return "paper_like";
-  }
-  return "ism";
+  e << YAML::EndMap;
 }
 
 }  // namespace
@@ -252,9 +189,11 @@ GainsFile ParseGainsYaml(const std::string& text) {
     const std::string key = KeyText(entry.first, "gains");
     if (!seen.insert(key).second) throw InputError(key, Describe(entry.second), "each key at most once");
     if (key == "controller") {
-      ParseController(entry.second, &out);
+      out.controller_type = ParseSection(entry.second, "controller", registry::Controllers(), &out).name;
+      out.controller_given = true;
     } else if (key == "observer") {
-      ParseObserver(entry.second, &out);
+      out.observer_type = ParseSection(entry.second, "observer", registry::Observers(), &out).name;
+      out.observer_given = true;
     } else {
       throw InputError(key, Describe(entry.second), "unknown key; allowed at the top level: controller, observer");
     }
@@ -272,57 +211,19 @@ GainsFile LoadGainsYaml(const std::string& path) {
 }
 
 std::string GainsToYaml(const GainsFile& gains) {
-  if (gains.controller_type != "fstsmc" && gains.controller_type != "stismc" && gains.controller_type != "pid") {
-    throw InputError("controller.type", gains.controller_type, "one of fstsmc, stismc, pid");
+  const registry::GainsKind* controller = registry::FindController(gains.controller_type);
+  if (controller == nullptr) {
+    throw InputError("controller.type", gains.controller_type,
+                     "one of " + registry::Names(registry::Controllers(), ", "));
   }
-  if (gains.observer_type != "eshsmo" && gains.observer_type != "ffteso" && gains.observer_type != "none") {
-    throw InputError("observer.type", gains.observer_type, "one of eshsmo, ffteso, none");
+  const registry::GainsKind* observer = registry::FindObserver(gains.observer_type);
+  if (observer == nullptr) {
+    throw InputError("observer.type", gains.observer_type, "one of " + registry::Names(registry::Observers(), ", "));
   }
   YAML::Emitter e;
   e << YAML::BeginMap;
-  e << YAML::Key << "controller" << YAML::Value << YAML::BeginMap;
-  e << YAML::Key << "type" << YAML::Value << gains.controller_type;
-  if (gains.controller_type == "fstsmc") {
-    const FstsmcGains& g = gains.fstsmc;
-    EmitNumber(e, "m", g.m);
-    EmitVector(e, "C", g.C);
-    EmitVector(e, "K1", g.K1);
-    EmitVector(e, "K2", g.K2);
-    EmitVector(e, "K3", g.K3);
-    EmitVector(e, "K4", g.K4);
-    e << YAML::Key << "vf_dot_mode" << YAML::Value << ToWord(g.vf_dot_mode);
-    EmitNumber(e, "vf_dot_filter_time_constant", g.vf_dot_filter_time_constant);
-  } else if (gains.controller_type == "stismc") {
-    const StismcGains& g = gains.stismc;
-    e << YAML::Key << "variant" << YAML::Value << ToWord(g.variant);
-    EmitVector(e, "lambda", g.lambda);
-    EmitVector(e, "C", g.C);
-    EmitVector(e, "k1", g.k1);
-    EmitVector(e, "k2", g.k2);
-    e << YAML::Key << "vf_dot_mode" << YAML::Value << ToWord(g.vf_dot_mode);
-    EmitNumber(e, "vf_dot_filter_time_constant", g.vf_dot_filter_time_constant);
-  } else if (gains.controller_type == "pid") {
-    EmitVector(e, "kp", gains.pid.kp);
-    EmitVector(e, "ki", gains.pid.ki);
-    EmitVector(e, "kd", gains.pid.kd);
-  }
-  e << YAML::EndMap;
-  e << YAML::Key << "observer" << YAML::Value << YAML::BeginMap;
-  e << YAML::Key << "type" << YAML::Value << gains.observer_type;
-  if (gains.observer_type == "eshsmo") {
-    EmitNumber(e, "l1", gains.eshsmo.l1);
-    EmitNumber(e, "l2", gains.eshsmo.l2);
-    EmitNumber(e, "beta1", gains.eshsmo.beta1);
-    EmitNumber(e, "beta2", gains.eshsmo.beta2);
-    EmitNumber(e, "beta3", gains.eshsmo.beta3);
-  } else if (gains.observer_type == "ffteso") {
-    EmitNumber(e, "lambda1", gains.ffteso.lambda1);
-    EmitNumber(e, "lambda2", gains.ffteso.lambda2);
-    EmitNumber(e, "k1", gains.ffteso.k1);
-    EmitNumber(e, "k2", gains.ffteso.k2);
-    EmitNumber(e, "alpha", gains.ffteso.alpha);
-  }
-  e << YAML::EndMap;
+  if (gains.WritesController()) EmitSection(e, "controller", *controller, gains);
+  if (gains.WritesObserver()) EmitSection(e, "observer", *observer, gains);
   e << YAML::EndMap;
   return std::string(e.c_str()) + "\n";
 }

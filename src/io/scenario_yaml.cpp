@@ -9,6 +9,7 @@
 #include "uuvsmc/core/format.hpp"
 #include "uuvsmc/core/math.hpp"
 #include "uuvsmc/core/status.hpp"
+#include "uuvsmc/registry/registry.hpp"
 
 namespace uuvsmc::io {
 namespace {
@@ -108,13 +109,9 @@ scenario::Scenario ParseScenarioYaml(const std::string& text, const std::string&
     RejectUnknownKeys(ref, "reference", {"kind", "center", "radius", "omega", "descent_rate"});
     if (ref["kind"]) {
       const std::string kind = ReadString(ref["kind"], "reference.kind");
-      if (kind == "helix") {
-        s.reference.kind = scenario::Trajectory::Kind::kHelix;
-      } else if (kind == "setpoint") {
-        s.reference.kind = scenario::Trajectory::Kind::kSetpoint;
-      } else {
-        throw InputError("reference.kind", kind, "helix or setpoint");
-      }
+      const registry::PathEntry* path = registry::FindPath(kind);
+      if (path == nullptr) throw InputError("reference.kind", kind, registry::Names(registry::Paths(), " or "));
+      s.reference.kind = path->kind;
     }
     if (ref["center"]) s.reference.center = scale_angles6(ReadVector<6>(ref["center"], "reference.center"));
     if (ref["radius"]) s.reference.radius = ReadDouble(ref["radius"], "reference.radius");

@@ -5,14 +5,11 @@
 #include <algorithm>
 #include <cmath>
 
-#include "uuvsmc/control/fstsmc.hpp"
 #include "uuvsmc/core/math.hpp"
+#include "uuvsmc/core/status.hpp"
 #include "uuvsmc/metrics/metrics.hpp"
 #include "uuvsmc/model/kinematics.hpp"
-#include "uuvsmc/observer/eshsmo.hpp"
-#include "uuvsmc/observer/ffteso.hpp"
-#include "uuvsmc/observer/observer.hpp"
-#include "uuvsmc/sim/closed_loop.hpp"
+#include "uuvsmc/registry/registry.hpp"
 
 namespace uuvsmc::tune {
 namespace {
@@ -47,9 +44,12 @@ TrackingTerms TermsOf(const sim::RunResult& run, const model::ThrusterLayout& la
 TrackingEvaluator::TrackingEvaluator(scenario::Scenario scenario, TrackingWeights weights)
     : scenario_(std::move(scenario)),
       weights_(weights),
-      vehicle_(model::VehicleParams::Paper()),
-      layout_(model::ThrusterLayout::Paper()) {
+      vehicle_(registry::FindVehicle(registry::kDefaultVehicle)->params()),
+      layout_(registry::FindVehicle(registry::kDefaultVehicle)->layout()) {
   scenario_.Validate();
+  if (registry::FindObserver(scenario_.default_observer) == nullptr) {
+    throw InputError("observer", scenario_.default_observer, "one of " + registry::Names(registry::Observers(), ", "));
+  }
   options_.integrator = sim::IntegratorKind::kRk4;
   options_.rk4_substeps = 1;
   // Every 5th control sample is logged (an odd stride keeps period-2 chattering visible in the total variation);
@@ -64,18 +64,10 @@ std::optional<TrackingTerms> TrackingEvaluator::Simulate(const control::FstsmcGa
   } catch (const InputError&) {
     return std::nullopt;
   }
-  control::Fstsmc controller(vehicle_, gains);
-  sim::RunResult run;
-  if (scenario_.default_observer == "eshsmo") {
-    observer::Eshsmo obs(vehicle_, observer_gains_.eshsmo);
-    run = sim::RunClosedLoop(scenario_, vehicle_, layout_, controller, obs, options_);
-  } else if (scenario_.default_observer == "ffteso") {
-    observer::Ffteso obs(vehicle_, observer_gains_.ffteso);
-    run = sim::RunClosedLoop(scenario_, vehicle_, layout_, controller, obs, options_);
-  } else {
-    observer::NoObserver obs;
-    run = sim::RunClosedLoop(scenario_, vehicle_, layout_, controller, obs, options_);
-  }
+  registry::GainSet set = gains_;  // a copy per run: Simulate runs on several threads
+  set.fstsmc = gains;
+  const sim::RunResult run =
+      registry::RunClosedLoop("fstsmc", scenario_.default_observer, set, scenario_, vehicle_, layout_, options_);
   if (!run.status.ok() || run.log.empty()) return std::nullopt;
   TrackingTerms t = TermsOf(run, layout_, scenario_.dt * kTrackingLogStride, weights_);
   if (!(t.rmse.allFinite() && t.itse.allFinite() && std::isfinite(t.total_variation))) return std::nullopt;

@@ -5,9 +5,9 @@
 #include <atomic>
 #include <optional>
 
-#include "uuvsmc/io/gains_yaml.hpp"
 #include "uuvsmc/model/thrusters.hpp"
 #include "uuvsmc/model/vehicle.hpp"
+#include "uuvsmc/registry/gain_set.hpp"
 #include "uuvsmc/scenario/scenario.hpp"
 #include "uuvsmc/sim/run_types.hpp"
 #include "uuvsmc/tune/tune.hpp"
@@ -19,10 +19,11 @@ inline constexpr int kTrackingLogStride = 5;
 
 class TrackingEvaluator {
  public:
-  /// @throws InputError from scenario.Validate().
+  /// @throws InputError from scenario.Validate(), or naming "observer" when the scenario's default observer is not
+  ///         a registered kind.
   TrackingEvaluator(scenario::Scenario scenario, TrackingWeights weights);
-  /// One run of FSTSMC with `gains` and the scenario's default observer (paper's observer gains); nullopt when
-  /// the gains are invalid or the run fails.
+  /// One run of FSTSMC with `gains` and the scenario's default observer (paper's observer gains), through the
+  /// registry's dispatch (registry::RunClosedLoop); nullopt when the gains are invalid or the run fails.
   /// Thread-safe: the members are only read.
   [[nodiscard]] std::optional<TrackingTerms> Simulate(const control::FstsmcGains& gains);
   [[nodiscard]] int simulations() const noexcept { return simulations_.load(); }
@@ -33,7 +34,7 @@ class TrackingEvaluator {
   model::Vehicle vehicle_;
   model::ThrusterLayout layout_;
   sim::SimOptions options_;
-  io::GainsFile observer_gains_;  ///< the paper's observer gains
+  registry::GainSet gains_;  ///< the paper's observer gains; the controller's are set per run
   std::atomic<int> simulations_{0};  ///< Simulate is called from several threads (finite differences)
 };
 

@@ -7,24 +7,21 @@
 #include <string>
 #include <vector>
 
-#include "uuvsmc/io/gains_yaml.hpp"
 #include "uuvsmc/io/output.hpp"
 #include "uuvsmc/metrics/metrics.hpp"
 #include "uuvsmc/model/thrusters.hpp"
 #include "uuvsmc/model/vehicle.hpp"
+#include "uuvsmc/registry/gain_set.hpp"
 #include "uuvsmc/scenario/scenario.hpp"
 #include "uuvsmc/sim/closed_loop.hpp"
 
 namespace uuvsmc::app {
 
-inline constexpr const char* kControllerNames = "fstsmc, stismc, pid";
-inline constexpr const char* kObserverNames = "eshsmo, ffteso, none";
-
 struct Experiment {
   scenario::Scenario scenario;
-  std::string controller{"fstsmc"};  ///< fstsmc | stismc | pid
-  std::string observer{"none"};      ///< eshsmo | ffteso | none
-  io::GainsFile gains;               ///< the paper's gains unless a file was given
+  std::string controller{"fstsmc"};  ///< a controller kind (registry::Controllers())
+  std::string observer{"none"};      ///< an observer kind (registry::Observers())
+  registry::GainSet gains;           ///< the paper's gains unless a file was given
   sim::SimOptions options;
   metrics::MetricsOptions metrics;
   /// @throws InputError for an unknown controller/observer name or invalid scenario, gains or options.
@@ -36,7 +33,8 @@ struct ExperimentResult {
   metrics::RunMetrics metrics;
 };
 
-/// Runs the experiment with the paper's vehicle and thruster layout.
+/// Runs the experiment with the paper's vehicle and thruster layout (registry::Vehicles() entry "paper"), through
+/// the registry's closed-loop dispatch (registry::RunClosedLoop).
 /// @throws InputError from Validate(); numerical failures are reported in run.status, never thrown.
 [[nodiscard]] ExperimentResult RunExperiment(const Experiment& experiment);
 

@@ -10,29 +10,19 @@
 ///   observer:   { type: ffteso, lambda1, lambda2, k1, k2, alpha }
 ///   observer:   { type: none }
 /// Per-DOF lists have exactly six numbers in the order x, y, z, φ, θ, ψ. A key left out keeps its default (the
-/// paper's value); a section left out keeps the default type and gains.
+/// paper's value); a section left out keeps the default type and gains. The kinds and keys above are those of the
+/// built-in registrations (src/registry/builtin.hpp): the parser and the emitter walk the registry's field tables
+/// (registry/registry.hpp) and list no key themselves.
 #pragma once
 
 #include <string>
 
-#include "uuvsmc/control/gains.hpp"
-#include "uuvsmc/observer/gains.hpp"
+#include "uuvsmc/registry/gain_set.hpp"
 
 namespace uuvsmc::io {
 
-/// Everything a gains file can set. Only the gains of the selected types are read from or written to a file;
-/// the others keep their defaults.
-struct GainsFile {
-  std::string controller_type{"fstsmc"};  ///< fstsmc | stismc | pid
-  control::FstsmcGains fstsmc;
-  control::StismcGains stismc;
-  control::PidGains pid;
-  std::string observer_type{"eshsmo"};  ///< eshsmo | ffteso | none
-  observer::EshsmoGains eshsmo;
-  observer::FftesoGains ffteso;
-  bool controller_given{false};  ///< the file had a `controller` section
-  bool observer_given{false};    ///< the file had an `observer` section
-};
+/// Everything a gains file can set (registry/gain_set.hpp).
+using GainsFile = registry::GainSet;
 
 /// Parses gains YAML text and validates the selected gains.
 /// @throws InputError naming the field (e.g. "controller.K2", "observer.beta1"), the value and what is allowed:
@@ -44,8 +34,10 @@ struct GainsFile {
 /// ParseGainsYaml otherwise.
 [[nodiscard]] GainsFile LoadGainsYaml(const std::string& path);
 
-/// The YAML text of the selected controller and observer sections; numbers in shortest round-trip form, so
-/// ParseGainsYaml(GainsToYaml(g)) reproduces the selected gains exactly.
+/// The YAML text of the selected controller and observer sections (both, or only the given one when exactly one
+/// of controller_given / observer_given is set: registry::GainSet); numbers in shortest round-trip form, so
+/// ParseGainsYaml(GainsToYaml(g)) reproduces the selected gains and the written sections exactly.
+/// @throws InputError ("controller.type", "observer.type") for a kind that is not registered.
 [[nodiscard]] std::string GainsToYaml(const GainsFile& gains);
 
 }  // namespace uuvsmc::io
