@@ -1,0 +1,117 @@
+// The registries (registry/registry.hpp): the name lists the CLI prints, the field tables against the gains
+// structs they describe, and the closed-loop dispatch against a direct sim::RunClosedLoop with the same types.
+#include <boost/test/unit_test.hpp>
+
+#include <string>
+
+#include "uuvsmc/control/pid.hpp"
+#include "uuvsmc/core/status.hpp"
+#include "uuvsmc/model/vehicle_params.hpp"
+#include "uuvsmc/observer/ffteso.hpp"
+#include "uuvsmc/registry/registry.hpp"
+#include "uuvsmc/sim/closed_loop.hpp"
+
+namespace {
+
+namespace reg = uuvsmc::registry;
+using uuvsmc::Vector6;
+
+const reg::GainField& FieldOf(const reg::GainsKind& kind, std::string_view key) {
+  for (const reg::GainField& f : kind.fields) {
+    if (f.key == key) return f;
+  }
+  BOOST_FAIL("no field " << key << " in " << kind.name);
+  return kind.fields.front();
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_SUITE(registry)
+
+BOOST_AUTO_TEST_CASE(name_lists_are_the_cli_lists) {
+  BOOST_TEST(reg::Names(reg::Controllers(), ", ") == "fstsmc, stismc, pid");
+  BOOST_TEST(reg::Names(reg::Observers(), ", ") == "eshsmo, ffteso, none");
+  BOOST_TEST(reg::Names(reg::Integrators(), " | ") == "cvode | arkode | rk4");
+  BOOST_TEST(reg::Names(reg::Vehicles(), ", ") == "paper");
+  BOOST_TEST(reg::Names(reg::Paths(), " or ") == "helix or setpoint");
+  BOOST_TEST(reg::FindController("pid") == &reg::Controllers()[2]);
+  BOOST_TEST(reg::FindController("PID") == nullptr);
+  BOOST_TEST(reg::FindObserver("none")->fields.empty());
+  BOOST_TEST((reg::FindIntegrator("arkode")->kind == uuvsmc::sim::IntegratorKind::kArkode));
+  BOOST_TEST(reg::FindIntegrator(uuvsmc::sim::IntegratorKind::kRk4)->name == "rk4");
+  BOOST_TEST((reg::FindPath("helix")->kind == uuvsmc::scenario::Trajectory::Kind::kHelix));
+  BOOST_TEST(reg::FindPath(uuvsmc::scenario::Trajectory::Kind::kSetpoint)->name == "setpoint");
+  for (const auto& k : reg::Controllers()) BOOST_TEST(!k.description.empty());
+  for (const auto& k : reg::Observers()) BOOST_TEST(!k.description.empty());
+}
+
+BOOST_AUTO_TEST_CASE(field_tables_read_and_write_the_gains_structs) {
+  reg::GainSet g;
+  const reg::GainsKind& fstsmc = *reg::FindController("fstsmc");
+  BOOST_TEST(fstsmc.fields.size() == 8u);  // m, C, K1..K4, vf_dot_mode, its filter time constant
+  BOOST_TEST(FieldOf(fstsmc, "m").get_scalar(g) == 3.0);  // the paper's m [Paper, Sec. 5.2]
+  BOOST_TEST(FieldOf(fstsmc, "K2").get_per_dof(g)[3] == 100.0);
+  Vector6 k4;
+  k4 << 1, 2, 3, 4, 5, 6;
+  FieldOf(fstsmc, "K4").set_per_dof(g, k4);
+  BOOST_TEST((g.fstsmc.K4 == k4));
+  BOOST_TEST((g.stismc.C == Vector6::Ones()));  // another kind's field of the same key is untouched
+  const reg::GainField& mode = FieldOf(fstsmc, "vf_dot_mode");
+  BOOST_TEST((mode.shape == reg::FieldShape::kEnum));
+  BOOST_TEST(mode.choices[mode.get_choice(g)] == "filtered");  // the default, control/gains.hpp
+  mode.set_choice(g, 2);
+  BOOST_TEST((g.fstsmc.vf_dot_mode == uuvsmc::control::VfDotMode::kOmit));
+  const reg::GainField& variant = FieldOf(*reg::FindController("stismc"), "variant");
+  variant.set_choice(g, 1);
+  BOOST_TEST((g.stismc.variant == uuvsmc::control::StismcGains::Variant::kReaching));
+  BOOST_TEST(variant.choices[variant.get_choice(g)] == "reaching");
+  FieldOf(*reg::FindObserver("ffteso"), "alpha").set_scalar(g, 0.6);
+  BOOST_TEST(g.ffteso.alpha == 0.6);
+  // Validate checks the kind's own gains only.
+  g.pid.kp[0] = -1.0;
+  BOOST_CHECK_THROW(reg::FindController("pid")->validate(g), uuvsmc::InputError);
+  BOOST_CHECK_NO_THROW(reg::FindController("fstsmc")->validate(g));
+}
+
+BOOST_AUTO_TEST_CASE(the_paper_vehicle_is_the_models_paper_platform) {
+  const reg::VehicleEntry& v = *reg::FindVehicle(reg::kDefaultVehicle);
+  const uuvsmc::model::VehicleParams p = v.params();
+  const uuvsmc::model::VehicleParams q = uuvsmc::model::VehicleParams::Paper();
+  BOOST_TEST(p.mass == q.mass);
+  BOOST_TEST(p.mass > 0.0);
+  BOOST_TEST((p.added_mass == q.added_mass));
+  BOOST_TEST(v.layout().max_thrust() == uuvsmc::model::ThrusterLayout::Paper().max_thrust());
+}
+
+BOOST_AUTO_TEST_CASE(dispatch_equals_a_direct_run_of_the_same_types) {
+  uuvsmc::scenario::Scenario s = uuvsmc::scenario::FindBuiltinScenario("paper-s2");
+  s.t_end = 0.2;
+  uuvsmc::sim::SimOptions o;
+  o.integrator = uuvsmc::sim::IntegratorKind::kRk4;
+  const uuvsmc::model::Vehicle vehicle(uuvsmc::model::VehicleParams::Paper());
+  const uuvsmc::model::ThrusterLayout layout = uuvsmc::model::ThrusterLayout::Paper();
+  reg::GainSet g;
+  g.pid.kp *= 1.5;
+  g.ffteso.alpha = 0.7;
+  const uuvsmc::sim::RunResult a = reg::RunClosedLoop("pid", "ffteso", g, s, vehicle, layout, o);
+  uuvsmc::control::Pid c(vehicle, g.pid);
+  uuvsmc::observer::Ffteso obs(vehicle, g.ffteso);
+  const uuvsmc::sim::RunResult b = uuvsmc::sim::RunClosedLoop(s, vehicle, layout, c, obs, o);
+  BOOST_TEST_REQUIRE(a.status.ok());
+  BOOST_TEST_REQUIRE(a.log.size() == b.log.size());
+  BOOST_TEST(a.log.size() > 100u);
+  for (std::size_t i = 0; i < a.log.size(); ++i) {
+    BOOST_TEST_REQUIRE((a.log[i].tau_command == b.log[i].tau_command));
+    BOOST_TEST_REQUIRE((a.log[i].error == b.log[i].error));
+  }
+  try {
+    (void)reg::RunClosedLoop("lqr", "none", g, s, vehicle, layout, o);
+    BOOST_FAIL("no InputError for an unknown controller");
+  } catch (const uuvsmc::InputError& e) {
+    BOOST_TEST(std::string(e.what()).find("--controller") != std::string::npos);
+    BOOST_TEST(std::string(e.what()).find("one of fstsmc, stismc, pid") != std::string::npos);
+  }
+  BOOST_CHECK_THROW((void)reg::RunClosedLoop("fstsmc", "kalman", g, s, vehicle, layout, o), uuvsmc::InputError);
+}
+
+BOOST_AUTO_TEST_SUITE_END()
