@@ -19,14 +19,11 @@
 
 #include "uuvsmc/app/experiment.hpp"
 #include "uuvsmc/build_info.hpp"
-#include "uuvsmc/control/fstsmc.hpp"
-#include "uuvsmc/control/stismc.hpp"
+#include "uuvsmc/control/gains.hpp"
 #include "uuvsmc/core/math.hpp"
 #include "uuvsmc/core/status.hpp"
 #include "uuvsmc/model/kinematics.hpp"
-#include "uuvsmc/observer/eshsmo.hpp"
-#include "uuvsmc/observer/ffteso.hpp"
-#include "uuvsmc/observer/observer.hpp"
+#include "uuvsmc/registry/registry.hpp"
 #include "uuvsmc/sim/closed_loop.hpp"
 
 namespace {
@@ -35,6 +32,7 @@ using uuvsmc::Vector6;
 using uuvsmc::app::Experiment;
 namespace metrics = uuvsmc::metrics;
 namespace model = uuvsmc::model;
+namespace registry = uuvsmc::registry;
 namespace sim = uuvsmc::sim;
 
 // [Paper, Tables 2 and 3] (also in src/app/reproduce.cpp; repeated here so that a row can be printed with its
@@ -76,34 +74,13 @@ model::ThrusterLayout Layout(const Variant& v) {
   return model::ThrusterLayout(thrusters, v.max_thrust);
 }
 
-template <class Controller>
-sim::RunResult RunObserver(const Variant& v, const model::Vehicle& vehicle, const model::ThrusterLayout& layout,
-                           Controller& c) {
-  if (v.ex.observer == "eshsmo") {
-    uuvsmc::observer::Eshsmo obs(vehicle, v.ex.gains.eshsmo);
-    return sim::RunClosedLoop(v.ex.scenario, vehicle, layout, c, obs, v.ex.options);
-  }
-  if (v.ex.observer == "ffteso") {
-    uuvsmc::observer::Ffteso obs(vehicle, v.ex.gains.ffteso);
-    return sim::RunClosedLoop(v.ex.scenario, vehicle, layout, c, obs, v.ex.options);
-  }
-  uuvsmc::observer::NoObserver obs;
-  return sim::RunClosedLoop(v.ex.scenario, vehicle, layout, c, obs, v.ex.options);
-}
-
 /// As app::RunExperiment, with the variant's thruster layout.
 Outcome Run(const Variant& v, bool keep_log) {
   v.ex.Validate();
   const model::Vehicle vehicle(model::VehicleParams::Paper());
   const model::ThrusterLayout layout = Layout(v);
-  sim::RunResult run;
-  if (v.ex.controller == "stismc") {
-    uuvsmc::control::Stismc c(vehicle, v.ex.gains.stismc);
-    run = RunObserver(v, vehicle, layout, c);
-  } else {
-    uuvsmc::control::Fstsmc c(vehicle, v.ex.gains.fstsmc);
-    run = RunObserver(v, vehicle, layout, c);
-  }
+  sim::RunResult run = registry::RunClosedLoop(v.ex.controller, v.ex.observer, v.ex.gains, v.ex.scenario, vehicle,
+                                               layout, v.ex.options);
   Outcome o;
   o.ok = run.status.ok();
   o.status = o.ok ? "ok" : fmt::format("{} at t = {:.3g} s", sim::ToString(run.status.code), run.status.t);
