@@ -11,7 +11,7 @@ using uuvsmc_proofs::Ledger;
 int main() {
   Ledger ledger;
   const possymbol m("m"), k1("k1"), k2("k2"), k3("k3"), k4("k4");
-  // equations.md §7.4
+  // docs/equations.md §7.4
   const matrix pi1{{k1 * (m * k3 + (m - 1) * k1 * k1) / m, 0, -(m - 1) * k1 * k1 / m},
                    {0, k1 * ((3 * m - 1) * k2 * k2 + m * k4) / m, -(2 * m - 1) * k1 * k2 / m},
                    {-(m - 1) * k1 * k1 / m, -(2 * m - 1) * k1 * k2 / m, (m - 1) * k1 / m}};
@@ -21,7 +21,7 @@ int main() {
                   {-k1 / 2, -k2 / 2, 1}};
   const ex a = m * m * m / (m - 1) * k3 + (2 * m - 1) * (2 * m - 1) * k1 * k1;  // bracket of the condition
   const ex b = m * m * k3 * k4;
-  const ex condition = b - k2 * k2 * a;  // boxed, equations.md §7.4
+  const ex condition = b - k2 * k2 * a;  // boxed, docs/equations.md §7.4
 
   // Π₁: Δ₁ = Π₁₁₁ > 0 and Δ₂ = Π₁₁₁ Π₁₂₂ > 0 for positive gains and m > 1 (every factor is a sum of positive
   // terms); so Π₁ ≻ 0 ⇔ det Π₁ > 0 ⇔ condition > 0, because det Π₁ = k₁³(m−1)/m³ × condition.
@@ -45,7 +45,7 @@ int main() {
   ledger.ExpectNonZero("printed differs from the condition b - k2^2 a", printed - condition);
 
   // The paper's gains (m = 3, K₁ = ½, K₃ = K₄ = 10⁻³): condition −6.1735e−4 (K₂ = 0.01) and −62635 (K₂ = 100);
-  // printed −6.2635 and −6.1735 (equations.md §7.5), exactly in rationals.
+  // printed −6.2635 and −6.1735 (docs/equations.md §7.5), exactly in rationals.
   const numeric third(1, 1000);
   for (const auto& [k2v, cond_v, printed_v] :
        {std::tuple<numeric, numeric, numeric>{numeric(1, 100), numeric(-61735, 100000000), numeric(-62635, 10000) + numeric(9, 10000000000LL)},

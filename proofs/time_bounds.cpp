@@ -1,5 +1,5 @@
 // Proof check for proofs/time_bounds.md: the comparison ODEs of Lemmas 2–4, their closed-form solutions, and the
-// hitting times that the convergence-time bounds T₀…T₃ are (corrected forms of equations.md §7.2 and §7.6). Also
+// hitting times that the convergence-time bounds T₀…T₃ are (corrected forms of docs/equations.md §7.2 and §7.6). Also
 // checks uuvsmc::verify::Lemma2Time, Lemma3Time and Lemma4Time against these formulas at sample arguments.
 #include <ginac/ginac.h>
 

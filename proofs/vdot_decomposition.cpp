@@ -2,7 +2,7 @@
 //   ṡ = −k₁⌈s⌋^((m−1)/m) − k₂ s + z,   ż = −k₃⌈s⌋^((m−2)/m) − k₄ s + Γ̇,
 // the Lyapunov function V = ξᵀΠξ of (45), ξ = [⌈s⌋^((m−1)/m), s, z], has
 //   V̇ = −Ω ξᵀΠ₁ξ − ξᵀΠ₂ξ + Γ̇ ζξ,   Ω = |s|^(−1/m),  ζ = [−k₁, −k₂, 2]
-// with Π₁, Π₂ of equations.md §7.4, for symbolic m and both signs of s ≠ 0. Also: Π₂ ≻ 0 for positive gains,
+// with Π₁, Π₂ of docs/equations.md §7.4, for symbolic m and both signs of s ≠ 0. Also: Π₂ ≻ 0 for positive gains,
 // the m = 2 case equals Moreno & Osorio's Q₁, Q₂, and the library's Pi, Pi1, Pi2, Zeta match at sample gains.
 #include <ginac/ginac.h>
 
@@ -27,14 +27,14 @@ matrix PiOf(const Symbols& y) {  // [Paper, Eq. (45)]
                 {-k1 / 2, -k2 / 2, 1}};
 }
 
-matrix Pi1Of(const Symbols& y) {  // equations.md §7.4
+matrix Pi1Of(const Symbols& y) {  // docs/equations.md §7.4
   const ex m = y.m, k1 = y.k1, k2 = y.k2, k3 = y.k3, k4 = y.k4;
   return matrix{{k1 * (m * k3 + (m - 1) * k1 * k1) / m, 0, -(m - 1) * k1 * k1 / m},
                 {0, k1 * ((3 * m - 1) * k2 * k2 + m * k4) / m, -(2 * m - 1) * k1 * k2 / m},
                 {-(m - 1) * k1 * k1 / m, -(2 * m - 1) * k1 * k2 / m, (m - 1) * k1 / m}};
 }
 
-matrix Pi2Of(const Symbols& y) {  // equations.md §7.4
+matrix Pi2Of(const Symbols& y) {  // docs/equations.md §7.4
   const ex m = y.m, k1 = y.k1, k2 = y.k2, k3 = y.k3, k4 = y.k4;
   return matrix{{k2 * (k3 + (3 * m - 2) / m * k1 * k1), 0, 0}, {0, k2 * (k2 * k2 + k4), -k2 * k2}, {0, -k2 * k2, k2}};
 }

@@ -88,7 +88,7 @@ StepStatus LibraryControlPeriod::Step(const Sample& sample) noexcept {
   in_.estimate = observer_.estimate();
   // FSTSMC [Paper, Eq. (41)].
   if (const StepStatus s = controller_.Compute(in_, kSampleDt, &tau_command_); s != StepStatus::kOk) return s;
-  allocation_ = model::Allocate(layout_, tau_command_);  // u = sat(B⁺τ), τ_applied = B u [equations.md §4.4]
+  allocation_ = model::Allocate(layout_, tau_command_);  // u = sat(B⁺τ), τ_applied = B u [docs/equations.md §4.4]
   return StepStatus::kOk;
 }
 

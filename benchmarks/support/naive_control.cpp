@@ -58,7 +58,7 @@ MatrixXd Rotation(const VectorXd& eta) {
   return rz * ry * rx;
 }
 
-// T(Θ)   equations.md §2
+// T(Θ)   docs/equations.md §2
 MatrixXd EulerRate(const VectorXd& eta) {
   const double phi = eta(3), theta = eta(4);
   MatrixXd t(3, 3);
@@ -77,7 +77,7 @@ MatrixXd Jacobian(const VectorXd& eta) {
   return j;
 }
 
-// J̇ = blockdiag(R S(ω), Ṫ), Ṫ = ∂T/∂φ φ̇ + ∂T/∂θ θ̇, Θ̇ = T ω   equations.md §2
+// J̇ = blockdiag(R S(ω), Ṫ), Ṫ = ∂T/∂φ φ̇ + ∂T/∂θ θ̇, Θ̇ = T ω   docs/equations.md §2
 MatrixXd JacobianDerivative(const VectorXd& eta, const VectorXd& nu) {
   const double phi = eta(3), theta = eta(4);
   const VectorXd omega = nu.segment(3, 3);
@@ -143,7 +143,7 @@ void Observer::Reset(const VectorXd& eta0, const VectorXd& v_r0) {
 }
 
 void Observer::Step(const VectorXd& eta, const VectorXd& v_r, const VectorXd& tau_applied, double dt) {
-  // [Paper, Eq. (12)], component form of equations.md §5.2; forward Euler.
+  // [Paper, Eq. (12)], component form of docs/equations.md §5.2; forward Euler.
   const VectorXd e_eta = PoseError(eta, eta_hat_);
   const VectorXd e_v = v_r - v_r_hat_;
   const VectorXd sgn_eta = Sign(e_eta);
@@ -177,7 +177,7 @@ VectorXd Controller::Compute(const VectorXd& eta, const VectorXd& v_r, const Vec
   const VectorXd e = PoseError(eta, eta_d);                      // [Paper, Eq. (34)]
   const VectorXd e_dot_hat = j * v_r + v_f_hat - eta_d_dot;      // [Paper, Eq. (35)]
   const VectorXd s = e_dot_hat + c.cwiseProduct(e);              // [Paper, Eqs. (36)–(37)]
-  // Low-pass of v̂̇_f: y ← y + (1 − e^(−Δt/T_f)) (x − y)   equations.md §6.2 item 2
+  // Low-pass of v̂̇_f: y ← y + (1 − e^(−Δt/T_f)) (x − y)   docs/equations.md §6.2 item 2
   filter_ = filter_ + (1.0 - std::exp(-dt / g_.vf_dot_filter_time_constant)) * (v_f_hat_dot - filter_);
   const double a1 = (g_.m - 1.0) / g_.m;
   const double a2 = (g_.m - 2.0) / g_.m;

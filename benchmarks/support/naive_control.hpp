@@ -1,6 +1,6 @@
 /// @file
 /// A deliberately naive second transcription of one control period — ESHSMO step [Paper, Eq. (12)], FSTSMC law
-/// [Paper, Eq. (41)], allocation with saturation [equations.md §4.4] — written from docs/equations.md with
+/// [Paper, Eq. (41)], allocation with saturation [docs/equations.md §4.4] — written from docs/equations.md with
 /// dynamic-size Eigen types (Eigen::MatrixXd / VectorXd, so every temporary is a heap allocation), R(Θ) as the
 /// product R_z R_y R_x of elementary rotations, C(ν) and D(ν) as full matrices, every function computing its
 /// own trigonometry, J(η)⁻¹ by a numeric 6×6 inverse (LU) instead of the closed form, and B⁺ = Bᵀ(BBᵀ)⁻¹ by a
@@ -35,7 +35,7 @@ class Model {
   Eigen::MatrixXd m_inv_;
 };
 
-/// J(η) = blockdiag(R, T) and J̇(η, ν) = blockdiag(R S(ω), Ṫ) [equations.md §2].
+/// J(η) = blockdiag(R, T) and J̇(η, ν) = blockdiag(R S(ω), Ṫ) [docs/equations.md §2].
 [[nodiscard]] Eigen::MatrixXd Jacobian(const Eigen::VectorXd& eta);
 [[nodiscard]] Eigen::MatrixXd JacobianDerivative(const Eigen::VectorXd& eta, const Eigen::VectorXd& nu);
 

@@ -78,7 +78,7 @@ ExperimentResult RunExperiment(const Experiment& ex) {
 
 std::string ReadingsSummary(const Experiment& ex) {
   std::string out;
-  out += "eta(0) angles read as degrees (equations.md §8.1, register 12)\n";
+  out += "eta(0) angles read as degrees (docs/equations.md §8.1, register 12)\n";
   out += fmt::format("T_end = {} s, control period dt = {} s, observer sub-steps = {} (register 13)\n",
                      ex.scenario.t_end, ex.scenario.dt, ex.scenario.observer_substeps);
   out += "M_A, D_L, D_N positive in Eq. (8); W = B = m g (register 10, 11)\n";
@@ -101,8 +101,8 @@ std::string ReadingsSummary(const Experiment& ex) {
                            ? "period average"
                            : "last right-hand side");
   }
-  if (ex.controller == "stismc") out += "STISMC is a reconstruction (baselines.md §3)\n";
-  if (ex.observer == "ffteso") out += "FFTESO is a reconstruction (baselines.md §4)\n";
+  if (ex.controller == "stismc") out += "STISMC is a reconstruction (docs/baselines.md §3)\n";
+  if (ex.observer == "ffteso") out += "FFTESO is a reconstruction (docs/baselines.md §4)\n";
   return out;
 }
 

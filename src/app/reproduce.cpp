@@ -13,7 +13,7 @@
 namespace uuvsmc::app {
 namespace {
 
-// Published values [Paper, Tables 2 and 3], transcribed in equations.md §10. Angles in degrees.
+// Published values [Paper, Tables 2 and 3], transcribed in docs/equations.md §10. Angles in degrees.
 struct PaperRow {
   const char* table;
   const char* metric;
@@ -54,7 +54,7 @@ std::optional<double> OurValue(const ReproductionRun& run, const std::string& me
   if (metric == "RMSE" || metric == "RMSE tracking") return m.tracking.rmse[dof];
   if (metric == "convergence time (s)") return m.tracking.convergence_time[static_cast<std::size_t>(dof)];
   if (metric == "steady-state error") return m.tracking.steady_state_error[dof];
-  // Table 3's observation RMSEs fit acceleration (τ_MD) units and, for angles, rad (equations.md §9).
+  // Table 3's observation RMSEs fit acceleration (τ_MD) units and, for angles, rad (docs/equations.md §9).
   if (!m.observer) return std::nullopt;
   if (metric == "RMSE lumped disturbance obs.") return m.observer->disturbance_rmse[dof];
   if (metric == "RMSE current obs.") return m.observer->current_rmse[dof];

@@ -151,7 +151,7 @@ void PrintTable(const verify::VerifyReport& r, const verify::VerifyOptions& o, c
 int RunVerifyCommand(const std::string& gains_path_or_empty, bool json, std::ostream& out, std::ostream& err) {
   control::FstsmcGains controller;
   observer::EshsmoGains observer;
-  std::string source = "the paper's gains (Sec. 5.2–5.3; equations.md §5.2, §6.1)";
+  std::string source = "the paper's gains (Sec. 5.2–5.3; docs/equations.md §5.2, §6.1)";
   verify::VerifyOptions options;
   if (!gains_path_or_empty.empty()) {
     const io::GainsFile file = io::LoadGainsYaml(gains_path_or_empty);

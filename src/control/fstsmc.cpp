@@ -13,7 +13,7 @@ namespace {
   return gains;
 }
 
-// a v for a = blockdiag(a₁₁, a₂₂) of 3×3 blocks, as J, J⁻¹ and J̇ are [equations.md §2]: two 3×3 products.
+// a v for a = blockdiag(a₁₁, a₂₂) of 3×3 blocks, as J, J⁻¹ and J̇ are [docs/equations.md §2]: two 3×3 products.
 [[nodiscard]] Vector6 BlockDiagonalTimes(const Matrix6& a, const Vector6& v) noexcept {
   Vector6 out;
   out.head<3>().noalias() = a.topLeftCorner<3, 3>() * v.head<3>();
@@ -38,7 +38,7 @@ Vector6 VfDotFeed::Evaluate(const Vector6& raw, double dt, Vector6* next_state) 
       *next_state = raw;
       return Vector6::Zero();
     case VfDotMode::kFiltered: {
-      // First-order low-pass T_f ẏ = x − y, exact for x held over dt [equations.md §6.2 item 2].
+      // First-order low-pass T_f ẏ = x − y, exact for x held over dt [docs/equations.md §6.2 item 2].
       if (dt != gain_dt_) {  // the control period is fixed in a run: one expm1 per run, not per period
         gain_ = -std::expm1(-dt / time_constant_);  // 1 − exp(−Δt/T_f), accurate for small Δt/T_f
         gain_dt_ = dt;
@@ -73,7 +73,7 @@ void Fstsmc::Reset(const ControlInput& first) noexcept {
 
 StepStatus Fstsmc::Compute(const ControlInput& in, double dt, Vector6* tau_out) noexcept {
   if (!(std::isfinite(dt) && dt > 0.0) || !IsFinite(in)) return StepStatus::kNonFinite;
-  model::KinematicsTerms kin;  // J(η), J(η)⁻¹ (closed form), J̇(η, v_r) at the measured η [equations.md §2]
+  model::KinematicsTerms kin;  // J(η), J(η)⁻¹ (closed form), J̇(η, v_r) at the measured η [docs/equations.md §2]
   const StepStatus kinematics_status = model::ComputeKinematics(in.eta, in.v_r, &kin);
   if (kinematics_status != StepStatus::kOk) return kinematics_status;
 
@@ -83,7 +83,7 @@ StepStatus Fstsmc::Compute(const ControlInput& in, double dt, Vector6* tau_out) 
   const Vector6 s = e_dot_hat + gains_.C.cwiseProduct(e);                          // [Paper, Eqs. (36)–(37)]
 
   Vector6 feed_next;
-  const Vector6 vf_dot = feed_.Evaluate(in.estimate.v_f_hat_dot, dt, &feed_next);  // equations.md §6.2 item 2
+  const Vector6 vf_dot = feed_.Evaluate(in.estimate.v_f_hat_dot, dt, &feed_next);  // docs/equations.md §6.2 item 2
 
   // ⌈s⌋^((m−1)/m) and ⌈s⌋^((m−2)/m) per DOF from one pow (core/math.hpp SignedPowsOfM) [Paper, Eqs. (40)–(41)].
   Vector6 pow1;

@@ -34,7 +34,7 @@ void RequireMode(const std::string& field, VfDotMode mode) {
 }  // namespace
 
 void FstsmcGains::Validate() const {
-  // m > 2 makes (m − 2)/m > 0, so the integral term of (41) holds no sign function [equations.md §6.1].
+  // m > 2 makes (m − 2)/m > 0, so the integral term of (41) holds no sign function [docs/equations.md §6.1].
   if (!(std::isfinite(m) && m > 2.0)) {
     throw InputError("controller.m", FormatValue(m), "a finite number > 2 (the exponents are (m-1)/m, (m-2)/m)");
   }

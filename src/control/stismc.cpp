@@ -13,7 +13,7 @@ namespace {
   return gains;
 }
 
-constexpr double kStaExponent = 0.5;  // ⌈σ⌋^½ of Levant's super-twisting algorithm [baselines.md §2.1]
+constexpr double kStaExponent = 0.5;  // ⌈σ⌋^½ of Levant's super-twisting algorithm [docs/baselines.md §2.1]
 
 }  // namespace
 
@@ -21,7 +21,7 @@ Stismc::Stismc(const model::Vehicle& vehicle, const StismcGains& gains)
     : vehicle_(vehicle), gains_(Validated(gains)), feed_(gains.vf_dot_mode, gains.vf_dot_filter_time_constant) {}
 
 void Stismc::Reset(const ControlInput& first) noexcept {
-  nu_.setZero();  // ν(0) = 0 [baselines.md §3.2]
+  nu_.setZero();  // ν(0) = 0 [docs/baselines.md §3.2]
   nu_used_.setZero();
   epsilon_.setZero();
   feed_.Reset(first.estimate.v_f_hat_dot);
@@ -33,7 +33,7 @@ void Stismc::Reset(const ControlInput& first) noexcept {
     e_dot_hat = kin.j * first.v_r + first.estimate.v_f_hat - first.ref.eta_d_dot;
   }
   if (gains_.variant == StismcGains::Variant::kIsm) {
-    // ε(0) = −Λ⁻²(ė̂(0) + 2Λe(0)), so that σ(0) = 0: no reaching phase [baselines.md §2.4, §3.2].
+    // ε(0) = −Λ⁻²(ė̂(0) + 2Λe(0)), so that σ(0) = 0: no reaching phase [docs/baselines.md §2.4, §3.2].
     const Vector6 lambda_sq = gains_.lambda.cwiseProduct(gains_.lambda);
     epsilon_ = -(e_dot_hat + 2.0 * gains_.lambda.cwiseProduct(e_)).cwiseQuotient(lambda_sq);
   }
@@ -61,25 +61,25 @@ StepStatus Stismc::Compute(const ControlInput& in, double dt, Vector6* tau_out) 
   Vector6 sigma;
   Vector6 surface_feedback;  // the derivative of σ − ė̂ along the nominal motion
   if (paper_like) {
-    sigma = e_dot_hat + gains_.C.cwiseProduct(e);      // s = ė̂ + C e [baselines.md §3.3]
+    sigma = e_dot_hat + gains_.C.cwiseProduct(e);      // s = ė̂ + C e [docs/baselines.md §3.3]
     surface_feedback = gains_.C.cwiseProduct(e_dot_hat);  // C ė̂
   } else {
-    sigma = e_dot_hat + 2.0 * lambda.cwiseProduct(e) + lambda_sq.cwiseProduct(epsilon_);  // [baselines.md §3.2]
+    sigma = e_dot_hat + 2.0 * lambda.cwiseProduct(e) + lambda_sq.cwiseProduct(epsilon_);  // [docs/baselines.md §3.2]
     surface_feedback = 2.0 * lambda.cwiseProduct(e_dot_hat) + lambda_sq.cwiseProduct(e);  // 2Λė̂ + Λ²e
   }
 
   Vector6 feed_next;
-  const Vector6 vf_dot = feed_.Evaluate(in.estimate.v_f_hat_dot, dt, &feed_next);  // equations.md §6.2 item 2
+  const Vector6 vf_dot = feed_.Evaluate(in.estimate.v_f_hat_dot, dt, &feed_next);  // docs/equations.md §6.2 item 2
 
-  // J̇v_r + v̂̇_f − η̈_d + (surface terms) + k₁⌈σ⌋^½ + ν [baselines.md §3.2].
+  // J̇v_r + v̂̇_f − η̈_d + (surface terms) + k₁⌈σ⌋^½ + ν [docs/baselines.md §3.2].
   const Vector6 bracket = kin.j_dot * in.v_r + vf_dot - in.ref.eta_d_ddot + surface_feedback +
                           gains_.k1.cwiseProduct(SignedPow<kDof>(sigma, kStaExponent)) + nu_;
   const Matrix6& m0 = vehicle_.mass_matrix();
   const Vector6 tau =
-      vehicle_.F(in.v_r, in.eta) - m0 * in.estimate.tau_md_hat - m0 * (kin.j_inv * bracket);  // [baselines.md §3.2]
+      vehicle_.F(in.v_r, in.eta) - m0 * in.estimate.tau_md_hat - m0 * (kin.j_inv * bracket);  // [docs/baselines.md §3.2]
   if (!tau.allFinite()) return StepStatus::kNonFinite;
 
-  // ν̇ = k₂ sgn(σ) and ε̇ = e, explicit Euler over the control period [baselines.md §3.2, §3.6].
+  // ν̇ = k₂ sgn(σ) and ε̇ = e, explicit Euler over the control period [docs/baselines.md §3.2, §3.6].
   nu_used_ = nu_;
   epsilon_used_ = epsilon_;
   nu_ += dt * gains_.k2.cwiseProduct(Sgn<kDof>(sigma));

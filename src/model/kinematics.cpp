@@ -33,7 +33,7 @@ Trig ComputeTrig(const Vector3& theta) noexcept {
 
 bool IsSingular(const Trig& t) noexcept { return std::fabs(t.cth) <= kEulerCosThreshold; }
 
-// R(Θ) = R_z(ψ) R_y(θ) R_x(φ)   [Paper, Eq. (5)], equations.md §2
+// R(Θ) = R_z(ψ) R_y(θ) R_x(φ)   [Paper, Eq. (5)], docs/equations.md §2
 void FillRotation(const Trig& t, Eigen::Ref<Matrix3> r) noexcept {
   r(0, 0) = t.cpsi * t.cth;
   r(0, 1) = -t.spsi * t.cphi + t.cpsi * t.sth * t.sphi;
@@ -46,7 +46,7 @@ void FillRotation(const Trig& t, Eigen::Ref<Matrix3> r) noexcept {
   r(2, 2) = t.cth * t.cphi;
 }
 
-// T(Θ), Θ̇ = T ω   equations.md §2. Precondition: t from WithSecant (cos θ ≠ 0).
+// T(Θ), Θ̇ = T ω   docs/equations.md §2. Precondition: t from WithSecant (cos θ ≠ 0).
 void FillEulerRate(const Trig& t, Eigen::Ref<Matrix3> m) noexcept {
   const double inv_cth = t.inv_cth;
   const double tth = t.tth;
@@ -61,7 +61,7 @@ void FillEulerRate(const Trig& t, Eigen::Ref<Matrix3> m) noexcept {
   m(2, 2) = t.cphi * inv_cth;
 }
 
-// T⁻¹(Θ), ω = T⁻¹ Θ̇   equations.md §2 (closed form, regular everywhere)
+// T⁻¹(Θ), ω = T⁻¹ Θ̇   docs/equations.md §2 (closed form, regular everywhere)
 void FillEulerRateInverse(const Trig& t, Eigen::Ref<Matrix3> m) noexcept {
   m(0, 0) = 1.0;
   m(0, 1) = 0.0;
@@ -74,7 +74,7 @@ void FillEulerRateInverse(const Trig& t, Eigen::Ref<Matrix3> m) noexcept {
   m(2, 2) = t.cth * t.cphi;
 }
 
-// Ṫ = ∂T/∂φ φ̇ + ∂T/∂θ θ̇ with Θ̇ = T(Θ) ω   equations.md §2. Precondition: t from WithSecant.
+// Ṫ = ∂T/∂φ φ̇ + ∂T/∂θ θ̇ with Θ̇ = T(Θ) ω   docs/equations.md §2. Precondition: t from WithSecant.
 void FillEulerRateDerivative(const Trig& t, const Vector3& omega, Eigen::Ref<Matrix3> m) noexcept {
   const double inv_cth = t.inv_cth;
   const double tth = t.tth;
@@ -110,7 +110,7 @@ void FillJacobianInverse(const Trig& t, Matrix6* j_inv) noexcept {
   FillEulerRateInverse(t, j_inv->bottomRightCorner<3, 3>());
 }
 
-// J̇ = blockdiag(R S(ω), Ṫ)   equations.md §2 (no angular current)
+// J̇ = blockdiag(R S(ω), Ṫ)   docs/equations.md §2 (no angular current)
 void FillJacobianDerivative(const Trig& t, const Matrix3& r, const Vector3& omega, Matrix6* j_dot) noexcept {
   j_dot->topLeftCorner<3, 3>().noalias() = r * Skew(omega);  // Ṙ = R S(ω)
   j_dot->topRightCorner<3, 3>().setZero();
@@ -152,7 +152,7 @@ StepStatus Jacobian(const Vector6& eta, Matrix6* j_out) noexcept {
 
 Matrix6 JacobianInverse(const Vector6& eta) noexcept {
   Matrix6 j_inv;
-  FillJacobianInverse(ComputeTrig(eta), &j_inv);  // J⁻¹ = blockdiag(Rᵀ, T⁻¹)   equations.md §2
+  FillJacobianInverse(ComputeTrig(eta), &j_inv);  // J⁻¹ = blockdiag(Rᵀ, T⁻¹)   docs/equations.md §2
   return j_inv;
 }
 
@@ -208,12 +208,12 @@ StepStatus ComputeKinematics(const Vector6& eta, const Vector6& nu, KinematicsTe
   out->j.topRightCorner<3, 3>().setZero();
   out->j.bottomLeftCorner<3, 3>().setZero();
   FillEulerRate(t, out->j.bottomRightCorner<3, 3>());
-  // J⁻¹ = blockdiag(Rᵀ, T⁻¹)   equations.md §2
+  // J⁻¹ = blockdiag(Rᵀ, T⁻¹)   docs/equations.md §2
   out->j_inv.topLeftCorner<3, 3>() = r.transpose();
   out->j_inv.topRightCorner<3, 3>().setZero();
   out->j_inv.bottomLeftCorner<3, 3>().setZero();
   FillEulerRateInverse(t, out->j_inv.bottomRightCorner<3, 3>());
-  // J̇ = blockdiag(R S(ω), Ṫ)   equations.md §2
+  // J̇ = blockdiag(R S(ω), Ṫ)   docs/equations.md §2
   FillJacobianDerivative(t, r, nu.tail<3>(), &out->j_dot);
   return StepStatus::kOk;
 }

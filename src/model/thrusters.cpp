@@ -45,7 +45,7 @@ ThrusterLayout::ThrusterLayout(const std::array<Thruster, kThrusters>& thrusters
     if (!std::isfinite(norm) || std::fabs(norm - 1.0) > kUnitTolerance) {
       throw InputError(ThrusterField(i, "direction"), "norm " + FormatValue(norm), "a finite unit vector");
     }
-    // b_i = [d_i; r_i × d_i]   [Paper, Eq. (10)], equations.md §4.1
+    // b_i = [d_i; r_i × d_i]   [Paper, Eq. (10)], docs/equations.md §4.1
     b_.col(i).head<3>() = t.direction;
     b_.col(i).tail<3>() = t.position.cross(t.direction);
   }
@@ -59,13 +59,13 @@ ThrusterLayout::ThrusterLayout(const std::array<Thruster, kThrusters>& thrusters
     throw InputError("thrusters.configuration", "rank " + std::to_string(rank),
                      "rank 6: the thrusters must span all six DOFs");
   }
-  // B⁺ = Bᵀ (B Bᵀ)⁻¹   equations.md §4.4; (B Bᵀ)⁻¹ B via Cholesky, B Bᵀ ≻ 0 since rank B = 6.
+  // B⁺ = Bᵀ (B Bᵀ)⁻¹   docs/equations.md §4.4; (B Bᵀ)⁻¹ B via Cholesky, B Bᵀ ≻ 0 since rank B = 6.
   const Matrix6 bbt = b_ * b_.transpose();
   b_pinv_ = bbt.llt().solve(b_).transpose();
 }
 
 ThrusterLayout ThrusterLayout::Paper() {
-  // [Paper, Table 1] positions (m) and installation angles; directions by the convention of equations.md §4.1:
+  // [Paper, Table 1] positions (m) and installation angles; directions by the convention of docs/equations.md §4.1:
   // horizontal d = [cos α, sin α, 0], vertical d = [0, sin γ, cos γ]; a positive angle turns toward starboard.
   struct Row {
     double x, y, z, angle_deg;
@@ -92,7 +92,7 @@ ThrusterLayout ThrusterLayout::Paper() {
 Allocation Allocate(const ThrusterLayout& layout, const Vector6& tau_command) noexcept {
   Allocation out;
   const double limit = layout.max_thrust();
-  out.u_command.noalias() = layout.pseudo_inverse() * tau_command;  // u = B⁺ τ   equations.md §4.4
+  out.u_command.noalias() = layout.pseudo_inverse() * tau_command;  // u = B⁺ τ   docs/equations.md §4.4
   for (int i = 0; i < kThrusters; ++i) {
     const double ui = out.u_command[i];
     // sat_{u_max}(u_i)   [Paper, Sec. 5.1]; a NaN command passes through as NaN for the caller to detect.

@@ -52,7 +52,7 @@ Matrix6 Vehicle::Coriolis(const Vector6& nu) const noexcept {
 }
 
 Vector6 Vehicle::CoriolisTimesVelocity(const Vector6& nu) const noexcept {
-  // C(ν)ν = [ν₂ × a; ν₁ × a + ν₂ × b], [a; b] = M ν (equations.md §3.2; Munk moment ν₁ × a included).
+  // C(ν)ν = [ν₂ × a; ν₁ × a + ν₂ × b], [a; b] = M ν (docs/equations.md §3.2; Munk moment ν₁ × a included).
   const Vector6 p = m_ * nu;
   const Vector3 a = p.head<3>();
   const Vector3 b = p.tail<3>();
@@ -65,7 +65,7 @@ Vector6 Vehicle::CoriolisTimesVelocity(const Vector6& nu) const noexcept {
 }
 
 Matrix6 Vehicle::Damping(const Vector6& nu) const noexcept {
-  // D(ν) = D_L + diag(d_N,i |ν_i|)   [Paper, Sec. 5.1], positive signs (equations.md §3.1)
+  // D(ν) = D_L + diag(d_N,i |ν_i|)   [Paper, Sec. 5.1], positive signs (docs/equations.md §3.1)
   return (params_.linear_damping + params_.quadratic_damping.cwiseProduct(nu.cwiseAbs())).asDiagonal();
 }
 

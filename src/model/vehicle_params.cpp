@@ -92,7 +92,7 @@ void VehicleParams::Validate() const {
   RequirePositiveFinite(weight, "weight");
   RequirePositiveFinite(buoyancy, "buoyancy");
 
-  constexpr const char* kAddedMassAllowed = "symmetric positive semi-definite, finite (equations.md 3.1)";
+  constexpr const char* kAddedMassAllowed = "symmetric positive semi-definite, finite (docs/equations.md §3.1)";
   RequireFinite(added_mass, "added_mass", kAddedMassAllowed);
   RequireSymmetric(added_mass, "added_mass", kAddedMassAllowed);
   const double added_min = MinEigenvalue(added_mass);
@@ -105,15 +105,15 @@ void VehicleParams::Validate() const {
 }
 
 VehicleParams VehicleParams::Paper() {
-  constexpr double kGravity = 9.81;  // m/s², equations.md §3.2 item 11
+  constexpr double kGravity = 9.81;  // m/s², docs/equations.md §3.2, register item 11 (§11)
   VehicleParams p;
   p.mass = 4187.5;                                          // [Paper, Sec. 5.1]
   p.inertia_cg = Vector3(2038.0, 3587.0, 3587.0).asDiagonal();  // [Paper, Sec. 5.1]
   p.r_g = Vector3::Zero();                                  // [Paper, Sec. 5.1]
   p.r_b = Vector3(0.0, 0.0, -0.493);                        // [Paper, Sec. 5.1] CB 0.493 m above CG
-  p.weight = p.mass * kGravity;                             // W = m g (equations.md §3.2 [A])
-  p.buoyancy = p.weight;                                    // W = B, neutral trim (equations.md §3.2 [A])
-  // Positive matrices of (8) (equations.md §3.1 [C]): M_A = −diag(X_u̇, …), D_L = −diag(X_u, …), D_N likewise.
+  p.weight = p.mass * kGravity;                             // W = m g (docs/equations.md §3.2 [A])
+  p.buoyancy = p.weight;                                    // W = B, neutral trim (docs/equations.md §3.2 [A])
+  // Positive matrices of (8) (docs/equations.md §3.1 [C]): M_A = −diag(X_u̇, …), D_L = −diag(X_u, …), D_N likewise.
   Vector6 added;
   added << 3261.35, 4664.31, 7471.75, 1664.00, 4118.17, 3708.41;  // [Paper, Sec. 5.1]
   p.added_mass = added.asDiagonal();

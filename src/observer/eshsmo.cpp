@@ -19,7 +19,7 @@ Eshsmo::Eshsmo(const model::Vehicle& vehicle, const EshsmoGains& gains)
     : vehicle_(vehicle), gains_(Validated(gains)) {}
 
 void Eshsmo::Reset(const Vector6& eta0, const Vector6& v_r0) noexcept {
-  // x̂₁(0) = x₁(0), x̂₂(0) = 0, ∫sgn states 0 [equations.md §5.2, [A] initial conditions].
+  // x̂₁(0) = x₁(0), x̂₂(0) = 0, ∫sgn states 0 [docs/equations.md §5.2, [A] initial conditions].
   eta_hat_ = eta0;
   v_r_hat_ = v_r0;
   int_sgn_eta_.setZero();
@@ -33,7 +33,7 @@ StepStatus Eshsmo::Step(const Vector6& eta_meas, const Vector6& v_r_meas, const 
       !tau_applied.allFinite()) {
     return StepStatus::kNonFinite;
   }
-  Matrix6 j_hat;  // J(η̂): f₁ is evaluated at the estimate [equations.md §5.2]
+  Matrix6 j_hat;  // J(η̂): f₁ is evaluated at the estimate [docs/equations.md §5.2]
   const StepStatus kinematics_status = model::Jacobian(eta_hat_, &j_hat);
   if (kinematics_status != StepStatus::kOk) return kinematics_status;
 
@@ -45,7 +45,7 @@ StepStatus Eshsmo::Step(const Vector6& eta_meas, const Vector6& v_r_meas, const 
   const Vector6& v_f_hat = estimate_.v_f_hat;
   const Vector6& tau_md_hat = estimate_.tau_md_hat;
 
-  // Right-hand side of (12) in component form, at the state before the step [Paper, Eq. (12)], [equations.md §5.2].
+  // Right-hand side of (12) in component form, at the state before the step [Paper, Eq. (12)], [docs/equations.md §5.2].
   // J(η̂) v̂_r block by block (J = blockdiag(R, T)); f₁'s g(η̂) from R's third row, Rᵀe_z, without more trigonometry.
   Vector6 j_v_r_hat;
   j_v_r_hat.head<3>().noalias() = j_hat.topLeftCorner<3, 3>() * v_r_hat_.head<3>();
@@ -78,7 +78,7 @@ StepStatus Eshsmo::Step(const Vector6& eta_meas, const Vector6& v_r_meas, const 
 }
 
 Vector6 Eshsmo::tau_d_hat() const noexcept {
-  return vehicle_.mass_matrix() * estimate_.tau_md_hat;  // τ̂_D = M₀ τ̂_MD [equations.md §5.1]
+  return vehicle_.mass_matrix() * estimate_.tau_md_hat;  // τ̂_D = M₀ τ̂_MD [docs/equations.md §5.1]
 }
 
 }  // namespace uuvsmc::observer

@@ -19,7 +19,7 @@ Ffteso::Ffteso(const model::Vehicle& vehicle, const FftesoGains& gains)
     : vehicle_(vehicle), gains_(Validated(gains)) {}
 
 void Ffteso::Reset(const Vector6& eta0, const Vector6& v_r0) noexcept {
-  // x̂₁(0) = x₁(0), x̂₂(0) = 0 [baselines.md §4.6].
+  // x̂₁(0) = x₁(0), x̂₂(0) = 0 [docs/baselines.md §4.6].
   eta_hat_ = eta0;
   v_r_hat_ = v_r0;
   estimate_ = control::ObserverEstimate{};
@@ -43,7 +43,7 @@ StepStatus Ffteso::Step(const Vector6& eta_meas, const Vector6& v_r_meas, const 
   const Vector6& v_f_hat = estimate_.v_f_hat;
   const Vector6& tau_md_hat = estimate_.tau_md_hat;
 
-  // [baselines.md §4.2], component form.
+  // [docs/baselines.md §4.2], component form.
   const Vector6 eta_hat_dot =
       j_hat * v_r_hat_ + v_f_hat + g.lambda1 * e_eta + g.k1 * SignedPow<kDof>(e_eta, exponent1);
   const Vector6 v_r_hat_dot = vehicle_.mass_matrix_inverse() * (tau_applied - vehicle_.F(v_r_hat_, eta_hat_)) +

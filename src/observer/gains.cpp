@@ -28,7 +28,7 @@ void FftesoGains::Validate() const {
   RequirePositive("observer.lambda2", lambda2);
   RequirePositive("observer.k1", k1);
   RequirePositive("observer.k2", k2);
-  // ½ < α < 1 keeps both exponents α and 2α − 1 in (0, 1) [baselines.md §4.2].
+  // ½ < α < 1 keeps both exponents α and 2α − 1 in (0, 1) [docs/baselines.md §4.2].
   if (!(std::isfinite(alpha) && alpha > 0.5 && alpha < 1.0)) {
     throw InputError("observer.alpha", FormatValue(alpha), "a number with 0.5 < alpha < 1");
   }

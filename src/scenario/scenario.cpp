@@ -112,7 +112,7 @@ Scenario PaperS1() {
   s.reference.radius = 5.0;
   s.reference.omega = 0.05;
   s.reference.descent_rate = 0.05;
-  // η(0) = [−5, 8, 0.5, −2°, 2°, 2°], angles read as degrees (equations.md §8.1, register item 12).
+  // η(0) = [−5, 8, 0.5, −2°, 2°, 2°], angles read as degrees (docs/equations.md §8.1, register item 12).
   s.eta0 << -5.0, 8.0, 0.5, DegToRad(-2.0), DegToRad(2.0), DegToRad(2.0);
   // T_end is not stated; 200 s is read off the paper's own numbers (docs/reproduction.md, register S7): its x, y, z
   // steady-state errors are a ~5.7 ms tracking lag e = −d·η̇_d(t) at t = 200.7 s (Table 3: 202.1 s), and the
@@ -127,7 +127,7 @@ Scenario PaperS1() {
 Scenario PaperS1Noise() {
   Scenario s = PaperS1();
   s.name = "paper-s1-noise";
-  s.description = "Scenario 1 with Gaussian measurement noise (Fig. 6; sigma of equations.md §8.2)";
+  s.description = "Scenario 1 with Gaussian measurement noise (Fig. 6; sigma of docs/equations.md §8.2)";
   const double ang = DegToRad(0.1);
   s.noise_sigma << 0.01, 0.01, 0.01, ang, ang, ang, 0.01, 0.01, 0.01, ang, ang, ang;
   return s;
@@ -150,7 +150,7 @@ Scenario PaperS2() {
   s.disturbance.phase << kPi / 3.0 + h, kPi / 4.0 + h, kPi / 6.0 + h, kPi / 3.0 + h, 0.0, kPi / 3.0;
   s.disturbance.phase2 << 0.0, h, kPi / 4.0, kPi / 10.0 + h, kPi / 3.0, h;
   s.dt = 1e-3;
-  s.observer_substeps = 10;  // observer at 1e-4 s (equations.md §5.2, §8.3)
+  s.observer_substeps = 10;  // observer at 1e-4 s (docs/equations.md §5.2, §8.3)
   s.default_observer = "eshsmo";
   return s;
 }
@@ -174,7 +174,7 @@ Scenario PoolStationKeeping() {
   s.description = "Pool experiment E2 analogue (Figs. 15-16): station keeping at the origin in a 0.35 m/s current";
   s.reference.kind = Trajectory::Kind::kSetpoint;
   s.current.offset << 0.35, 0.0, 0.0, 0.0, 0.0, 0.0;
-  s.eta0 << -1.0, -1.0, 0.0, 0.0, 0.0, 0.0;  // initial offset not stated: (−1 m, −1 m) (equations.md §8.4)
+  s.eta0 << -1.0, -1.0, 0.0, 0.0, 0.0, 0.0;  // initial offset not stated: (−1 m, −1 m) (docs/equations.md §8.4)
   s.t_end = 60.0;
   s.observer_substeps = 10;
   s.default_controller = "fstsmc";

@@ -36,7 +36,7 @@ StepStatus PlantModel::Derivative(double t, const Vector12& x, const Vector6& ta
   const Vector6 eta = x.head<6>();
   const Vector6 v_r = x.tail<6>();
   const Vector6 v_f = current_.Evaluate(t);        // inertial current v_f(t)
-  const Vector6 tau_e = disturbance_.Evaluate(t);  // environmental wrench τ_E(t) = τ_D(t), equations.md §3.3
+  const Vector6 tau_e = disturbance_.Evaluate(t);  // environmental wrench τ_E(t) = τ_D(t), docs/equations.md §3.3
   if (!v_f.allFinite()) return StepStatus::kNonFinite;
   // One evaluation of the angles' trigonometry for both equations: J(η) = blockdiag(R, T), and g(η) reads the
   // down axis Rᵀe_z off R's third row. kEulerSingularity at |cos θ| ≤ kEulerCosThreshold.

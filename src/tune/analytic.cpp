@@ -59,7 +59,7 @@ AdMatrix3 PiAd(const AdGains& g) {
 AdMatrix3 Pi1Ad(const AdGains& g) {
   const Ad& m = g.m;
   AdMatrix3 p;
-  // [Paper, Eq. (46)], reconstructed in equations.md §7.4
+  // [Paper, Eq. (46)], reconstructed in docs/equations.md §7.4
   p(0, 0) = g.k1 * (m * g.k3 + (m - 1.0) * g.k1 * g.k1) / m;
   p(0, 1) = Constant(0.0);
   p(0, 2) = -(m - 1.0) * g.k1 * g.k1 / m;
@@ -75,7 +75,7 @@ AdMatrix3 Pi1Ad(const AdGains& g) {
 AdMatrix3 Pi2Ad(const AdGains& g) {
   const Ad& m = g.m;
   AdMatrix3 p;
-  // [Paper, Eq. (46)], reconstructed in equations.md §7.4
+  // [Paper, Eq. (46)], reconstructed in docs/equations.md §7.4
   p(0, 0) = g.k2 * (g.k3 + (3.0 * m - 2.0) / m * g.k1 * g.k1);
   p(0, 1) = Constant(0.0);
   p(0, 2) = Constant(0.0);
@@ -125,7 +125,7 @@ DofQuantities Quantities(const AdGains& g) {
   q.pi1 = EigenExtremes(Pi1Ad(g));
   q.pi2 = EigenExtremes(Pi2Ad(g));
   const Ad& m = g.m;
-  // equations.md §7.4 (boxed), divided by m²K₃K₄: 1 − K₂²[m³K₃/(m−1) + (2m−1)²K₁²]/(m²K₃K₄)
+  // docs/equations.md §7.4 (boxed), divided by m²K₃K₄: 1 − K₂²[m³K₃/(m−1) + (2m−1)²K₁²]/(m²K₃K₄)
   const Ad rhs = g.k2 * g.k2 * (m * m * m / (m - 1.0) * g.k3 + (2.0 * m - 1.0) * (2.0 * m - 1.0) * g.k1 * g.k1);
   q.gain_condition_relative = 1.0 - rhs / (m * m * g.k3 * g.k4);
   // b₃ = λ_min(Π)^(1/(2m−2)) λ_min(Π₁)/λ_max(Π), c₃ = λ_min(Π₂)/λ_max(Π)  [Paper, after Eq. (53)], corrected (50)
@@ -180,7 +180,7 @@ double BoundObjective(const Eigen::VectorXd& x, const Vector6& e0, const Vector6
     const AdMatrix3 pi = PiAd(g);
     const Ad v0 = pi(0, 0) * sp * sp + 2.0 * pi(0, 1) * sp * s + pi(1, 1) * s * s;
     // Lemma 4 (corrected), a = (2m−3)/(2m−2), κ₁ = f·b₃, κ₂ = f·c₃:
-    //   T₃ = ln[1 + (c−κ₂)V₀^(1−a)/(b−κ₁)] / ((c−κ₂)(1−a))  [Paper, Lemma 4], equations.md §7.6
+    //   T₃ = ln[1 + (c−κ₂)V₀^(1−a)/(b−κ₁)] / ((c−κ₂)(1−a))  [Paper, Lemma 4], docs/equations.md §7.6
     const Ad one_minus_a = 1.0 / (2.0 * m - 2.0);
     const Ad cc = (1.0 - as.kappa_fraction) * q.c3;
     const Ad bb = (1.0 - as.kappa_fraction) * q.b3;

@@ -40,7 +40,7 @@ TimeBound Lemma2Time(double b, double c, double kappa, double v0) {
   const double w0 = std::sqrt(v0);
   const double target = c / kappa;
   if (w0 <= target) return Defined(0.0);  // already in Q = {V^½ < c/κ}
-  // equations.md §7.2: T ≤ (2/b) ln[(b V₀^½ − c)/(b c/κ − c)]
+  // docs/equations.md §7.2: T ≤ (2/b) ln[(b V₀^½ − c)/(b c/κ − c)]
   return Defined(2.0 / b * std::log((b * w0 - c) / (b * c / kappa - c)));
 }
 
@@ -82,7 +82,7 @@ TimeBound Lemma4Time(double b, double c, double d, double a, double kappa1, doub
   if (!(Finite(v0) && v0 >= 0.0)) return NotDefined("V(0) = " + G(v0) + " is not a finite V ≥ 0");
   if (d > 0.0 && InLemma4Region(v0, a, d, kappa1, kappa2)) return Defined(0.0);
   const double cc = c - kappa2, bb = b - kappa1;
-  // equations.md §7.6: T ≤ ln[((c−κ₂)V₀^(1−a) + b − κ₁)/(b − κ₁)] / ((c−κ₂)(1−a))
+  // docs/equations.md §7.6: T ≤ ln[((c−κ₂)V₀^(1−a) + b − κ₁)/(b − κ₁)] / ((c−κ₂)(1−a))
   return Defined(std::log1p(cc * std::pow(v0, 1.0 - a) / bb) / (cc * (1.0 - a)));
 }
 

@@ -156,7 +156,7 @@ IntervalMatrix<3> IntervalPi(const DofGains& g) noexcept {
 
 IntervalMatrix<3> IntervalPi1(const DofGains& g) noexcept {
   const Interval m = I(g.m), k1 = I(g.k1), k2 = I(g.k2), k3 = I(g.k3), k4 = I(g.k4), one = I(1.0);
-  // [Paper, Eq. (46)], equations.md §7.4
+  // [Paper, Eq. (46)], docs/equations.md §7.4
   const Interval a11 = k1 * (m * k3 + (m - one) * square(k1)) / m;
   const Interval a13 = -(m - one) * square(k1) / m;
   const Interval a22 = k1 * ((I(3.0) * m - one) * square(k2) + m * k4) / m;
@@ -168,7 +168,7 @@ IntervalMatrix<3> IntervalPi1(const DofGains& g) noexcept {
 
 IntervalMatrix<3> IntervalPi2(const DofGains& g) noexcept {
   const Interval m = I(g.m), k1 = I(g.k1), k2 = I(g.k2), k3 = I(g.k3), k4 = I(g.k4);
-  // [Paper, Eq. (46)], equations.md §7.4
+  // [Paper, Eq. (46)], docs/equations.md §7.4
   const Interval a11 = k2 * (k3 + (I(3.0) * m - I(2.0)) / m * square(k1));
   const Interval a22 = k2 * (square(k2) + k4);
   const Interval a23 = -square(k2);
@@ -178,7 +178,7 @@ IntervalMatrix<3> IntervalPi2(const DofGains& g) noexcept {
 
 Interval IntervalGainCondition(const DofGains& g) noexcept {
   const Interval m = I(g.m), k1 = I(g.k1), k2 = I(g.k2), k3 = I(g.k3), k4 = I(g.k4), one = I(1.0);
-  // equations.md §7.4 (boxed)
+  // docs/equations.md §7.4 (boxed)
   return square(m) * k3 * k4 -
          square(k2) * (m * square(m) / (m - one) * k3 + square(I(2.0) * m - one) * square(k1));
 }

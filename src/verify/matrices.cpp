@@ -106,7 +106,7 @@ Matrix2 P2Prime(double mu1, double mu2) noexcept {
 
 RowVector2 MPrimeDerived(double mu1, double mu2) noexcept {
   RowVector2 m;
-  m << mu1 * mu1 + 2.0 * mu2, -mu1;  // equations.md §7.3 (corrected (33))
+  m << mu1 * mu1 + 2.0 * mu2, -mu1;  // docs/equations.md §7.3 (corrected (33))
   return m;
 }
 
@@ -133,7 +133,7 @@ Matrix3 Pi(const DofGains& g) noexcept {
 Matrix3 Pi1(const DofGains& g) noexcept {
   const double m = g.m, k1 = g.k1, k2 = g.k2, k3 = g.k3, k4 = g.k4;
   Matrix3 p;
-  // [Paper, Eq. (46)], reconstructed in equations.md §7.4
+  // [Paper, Eq. (46)], reconstructed in docs/equations.md §7.4
   p << k1 * (m * k3 + (m - 1.0) * k1 * k1), 0.0, -(m - 1.0) * k1 * k1,      //
       0.0, k1 * ((3.0 * m - 1.0) * k2 * k2 + m * k4), -(2.0 * m - 1.0) * k1 * k2,  //
       -(m - 1.0) * k1 * k1, -(2.0 * m - 1.0) * k1 * k2, (m - 1.0) * k1;
@@ -143,7 +143,7 @@ Matrix3 Pi1(const DofGains& g) noexcept {
 Matrix3 Pi2(const DofGains& g) noexcept {
   const double m = g.m, k1 = g.k1, k2 = g.k2, k3 = g.k3, k4 = g.k4;
   Matrix3 p;
-  // [Paper, Eq. (46)], reconstructed in equations.md §7.4
+  // [Paper, Eq. (46)], reconstructed in docs/equations.md §7.4
   p << k2 * (k3 + (3.0 * m - 2.0) / m * k1 * k1), 0.0, 0.0,  //
       0.0, k2 * (k2 * k2 + k4), -k2 * k2,                      //
       0.0, -k2 * k2, k2;
@@ -169,7 +169,7 @@ double LyapunovV(const DofGains& g, double s, double z) noexcept {
 
 double GainCondition(const DofGains& g) noexcept {
   const double m = g.m;
-  // equations.md §7.4 (boxed): m²k₃k₄ > k₂²[m³/(m−1) k₃ + (2m−1)² k₁²]
+  // docs/equations.md §7.4 (boxed): m²k₃k₄ > k₂²[m³/(m−1) k₃ + (2m−1)² k₁²]
   return m * m * g.k3 * g.k4 -
          g.k2 * g.k2 * (m * m * m / (m - 1.0) * g.k3 + (2.0 * m - 1.0) * (2.0 * m - 1.0) * g.k1 * g.k1);
 }

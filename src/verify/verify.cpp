@@ -213,7 +213,7 @@ void ObserverChecks(const observer::EshsmoGains& og, const VerifyOptions& opt, s
                              iv,
                              "c₁ with an assumed ē = " + G(as.e2_bound_assumed) +
                                  " ≥ ‖e₂‖ (not established by the proof; the largest |e₂(0)| of scenario 2, "
-                                 "equations.md §5.2): needs β₁ > ē"));
+                                 "docs/equations.md §5.2): needs β₁ > ē"));
   }
   // P′₁, P′₂ [Paper, Eqs. (32)–(33)]
   {
@@ -222,7 +222,7 @@ void ObserverChecks(const observer::EshsmoGains& og, const VerifyOptions& opt, s
     out->push_back(SignCheck("observer.P1prime_pd", std::nullopt, "(32)", true, ev[0], ev[0],
                              detail::PositiveDefinite(detail::IntervalP1Prime(og)),
                              "λ_min(P′₁), μ₁ = β₂/β₁ = " + G(k.mu1) + ", μ₂ = β₃/β₁ = " + G(k.mu2) + "; eigenvalues " +
-                                 Spectrum(ev) + " (I₁₂ blocks, not I₆: equations.md §7.3)"));
+                                 Spectrum(ev) + " (I₁₂ blocks, not I₆: docs/equations.md §7.3)"));
   }
   {
     const Matrix2 p2 = P2Prime(k.mu1, k.mu2);
@@ -306,12 +306,12 @@ void ControllerChecks(const control::FstsmcGains& cg, const VerifyOptions& opt, 
   }
   for (int i = 0; i < kDof; ++i) {
     out->push_back(SignCheck("controller.Pi1_pd", i, "(46)", true, k[i].pi1_min, k[i].pi1_min, pi1_pd[i],
-                             "λ_min(Π₁) (equations.md §7.4), eigenvalues " + Spectrum(Eigenvalues<3>(Pi1(g[i]))) +
+                             "λ_min(Π₁) (docs/equations.md §7.4), eigenvalues " + Spectrum(Eigenvalues<3>(Pi1(g[i]))) +
                                  "; certified by interval Sylvester minors"));
   }
   for (int i = 0; i < kDof; ++i) {
     out->push_back(SignCheck("controller.Pi2_pd", i, "(46)", true, k[i].pi2_min, k[i].pi2_min, pi2_pd[i],
-                             "λ_min(Π₂) (equations.md §7.4), eigenvalues " + Spectrum(Eigenvalues<3>(Pi2(g[i]))) +
+                             "λ_min(Π₂) (docs/equations.md §7.4), eigenvalues " + Spectrum(Eigenvalues<3>(Pi2(g[i]))) +
                                  "; certified by interval Sylvester minors"));
   }
   for (int i = 0; i < kDof; ++i) {
@@ -322,7 +322,7 @@ void ControllerChecks(const control::FstsmcGains& cg, const VerifyOptions& opt, 
     const double k4_needed = rhs / (m * m * g[i].k3);
     out->push_back(SignCheck("controller.gain_condition", i, "(41)", true, v, v,
                              Positive(detail::IntervalGainCondition(g[i])),
-                             "m²K₃K₄ − K₂²[m³K₃/(m−1) + (2m−1)²K₁²] (corrected, equations.md §7.4): lhs " + G(lhs) +
+                             "m²K₃K₄ − K₂²[m³K₃/(m−1) + (2m−1)²K₁²] (corrected, docs/equations.md §7.4): lhs " + G(lhs) +
                                  ", rhs " + G(rhs) + "; holds iff K₄ > " + G(k4_needed) +
                                  "; det Π₁ = K₁³(m−1)/m³ × value"));
   }
@@ -353,7 +353,7 @@ void ControllerChecks(const control::FstsmcGains& cg, const VerifyOptions& opt, 
     const double margin = std::min(a3 - 0.5, 1.0 - a3);
     out->push_back(SignCheck("lemma4.exponent_range_corrected", std::nullopt, "Lemma 4, (53)", true, a3, margin,
                              detail::And(Positive(a3i - Point(0.5)), Positive(Point(1.0) - a3i)),
-                             "a₃ = (2m−3)/(2m−2) against the corrected ½ < a < 1 (equations.md §7.6), for which Q "
+                             "a₃ = (2m−3)/(2m−2) against the corrected ½ < a < 1 (docs/equations.md §7.6), for which Q "
                              "is a neighbourhood of the origin"));
   }
   for (int i = 0; i < kDof; ++i) {
@@ -380,7 +380,7 @@ void ControllerChecks(const control::FstsmcGains& cg, const VerifyOptions& opt, 
       out->push_back(SignCheck("lemma4.d_pos", i, "(53)", false, k[i].d3, k[i].d3,
                                detail::And(Positive(Point(as.gamma_dot_bound)), pi_pd[i]),
                                "d₃ = Y‖ζ‖/√λ_min(Π), Y = " + G(as.gamma_dot_bound) +
-                                   " bounds |Γ̇ᵢ| (the paper bounds |Γᵢ|; equations.md §7.7); d₃ = 0 reduces "
+                                   " bounds |Γ̇ᵢ| (the paper bounds |Γᵢ|; docs/equations.md §7.7); d₃ = 0 reduces "
                                    "Lemma 4 to Lemma 3"));
     }
   }

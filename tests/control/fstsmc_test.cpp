@@ -51,7 +51,7 @@ Vector6 RefSlidingVariable(const ControlInput& in, const FstsmcGains& g) {
          g.C.cwiseProduct(RefPoseError(in.eta, in.ref.eta_d));
 }
 
-/// τ of (41) as boxed in equations.md §6, for a given ζ and v̂̇_f.
+/// τ of (41) as boxed in docs/equations.md §6, for a given ζ and v̂̇_f.
 Vector6 RefFstsmcTau(const ControlInput& in, const FstsmcGains& g, const Vector6& zeta, const Vector6& vf_dot) {
   const Vector6 m = RefMassDiagonal();
   const Vector6 e_dot_hat = RefJ(in.eta) * in.v_r + in.estimate.v_f_hat - in.ref.eta_d_dot;

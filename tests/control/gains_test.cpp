@@ -29,7 +29,7 @@ std::string FieldOfError(const Gains& gains) {
 BOOST_AUTO_TEST_SUITE(control_gains)
 
 BOOST_AUTO_TEST_CASE(defaults_are_the_papers_and_valid) {
-  const FstsmcGains g;  // [Paper, Sec. 5.2] as read in equations.md §6.1
+  const FstsmcGains g;  // [Paper, Sec. 5.2] as read in docs/equations.md §6.1
   BOOST_CHECK_NO_THROW(g.Validate());
   BOOST_TEST(g.m == 3.0);
   for (int i = 0; i < 6; ++i) {
@@ -39,7 +39,7 @@ BOOST_AUTO_TEST_CASE(defaults_are_the_papers_and_valid) {
     BOOST_TEST(g.K3[i] == 0.001);
     BOOST_TEST(g.K4[i] == 0.001);
   }
-  BOOST_TEST((g.vf_dot_mode == uuvsmc::control::VfDotMode::kFiltered));  // equations.md §6.2 item 2
+  BOOST_TEST((g.vf_dot_mode == uuvsmc::control::VfDotMode::kFiltered));  // docs/equations.md §6.2 item 2
   BOOST_TEST(g.vf_dot_filter_time_constant == 0.05);
   BOOST_CHECK_NO_THROW(StismcGains{}.Validate());
 }

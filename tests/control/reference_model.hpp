@@ -1,5 +1,5 @@
 /// @file
-/// Test-only reference model of the paper's platform, written out from equations.md §2–3 independently of
+/// Test-only reference model of the paper's platform, written out from docs/equations.md §2–3 independently of
 /// src/model: diagonal M, f = C(v)v + D(v)v + g(η) in closed form, J(η) from the printed R and T, J⁻¹ by a
 /// numerical LU inverse (not the closed form the library uses) and J̇v by a central finite difference of J along
 /// Θ̇ = T(Θ)ω. The control and observer tests compare the library's laws against formulas built from these.
@@ -19,7 +19,7 @@ using uuvsmc::Matrix6;
 using uuvsmc::Vector3;
 using uuvsmc::Vector6;
 
-/// M = M_RB + M_A, diagonal (equations.md §3.2 [V]): kg, kg·m².
+/// M = M_RB + M_A, diagonal (docs/equations.md §3.2 [V]): kg, kg·m².
 inline Vector6 RefMassDiagonal() {
   Vector6 m;
   m << 7448.85, 8851.81, 11659.25, 3702.00, 7705.17, 7295.41;
@@ -35,11 +35,11 @@ inline Vector6 RefQuadraticDamping() {
   d << 952.00, 2442.78, 530.46, 890.00, 1876.00, 2085.52;
   return d;
 }
-/// Buoyancy B = W = m g = 4187.5 · 9.81 N and the CB height 0.493 m above the CG (equations.md §3.2).
+/// Buoyancy B = W = m g = 4187.5 · 9.81 N and the CB height 0.493 m above the CG (docs/equations.md §3.2).
 inline constexpr double kRefBuoyancy = 4187.5 * 9.81;
 inline constexpr double kRefCbHeight = 0.493;
 
-/// R(Θ) exactly as printed in equations.md §2.
+/// R(Θ) exactly as printed in docs/equations.md §2.
 inline Matrix3 RefRotation(double phi, double theta, double psi) {
   const double cf = std::cos(phi), sf = std::sin(phi), ct = std::cos(theta), st = std::sin(theta);
   const double cp = std::cos(psi), sp = std::sin(psi);
@@ -50,7 +50,7 @@ inline Matrix3 RefRotation(double phi, double theta, double psi) {
   return r;
 }
 
-/// T(Θ) as printed in equations.md §2.
+/// T(Θ) as printed in docs/equations.md §2.
 inline Matrix3 RefEulerRate(double phi, double theta) {
   const double cf = std::cos(phi), sf = std::sin(phi), ct = std::cos(theta), tt = std::tan(theta);
   Matrix3 t;
@@ -78,7 +78,7 @@ inline Vector6 RefJDotTimes(const Vector6& eta, const Vector6& v) {
   return (RefJ(eta + kH * eta_dot) - RefJ(eta - kH * eta_dot)) * v / (2.0 * kH);
 }
 
-/// f(v, η) = C(v)v + D(v)v + g(η), equations.md §3.2: C(v)v = [ω×(M₁₁ν₁); ν₁×(M₁₁ν₁) + ω×(M₂₂ω)],
+/// f(v, η) = C(v)v + D(v)v + g(η), docs/equations.md §3.2: C(v)v = [ω×(M₁₁ν₁); ν₁×(M₁₁ν₁) + ω×(M₂₂ω)],
 /// D(v) = D_L + diag(d_N|v|), g = [0, 0, 0, 0.493 B cθ sφ, 0.493 B sθ, 0] (W = B).
 inline Vector6 RefF(const Vector6& v, const Vector6& eta) {
   const Vector6 m = RefMassDiagonal();

@@ -127,7 +127,7 @@ BOOST_AUTO_TEST_CASE(ism_starts_on_the_surface) {
 }
 
 BOOST_AUTO_TEST_CASE(default_gains_are_baselines_table_3_4) {
-  const StismcGains g;  // baselines.md §3.4
+  const StismcGains g;  // docs/baselines.md §3.4
   BOOST_TEST((g.variant == StismcGains::Variant::kIsm));
   BOOST_TEST((g.lambda == V6(1, 1, 1, 2, 2, 2)));
   BOOST_TEST((g.k1 == V6(0.5, 0.5, 0.5, 1, 1, 1)));

@@ -149,7 +149,7 @@ BOOST_AUTO_TEST_CASE(missing_sections_and_keys_keep_defaults) {
 }
 
 BOOST_AUTO_TEST_CASE(k2_with_seven_entries_as_printed_is_rejected) {
-  // The paper prints K₂ with 7 entries (equations.md §6.1, register item 1).
+  // The paper prints K₂ with 7 entries (docs/equations.md §6.1, register item 1).
   const InputError e = ErrorOf("controller: { type: fstsmc, K2: [0.01, 0.01, 0.01, 100, 100, 100, 100] }");
   BOOST_TEST(e.field() == "controller.K2");
   const std::string what = e.what();

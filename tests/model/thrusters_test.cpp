@@ -1,4 +1,4 @@
-// Tests of uuvsmc::model::ThrusterLayout and Allocate: B against the symbolic and numeric forms of equations.md
+// Tests of uuvsmc::model::ThrusterLayout and Allocate: B against the symbolic and numeric forms of docs/equations.md
 // §4.2–4.3, B⁺ against an independent pseudo-inverse, hand-computed allocation vectors (§4.4), one allocation
 // derived analytically from the symmetry of B, saturation, and constructor validation.
 #include <boost/test/unit_test.hpp>
@@ -33,7 +33,7 @@ using uuvsmc::model::ThrusterLayout;
 constexpr double kMaxThrust = 3600.0;
 // Entries of B are O(1) sums of two products: a few ulps.
 constexpr double kRoundoff = 1e-13;
-// equations.md §4.3 prints B to 4 decimals: half a unit of the last digit, plus round-off.
+// docs/equations.md §4.3 prints B to 4 decimals: half a unit of the last digit, plus round-off.
 constexpr double kPrintedB = 5e-5 + 1e-12;
 // §4.4 prints u to 2 decimals: half a unit of the last digit, plus round-off.
 constexpr double kPrintedU = 5e-3 + 1e-9;
@@ -47,7 +47,7 @@ boost::test_tools::assertion_result Close(const A& a, const B& b, double tol) {
   return r;
 }
 
-// equations.md §4.2, the symbolic B written out entry by entry (columns T1…T8).
+// docs/equations.md §4.2, the symbolic B written out entry by entry (columns T1…T8).
 Matrix6x8 SymbolicB() {
   const double c35 = std::cos(uuvsmc::DegToRad(35.0)), s35 = std::sin(uuvsmc::DegToRad(35.0));
   const double c10 = std::cos(uuvsmc::DegToRad(10.0)), s10 = std::sin(uuvsmc::DegToRad(10.0));
@@ -72,7 +72,7 @@ BOOST_AUTO_TEST_CASE(paper_configuration_matches_equations_md) {
   const ThrusterLayout layout = ThrusterLayout::Paper();
   const Matrix6x8& b = layout.configuration();
   BOOST_TEST(Close(b, SymbolicB(), kRoundoff));
-  // equations.md §4.3, the numeric table.
+  // docs/equations.md §4.3, the numeric table.
   Matrix6x8 printed;
   printed << +0.8192, +0.8192, -0.8192, -0.8192, 0, 0, 0, 0,             //
       +0.5736, -0.5736, +0.5736, -0.5736, +0.1736, -0.1736, +0.1736, -0.1736,  //
@@ -82,7 +82,7 @@ BOOST_AUTO_TEST_CASE(paper_configuration_matches_equations_md) {
       +1.5034, -1.5034, -1.5034, +1.5034, +0.1606, -0.1606, -0.1606, +0.1606;
   BOOST_TEST(Close(b, printed, kPrintedB));
   BOOST_TEST(layout.max_thrust() == kMaxThrust);
-  // The convention's reason (equations.md §4.1): each horizontal thruster's yaw arm |x sin α − y cos α| is 1.503 m.
+  // The convention's reason (docs/equations.md §4.1): each horizontal thruster's yaw arm |x sin α − y cos α| is 1.503 m.
   for (int i = 0; i < 4; ++i) BOOST_TEST(std::fabs(b(5, i)) == 1.5034, boost::test_tools::tolerance(1e-4));
   // The mirrored convention (α → −α) would give 0.069 m: shown here with the positions of Table 1.
   const auto& t = layout.thrusters();
@@ -117,7 +117,7 @@ BOOST_AUTO_TEST_CASE(pseudo_inverse_is_right_inverse_of_full_rank_b) {
 
 BOOST_AUTO_TEST_CASE(hand_computed_allocations) {
   const ThrusterLayout layout = ThrusterLayout::Paper();
-  // equations.md §4.4 test vectors (computed independently of this code).
+  // docs/equations.md §4.4 test vectors (computed independently of this code).
   {
     const Allocation a = Allocate(layout, 1000.0 * Vector6::Unit(0));
     Vector8 expected;

@@ -1,4 +1,4 @@
-// Tests of VehicleParams: the paper's numbers (Sec. 5.1, equations.md §3.1–3.2) and that every invalid field
+// Tests of VehicleParams: the paper's numbers (Sec. 5.1, docs/equations.md §3.1–3.2) and that every invalid field
 // throws InputError naming it.
 #include <boost/test/unit_test.hpp>
 
@@ -53,13 +53,13 @@ BOOST_AUTO_TEST_CASE(paper_values) {
   BOOST_TEST((p.inertia_cg == Matrix3(Vector3(2038.0, 3587.0, 3587.0).asDiagonal())));
   BOOST_TEST((p.r_g == Vector3::Zero()));
   BOOST_TEST((p.r_b == Vector3(0.0, 0.0, -0.493)));
-  // W = B = m g = 41079.375 N (equations.md §3.2 prints 41079.4).
+  // W = B = m g = 41079.375 N (docs/equations.md §3.2 prints 41079.4).
   BOOST_TEST(p.weight == 41079.375, boost::test_tools::tolerance(1e-12));
   BOOST_TEST(p.buoyancy == p.weight);
   Vector6 added;
   added << 3261.35, 4664.31, 7471.75, 1664.00, 4118.17, 3708.41;
   BOOST_TEST((p.added_mass == Matrix6(added.asDiagonal())));
-  // Positive signs (equations.md §3.1 [C]).
+  // Positive signs (docs/equations.md §3.1 [C]).
   BOOST_TEST((p.linear_damping.array() > 0.0).all());
   BOOST_TEST(p.linear_damping[3] == 9810.0);
   BOOST_TEST(p.quadratic_damping[5] == 2085.52);

@@ -1,5 +1,5 @@
 // Tests of uuvsmc::model::Vehicle: M, C, D, g, f and the energies, each against an independent computation
-// (equations.md §3, a hand sum, Newton–Euler, Kirchhoff's equations, Fossen's component formula, finite
+// (docs/equations.md §3, a hand sum, Newton–Euler, Kirchhoff's equations, Fossen's component formula, finite
 // differences, and a test-local RK4 for the energy balance).
 #include <boost/test/unit_test.hpp>
 
@@ -104,7 +104,7 @@ BOOST_AUTO_TEST_SUITE(vehicle)
 
 BOOST_AUTO_TEST_CASE(paper_mass_matrix_matches_equations_md) {
   const Vehicle vehicle(VehicleParams::Paper());
-  // equations.md §3.2 [V]: M = diag(7448.85, 8851.81, 11659.25, 3702.00, 7705.17, 7295.41), the hand sums
+  // docs/equations.md §3.2 [V]: M = diag(7448.85, 8851.81, 11659.25, 3702.00, 7705.17, 7295.41), the hand sums
   // m + M_A,ii (i ≤ 3) and I_ii + M_A,ii (i ≥ 4) of the Sec. 5.1 numbers.
   Vector6 expected_diag;
   expected_diag << 7448.85, 8851.81, 11659.25, 3702.00, 7705.17, 7295.41;
@@ -247,7 +247,7 @@ BOOST_AUTO_TEST_CASE(restoring_matches_fossen_component_formula) {
         -(xg * w - xb * b) * cth * sphi - (yg * w - yb * b) * sth;
     BOOST_TEST(VectorsClose(vehicle.Restoring(eta), expected, kRoundoffRel * w));
   }
-  // The paper's platform, equations.md §3.2: g = [0, 0, 0, 0.493 B cθ sφ, 0.493 B sθ, 0], 0.493 B = 20252.1 N·m.
+  // The paper's platform, docs/equations.md §3.2: g = [0, 0, 0, 0.493 B cθ sφ, 0.493 B sθ, 0], 0.493 B = 20252.1 N·m.
   const Vehicle paper(VehicleParams::Paper());
   const double arm = 0.493 * 4187.5 * 9.81;
   BOOST_TEST(arm == 20252.1, boost::test_tools::tolerance(1e-5));

@@ -1,4 +1,4 @@
-// ESHSMO [Paper, Eq. (12)], component form of equations.md §5.2: steps from known states against the right-hand
+// ESHSMO [Paper, Eq. (12)], component form of docs/equations.md §5.2: steps from known states against the right-hand
 // side written out here, and convergence of v̂_f and τ̂_MD on an open-loop plant into a band that scales with β₂Δt.
 #include <boost/test/unit_test.hpp>
 
@@ -58,7 +58,7 @@ void CheckBandScaling(const Signals& sig) {
   constexpr double kBeta2 = 20.0;
   constexpr double kDtCoarse = 1e-3;
   constexpr double kDtFine = 5e-4;
-  constexpr double kTWindow = 8.0;  // after sliding on e₁ the reduced error decays at ≥ 0.53 /s (equations.md §5.2)
+  constexpr double kTWindow = 8.0;  // after sliding on e₁ the reduced error decays at ≥ 0.53 /s (docs/equations.md §5.2)
   constexpr double kTEnd = 12.0;
   const auto vehicle = PaperVehicle();
   Eshsmo coarse_observer(vehicle, EshsmoGains{});  // the paper's l₁ = 10, l₂ = 1, β₁ = 2, β₂ = 20, β₃ = 10
@@ -69,7 +69,7 @@ void CheckBandScaling(const Signals& sig) {
                            << ", disturbance max/rms " << coarse.disturbance_max << "/" << coarse.disturbance_rms);
   BOOST_TEST_MESSAGE("dt " << kDtFine << ": current max/rms " << fine.current_max << "/" << fine.current_rms
                            << ", disturbance max/rms " << fine.disturbance_max << "/" << fine.disturbance_rms);
-  // Converged into a band of the order β₂Δt: equations.md §5.2 [V] measures an RMS error of (0.6–0.7)β₂Δt for the
+  // Converged into a band of the order β₂Δt: docs/equations.md §5.2 [V] measures an RMS error of (0.6–0.7)β₂Δt for the
   // sign-term chattering under forward Euler, so the RMS must lie in [0.25, 1]·β₂Δt. The peak is bounded by
   // 2β₂Δt: each step moves v̂_f (τ̂_MD) by β₂Δt sgn(e) plus O(Δt) terms, and the discrete sliding cycle reverses
   // the sign within two steps. Both are far below the initial errors (x̂₂(0) = 0).

@@ -82,8 +82,8 @@ BOOST_AUTO_TEST_CASE(steps_match_hand_written_rhs) {
 }
 
 BOOST_AUTO_TEST_CASE(converges_on_constant_and_slowly_varying_signals) {
-  // ESHSMO-matched defaults (baselines.md §4.3). Continuous injections: no sign chattering, so the error after
-  // the transient is far below ESHSMO's β₂Δt = 0.02 at Δt = 1e-3 (baselines.md §4.5 reports 2.4e-5 RMS on a
+  // ESHSMO-matched defaults (docs/baselines.md §4.3). Continuous injections: no sign chattering, so the error after
+  // the transient is far below ESHSMO's β₂Δt = 0.02 at Δt = 1e-3 (docs/baselines.md §4.5 reports 2.4e-5 RMS on a
   // scalar current channel); 1e-3 is a 40× margin on that and still 1/200 of the initial error 0.2–0.3.
   const auto vehicle = PaperVehicle();
   for (const bool varying : {false, true}) {

@@ -28,14 +28,14 @@ std::string FieldOfError(const Gains& gains) {
 BOOST_AUTO_TEST_SUITE(observer_gains)
 
 BOOST_AUTO_TEST_CASE(defaults_are_valid_and_the_papers) {
-  const EshsmoGains g;  // [Paper, Sec. 5.2], equations.md §5.2
+  const EshsmoGains g;  // [Paper, Sec. 5.2], docs/equations.md §5.2
   BOOST_CHECK_NO_THROW(g.Validate());
   BOOST_TEST(g.l1 == 10.0);
   BOOST_TEST(g.l2 == 1.0);
   BOOST_TEST(g.beta1 == 2.0);
   BOOST_TEST(g.beta2 == 20.0);
   BOOST_TEST(g.beta3 == 10.0);
-  const FftesoGains f;  // ESHSMO-matched, baselines.md §4.3
+  const FftesoGains f;  // ESHSMO-matched, docs/baselines.md §4.3
   BOOST_CHECK_NO_THROW(f.Validate());
   BOOST_TEST(f.lambda1 == 10.0);
   BOOST_TEST(f.lambda2 == 1.0);

@@ -32,7 +32,7 @@ struct Signals {
   Vector6 DisturbanceAt(double t) const {
     if (!varying) return V6(500.0, -400.0, 300.0, 200.0, -150.0, 100.0);
     constexpr double kPi = std::numbers::pi;
-    const double w = 0.05 * t;  // scenario 2's τ_D (equations.md §8.3), N and N·m
+    const double w = 0.05 * t;  // scenario 2's τ_D (docs/equations.md §8.3), N and N·m
     return 1000.0 * V6(std::cos(w + kPi / 3) * std::sin(w), std::cos(w + kPi / 4) * std::cos(w),
                        std::cos(w + kPi / 6) * std::sin(w + kPi / 4), std::cos(w + kPi / 3) * std::cos(w + kPi / 10),
                        std::sin(w) * std::sin(w + kPi / 3), std::sin(w + kPi / 3) * std::cos(w));

@@ -36,7 +36,7 @@ BOOST_AUTO_TEST_CASE(paper_s1_reference_is_eq_54_with_derivatives) {
     BOOST_TEST((d_fd - ref.eta_d_dot).norm() < 1e-9);
     BOOST_TEST((dd_fd - ref.eta_d_ddot).norm() < 1e-9);
   }
-  // η(0) = [−5, 8, 0.5, −2°, 2°, 2°] (angles in degrees, equations.md §8.1).
+  // η(0) = [−5, 8, 0.5, −2°, 2°, 2°] (angles in degrees, docs/equations.md §8.1).
   BOOST_TEST(s.eta0[0] == -5.0);
   BOOST_TEST(s.eta0[1] == 8.0);
   BOOST_TEST(s.eta0[2] == 0.5);
@@ -52,7 +52,7 @@ BOOST_AUTO_TEST_CASE(paper_s2_current_and_disturbance_match_the_printed_formulas
     BOOST_TEST(std::fabs(vf[0] - 0.3 * std::sin(a + kPi / 3)) < kExact);
     BOOST_TEST(std::fabs(vf[1] - 0.3 * std::sin(a + kPi / 3)) < kExact);
     BOOST_TEST(vf.tail<4>().norm() == 0.0);
-    // τ_D as printed [Paper, Sec. 5.3] (equations.md §8.3), with cos written as cos.
+    // τ_D as printed [Paper, Sec. 5.3] (docs/equations.md §8.3), with cos written as cos.
     Vector6 expected;
     expected << std::cos(a + kPi / 3) * std::sin(a), std::cos(a + kPi / 4) * std::cos(a),
         std::cos(a + kPi / 6) * std::sin(a + kPi / 4), std::cos(a + kPi / 3) * std::cos(a + kPi / 10),

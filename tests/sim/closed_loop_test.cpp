@@ -306,7 +306,7 @@ BOOST_AUTO_TEST_CASE(same_seed_same_log_different_seed_different_log) {
 }
 
 BOOST_AUTO_TEST_CASE(measurement_noise_has_the_configured_statistics) {
-  // y − x over N = 4001 samples per component (4 s at 1 ms), compared with σ of equations.md §8.2. For Gaussian
+  // y − x over N = 4001 samples per component (4 s at 1 ms), compared with σ of docs/equations.md §8.2. For Gaussian
   // samples the standard error of the sample σ is σ/√(2(N−1)) and that of the mean σ/√N; an independent stream
   // has lag-1 autocorrelation and pair correlation with standard error 1/√N. Each check allows 5 standard errors
   // (two-sided p ≈ 6e-7 per check, about 3e-5 for the 48 checks; the seed is fixed in any case).

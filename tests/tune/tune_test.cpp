@@ -163,7 +163,7 @@ BOOST_AUTO_TEST_SUITE(tune_solve)
 
 BOOST_AUTO_TEST_CASE(gain_sum_closed_form_gain_condition_binding) {
   // Minimise Σ K₄ with C, K₁, K₂, K₃ fixed: only the gain condition binds (λ margins tiny), so
-  // K₄* = K₂²[m³K₃/(m−1) + (2m−1)²K₁²] / (m²K₃ (1 − X_gc))  (equations.md §7.4, relative margin).
+  // K₄* = K₂²[m³K₃/(m−1) + (2m−1)²K₁²] / (m²K₃ (1 − X_gc))  (docs/equations.md §7.4, relative margin).
   FstsmcGains start;
   start.K1.setConstant(1.0);
   start.K2 << 1.0, 0.5, 2.0, 1.0, 0.3, 1.5;
@@ -183,7 +183,7 @@ BOOST_AUTO_TEST_CASE(gain_sum_closed_form_gain_condition_binding) {
 
 BOOST_AUTO_TEST_CASE(gain_sum_closed_form_pi1_eigenvalue_binding) {
   // With λ_min(Π₁) ≥ X binding, K₄** solves det(Π₁(K₄) − X I) = 0. K₄ enters Π₁ only in entry (2,2) as K₁K₄
-  // (equations.md §7.4), so det is affine in K₄: K₄** = K₄ − det(A)/(K₁ det A₁₁), A = Π₁(K₄) − XI, A₁₁ the minor
+  // (docs/equations.md §7.4), so det is affine in K₄: K₄** = K₄ − det(A)/(K₁ det A₁₁), A = Π₁(K₄) − XI, A₁₁ the minor
   // without row and column 2 — a closed form from the hand-typed Π₁ of the verify tests.
   FstsmcGains start;
   start.K1.setConstant(1.0);

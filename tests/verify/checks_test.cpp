@@ -1,4 +1,4 @@
-// Every check of VerifyGains against values worked out by hand for the paper's gains (equations.md §5.2, §7), for
+// Every check of VerifyGains against values worked out by hand for the paper's gains (docs/equations.md §5.2, §7), for
 // gain sets just inside and just outside each condition, the two counterexamples to the inequality printed after
 // (41), and a boundary case that interval arithmetic cannot settle.
 #include <boost/test/unit_test.hpp>

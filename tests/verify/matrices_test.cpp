@@ -1,5 +1,5 @@
 // The proof matrices of include/uuvsmc/verify/matrices.hpp against values worked out by hand for the paper's gains
-// (equations.md §5.2, §7.3–§7.5), against an independent closed-form eigen solver and 2×2 Lyapunov solution
+// (docs/equations.md §5.2, §7.3–§7.5), against an independent closed-form eigen solver and 2×2 Lyapunov solution
 // written in verify_test_helpers.hpp / below, and the V̇ decomposition (46) against central finite differences of
 // V along the flow of (44).
 #include <boost/test/unit_test.hpp>
@@ -22,7 +22,7 @@ using uuvsmc_verify_test::SymmetricEigenvalues3;
 
 // Entries below are sums of a few products of O(1)–O(10⁴) numbers: 1e-14 relative is ~50 ulp.
 constexpr double kEntryRelTol = 1e-14;
-// equations.md §7.5 prints the eigenvalues of Π₁ to 2–3 significant digits; half a unit in the last digit.
+// docs/equations.md §7.5 prints the eigenvalues of Π₁ to 2–3 significant digits; half a unit in the last digit.
 constexpr double kPrintedDigitsTol = 0.5;
 
 bool Close(double a, double b, double rel) { return std::abs(a - b) <= rel * std::max(1.0, std::abs(b)); }
@@ -123,7 +123,7 @@ BOOST_AUTO_TEST_CASE(controller_matrices_against_the_documents) {
 }
 
 BOOST_AUTO_TEST_CASE(pi1_eigenvalues_of_the_paper_gains_match_equations_md) {
-  // equations.md §7.5: K₂ = 0.01: {0.417, 0.0042, −0.0033}; K₂ = 100: {13334, 0.163, −0.267}.
+  // docs/equations.md §7.5: K₂ = 0.01: {0.417, 0.0042, −0.0033}; K₂ = 100: {13334, 0.163, −0.267}.
   const auto lo = SymmetricEigenvalues3(HandPi1(3.0, 0.5, 0.01, 0.001, 0.001));
   BOOST_TEST(std::abs(lo[0] - (-0.0033)) <= kPrintedDigitsTol * 1e-4);
   BOOST_TEST(std::abs(lo[1] - 0.0042) <= kPrintedDigitsTol * 1e-4);
@@ -135,7 +135,7 @@ BOOST_AUTO_TEST_CASE(pi1_eigenvalues_of_the_paper_gains_match_equations_md) {
 }
 
 BOOST_AUTO_TEST_CASE(gain_condition_is_det_pi1_over_a_positive_factor) {
-  // Hand values (equations.md §7.5): lhs 9·10⁻⁶; rhs K₂²(13.5·10⁻³ + 25/4).
+  // Hand values (docs/equations.md §7.5): lhs 9·10⁻⁶; rhs K₂²(13.5·10⁻³ + 25/4).
   BOOST_TEST(Close(GainCondition(PaperDof(0)), 9e-6 - 1e-4 * (13.5e-3 + 6.25), 1e-12));
   BOOST_TEST(Close(GainCondition(PaperDof(3)), 9e-6 - 1e4 * (13.5e-3 + 6.25), 1e-12));
   // Printed expression: −(13.5·10⁻³ + 25·¼) + 9·10⁻⁶·K₂².

@@ -56,7 +56,7 @@ inline double SmallestEigenvalueAccurate(const Sym3& a) {
   return Det3(a) / (e[1] * e[2]);
 }
 
-/// Π₁ of equations.md §7.4, typed again from the document.
+/// Π₁ of docs/equations.md §7.4, typed again from the document.
 inline Sym3 HandPi1(double m, double k1, double k2, double k3, double k4) {
   const double a11 = k1 * (m * k3 + (m - 1.0) * k1 * k1) / m;
   const double a13 = -(m - 1.0) * k1 * k1 / m;
@@ -73,7 +73,7 @@ inline Sym3 HandPi(double m, double k1, double k2, double k3, double k4) {
            {-0.5 * k1, -0.5 * k2, 1.0}}};
 }
 
-/// Π₂ of equations.md §7.4, typed again from the document.
+/// Π₂ of docs/equations.md §7.4, typed again from the document.
 inline Sym3 HandPi2(double m, double k1, double k2, double k3, double k4) {
   return {{{k2 * (k3 + (3.0 * m - 2.0) / m * k1 * k1), 0.0, 0.0},
            {0.0, k2 * (k2 * k2 + k4), -k2 * k2},

@@ -20,7 +20,7 @@ struct Reference {
 };
 
 /// An observer's estimates as the controller uses them [Paper, Eqs. (12), (41)]. All zero when no observer runs
-/// (scenario 1, equations.md §6.2 item 1).
+/// (scenario 1, docs/equations.md §6.2 item 1).
 struct ObserverEstimate {
   Vector6 v_f_hat{Vector6::Zero()};      ///< inertial current estimate v̂_f (m/s, rad/s)
   Vector6 tau_md_hat{Vector6::Zero()};   ///< lumped disturbance as acceleration τ̂_MD = M₀⁻¹τ̂_D (m/s², rad/s²)

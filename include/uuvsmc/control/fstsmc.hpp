@@ -1,6 +1,6 @@
 /// @file
 /// FSTSMC, the paper's fast finite-time super-twisting sliding-mode controller [Paper, Eqs. (34)–(41)], in the
-/// reading of equations.md §6:
+/// reading of docs/equations.md §6:
 ///   e = η − η_d (angles wrapped),  ė̂ = J(η) v_r + v̂_f − η̇_d,  s = ė̂ + C e,
 ///   τ = f(v_r, η) − M₀ τ̂_MD − M₀ J⁻¹ [J̇ v_r + v̂̇_f − η̈_d] − M₀ J⁻¹ C ė̂
 ///       − M₀ J⁻¹ [K₁ ⌈s⌋^((m−1)/m) + K₂ s] − M₀ J⁻¹ ζ,   ζ̇ = K₃ ⌈s⌋^((m−2)/m) + K₄ s,  ζ(0) = 0,
@@ -18,8 +18,8 @@
 
 namespace uuvsmc::control {
 
-/// The v̂̇_f feed of the control laws (41) and baselines.md §3.2, shared by Fstsmc and Stismc: literal, a
-/// first-order low-pass of the observer's derivative, or zero (equations.md §6.2 item 2). The filter is advanced
+/// The v̂̇_f feed of the control laws (41) and docs/baselines.md §3.2, shared by Fstsmc and Stismc: literal, a
+/// first-order low-pass of the observer's derivative, or zero (docs/equations.md §6.2 item 2). The filter is advanced
 /// once per control period with the exact discretisation of T_f ẏ = x − y for x held over the period:
 ///   y ← y + (1 − exp(−Δt/T_f)) (x − y), and the updated y is used at that sample.
 class VfDotFeed {

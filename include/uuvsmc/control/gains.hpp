@@ -1,13 +1,13 @@
 /// @file
 /// Gain sets of the controllers, validated where they enter. Per-DOF gains are 6-vectors (diagonals) in the order
-/// x, y, z, φ, θ, ψ. Defaults are the paper's values [Paper, Sec. 5.2] as read in equations.md §6.1.
+/// x, y, z, φ, θ, ψ. Defaults are the paper's values [Paper, Sec. 5.2] as read in docs/equations.md §6.1.
 #pragma once
 
 #include "uuvsmc/core/types.hpp"
 
 namespace uuvsmc::control {
 
-/// How the derivative of v̂_f enters the control law (41) (equations.md §6.2 item 2, register item 9).
+/// How the derivative of v̂_f enters the control law (41) (docs/equations.md §6.2 item 2, register item 9).
 enum class VfDotMode {
   kLiteral,   ///< the observer's own right-hand side dv̂_f/dt, discontinuous for ESHSMO
   kFiltered,  ///< first-order low-pass of it with time constant vf_dot_filter_time_constant

@@ -6,7 +6,7 @@
 ///     τ = f − M₀τ̂_MD − M₀J⁻¹[J̇v_r + v̂̇_f − η̈_d + 2Λė̂ + Λ²e + k₁⌈σ⌋^½ + ν],   ν̇ = k₂ sgn(σ), ν(0) = 0;
 ///     ism: ε(0) = −Λ⁻²(ė̂(0) + 2Λe(0)) so σ(0) = 0;  reaching: ε(0) = 0.
 ///   paper_like:  σ = ė̂ + C e,  τ = f − M₀τ̂_MD − M₀J⁻¹[J̇v_r + v̂̇_f − η̈_d + Cė̂ + k₁⌈σ⌋^½ + ν]
-///     (FSTSMC with m = 2 and K₂ = K₄ = 0, baselines.md §3.3).
+///     (FSTSMC with m = 2 and K₂ = K₄ = 0, docs/baselines.md §3.3).
 /// With the exact model σ̇ = −k₁⌈σ⌋^½ − ν, the super-twisting algorithm.
 #pragma once
 

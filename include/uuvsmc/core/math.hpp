@@ -70,7 +70,7 @@ struct SignedPowPair {
   return wrapped;
 }
 
-/// Pose error η − η_d with the three angle components wrapped by WrapAngle [equations.md §3.3 item 4].
+/// Pose error η − η_d with the three angle components wrapped by WrapAngle [docs/equations.md §3.3 item 4].
 [[nodiscard]] inline Vector6 PoseError(const Vector6& eta, const Vector6& eta_d) noexcept {
   Vector6 e = eta - eta_d;
   for (int i = 3; i < 6; ++i) e[i] = WrapAngle(e[i]);

@@ -1,5 +1,5 @@
 /// @file
-/// Errors and statuses. Three tiers, as in docs/style.md §9:
+/// Errors and statuses. Three tiers:
 ///  - InputError (an exception) for bad configuration: thrown at construction or load time, never in a step;
 ///    it names the field, the value and what is allowed, and the CLI turns it into exit code 2;
 ///  - StepStatus, a plain enum returned by the noexcept hot-path functions;

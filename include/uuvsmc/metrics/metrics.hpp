@@ -1,6 +1,6 @@
 /// @file
 /// The paper's performance indicators (Tables 2 and 3) and thrust indices, computed from a run's log.
-/// The paper does not define them; the definitions adopted are those of equations.md §9, recorded in
+/// The paper does not define them; the definitions adopted are those of docs/equations.md §9, recorded in
 /// docs/metrics.md and printed in every report. Angles are reported in degrees.
 #pragma once
 

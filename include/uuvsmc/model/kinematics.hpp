@@ -14,7 +14,7 @@ namespace uuvsmc::model {
 /// |cos θ| at or below which T(Θ) is treated as singular (θ within 0.057° of ±90°).
 inline constexpr double kEulerCosThreshold = 1e-3;
 
-/// R(Θ) = R_z(ψ) R_y(θ) R_x(φ): body-to-NED rotation [equations.md §2].
+/// R(Θ) = R_z(ψ) R_y(θ) R_x(φ): body-to-NED rotation [docs/equations.md §2].
 [[nodiscard]] Matrix3 Rotation(const Vector3& theta) noexcept;
 
 /// T⁻¹(Θ): Euler-angle rates to body angular velocity, ω = T⁻¹ Θ̇. Regular for every Θ.
@@ -26,10 +26,10 @@ inline constexpr double kEulerCosThreshold = 1e-3;
 /// J(η) = blockdiag(R, T) [Paper, Eq. (6)].
 [[nodiscard]] StepStatus Jacobian(const Vector6& eta, Matrix6* j_out) noexcept;
 
-/// J(η)⁻¹ = blockdiag(Rᵀ, T⁻¹) in closed form [equations.md §2]. Regular for every η.
+/// J(η)⁻¹ = blockdiag(Rᵀ, T⁻¹) in closed form [docs/equations.md §2]. Regular for every η.
 [[nodiscard]] Matrix6 JacobianInverse(const Vector6& eta) noexcept;
 
-/// J̇(η, ν) = blockdiag(R S(ω), Ṫ) with Θ̇ = T(Θ) ω, ω = ν₄…₆ [equations.md §2; no angular current].
+/// J̇(η, ν) = blockdiag(R S(ω), Ṫ) with Θ̇ = T(Θ) ω, ω = ν₄…₆ [docs/equations.md §2; no angular current].
 [[nodiscard]] StepStatus JacobianDerivative(const Vector6& eta, const Vector6& nu, Matrix6* jdot_out) noexcept;
 
 /// η̇ = J(η) v_r + v_f [Paper, Eq. (6)]: v_r is the body velocity relative to the water, v_f the current in N

@@ -1,6 +1,6 @@
 /// @file
 /// Thruster geometry, the 6×8 configuration matrix B and allocation with saturation [Paper, Eq. (10), Table 1],
-/// convention of equations.md §4 (see docs/conventions.md for why this sign).
+/// convention of docs/equations.md §4 (see docs/conventions.md for why this sign).
 #pragma once
 
 #include <array>
@@ -49,7 +49,7 @@ struct Allocation {
   [[nodiscard]] bool any_saturated() const noexcept { return saturated_mask != 0; }
 };
 
-/// u = sat(B⁺ τ) per thruster [equations.md §4.4]. noexcept, allocation-free.
+/// u = sat(B⁺ τ) per thruster [docs/equations.md §4.4]. noexcept, allocation-free.
 [[nodiscard]] Allocation Allocate(const ThrusterLayout& layout, const Vector6& tau_command) noexcept;
 
 }  // namespace uuvsmc::model

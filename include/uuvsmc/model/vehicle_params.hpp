@@ -8,7 +8,7 @@ namespace uuvsmc::model {
 
 /// Parameters of M ν̇_r + C(ν_r)ν_r + D(ν_r)ν_r + g(η) = τ [Paper, Eq. (8)]. SI units; body frame B (x forward,
 /// y starboard, z down) with origin CO; inertial frame N is NED. Hydrodynamic matrices are the *positive* matrices
-/// that appear in (8) (equations.md §3.1, register item 10): M_A = −diag(X_u̇, …), D_L = −diag(X_u, …).
+/// that appear in (8) (docs/equations.md §3.1, register item 10): M_A = −diag(X_u̇, …), D_L = −diag(X_u, …).
 struct VehicleParams {
   double mass{0.0};                         ///< m, kg
   Matrix3 inertia_cg{Matrix3::Zero()};      ///< I_g, inertia about the CG expressed in B, kg·m²
@@ -24,7 +24,7 @@ struct VehicleParams {
   /// symmetric positive definite, M_A symmetric positive semi-definite, damping coefficients ≥ 0, all finite.
   void Validate() const;
 
-  /// The paper's platform [Paper, Sec. 5.1]; W = B = m g with g = 9.81 m/s² (equations.md §3.2, item 11).
+  /// The paper's platform [Paper, Sec. 5.1]; W = B = m g with g = 9.81 m/s² (docs/equations.md §3.2, item 11).
   [[nodiscard]] static VehicleParams Paper();
 };
 

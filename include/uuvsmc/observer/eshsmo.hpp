@@ -1,12 +1,12 @@
 /// @file
 /// ESHSMO, the paper's extended-state higher-order sliding-mode observer [Paper, Eq. (12)], in the component form
-/// of equations.md §5.2. With e_η = η − η̂ (angle components wrapped to (−π, π], so a measured heading that wraps
+/// of docs/equations.md §5.2. With e_η = η − η̂ (angle components wrapped to (−π, π], so a measured heading that wraps
 /// does not jolt the observer) and e_v = v_r − v̂_r (sgn(0) = 0, scalar gains on every channel):
 ///   η̂̇   = J(η̂) v̂_r + v̂_f + l₁ e_η + β₁ sgn(e_η)
 ///   v̂̇_r  = −M₀⁻¹ f(v̂_r, η̂) + M₀⁻¹ τ_app + τ̂_MD + l₁ e_v + β₁ sgn(e_v)
 ///   v̂̇_f  = l₂ e_η + β₂ sgn(e_η) + β₃ I_η,     İ_η = sgn(e_η)
 ///   τ̂̇_MD = l₂ e_v + β₂ sgn(e_v) + β₃ I_v,     İ_v = sgn(e_v)
-/// τ̂_MD = M₀⁻¹τ̂_D is an acceleration (m/s², rad/s²; equations.md §5.1). f₁ is evaluated at the estimate.
+/// τ̂_MD = M₀⁻¹τ̂_D is an acceleration (m/s², rad/s²; docs/equations.md §5.1). f₁ is evaluated at the estimate.
 /// One Step is one forward-Euler step of this 36-state system (docs/controllers.md).
 #pragma once
 
@@ -23,7 +23,7 @@ class Eshsmo {
   /// @throws InputError (field "observer.…") if gains.Validate() does.
   Eshsmo(const model::Vehicle& vehicle, const EshsmoGains& gains);
 
-  /// x̂₁(0) = x₁(0) = (η₀, v_r0), x̂₂(0) = 0, both ∫sgn states 0; estimate() all zero [equations.md §5.2].
+  /// x̂₁(0) = x₁(0) = (η₀, v_r0), x̂₂(0) = 0, both ∫sgn states 0; estimate() all zero [docs/equations.md §5.2].
   void Reset(const Vector6& eta0, const Vector6& v_r0) noexcept;
 
   /// One forward-Euler step of length dt (s) with the measurement (η, v_r) and the applied wrench τ_app (N, N·m)
@@ -42,7 +42,7 @@ class Eshsmo {
   [[nodiscard]] const Vector6& v_f_hat() const noexcept { return estimate_.v_f_hat; }
   /// τ̂_MD, lumped disturbance as an acceleration (m/s², rad/s²).
   [[nodiscard]] const Vector6& tau_md_hat() const noexcept { return estimate_.tau_md_hat; }
-  /// τ̂_D = M₀ τ̂_MD, the lumped disturbance as a wrench (N, N·m) [equations.md §5.1].
+  /// τ̂_D = M₀ τ̂_MD, the lumped disturbance as a wrench (N, N·m) [docs/equations.md §5.1].
   [[nodiscard]] Vector6 tau_d_hat() const noexcept;
   /// ∫₀ᵗ sgn(e_η) and ∫₀ᵗ sgn(e_v) (s).
   [[nodiscard]] const Vector6& sgn_integral_eta() const noexcept { return int_sgn_eta_; }

@@ -22,7 +22,7 @@ class Ffteso {
   /// @throws InputError (field "observer.…") if gains.Validate() does.
   Ffteso(const model::Vehicle& vehicle, const FftesoGains& gains);
 
-  /// x̂₁(0) = x₁(0), x̂₂(0) = 0 (baselines.md §4.6).
+  /// x̂₁(0) = x₁(0), x̂₂(0) = 0 (docs/baselines.md §4.6).
   void Reset(const Vector6& eta0, const Vector6& v_r0) noexcept;
 
   /// One forward-Euler step; semantics, outputs and statuses as Eshsmo::Step.

@@ -4,7 +4,7 @@
 
 namespace uuvsmc::observer {
 
-/// ESHSMO [Paper, Eq. (12)], component form of equations.md §5.2.
+/// ESHSMO [Paper, Eq. (12)], component form of docs/equations.md §5.2.
 struct EshsmoGains {
   double l1{10.0};
   double l2{1.0};

@@ -4,7 +4,7 @@
 ///   [[nodiscard]] StepStatus Step(const Vector6& eta_meas, const Vector6& v_r_meas,
 ///                                 const Vector6& tau_applied, double dt) noexcept;   // one period dt
 ///   [[nodiscard]] const control::ObserverEstimate& estimate() const noexcept;
-/// tau_applied is the wrench B·sat(B⁺τ) actually applied over the period (equations.md §4.4).
+/// tau_applied is the wrench B·sat(B⁺τ) actually applied over the period (docs/equations.md §4.4).
 #pragma once
 
 #include "uuvsmc/control/controller.hpp"

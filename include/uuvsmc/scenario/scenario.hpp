@@ -1,6 +1,6 @@
 /// @file
 /// Scenarios: the reference trajectory, the ocean current, the injected disturbance, measurement noise, the
-/// initial state and the horizon of one closed-loop run [Paper, Sec. 5], readings in equations.md §8.
+/// initial state and the horizon of one closed-loop run [Paper, Sec. 5], readings in docs/equations.md §8.
 #pragma once
 
 #include <string>
@@ -46,13 +46,13 @@ struct Scenario {
   std::string description;
   Trajectory reference;
   Signal6 current;      ///< v_f(t), inertial current (m/s), [Paper, Eqs. (6)–(7)]
-  Signal6 disturbance;  ///< τ_E(t) = τ_D(t) in B (N, N·m), [Paper, Eq. (8)], equations.md §3.3 item 2
+  Signal6 disturbance;  ///< τ_E(t) = τ_D(t) in B (N, N·m), [Paper, Eq. (8)], docs/equations.md §3.3 item 2
   Vector12 noise_sigma{Vector12::Zero()};  ///< σ of η (m, rad) then v_r (m/s, rad/s), [Paper, Sec. 5.2]
   Vector6 eta0{Vector6::Zero()};           ///< η(0) (m, rad)
   Vector6 v_r0{Vector6::Zero()};           ///< v_r(0)
   double t_end{200.0};                     ///< s (not stated in the paper; docs/reproduction.md, register S7)
   double dt{1e-3};                         ///< control period, s
-  int observer_substeps{1};                ///< observer steps per control period (equations.md §5.2)
+  int observer_substeps{1};                ///< observer steps per control period (docs/equations.md §5.2)
   std::string default_controller{"pid"};
   std::string default_observer{"none"};
 

@@ -36,7 +36,7 @@ namespace uuvsmc::sim {
 ///     t_k because the input jumps there);
 ///  6. the observer sub-steps: the interval is cut at t_k + j·dt/n, j = 1 … n; after the plant reaches each cut
 ///     the state is measured (fresh noise) and the observer steps once over the sub-interval just ended with that
-///     measurement and τ_applied, the wrench actually applied over it (equations.md §4.4). The step that ends at
+///     measurement and τ_applied, the wrench actually applied over it (docs/equations.md §4.4). The step that ends at
 ///     t_{k+1} uses y_{k+1} and happens in 2. of the next sample, so for n = 1 the observer steps once per period
 ///     with the newest measurement and the previous period's applied wrench.
 /// The run stops at the first failure with RunStatus {code, t, state, message naming what failed and when}; the

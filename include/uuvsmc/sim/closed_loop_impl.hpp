@@ -134,7 +134,7 @@ void RunLoop(const scenario::Scenario& scenario, const model::Vehicle& vehicle, 
       result->status = NonFiniteValue("controller output tau_cmd", t, x);
       return;
     }
-    const model::Allocation alloc = model::Allocate(layout, tau_command);  // [Paper, Eq. (10)], equations.md §4.4
+    const model::Allocation alloc = model::Allocate(layout, tau_command);  // [Paper, Eq. (10)], docs/equations.md §4.4
     if (!alloc.u.allFinite() || !alloc.tau_applied.allFinite()) {
       result->status = NonFiniteValue("thrust allocation", t, x);
       return;
@@ -150,7 +150,7 @@ void RunLoop(const scenario::Scenario& scenario, const model::Vehicle& vehicle, 
       row.error = PoseError(row.eta, in.ref.eta_d);
       row.v_f = v_f;
       row.v_f_hat = in.estimate.v_f_hat;
-      row.tau_md.noalias() = m_inv * tau_e;  // τ_MD = M⁻¹τ_E (equations.md §5.1)
+      row.tau_md.noalias() = m_inv * tau_e;  // τ_MD = M⁻¹τ_E (docs/equations.md §5.1)
       row.tau_md_hat = in.estimate.tau_md_hat;
       row.tau_command = tau_command;
       row.tau_applied = alloc.tau_applied;

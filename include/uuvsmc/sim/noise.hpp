@@ -1,5 +1,5 @@
 /// @file
-/// Gaussian measurement noise of the closed loop [Paper, Sec. 5.2], equations.md §8.2: y = x + σ ∘ n with
+/// Gaussian measurement noise of the closed loop [Paper, Sec. 5.2], docs/equations.md §8.2: y = x + σ ∘ n with
 /// n ~ N(0, I₁₂), added to what the controller and the observer see, never to the plant.
 ///
 /// The stream is fixed and documented so that a seed reproduces a run on any standard library (std::normal_

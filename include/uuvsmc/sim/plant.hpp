@@ -4,7 +4,7 @@
 ///
 /// State x = [η; v_r] ∈ R¹² (NED pose in m and rad, body velocity relative to the water in m/s and rad/s):
 ///   η̇   = J(η) v_r + v_f(t)                              [Paper, Eq. (6)]
-///   v̇_r = M⁻¹ (τ_applied + τ_E(t) − f(v_r, η))           [Paper, Eq. (8)], equations.md §3.3 items 1–2
+///   v̇_r = M⁻¹ (τ_applied + τ_E(t) − f(v_r, η))           [Paper, Eq. (8)], docs/equations.md §3.3 items 1–2
 /// with τ_applied the thrust wrench held constant over each control period (zero-order hold), v_f(t) the
 /// scenario's current and τ_E(t) its disturbance.
 ///

@@ -34,7 +34,7 @@ struct SimOptions {
   std::uint64_t seed{1};         ///< measurement-noise seed (sim/noise.hpp)
   /// Which derivative of v̂_f the loop hands the controller (ObserverEstimate::v_f_hat_dot), before the
   /// controller's own VfDotMode. kPeriodAverage: (v̂_f(t_k) − v̂_f(t_{k−1}))/Δt, exactly what the observer's
-  /// sub-steps integrated over the period (equations.md §6.2 item 2); equal to the observer's right-hand side
+  /// sub-steps integrated over the period (docs/equations.md §6.2 item 2); equal to the observer's right-hand side
   /// when it runs once per period. kLastSubstep: the right-hand side of the last sub-step, which aliases the
   /// sub-step-rate sign chattering of ESHSMO into a bias when sub-stepped (docs/controllers.md).
   enum class VfDotFeed { kPeriodAverage, kLastSubstep };

@@ -14,7 +14,7 @@
 ///   r = 2  λ_min(Π₂) − X_eig                         controller.Pi2_pd
 ///   r = 3  GC / (m²K₃K₄) − X_gc                      controller.gain_condition, GC = m²K₃K₄ − K₂²[m³K₃/(m−1)
 ///                                                    + (2m−1)²K₁²] (dimensionless: 1 − K₄*/K₄, K₄* the
-///                                                    threshold), equations.md §7.4
+///                                                    threshold), docs/equations.md §7.4
 ///   r = 4  b₃ − X_lemma4                             lemma4.b_pos
 ///   r = 5  c₃ − X_lemma4                             lemma4.c_pos
 /// and the bound m ≥ 2 + X_m (controller.m_gt_2; lemma4.exponent_range_corrected holds for every m > 2).

@@ -1,5 +1,5 @@
 /// @file
-/// Convergence-time bounds of Lemmas 2–4 in corrected form (equations.md §7.2, §7.6), and the constants
+/// Convergence-time bounds of Lemmas 2–4 in corrected form (docs/equations.md §7.2, §7.6), and the constants
 /// b₀ … d₃ of eqs. (26), (29), (33) and (53) that feed them.
 ///
 /// Comparison ODEs (proofs/time_bounds.md):
@@ -55,7 +55,7 @@ struct BoundAssumptions {
   double xdot2_bound{0.028581};        ///< M_D ≥ ‖ẋ₂‖ (eq. (23))
   double sgn_integral_bound{1.0};      ///< W ≥ |∫₀ᵗ sgn(e₁ᵢ)dτ| per channel (s), bounds ‖B̄₁‖ of eq. (24)
   double e2_bound_assumed{0.26};       ///< an assumed ē ≥ ‖e₂‖ for the informational Lemma 3 check
-  double gamma_dot_bound{0.05};        ///< Y ≥ |Γ̇ᵢ| (corrected from |Γᵢ|, equations.md §7.7)
+  double gamma_dot_bound{0.05};        ///< Y ≥ |Γ̇ᵢ| (corrected from |Γᵢ|, docs/equations.md §7.7)
   double kappa_fraction{0.5};          ///< κ = fraction × b (and κ₂ = fraction × c) in Lemmas 2 and 4
 };
 

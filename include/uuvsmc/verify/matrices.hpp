@@ -9,11 +9,11 @@
 ///   so that ĀᵀP + PĀ = −diag(λ₁, λ₂); the 24×24 matrices are these 2×2 blocks ⊗ I₁₂ (proofs/lyapunov_p.md).
 ///   After e₁ slides (31): μ₁ = β₂/β₁, μ₂ = β₃/β₁, A′ = [−μ₁ 1; −μ₂ 0],
 ///   P′₁ = [μ₁²/2 + μ₂, −μ₁/2; −μ₁/2, 1],  P′₂ = [μ₁³ + μ₁μ₂, −μ₁²; −μ₁², μ₁]  [Paper, Eqs. (32)–(33)],
-///   M′ = [μ₁² + 2μ₂, −μ₁] (derived, equations.md §7.3; printed: [2μ₂ + μ₂², −μ₁]).
+///   M′ = [μ₁² + 2μ₂, −μ₁] (derived, docs/equations.md §7.3; printed: [2μ₂ + μ₂², −μ₁]).
 ///
 /// Controller (Theorem 2), per DOF with K_j → k_j, ξ = [⌈s⌋^((m−1)/m), s, z], Ω = |s|^(−1/m):
 ///   Π  = ½ [2m/(m−1) k₃ + k₁², k₁k₂, −k₁; k₁k₂, 2k₄ + k₂², −k₂; −k₁, −k₂, 2]        [Paper, Eq. (45)]
-///   Π₁, Π₂ as reconstructed in equations.md §7.4, with V̇ = −Ω ξᵀΠ₁ξ − ξᵀΠ₂ξ + Γ̇ ζξ, ζ = [−k₁, −k₂, 2]
+///   Π₁, Π₂ as reconstructed in docs/equations.md §7.4, with V̇ = −Ω ξᵀΠ₁ξ − ξᵀΠ₂ξ + Γ̇ ζξ, ζ = [−k₁, −k₂, 2]
 ///   [Paper, Eq. (46)] (proofs/vdot_decomposition.md).
 #pragma once
 
@@ -31,7 +31,7 @@ using RowVector2 = Eigen::Matrix<double, 1, 2>;
 using RowVector3 = Eigen::Matrix<double, 1, 3>;
 using Matrix24 = Eigen::Matrix<double, 24, 24>;
 
-/// Number of observer channels: x₁ = [η; v_r] ∈ ℝ¹² (equations.md §5.1).
+/// Number of observer channels: x₁ = [η; v_r] ∈ ℝ¹² (docs/equations.md §5.1).
 inline constexpr int kObserverChannels = 12;
 
 /// The weights Λ = blockdiag(λ₁ I₁₂, λ₂ I₁₂) of Lemma 1. The paper asks only for a positive diagonal Λ; the
@@ -72,7 +72,7 @@ struct LyapunovWeights {
 [[nodiscard]] Matrix2 P2Prime(double mu1, double mu2) noexcept;
 /// M′ as derived from (31)–(32): the row with V̇₂ = −e′ᵀP′₂e′ + ẋ₂ M′e′, i.e. 2 × the first row of P′₁.
 [[nodiscard]] RowVector2 MPrimeDerived(double mu1, double mu2) noexcept;
-/// M′ as printed in eq. (33): [2μ₂ + μ₂², −μ₁] (a typo, equations.md §7.3).
+/// M′ as printed in eq. (33): [2μ₂ + μ₂², −μ₁] (a typo, docs/equations.md §7.3).
 [[nodiscard]] RowVector2 MPrimePrinted(double mu1, double mu2) noexcept;
 
 // ----------------------------------------------------------------------------------------------------------------
@@ -93,9 +93,9 @@ struct DofGains {
 
 /// Π of eq. (45).
 [[nodiscard]] Matrix3 Pi(const DofGains& g) noexcept;
-/// Π₁ of eq. (46) as reconstructed in equations.md §7.4.
+/// Π₁ of eq. (46) as reconstructed in docs/equations.md §7.4.
 [[nodiscard]] Matrix3 Pi1(const DofGains& g) noexcept;
-/// Π₂ of eq. (46) as reconstructed in equations.md §7.4.
+/// Π₂ of eq. (46) as reconstructed in docs/equations.md §7.4.
 [[nodiscard]] Matrix3 Pi2(const DofGains& g) noexcept;
 /// ζ = [−k₁, −k₂, 2] of eq. (46): the Γ̇ term of V̇ is Γ̇ ζ ξ.
 [[nodiscard]] RowVector3 Zeta(const DofGains& g) noexcept;
@@ -104,7 +104,7 @@ struct DofGains {
 /// V = ξᵀΠξ of eq. (45).
 [[nodiscard]] double LyapunovV(const DofGains& g, double s, double z) noexcept;
 
-/// The exact condition for Π₁ ≻ 0 (equations.md §7.4, boxed), as lhs − rhs:
+/// The exact condition for Π₁ ≻ 0 (docs/equations.md §7.4, boxed), as lhs − rhs:
 ///   m² k₃ k₄ − k₂² [m³/(m−1) k₃ + (2m−1)² k₁²];  det Π₁ = k₁³ (m−1)/m³ × this (proofs/det_pi1.md).
 [[nodiscard]] double GainCondition(const DofGains& g) noexcept;
 /// The inequality printed after eq. (41), left side: −[m³k₃/(m−1) + (4m²−4m+1)k₁²] + m² k₃ k₄ k₂².

@@ -93,7 +93,7 @@ struct ObserverChannelRun {
 
 /// Options of an observer-channel run.
 struct ObserverChannelOptions {
-  double dt{1e-4};             ///< s; the sign terms chatter at the sampling rate (equations.md §5.2)
+  double dt{1e-4};             ///< s; the sign terms chatter at the sampling rate (docs/equations.md §5.2)
   double e2_bound{0.26};       ///< ē assumed for T₁ and verified along the run
   double lipschitz{0.0};       ///< L in f_e1 = L e₁ (and in b₁)
   double xdot2_amplitude{0.0}; ///< ẋ₂(t) = amplitude × sin(xdot2_frequency t); M_D = amplitude

@@ -1,5 +1,5 @@
 // A consumer of the installed package: builds the paper's vehicle and thruster layout and checks one allocation
-// against the hand-computed vector of equations.md §4.3 (τ = 1000 N surge → u₁ = 305.19 N).
+// against the hand-computed vector of docs/equations.md §4.4 (τ = 1000 N surge → u₁ = 305.19 N).
 #include <cmath>
 #include <cstdio>
 
