@@ -76,7 +76,7 @@ StepStatus Stismc::Compute(const ControlInput& in, double dt, Vector6* tau_out) 
                           gains_.k1.cwiseProduct(SignedPow<kDof>(sigma, kStaExponent)) + nu_;
   const Matrix6& m0 = vehicle_.mass_matrix();
   const Vector6 tau =
-      vehicle_.F(in.v_r, in.eta) - m0 * in.estimate.tau_md_hat - m0 * (kin.j_inv * bracket);  // [docs/baselines.md §3.2]
+      vehicle_.F(in.v_r, in.eta) - m0 * in.estimate.tau_md_hat - m0 * (kin.j_inv * bracket);  // docs/baselines.md §3.2
   if (!tau.allFinite()) return StepStatus::kNonFinite;
 
   // ν̇ = k₂ sgn(σ) and ε̇ = e, explicit Euler over the control period [docs/baselines.md §3.2, §3.6].

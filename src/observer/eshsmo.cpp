@@ -45,7 +45,7 @@ StepStatus Eshsmo::Step(const Vector6& eta_meas, const Vector6& v_r_meas, const 
   const Vector6& v_f_hat = estimate_.v_f_hat;
   const Vector6& tau_md_hat = estimate_.tau_md_hat;
 
-  // Right-hand side of (12) in component form, at the state before the step [Paper, Eq. (12)], [docs/equations.md §5.2].
+  // Right-hand side of (12) in component form, at the state before the step [Paper, Eq. (12)], docs/equations.md §5.2.
   // J(η̂) v̂_r block by block (J = blockdiag(R, T)); f₁'s g(η̂) from R's third row, Rᵀe_z, without more trigonometry.
   Vector6 j_v_r_hat;
   j_v_r_hat.head<3>().noalias() = j_hat.topLeftCorner<3, 3>() * v_r_hat_.head<3>();

@@ -382,8 +382,8 @@ BOOST_AUTO_TEST_CASE(resolver_reports_a_missing_file_a_missing_section_and_a_mis
                              "// missing section: docs/a" + kMd + " §1.3\n" +
                              "// missing file: docs/b" + kMd + " §1\n" +
                              "// in a fence only: docs/a" + kMd + " §9\n" +
-                             "// anchors: docs/a" + kMd + "#model-and-simulation-readings-not-stability-checks, docs/a" +
-                             kMd + "#nowhere\n" + "// not a reference: out/b" + kMd + ", *" + kMd + "\n";
+                             "// anchors: docs/a" + kMd + "#model-and-simulation-readings-not-stability-checks, " +
+                             "docs/a" + kMd + "#nowhere\n" + "// not a reference: out/b" + kMd + ", *" + kMd + "\n";
   const std::vector<DocRef> refs = FindDocRefs("src/x.cpp", source);
   BOOST_TEST_REQUIRE(refs.size() == 7u);
   BOOST_TEST(refs[0].line == 1);

@@ -82,7 +82,7 @@ BOOST_AUTO_TEST_CASE(paper_configuration_matches_equations_md) {
       +1.5034, -1.5034, -1.5034, +1.5034, +0.1606, -0.1606, -0.1606, +0.1606;
   BOOST_TEST(Close(b, printed, kPrintedB));
   BOOST_TEST(layout.max_thrust() == kMaxThrust);
-  // The convention's reason (docs/equations.md §4.1): each horizontal thruster's yaw arm |x sin α − y cos α| is 1.503 m.
+  // Why this convention (docs/equations.md §4.1): each horizontal thruster's yaw arm |x sin α − y cos α| is 1.503 m.
   for (int i = 0; i < 4; ++i) BOOST_TEST(std::fabs(b(5, i)) == 1.5034, boost::test_tools::tolerance(1e-4));
   // The mirrored convention (α → −α) would give 0.069 m: shown here with the positions of Table 1.
   const auto& t = layout.thrusters();

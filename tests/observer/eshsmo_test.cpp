@@ -58,7 +58,7 @@ void CheckBandScaling(const Signals& sig) {
   constexpr double kBeta2 = 20.0;
   constexpr double kDtCoarse = 1e-3;
   constexpr double kDtFine = 5e-4;
-  constexpr double kTWindow = 8.0;  // after sliding on e₁ the reduced error decays at ≥ 0.53 /s (docs/equations.md §5.2)
+  constexpr double kTWindow = 8.0;  // after sliding on e₁ the reduced error decays at ≥ 0.53/s (docs/equations.md §5.2)
   constexpr double kTEnd = 12.0;
   const auto vehicle = PaperVehicle();
   Eshsmo coarse_observer(vehicle, EshsmoGains{});  // the paper's l₁ = 10, l₂ = 1, β₁ = 2, β₂ = 20, β₃ = 10

@@ -2,7 +2,7 @@
 /// Task-space computed-torque PID baseline (not in the paper; a reference point for FSTSMC and STISMC):
 ///   e = η − η_d (angles wrapped),   ė = J(η) v_r + v̂_f − η̇_d,
 ///   τ = f(v_r, η) − M₀ τ̂_MD + M₀ J⁻¹ (η̈_d − J̇ v_r − K_d ė − K_p e − K_i ∫e),
-/// with J = J(η) and J̇ = J̇(η, v_r) at the measured η, v_r and J⁻¹ in closed form (docs/equations.md §2). With the exact
+/// with J = J(η) and J̇ = J̇(η, v_r) at measured η, v_r and J⁻¹ in closed form (docs/equations.md §2). With the exact
 /// model and no disturbance or current (scenario 1), η̈ = J̇ v_r + J v̇_r gives the linear error dynamics
 ///   ë + K_d ė + K_p e + K_i ∫e = 0  per DOF,
 /// stable iff K_d K_p > K_i (Routh–Hurwitz for s³ + K_d s² + K_p s + K_i), while no thruster saturates.
