@@ -1,8 +1,11 @@
 // Proof check for proofs/det_pi1.md: det Π₁ = k₁³(m−1)/m³ × [m²k₃k₄ − k₂²(m³k₃/(m−1) + (2m−1)²k₁²)], the leading
-// minors of Π₁ and Π, and the relation between the exact condition and the inequality printed after (41).
+// minors of Π₁ and Π, and the relation between the exact condition and the inequality printed after (41). Π, Π₁,
+// the condition and the printed inequality are the templates of uuvsmc/verify/formulas.hpp at symbolic gains: the
+// expressions verify evaluates (at doubles and in intervals) and tune differentiates.
 #include <ginac/ginac.h>
 
 #include "proof_util.hpp"
+#include "uuvsmc/verify/formulas.hpp"
 #include "uuvsmc/verify/matrices.hpp"
 
 using namespace GiNaC;
@@ -11,17 +14,19 @@ using uuvsmc_proofs::Ledger;
 int main() {
   Ledger ledger;
   const possymbol m("m"), k1("k1"), k2("k2"), k3("k3"), k4("k4");
-  // equations.md §7.4
-  const matrix pi1{{k1 * (m * k3 + (m - 1) * k1 * k1) / m, 0, -(m - 1) * k1 * k1 / m},
-                   {0, k1 * ((3 * m - 1) * k2 * k2 + m * k4) / m, -(2 * m - 1) * k1 * k2 / m},
-                   {-(m - 1) * k1 * k1 / m, -(2 * m - 1) * k1 * k2 / m, (m - 1) * k1 / m}};
-  // [Paper, Eq. (45)]
-  const matrix pi{{(2 * m / (m - 1) * k3 + k1 * k1) / 2, k1 * k2 / 2, -k1 / 2},
-                  {k1 * k2 / 2, (2 * k4 + k2 * k2) / 2, -k2 / 2},
-                  {-k1 / 2, -k2 / 2, 1}};
-  const ex a = m * m * m / (m - 1) * k3 + (2 * m - 1) * (2 * m - 1) * k1 * k1;  // bracket of the condition
+  // Π₁, Π and the condition are the library's templates (verify/formulas.hpp) at symbolic gains.
+  namespace formulas = uuvsmc::verify::formulas;
+  const formulas::ControllerGains<ex> gains{m, k1, k2, k3, k4};
+  const matrix pi1 = uuvsmc_proofs::ToGinac(formulas::Pi1(gains));  // equations.md §7.4
+  const matrix pi = uuvsmc_proofs::ToGinac(formulas::Pi(gains));    // [Paper, Eq. (45)]
+  // The bracket a and b = m²k₃k₄ of the condition, written out here.
+  const ex a = m * m * m / (m - 1) * k3 + (2 * m - 1) * (2 * m - 1) * k1 * k1;
   const ex b = m * m * k3 * k4;
-  const ex condition = b - k2 * k2 * a;  // boxed, equations.md §7.4
+  const ex condition = formulas::GainCondition(gains);  // boxed, equations.md §7.4
+  const formulas::GainConditionSides<ex> sides = formulas::GainConditionTerms(gains);
+  ledger.ExpectZero("code gain condition = b - k2^2 a", condition - (b - k2 * k2 * a));
+  ledger.ExpectZero("code gain condition sides: lhs = b", sides.lhs - b);
+  ledger.ExpectZero("code gain condition sides: rhs = k2^2 a", sides.rhs - k2 * k2 * a);
 
   // Π₁: Δ₁ = Π₁₁₁ > 0 and Δ₂ = Π₁₁₁ Π₁₂₂ > 0 for positive gains and m > 1 (every factor is a sum of positive
   // terms); so Π₁ ≻ 0 ⇔ det Π₁ > 0 ⇔ condition > 0, because det Π₁ = k₁³(m−1)/m³ × condition.
@@ -39,9 +44,12 @@ int main() {
 
   // The printed inequality: −[m³K₃/(m−1) + (4m²−4m+1)K₁²] + m²K₃K₄K₂² = −a + b·k₂², i.e. the factor k₂² sits on b
   // instead of on a.
-  const ex printed = -(m * m * m * k3 / (m - 1) + (4 * m * m - 4 * m + 1) * k1 * k1) + m * m * k3 * k4 * k2 * k2;
+  const ex printed = formulas::PaperInequality(gains);
   ledger.ExpectZero("4m^2 - 4m + 1 = (2m-1)^2", (4 * m * m - 4 * m + 1) - pow(2 * m - 1, 2));
+  ledger.ExpectZero("code printed inequality = -[m^3 k3/(m-1) + (4m^2-4m+1) k1^2] + m^2 k3 k4 k2^2",
+                    printed - (-(m * m * m * k3 / (m - 1) + (4 * m * m - 4 * m + 1) * k1 * k1) + m * m * k3 * k4 * k2 * k2));
   ledger.ExpectZero("printed = -a + b k2^2", printed - (-a + b * k2 * k2));
+  ledger.ExpectZero("code Lemma 4 exponent = (2m-3)/(2m-2)", formulas::Lemma4Exponent(ex(m)) - (2 * m - 3) / (2 * m - 2));
   ledger.ExpectNonZero("printed differs from the condition b - k2^2 a", printed - condition);
 
   // The paper's gains (m = 3, K₁ = ½, K₃ = K₄ = 10⁻³): condition −6.1735e−4 (K₂ = 0.01) and −62635 (K₂ = 100);
@@ -70,7 +78,7 @@ int main() {
     ledger.ExpectClose("code PaperInequality" + tag, uuvsmc::verify::PaperInequality(g),
                        uuvsmc_proofs::AsDouble(printed.subs(at)), 1e-13);
     ledger.ExpectClose("code Lemma4Exponent" + tag, uuvsmc::verify::Lemma4Exponent(s[0]),
-                       uuvsmc_proofs::AsDouble(ex((2 * m - 3) / (2 * m - 2)).subs(at)), 1e-15);
+                       uuvsmc_proofs::AsDouble(formulas::Lemma4Exponent(ex(m)).subs(at)), 1e-15);
   }
   return ledger.ExitCode();
 }

@@ -1,10 +1,13 @@
 // Proof check for proofs/lyapunov_p.md: P of eq. (15) solves ĀᵀP + PĀ = −Λ, for one channel and for the
-// 24×24 block form, and P ≻ 0 for all positive gains and weights. Also checks that the library's closed form
-// (uuvsmc::verify::PChannel, PClosedForm) equals the symbolic P at sample gains.
+// 24×24 block form, and P ≻ 0 for all positive gains and weights. Ā and P are the templates of
+// uuvsmc/verify/formulas.hpp instantiated for GiNaC::ex (the source verify runs at doubles and in intervals). Also
+// checks that the library's double closed form (uuvsmc::verify::PChannel, PClosedForm) equals the symbolic P at
+// sample gains.
 #include <ginac/ginac.h>
 
 #include "proof_util.hpp"
 #include "uuvsmc/observer/gains.hpp"
+#include "uuvsmc/verify/formulas.hpp"
 #include "uuvsmc/verify/matrices.hpp"
 
 using namespace GiNaC;
@@ -14,12 +17,15 @@ int main() {
   Ledger ledger;
   const possymbol l1("l1"), l2("l2"), lam1("lambda1"), lam2("lambda2");
 
-  // [Paper, Eq. (14)] one channel, and (15)
-  const matrix a = {{-l1, 1}, {-l2, 0}};
-  const ex p11 = lam1 / (2 * l1) + l2 * lam2 / (2 * l1);
-  const ex p12 = -lam2 / 2;
-  const ex p22 = lam1 / (2 * l1 * l2) + (1 / (2 * l1) + l1 / (2 * l2)) * lam2;
-  const matrix p = {{p11, p12}, {p12, p22}};
+  // [Paper, Eq. (14)] one channel, and (15): the library's templates (verify/formulas.hpp) at symbolic gains.
+  namespace formulas = uuvsmc::verify::formulas;
+  const matrix a = uuvsmc_proofs::ToGinac(formulas::AbarChannel<ex>(l1, l2));
+  const matrix p = uuvsmc_proofs::ToGinac(formulas::PChannel<ex>(l1, l2, lam1, lam2));
+  const ex p11 = p(0, 0), p12 = p(0, 1), p22 = p(1, 1);
+  ledger.ExpectZero("code Abar = [-l1, 1; -l2, 0]", pow(a(0, 0) + l1, 2) + pow(a(0, 1) - 1, 2) + pow(a(1, 0) + l2, 2) +
+                                                        pow(a(1, 1), 2));
+  ledger.ExpectZero("code P is symmetric", p(1, 0) - p(0, 1));
+  ledger.ExpectZero("code p12 = -lambda2/2", p12 + lam2 / 2);
   const matrix lam = {{lam1, 0}, {0, lam2}};
   const matrix r = a.transpose().mul(p).add(p.mul(a)).add(lam);
   for (unsigned i = 0; i < 2; ++i) {

@@ -1,9 +1,11 @@
 // Proof check for proofs/observer_reduced.md: the reduced error system (31) follows from (30) on e₁ ≡ 0; with
 // P′₁ of (32), A′ᵀP′₁ + P′₁A′ = −P′₂ (the printed P′₂ of (33)) and V̇₂ = −e′ᵀP′₂e′ + ẋ₂ M′e′ with
-// M′ = [μ₁² + 2μ₂, −μ₁] (not the printed [2μ₂ + μ₂², −μ₁]); det P′₁ = μ₁²/4 + μ₂ and det P′₂ = μ₁²μ₂.
+// M′ = [μ₁² + 2μ₂, −μ₁] (not the printed [2μ₂ + μ₂², −μ₁]); det P′₁ = μ₁²/4 + μ₂ and det P′₂ = μ₁²μ₂. μ, A′, P′₁,
+// P′₂ and M′ are the templates of uuvsmc/verify/formulas.hpp instantiated for GiNaC::ex (the source verify runs).
 #include <ginac/ginac.h>
 
 #include "proof_util.hpp"
+#include "uuvsmc/verify/formulas.hpp"
 #include "uuvsmc/verify/matrices.hpp"
 
 using namespace GiNaC;
@@ -13,7 +15,11 @@ int main() {
   Ledger ledger;
   const possymbol beta1("beta1"), beta2("beta2"), beta3("beta3");
   const realsymbol e2("e2"), w("w"), xdot2("xdot2"), u("u");
-  const ex mu1 = beta2 / beta1, mu2 = beta3 / beta1;  // [Paper, Eq. (31)]
+  // μ, A′, P′₁, P′₂ and M′ are the library's templates (verify/formulas.hpp) at symbolic gains.
+  namespace formulas = uuvsmc::verify::formulas;
+  const ex mu1 = formulas::Mu1<ex>(beta1, beta2), mu2 = formulas::Mu2<ex>(beta1, beta3);  // [Paper, Eq. (31)]
+  ledger.ExpectZero("code mu1 = beta2/beta1", mu1 - beta2 / beta1);
+  ledger.ExpectZero("code mu2 = beta3/beta1", mu2 - beta3 / beta1);
 
   // (30) → (31): on e₁ ≡ 0, ė₁ = −l₁·0 + e₂ − β₁u = 0 gives the equivalent value u = sgn_eq(e₁) = e₂/β₁; with
   // w = ∫sgn(e₁) (ẇ = u) and e₃ := −β₃w: ė₂ = −l₂·0 − β₂u − β₃w + ẋ₂ = −μ₁e₂ + e₃ + ẋ₂ and ė₃ = −β₃u = −μ₂e₂.
@@ -24,9 +30,15 @@ int main() {
                     (-beta2 * u_eq - beta3 * w + xdot2) - (-mu1 * e2 + e3 + xdot2));
   ledger.ExpectZero("(31) second row: de3/dt = -mu2 e2", (-beta3 * u_eq) - (-mu2 * e2));
 
-  const matrix a{{-mu1, 1}, {-mu2, 0}};                                      // A′ of (31)
-  const matrix p1{{mu1 * mu1 / 2 + mu2, -mu1 / 2}, {-mu1 / 2, 1}};          // [Paper, Eq. (32)]
-  const matrix p2{{mu1 * mu2 + pow(mu1, 3), -mu1 * mu1}, {-mu1 * mu1, mu1}};  // [Paper, Eq. (33)]
+  const matrix a = uuvsmc_proofs::ToGinac(formulas::APrime(mu1, mu2));    // A′ of (31)
+  const matrix p1 = uuvsmc_proofs::ToGinac(formulas::P1Prime(mu1, mu2));  // [Paper, Eq. (32)]
+  const matrix p2 = uuvsmc_proofs::ToGinac(formulas::P2Prime(mu1, mu2));  // [Paper, Eq. (33)]
+  // A′ against (31) as derived above (ė₂ = −μ₁e₂ + e₃ + ẋ₂, ė₃ = −μ₂e₂), and the symmetry of P′₁, P′₂.
+  ledger.ExpectZero("code A' = [-mu1, 1; -mu2, 0]",
+                    pow(a(0, 0) + mu1, 2) + pow(a(0, 1) - 1, 2) + pow(a(1, 0) + mu2, 2) + pow(a(1, 1), 2));
+  ledger.ExpectZero("code P1', P2' are symmetric", pow(p1(0, 1) - p1(1, 0), 2) + pow(p2(0, 1) - p2(1, 0), 2));
+  ledger.ExpectZero("code P2' = [mu1^3 + mu1 mu2, -mu1^2; -mu1^2, mu1] as printed",
+                    pow(p2(0, 0) - pow(mu1, 3) - mu1 * mu2, 2) + pow(p2(0, 1) + mu1 * mu1, 2) + pow(p2(1, 1) - mu1, 2));
   const matrix lyap = a.transpose().mul(p1).add(p1.mul(a)).add(p2);
   for (unsigned i = 0; i < 2; ++i) {
     for (unsigned j = 0; j < 2; ++j) {
@@ -38,8 +50,10 @@ int main() {
   const matrix ep{{e2}, {e3s}};
   const matrix f = a.mul(ep).add(matrix{{xdot2}, {0}});
   const ex vdot = 2 * ep.transpose().mul(p1).mul(f)(0, 0);
-  const matrix m_derived{{mu1 * mu1 + 2 * mu2, -mu1}};
-  const matrix m_printed{{2 * mu2 + mu2 * mu2, -mu1}};
+  const matrix m_derived = uuvsmc_proofs::ToGinacRow(formulas::MPrimeDerived(mu1, mu2));
+  const matrix m_printed = uuvsmc_proofs::ToGinacRow(formulas::MPrimePrinted(mu1, mu2));
+  ledger.ExpectZero("code printed M' = [2 mu2 + mu2^2, -mu1]",
+                    pow(m_printed(0, 0) - 2 * mu2 - mu2 * mu2, 2) + pow(m_printed(0, 1) + mu1, 2));
   const ex claimed = -ep.transpose().mul(p2).mul(ep)(0, 0) + xdot2 * m_derived.mul(ep)(0, 0);
   ledger.ExpectZero("Vdot2 = -e'^T P2' e' + xdot2 M' e' with M' = [mu1^2 + 2 mu2, -mu1]", vdot - claimed);
   ledger.ExpectZero("M' = 2 x first row of P1'", m_derived(0, 0) - 2 * p1(0, 0));

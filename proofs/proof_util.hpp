@@ -1,13 +1,24 @@
 // Shared helpers of the symbolic proof programs (GiNaC). Each program prints one line per identity, "ok: …" or
-// "MISMATCH: …" with the residual, and exits 1 if any identity fails.
+// "MISMATCH: …" with the residual, and exits 1 if any identity fails. The programs build their matrices with the
+// formula templates of uuvsmc/verify/formulas.hpp instantiated for GiNaC::ex, the source that verify and tune run.
 #pragma once
 
 #include <ginac/ginac.h>
 
+#include <array>
 #include <cmath>
+#include <cstddef>
 #include <iostream>
 #include <stdexcept>
 #include <string>
+
+#include "uuvsmc/verify/formulas.hpp"
+
+/// The constants of the formulas as exact rationals: GiNaC would turn a double constant into a float.
+template <>
+struct uuvsmc::verify::formulas::FormulaTraits<GiNaC::ex> {
+  static GiNaC::numeric Rational(int num, int den = 1) { return GiNaC::numeric(num, den); }
+};
 
 namespace uuvsmc_proofs {
 
@@ -80,6 +91,24 @@ class SplitExponent : public GiNaC::map_function {
   ex p_;
   ex big_p_;
 };
+
+/// A formula's matrix (verify/formulas.hpp, instantiated for GiNaC::ex) as a GiNaC matrix.
+template <std::size_t N>
+GiNaC::matrix ToGinac(const uuvsmc::verify::formulas::SquareArray<ex, N>& a) {
+  GiNaC::matrix m(static_cast<unsigned>(N), static_cast<unsigned>(N));
+  for (std::size_t i = 0; i < N; ++i) {
+    for (std::size_t j = 0; j < N; ++j) m(static_cast<unsigned>(i), static_cast<unsigned>(j)) = a[i][j];
+  }
+  return m;
+}
+
+/// A formula's row vector as a 1×N GiNaC matrix.
+template <std::size_t N>
+GiNaC::matrix ToGinacRow(const std::array<ex, N>& a) {
+  GiNaC::matrix m(1, static_cast<unsigned>(N));
+  for (std::size_t j = 0; j < N; ++j) m(0, static_cast<unsigned>(j)) = a[j];
+  return m;
+}
 
 /// ξᵀ M ξ for a 3-vector given as three expressions.
 inline ex QuadraticForm(const GiNaC::matrix& m, const ex& x1, const ex& x2, const ex& x3) {

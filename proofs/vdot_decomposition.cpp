@@ -2,11 +2,16 @@
 //   ṡ = −k₁⌈s⌋^((m−1)/m) − k₂ s + z,   ż = −k₃⌈s⌋^((m−2)/m) − k₄ s + Γ̇,
 // the Lyapunov function V = ξᵀΠξ of (45), ξ = [⌈s⌋^((m−1)/m), s, z], has
 //   V̇ = −Ω ξᵀΠ₁ξ − ξᵀΠ₂ξ + Γ̇ ζξ,   Ω = |s|^(−1/m),  ζ = [−k₁, −k₂, 2]
-// with Π₁, Π₂ of equations.md §7.4, for symbolic m and both signs of s ≠ 0. Also: Π₂ ≻ 0 for positive gains,
-// the m = 2 case equals Moreno & Osorio's Q₁, Q₂, and the library's Pi, Pi1, Pi2, Zeta match at sample gains.
+// with Π₁, Π₂ of equations.md §7.4, for symbolic m and both signs of s ≠ 0. Π, Π₁, Π₂ and ζ are the templates of
+// uuvsmc/verify/formulas.hpp instantiated for GiNaC::ex, so the identity is checked on the library's own formulas.
+// Also: Π₂ ≻ 0 for positive gains, the m = 2 case equals Moreno & Osorio's Q₁, Q₂, and the library's double Pi,
+// Pi1, Pi2, Zeta match the symbolic ones at sample gains.
 #include <ginac/ginac.h>
 
+#include <array>
+
 #include "proof_util.hpp"
+#include "uuvsmc/verify/formulas.hpp"
 #include "uuvsmc/verify/matrices.hpp"
 
 using namespace GiNaC;
@@ -20,24 +25,8 @@ struct Symbols {
   possymbol m{"m"}, k1{"k1"}, k2{"k2"}, k3{"k3"}, k4{"k4"};
 };
 
-matrix PiOf(const Symbols& y) {  // [Paper, Eq. (45)]
-  const ex m = y.m, k1 = y.k1, k2 = y.k2, k3 = y.k3, k4 = y.k4;
-  return matrix{{(2 * m / (m - 1) * k3 + k1 * k1) / 2, k1 * k2 / 2, -k1 / 2},
-                {k1 * k2 / 2, (2 * k4 + k2 * k2) / 2, -k2 / 2},
-                {-k1 / 2, -k2 / 2, 1}};
-}
-
-matrix Pi1Of(const Symbols& y) {  // equations.md §7.4
-  const ex m = y.m, k1 = y.k1, k2 = y.k2, k3 = y.k3, k4 = y.k4;
-  return matrix{{k1 * (m * k3 + (m - 1) * k1 * k1) / m, 0, -(m - 1) * k1 * k1 / m},
-                {0, k1 * ((3 * m - 1) * k2 * k2 + m * k4) / m, -(2 * m - 1) * k1 * k2 / m},
-                {-(m - 1) * k1 * k1 / m, -(2 * m - 1) * k1 * k2 / m, (m - 1) * k1 / m}};
-}
-
-matrix Pi2Of(const Symbols& y) {  // equations.md §7.4
-  const ex m = y.m, k1 = y.k1, k2 = y.k2, k3 = y.k3, k4 = y.k4;
-  return matrix{{k2 * (k3 + (3 * m - 2) / m * k1 * k1), 0, 0}, {0, k2 * (k2 * k2 + k4), -k2 * k2}, {0, -k2 * k2, k2}};
-}
+/// The library's gains of one DOF (verify/formulas.hpp) at the symbols.
+uuvsmc::verify::formulas::ControllerGains<ex> GainsOf(const Symbols& y) { return {y.m, y.k1, y.k2, y.k3, y.k4}; }
 
 }  // namespace
 
@@ -46,7 +35,16 @@ int main() {
   const Symbols y;
   const possymbol r("r"), big_p("P"), z_sym("z"), gd("Gammadot");
   const realsymbol z("z");
-  const matrix pi = PiOf(y), pi1 = Pi1Of(y), pi2 = Pi2Of(y);
+  // Π, Π₁, Π₂ and ζ are the library's templates (verify/formulas.hpp) at symbolic gains: the expressions verify
+  // evaluates and tune differentiates.
+  namespace formulas = uuvsmc::verify::formulas;
+  const formulas::ControllerGains<ex> gains = GainsOf(y);
+  const matrix pi = uuvsmc_proofs::ToGinac(formulas::Pi(gains));    // [Paper, Eq. (45)]
+  const matrix pi1 = uuvsmc_proofs::ToGinac(formulas::Pi1(gains));  // equations.md §7.4
+  const matrix pi2 = uuvsmc_proofs::ToGinac(formulas::Pi2(gains));  // equations.md §7.4
+  const std::array<ex, 3> zeta = formulas::Zeta(gains);             // [Paper, Eq. (46)]
+  ledger.ExpectZero("code zeta = [-k1, -k2, 2]",
+                    pow(zeta[0] + y.k1, 2) + pow(zeta[1] + y.k2, 2) + pow(zeta[2] - 2, 2));
 
   for (const int sigma : {1, -1}) {
     // s = σ r^m with r = |s|^(1/m) > 0: ⌈s⌋^((m−1)/m) = σ r^(m−1), ⌈s⌋^((m−2)/m) = σ r^(m−2), Ω = r^(−1).
@@ -60,7 +58,7 @@ int main() {
     const ex vdot = v.diff(r) * sdot / s.diff(r) + v.diff(z) * zdot;
     const ex omega = pow(r, -1);
     const ex claimed = -omega * QuadraticForm(pi1, xi1, s, z) - QuadraticForm(pi2, xi1, s, z) +
-                       gd * (-y.k1 * xi1 - y.k2 * s + 2 * z);  // [Paper, Eq. (46)]
+                       gd * (zeta[0] * xi1 + zeta[1] * s + zeta[2] * z);  // [Paper, Eq. (46)]
     SplitExponent split(r, y.m, big_p);
     const ex diff = split(expand(vdot - claimed));
     ledger.ExpectZero(std::string("Vdot = -Omega xi^T Pi1 xi - xi^T Pi2 xi + Gammadot zeta xi, general m, s ") +
@@ -69,7 +67,7 @@ int main() {
     // The Γ̇ term alone: 2 Γ̇ (Πξ)₃ = Γ̇ ζ ξ.
     const ex pert = v.diff(z) * gd;
     ledger.ExpectZero(std::string("Gammadot term = Gammadot zeta xi, s ") + (sigma > 0 ? "> 0" : "< 0"),
-                      split(expand(pert - gd * (-y.k1 * xi1 - y.k2 * s + 2 * z))));
+                      split(expand(pert - gd * (zeta[0] * xi1 + zeta[1] * s + zeta[2] * z))));
   }
 
   // Π₂ ≻ 0 for positive gains (m > 0): leading minors Π₂₁₁, Π₂₁₁·k₂(k₂² + k₄), Π₂₁₁·k₂²k₄.

@@ -1,14 +1,17 @@
 // The analytic parts of the gain-synthesis problem (docs/tuning.md): the controller-scope constraints of verify and
 // the Lemma 4 bound objective, with exact derivatives. Per DOF the six local variables are
 // (log C, log K₁, log K₂, log K₃, log K₄, m); matrix entries are forward-mode dual numbers (Eigen AutoDiff) in
-// them, and a simple eigenvalue λ of a symmetric A(θ) with unit eigenvector v has ∂λ/∂θ = vᵀ(∂A/∂θ)v.
+// them, computed by the templates of verify/formulas.hpp (Π, Π₁, Π₂ and the gain condition, the code verify runs
+// at doubles), and a simple eigenvalue λ of a symmetric A(θ) with unit eigenvector v has ∂λ/∂θ = vᵀ(∂A/∂θ)v.
 #include <Eigen/Eigenvalues>
 #include <cmath>
+#include <cstddef>
 #include <limits>
 #include <unsupported/Eigen/AutoDiff>
 
 #include "uuvsmc/core/math.hpp"
 #include "uuvsmc/tune/tune.hpp"
+#include "uuvsmc/verify/formulas.hpp"
 #include "uuvsmc/verify/matrices.hpp"
 
 namespace uuvsmc::tune {
@@ -25,7 +28,6 @@ struct AdGains {
 };
 
 Ad Variable(double value, int index) { return Ad(value, kLocal, index); }
-Ad Constant(double value) { return Ad(value, Derivs::Zero()); }
 
 /// The gains of DOF i as dual numbers in the local variables: k = exp(log k), so ∂k/∂log k = k.
 AdGains LocalGains(const Eigen::VectorXd& x, int i) {
@@ -39,54 +41,21 @@ AdGains LocalGains(const Eigen::VectorXd& x, int i) {
   return g;
 }
 
-// The matrices of verify/matrices.hpp, templated on the scalar (tests compare them at doubles).
-AdMatrix3 PiAd(const AdGains& g) {
-  const Ad& m = g.m;
+/// The gains of DOF i for the formulas of verify/formulas.hpp, the same templates verify evaluates at doubles and
+/// in intervals.
+verify::formulas::ControllerGains<Ad> Scalars(const AdGains& g) { return {g.m, g.k1, g.k2, g.k3, g.k4}; }
+
+AdMatrix3 ToMatrix(const verify::formulas::Array3<Ad>& a) {
   AdMatrix3 p;
-  // [Paper, Eq. (45)]
-  p(0, 0) = 0.5 * (2.0 * m / (m - 1.0) * g.k3 + g.k1 * g.k1);
-  p(0, 1) = 0.5 * g.k1 * g.k2;
-  p(0, 2) = -0.5 * g.k1;
-  p(1, 1) = 0.5 * (2.0 * g.k4 + g.k2 * g.k2);
-  p(1, 2) = -0.5 * g.k2;
-  p(2, 2) = Constant(1.0);
-  p(1, 0) = p(0, 1);
-  p(2, 0) = p(0, 2);
-  p(2, 1) = p(1, 2);
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) p(r, c) = a[static_cast<std::size_t>(r)][static_cast<std::size_t>(c)];
+  }
   return p;
 }
 
-AdMatrix3 Pi1Ad(const AdGains& g) {
-  const Ad& m = g.m;
-  AdMatrix3 p;
-  // [Paper, Eq. (46)], reconstructed in equations.md §7.4
-  p(0, 0) = g.k1 * (m * g.k3 + (m - 1.0) * g.k1 * g.k1) / m;
-  p(0, 1) = Constant(0.0);
-  p(0, 2) = -(m - 1.0) * g.k1 * g.k1 / m;
-  p(1, 1) = g.k1 * ((3.0 * m - 1.0) * g.k2 * g.k2 + m * g.k4) / m;
-  p(1, 2) = -(2.0 * m - 1.0) * g.k1 * g.k2 / m;
-  p(2, 2) = (m - 1.0) * g.k1 / m;
-  p(1, 0) = p(0, 1);
-  p(2, 0) = p(0, 2);
-  p(2, 1) = p(1, 2);
-  return p;
-}
-
-AdMatrix3 Pi2Ad(const AdGains& g) {
-  const Ad& m = g.m;
-  AdMatrix3 p;
-  // [Paper, Eq. (46)], reconstructed in equations.md §7.4
-  p(0, 0) = g.k2 * (g.k3 + (3.0 * m - 2.0) / m * g.k1 * g.k1);
-  p(0, 1) = Constant(0.0);
-  p(0, 2) = Constant(0.0);
-  p(1, 1) = g.k2 * (g.k2 * g.k2 + g.k4);
-  p(1, 2) = -g.k2 * g.k2;
-  p(2, 2) = g.k2;
-  p(1, 0) = p(0, 1);
-  p(2, 0) = p(0, 2);
-  p(2, 1) = p(1, 2);
-  return p;
-}
+AdMatrix3 PiAd(const AdGains& g) { return ToMatrix(verify::formulas::Pi(Scalars(g))); }    // [Paper, Eq. (45)]
+AdMatrix3 Pi1Ad(const AdGains& g) { return ToMatrix(verify::formulas::Pi1(Scalars(g))); }  // [Paper, Eq. (46)]
+AdMatrix3 Pi2Ad(const AdGains& g) { return ToMatrix(verify::formulas::Pi2(Scalars(g))); }  // [Paper, Eq. (46)]
 
 struct Extremes {
   Ad min, max;
@@ -126,8 +95,8 @@ DofQuantities Quantities(const AdGains& g) {
   q.pi2 = EigenExtremes(Pi2Ad(g));
   const Ad& m = g.m;
   // equations.md §7.4 (boxed), divided by m²K₃K₄: 1 − K₂²[m³K₃/(m−1) + (2m−1)²K₁²]/(m²K₃K₄)
-  const Ad rhs = g.k2 * g.k2 * (m * m * m / (m - 1.0) * g.k3 + (2.0 * m - 1.0) * (2.0 * m - 1.0) * g.k1 * g.k1);
-  q.gain_condition_relative = 1.0 - rhs / (m * m * g.k3 * g.k4);
+  const verify::formulas::GainConditionSides<Ad> sides = verify::formulas::GainConditionTerms(Scalars(g));
+  q.gain_condition_relative = 1.0 - sides.rhs / sides.lhs;
   // b₃ = λ_min(Π)^(1/(2m−2)) λ_min(Π₁)/λ_max(Π), c₃ = λ_min(Π₂)/λ_max(Π)  [Paper, after Eq. (53)], corrected (50)
   if (q.pi.min.value() > 0.0) {
     q.b3 = exp(log(q.pi.min) / (2.0 * m - 2.0)) * q.pi1.min / q.pi.max;

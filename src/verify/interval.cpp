@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "uuvsmc/verify/formulas.hpp"
+
 namespace uuvsmc::verify::detail {
 
 namespace {
@@ -12,6 +14,15 @@ using boost::numeric::sqrt;
 using boost::numeric::square;
 
 Interval I(double x) noexcept { return Point(x); }
+
+/// The gains of one DOF as point intervals, for the formulas of verify/formulas.hpp.
+formulas::ControllerGains<Interval> Scalars(const DofGains& g) noexcept {
+  return {I(g.m), I(g.k1), I(g.k2), I(g.k3), I(g.k4)};
+}
+
+/// μ₁, μ₂ of eq. (31) from the point gains.
+Interval IntervalMu1(const observer::EshsmoGains& g) noexcept { return formulas::Mu1(I(g.beta1), I(g.beta2)); }
+Interval IntervalMu2(const observer::EshsmoGains& g) noexcept { return formulas::Mu2(I(g.beta1), I(g.beta3)); }
 
 }  // namespace
 
@@ -77,19 +88,12 @@ Certificate Compare(bool float_verdict, Tri interval_verdict) noexcept {
 }
 
 IntervalMatrix<2> IntervalPChannel(const observer::EshsmoGains& g, const LyapunovWeights& w) noexcept {
-  const Interval l1 = I(g.l1), l2 = I(g.l2), lam1 = I(w.lambda1), lam2 = I(w.lambda2);
-  const Interval two = I(2.0);
-  // [Paper, Eq. (15)]
-  const Interval p11 = lam1 / (two * l1) + l2 * lam2 / (two * l1);
-  const Interval p12 = -lam2 / two;
-  const Interval p22 = lam1 / (two * l1 * l2) + lam2 / (two * l1) + l1 * lam2 / (two * l2);
-  return {{{p11, p12}, {p12, p22}}};
+  return formulas::PChannel(I(g.l1), I(g.l2), I(w.lambda1), I(w.lambda2));  // [Paper, Eq. (15)]
 }
 
 IntervalMatrix<2> IntervalLyapunovResidual(const observer::EshsmoGains& g, const LyapunovWeights& w) noexcept {
   const IntervalMatrix<2> p = IntervalPChannel(g, w);
-  // Ā = [−l₁ 1; −l₂ 0]  [Paper, Eq. (14)]
-  const IntervalMatrix<2> a{{{-I(g.l1), I(1.0)}, {-I(g.l2), I(0.0)}}};
+  const IntervalMatrix<2> a = formulas::AbarChannel(I(g.l1), I(g.l2));  // [Paper, Eq. (14)]
   IntervalMatrix<2> r{};
   for (int i = 0; i < 2; ++i) {
     for (int j = 0; j < 2; ++j) {
@@ -104,24 +108,15 @@ IntervalMatrix<2> IntervalLyapunovResidual(const observer::EshsmoGains& g, const
 }
 
 IntervalMatrix<2> IntervalP1Prime(const observer::EshsmoGains& g) noexcept {
-  const Interval mu1 = I(g.beta2) / I(g.beta1), mu2 = I(g.beta3) / I(g.beta1);
-  // [Paper, Eq. (32)]
-  const Interval p11 = square(mu1) / I(2.0) + mu2;
-  const Interval p12 = -mu1 / I(2.0);
-  return {{{p11, p12}, {p12, I(1.0)}}};
+  return formulas::P1Prime(IntervalMu1(g), IntervalMu2(g));  // [Paper, Eq. (32)]
 }
 
 IntervalMatrix<2> IntervalP2Prime(const observer::EshsmoGains& g) noexcept {
-  const Interval mu1 = I(g.beta2) / I(g.beta1), mu2 = I(g.beta3) / I(g.beta1);
-  // [Paper, Eq. (33)]
-  const Interval p11 = mu1 * mu2 + mu1 * square(mu1);
-  const Interval p12 = -square(mu1);
-  return {{{p11, p12}, {p12, mu1}}};
+  return formulas::P2Prime(IntervalMu1(g), IntervalMu2(g));  // [Paper, Eq. (33)]
 }
 
 IntervalMatrix<2> IntervalP2PrimeResidual(const observer::EshsmoGains& g) noexcept {
-  const Interval mu1 = I(g.beta2) / I(g.beta1), mu2 = I(g.beta3) / I(g.beta1);
-  const IntervalMatrix<2> a{{{-mu1, I(1.0)}, {-mu2, I(0.0)}}};  // A′ of (31)
+  const IntervalMatrix<2> a = formulas::APrime(IntervalMu1(g), IntervalMu2(g));  // [Paper, Eq. (31)]
   const IntervalMatrix<2> p1 = IntervalP1Prime(g);
   const IntervalMatrix<2> p2 = IntervalP2Prime(g);
   IntervalMatrix<2> r{};
@@ -143,56 +138,27 @@ std::array<Interval, 2> Eigenvalues2(const IntervalMatrix<2>& a) noexcept {
 }
 
 IntervalMatrix<3> IntervalPi(const DofGains& g) noexcept {
-  const Interval m = I(g.m), k1 = I(g.k1), k2 = I(g.k2), k3 = I(g.k3), k4 = I(g.k4), half = I(0.5);
-  // [Paper, Eq. (45)]
-  const Interval a11 = half * (I(2.0) * m / (m - I(1.0)) * k3 + square(k1));
-  const Interval a12 = half * k1 * k2;
-  const Interval a13 = -half * k1;
-  const Interval a22 = half * (I(2.0) * k4 + square(k2));
-  const Interval a23 = -half * k2;
-  const Interval a33 = I(1.0);
-  return {{{a11, a12, a13}, {a12, a22, a23}, {a13, a23, a33}}};
+  return formulas::Pi(Scalars(g));  // [Paper, Eq. (45)]
 }
 
 IntervalMatrix<3> IntervalPi1(const DofGains& g) noexcept {
-  const Interval m = I(g.m), k1 = I(g.k1), k2 = I(g.k2), k3 = I(g.k3), k4 = I(g.k4), one = I(1.0);
-  // [Paper, Eq. (46)], equations.md §7.4
-  const Interval a11 = k1 * (m * k3 + (m - one) * square(k1)) / m;
-  const Interval a13 = -(m - one) * square(k1) / m;
-  const Interval a22 = k1 * ((I(3.0) * m - one) * square(k2) + m * k4) / m;
-  const Interval a23 = -(I(2.0) * m - one) * k1 * k2 / m;
-  const Interval a33 = (m - one) * k1 / m;
-  const Interval zero = I(0.0);
-  return {{{a11, zero, a13}, {zero, a22, a23}, {a13, a23, a33}}};
+  return formulas::Pi1(Scalars(g));  // [Paper, Eq. (46)], equations.md §7.4
 }
 
 IntervalMatrix<3> IntervalPi2(const DofGains& g) noexcept {
-  const Interval m = I(g.m), k1 = I(g.k1), k2 = I(g.k2), k3 = I(g.k3), k4 = I(g.k4);
-  // [Paper, Eq. (46)], equations.md §7.4
-  const Interval a11 = k2 * (k3 + (I(3.0) * m - I(2.0)) / m * square(k1));
-  const Interval a22 = k2 * (square(k2) + k4);
-  const Interval a23 = -square(k2);
-  const Interval zero = I(0.0);
-  return {{{a11, zero, zero}, {zero, a22, a23}, {zero, a23, k2}}};
+  return formulas::Pi2(Scalars(g));  // [Paper, Eq. (46)], equations.md §7.4
 }
 
 Interval IntervalGainCondition(const DofGains& g) noexcept {
-  const Interval m = I(g.m), k1 = I(g.k1), k2 = I(g.k2), k3 = I(g.k3), k4 = I(g.k4), one = I(1.0);
-  // equations.md §7.4 (boxed)
-  return square(m) * k3 * k4 -
-         square(k2) * (m * square(m) / (m - one) * k3 + square(I(2.0) * m - one) * square(k1));
+  return formulas::GainCondition(Scalars(g));  // equations.md §7.4 (boxed)
 }
 
 Interval IntervalPaperInequality(const DofGains& g) noexcept {
-  const Interval m = I(g.m), k1 = I(g.k1), k2 = I(g.k2), k3 = I(g.k3), k4 = I(g.k4), one = I(1.0);
-  // [Paper, after Eq. (41)], as printed
-  return -(m * square(m) * k3 / (m - one) + (I(4.0) * square(m) - I(4.0) * m + one) * square(k1)) +
-         square(m) * k3 * k4 * square(k2);
+  return formulas::PaperInequality(Scalars(g));  // [Paper, after Eq. (41)], as printed
 }
 
-Interval IntervalLemma4Exponent(double m_value) noexcept {
-  const Interval m = I(m_value);
-  return (I(2.0) * m - I(3.0)) / (I(2.0) * m - I(2.0));  // [Paper, after Eq. (53)]
+Interval IntervalLemma4Exponent(double m) noexcept {
+  return formulas::Lemma4Exponent(I(m));  // [Paper, after Eq. (53)]
 }
 
 }  // namespace uuvsmc::verify::detail

@@ -1,10 +1,13 @@
 #include "uuvsmc/verify/matrices.hpp"
 
 #include <Eigen/LU>
+#include <array>
+#include <cstddef>
 #include <cmath>
 #include <limits>
 
 #include "uuvsmc/core/math.hpp"
+#include "uuvsmc/verify/formulas.hpp"
 
 namespace uuvsmc::verify {
 
@@ -23,25 +26,36 @@ Matrix24 BlockKron(const Matrix2& block) noexcept {
   return out;
 }
 
+/// The double instantiation of a formula (verify/formulas.hpp) as a fixed-size Eigen matrix or row.
+template <std::size_t N>
+Eigen::Matrix<double, static_cast<int>(N), static_cast<int>(N)> ToMatrix(
+    const formulas::SquareArray<double, N>& a) noexcept {
+  Eigen::Matrix<double, static_cast<int>(N), static_cast<int>(N)> out;
+  for (std::size_t i = 0; i < N; ++i) {
+    for (std::size_t j = 0; j < N; ++j) out(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = a[i][j];
+  }
+  return out;
+}
+
+template <std::size_t N>
+Eigen::Matrix<double, 1, static_cast<int>(N)> ToRow(const std::array<double, N>& a) noexcept {
+  Eigen::Matrix<double, 1, static_cast<int>(N)> out;
+  for (std::size_t j = 0; j < N; ++j) out[static_cast<Eigen::Index>(j)] = a[j];
+  return out;
+}
+
+formulas::ControllerGains<double> Scalars(const DofGains& g) noexcept { return {g.m, g.k1, g.k2, g.k3, g.k4}; }
+
 }  // namespace
 
 Matrix2 AbarChannel(const observer::EshsmoGains& gains) noexcept {
-  Matrix2 a;
-  a << -gains.l1, 1.0, -gains.l2, 0.0;  // [Paper, Eq. (14)]
-  return a;
+  return ToMatrix(formulas::AbarChannel(gains.l1, gains.l2));  // [Paper, Eq. (14)]
 }
 
 Matrix24 Abar(const observer::EshsmoGains& gains) noexcept { return BlockKron(AbarChannel(gains)); }
 
 Matrix2 PChannel(const observer::EshsmoGains& gains, const LyapunovWeights& w) noexcept {
-  const double l1 = gains.l1, l2 = gains.l2, lam1 = w.lambda1, lam2 = w.lambda2;
-  Matrix2 p;
-  // [Paper, Eq. (15)]
-  const double p11 = 0.5 / l1 * lam1 + 0.5 / l1 * l2 * lam2;
-  const double p12 = -0.5 * lam2;
-  const double p22 = 0.5 / (l1 * l2) * lam1 + (0.5 / l1 + 0.5 * l1 / l2) * lam2;
-  p << p11, p12, p12, p22;
-  return p;
+  return ToMatrix(formulas::PChannel(gains.l1, gains.l2, w.lambda1, w.lambda2));  // [Paper, Eq. (15)]
 }
 
 Matrix24 PClosedForm(const observer::EshsmoGains& gains, const LyapunovWeights& w) noexcept {
@@ -83,78 +97,46 @@ Eigen::MatrixXd SolveLyapunov(const Eigen::MatrixXd& a, const Eigen::MatrixXd& q
   return Eigen::Map<const Eigen::MatrixXd>(x.data(), n, n);
 }
 
-double Mu1(const observer::EshsmoGains& gains) noexcept { return gains.beta2 / gains.beta1; }  // [Paper, Eq. (31)]
-double Mu2(const observer::EshsmoGains& gains) noexcept { return gains.beta3 / gains.beta1; }  // [Paper, Eq. (31)]
-
-Matrix2 APrime(double mu1, double mu2) noexcept {
-  Matrix2 a;
-  a << -mu1, 1.0, -mu2, 0.0;  // [Paper, Eq. (31)]
-  return a;
+double Mu1(const observer::EshsmoGains& gains) noexcept {
+  return formulas::Mu1(gains.beta1, gains.beta2);  // [Paper, Eq. (31)]
+}
+double Mu2(const observer::EshsmoGains& gains) noexcept {
+  return formulas::Mu2(gains.beta1, gains.beta3);  // [Paper, Eq. (31)]
 }
 
+Matrix2 APrime(double mu1, double mu2) noexcept { return ToMatrix(formulas::APrime(mu1, mu2)); }  // [Paper, Eq. (31)]
+
 Matrix2 P1Prime(double mu1, double mu2) noexcept {
-  Matrix2 p;
-  p << 0.5 * mu1 * mu1 + mu2, -0.5 * mu1, -0.5 * mu1, 1.0;  // [Paper, Eq. (32)]
-  return p;
+  return ToMatrix(formulas::P1Prime(mu1, mu2));  // [Paper, Eq. (32)]
 }
 
 Matrix2 P2Prime(double mu1, double mu2) noexcept {
-  Matrix2 p;
-  p << mu1 * mu2 + mu1 * mu1 * mu1, -mu1 * mu1, -mu1 * mu1, mu1;  // [Paper, Eq. (33)]
-  return p;
+  return ToMatrix(formulas::P2Prime(mu1, mu2));  // [Paper, Eq. (33)]
 }
 
 RowVector2 MPrimeDerived(double mu1, double mu2) noexcept {
-  RowVector2 m;
-  m << mu1 * mu1 + 2.0 * mu2, -mu1;  // equations.md §7.3 (corrected (33))
-  return m;
+  return ToRow(formulas::MPrimeDerived(mu1, mu2));  // equations.md §7.3 (corrected (33))
 }
 
 RowVector2 MPrimePrinted(double mu1, double mu2) noexcept {
-  RowVector2 m;
-  m << 2.0 * mu2 + mu2 * mu2, -mu1;  // [Paper, Eq. (33)], as printed
-  return m;
+  return ToRow(formulas::MPrimePrinted(mu1, mu2));  // [Paper, Eq. (33)], as printed
 }
 
 DofGains DofOf(const control::FstsmcGains& gains, int dof) noexcept {
   return DofGains{gains.m, gains.K1[dof], gains.K2[dof], gains.K3[dof], gains.K4[dof], gains.C[dof]};
 }
 
-Matrix3 Pi(const DofGains& g) noexcept {
-  const double m = g.m, k1 = g.k1, k2 = g.k2, k3 = g.k3, k4 = g.k4;
-  Matrix3 p;
-  // [Paper, Eq. (45)]
-  p << 2.0 * m / (m - 1.0) * k3 + k1 * k1, k1 * k2, -k1,  //
-      k1 * k2, 2.0 * k4 + k2 * k2, -k2,                     //
-      -k1, -k2, 2.0;
-  return 0.5 * p;
-}
+Matrix3 Pi(const DofGains& g) noexcept { return ToMatrix(formulas::Pi(Scalars(g))); }  // [Paper, Eq. (45)]
 
 Matrix3 Pi1(const DofGains& g) noexcept {
-  const double m = g.m, k1 = g.k1, k2 = g.k2, k3 = g.k3, k4 = g.k4;
-  Matrix3 p;
-  // [Paper, Eq. (46)], reconstructed in equations.md §7.4
-  p << k1 * (m * k3 + (m - 1.0) * k1 * k1), 0.0, -(m - 1.0) * k1 * k1,      //
-      0.0, k1 * ((3.0 * m - 1.0) * k2 * k2 + m * k4), -(2.0 * m - 1.0) * k1 * k2,  //
-      -(m - 1.0) * k1 * k1, -(2.0 * m - 1.0) * k1 * k2, (m - 1.0) * k1;
-  return p / m;
+  return ToMatrix(formulas::Pi1(Scalars(g)));  // [Paper, Eq. (46)], reconstructed in equations.md §7.4
 }
 
 Matrix3 Pi2(const DofGains& g) noexcept {
-  const double m = g.m, k1 = g.k1, k2 = g.k2, k3 = g.k3, k4 = g.k4;
-  Matrix3 p;
-  // [Paper, Eq. (46)], reconstructed in equations.md §7.4
-  p << k2 * (k3 + (3.0 * m - 2.0) / m * k1 * k1), 0.0, 0.0,  //
-      0.0, k2 * (k2 * k2 + k4), -k2 * k2,                      //
-      0.0, -k2 * k2, k2;
-  return p;
+  return ToMatrix(formulas::Pi2(Scalars(g)));  // [Paper, Eq. (46)], reconstructed in equations.md §7.4
 }
 
-RowVector3 Zeta(const DofGains& g) noexcept {
-  RowVector3 z;
-  z << -g.k1, -g.k2, 2.0;  // [Paper, Eq. (46)]
-  return z;
-}
+RowVector3 Zeta(const DofGains& g) noexcept { return ToRow(formulas::Zeta(Scalars(g))); }  // [Paper, Eq. (46)]
 
 Vector3 Xi(double s, double z, double m) noexcept {
   Vector3 xi;
@@ -168,19 +150,13 @@ double LyapunovV(const DofGains& g, double s, double z) noexcept {
 }
 
 double GainCondition(const DofGains& g) noexcept {
-  const double m = g.m;
-  // equations.md §7.4 (boxed): m²k₃k₄ > k₂²[m³/(m−1) k₃ + (2m−1)² k₁²]
-  return m * m * g.k3 * g.k4 -
-         g.k2 * g.k2 * (m * m * m / (m - 1.0) * g.k3 + (2.0 * m - 1.0) * (2.0 * m - 1.0) * g.k1 * g.k1);
+  return formulas::GainCondition(Scalars(g));  // equations.md §7.4 (boxed)
 }
 
 double PaperInequality(const DofGains& g) noexcept {
-  const double m = g.m;
-  // [Paper, after Eq. (41)], as printed
-  return -(m * m * m * g.k3 / (m - 1.0) + (4.0 * m * m - 4.0 * m + 1.0) * g.k1 * g.k1) +
-         m * m * g.k3 * g.k4 * g.k2 * g.k2;
+  return formulas::PaperInequality(Scalars(g));  // [Paper, after Eq. (41)], as printed
 }
 
-double Lemma4Exponent(double m) noexcept { return (2.0 * m - 3.0) / (2.0 * m - 2.0); }  // [Paper, after Eq. (53)]
+double Lemma4Exponent(double m) noexcept { return formulas::Lemma4Exponent(m); }  // [Paper, after Eq. (53)]
 
 }  // namespace uuvsmc::verify
