@@ -89,7 +89,8 @@ enum class Tri { kTrue, kFalse, kUnknown };
 /// The enclosure of the exact value of a double (a point interval), or the whole line for NaN/inf.
 [[nodiscard]] Interval Point(double x) noexcept;
 
-// Closed forms of matrices.hpp, evaluated in interval arithmetic from the (exact) double gains.
+// Closed forms of matrices.hpp, evaluated in interval arithmetic from the (exact) double gains: the templates of
+// uuvsmc/verify/formulas.hpp instantiated for Interval.
 [[nodiscard]] IntervalMatrix<2> IntervalPChannel(const observer::EshsmoGains& g, const LyapunovWeights& w) noexcept;
 /// ĀᵀP + PĀ + Λ of one channel with P from IntervalPChannel (the exact residual of eq. (15) is 0).
 [[nodiscard]] IntervalMatrix<2> IntervalLyapunovResidual(const observer::EshsmoGains& g,

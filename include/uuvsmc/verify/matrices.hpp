@@ -1,6 +1,7 @@
 /// @file
 /// The matrices of the paper's stability proofs, in closed form from the gains, and an independent numerical
-/// Lyapunov solver to check eq. (15) against.
+/// Lyapunov solver to check eq. (15) against. The closed forms are the double instantiations of the templates of
+/// verify/formulas.hpp (the source the interval certificate, tune's AutoDiff and the GiNaC proofs also use).
 ///
 /// Observer (Theorem 1). Per channel (12 identical channels, the gains are scalars):
 ///   Ā = [−l₁ 1; −l₂ 0]                                            [Paper, Eq. (14)]
