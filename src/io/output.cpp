@@ -10,6 +10,7 @@
 
 #include "uuvsmc/build_info.hpp"
 #include "uuvsmc/core/math.hpp"
+#include "uuvsmc/sim/log_sinks.hpp"
 
 namespace uuvsmc::io {
 namespace {
@@ -22,16 +23,6 @@ json ToJson(const metrics::Array6& a) {
   json out = json::array();
   for (const auto& x : a) out.push_back(x ? json(*x) : json(nullptr));
   return out;
-}
-
-void AppendAngles(std::string* line, const Vector6& v) {
-  for (int i = 0; i < 6; ++i) {
-    const double x = i < 3 ? v[i] : RadToDeg(v[i]);
-    fmt::format_to(std::back_inserter(*line), ",{:.10g}", x);
-  }
-}
-void AppendSi(std::string* line, const auto& v) {
-  for (int i = 0; i < v.size(); ++i) fmt::format_to(std::back_inserter(*line), ",{:.10g}", v[i]);
 }
 
 }  // namespace
@@ -59,39 +50,11 @@ void WriteFileAtomically(const std::filesystem::path& path, const std::string& c
 std::string TrajectoryCsv(const std::vector<sim::LogRow>& log, int every) {
   std::string out;
   out.reserve(log.size() / static_cast<std::size_t>(std::max(every, 1)) * 1200 + 4096);
-  const char* dof[6] = {"x", "y", "z", "phi_deg", "theta_deg", "psi_deg"};
-  const char* vel[6] = {"u", "v", "w", "p", "q", "r"};
-  const char* wrench[6] = {"X", "Y", "Z", "K", "M", "N"};
-  out += "t";
-  for (const char* d : dof) out += fmt::format(",{}", d);
-  for (const char* d : dof) out += fmt::format(",{}_d", d);
-  for (const char* d : dof) out += fmt::format(",e_{}", d);
-  for (const char* v : vel) out += fmt::format(",{}", v);
-  for (int i = 0; i < 6; ++i) out += fmt::format(",v_f_{}", i + 1);
-  for (int i = 0; i < 6; ++i) out += fmt::format(",v_f_hat_{}", i + 1);
-  for (int i = 0; i < 6; ++i) out += fmt::format(",tau_md_{}", i + 1);
-  for (int i = 0; i < 6; ++i) out += fmt::format(",tau_md_hat_{}", i + 1);
-  for (const char* w : wrench) out += fmt::format(",tau_cmd_{}", w);
-  for (const char* w : wrench) out += fmt::format(",tau_{}", w);
-  for (int i = 0; i < 8; ++i) out += fmt::format(",u{}", i + 1);
-  out += ",saturated_mask\n";
+  sim::AppendCsvHeader(&out);  // the formatter is the sim's, shared with sim::StreamingCsvLog
   const std::size_t step = static_cast<std::size_t>(std::max(every, 1));
   for (std::size_t k = 0; k < log.size(); ++k) {
     if (k % step != 0 && k + 1 != log.size()) continue;
-    const sim::LogRow& r = log[k];
-    fmt::format_to(std::back_inserter(out), "{:.10g}", r.t);
-    AppendAngles(&out, r.eta);
-    AppendAngles(&out, r.eta_d);
-    AppendAngles(&out, r.error);
-    AppendSi(&out, r.v_r);
-    AppendSi(&out, r.v_f);
-    AppendSi(&out, r.v_f_hat);
-    AppendSi(&out, r.tau_md);
-    AppendSi(&out, r.tau_md_hat);
-    AppendSi(&out, r.tau_command);
-    AppendSi(&out, r.tau_applied);
-    AppendSi(&out, r.u);
-    fmt::format_to(std::back_inserter(out), ",{}\n", static_cast<int>(r.saturated_mask));
+    sim::AppendCsvRow(log[k], &out);
   }
   return out;
 }

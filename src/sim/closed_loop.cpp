@@ -1,23 +1,36 @@
-// Non-template parts of the closed loop: option validation and the one-line messages of a stopped run.
+// Non-template parts of the closed loop: option validation, the one-line messages of a stopped run, and the check
+// that every built-in controller, observer and plant satisfies its concept.
 #include "uuvsmc/sim/closed_loop.hpp"
 
 #include <fmt/format.h>
 
 #include <cmath>
 #include <cstddef>
-#include <cstdint>
 #include <string>
 
-#if defined(__linux__)
-#include <sys/mman.h>
-#endif
-
+#include "uuvsmc/control/fstsmc.hpp"
+#include "uuvsmc/control/pid.hpp"
+#include "uuvsmc/control/stismc.hpp"
 #include "uuvsmc/core/format.hpp"
 #include "uuvsmc/core/math.hpp"
 #include "uuvsmc/core/status.hpp"
 #include "uuvsmc/model/kinematics.hpp"
+#include "uuvsmc/observer/eshsmo.hpp"
+#include "uuvsmc/observer/ffteso.hpp"
+#include "uuvsmc/observer/observer.hpp"
 
 namespace uuvsmc::sim {
+
+static_assert(control::Controller<control::Fstsmc> && control::Controller<control::Stismc> &&
+              control::Controller<control::Pid>);
+static_assert(observer::Observer<observer::Eshsmo> && observer::Observer<observer::Ffteso> &&
+              observer::Observer<observer::NoObserver>);
+static_assert(Plant<Rk4Plant> && Plant<CvodePlant> && Plant<ArkodePlant>);
+static_assert(scenario::Path<scenario::Trajectory>);
+// The optional sliding-variable accessor is found where it exists and not where it does not.
+static_assert(control::HasSlidingVariableS<control::Fstsmc> && control::HasSlidingVariableSigma<control::Stismc>);
+static_assert(!control::HasSlidingVariableS<control::Pid> && !control::HasSlidingVariableSigma<control::Pid>);
+
 namespace {
 
 /// Names of the 12 state components [η; v_r], for messages.
@@ -118,21 +131,6 @@ RunStatus IntegratorSetupFailure(const std::exception& error, const Vector12& st
 
 RunStatus Completed(double t, const Vector12& state) {
   return RunStatus{RunStatusCode::kOk, t, state, fmt::format("completed at {}", Seconds(t))};
-}
-
-void AdviseHugePages(void* data, std::size_t bytes) noexcept {
-#if defined(__linux__) && defined(MADV_HUGEPAGE)
-  constexpr std::uintptr_t kHugePage = std::uintptr_t{2} << 20;  // 2 MiB, the x86-64 and arm64 THP size
-  const auto begin = reinterpret_cast<std::uintptr_t>(data);
-  const std::uintptr_t first = (begin + kHugePage - 1) & ~(kHugePage - 1);
-  const std::uintptr_t last = (begin + bytes) & ~(kHugePage - 1);
-  if (data == nullptr || last <= first) return;
-  // A hint; the result is deliberately ignored (EINVAL without THP support, and the log works either way).
-  static_cast<void>(::madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE));
-#else
-  static_cast<void>(data);
-  static_cast<void>(bytes);
-#endif
 }
 
 }  // namespace detail

@@ -8,6 +8,7 @@
 #include "uuvsmc/control/fstsmc.hpp"
 #include "uuvsmc/core/math.hpp"
 #include "uuvsmc/metrics/metrics.hpp"
+#include "uuvsmc/metrics/online.hpp"
 #include "uuvsmc/model/kinematics.hpp"
 #include "uuvsmc/observer/eshsmo.hpp"
 #include "uuvsmc/observer/ffteso.hpp"
@@ -17,30 +18,57 @@
 namespace uuvsmc::tune {
 namespace {
 
-TrackingTerms TermsOf(const sim::RunResult& run, const model::ThrusterLayout& layout, double dt,
-                      const TrackingWeights& w) {
-  TrackingTerms t;
-  const std::vector<sim::LogRow>& log = run.log;
-  const double n = static_cast<double>(log.size());
-  const double u_max = layout.max_thrust();
-  double smooth = 0.0;
-  for (const sim::LogRow& row : log) {
+/// The terms of the tracking objective, online (O(1) memory whatever the horizon): every kTrackingLogStride-th
+/// control sample, the sums in the order the decimated log's were taken, so the terms are those of that log bit
+/// for bit. The thrust terms come from metrics::OnlineMetricsSink with the same stride.
+class TrackingTermsSink {
+ public:
+  TrackingTermsSink(const model::ThrusterLayout& layout, const TrackingWeights& weights)
+      : layout_(&layout), weights_(&weights), thrust_(metrics::MetricsOptions{}, false, kTrackingLogStride) {}
+
+  void Begin(const sim::RunInfo& info) {
+    sample_period_ = info.dt * kTrackingLogStride;
+    terms_ = TrackingTerms{};
+    smooth_ = 0.0;
+    thrust_.Begin(info);
+  }
+  void OnSample(const sim::SampleView& view) noexcept {
+    thrust_.OnSample(view);
+    if (view.k % kTrackingLogStride != 0) return;
+    const sim::LogRow& row = view.row;
     for (int i = 0; i < kDof; ++i) {
       const double e2 = row.error[i] * row.error[i];
-      t.rmse[i] += e2;
-      t.itse[i] += row.t * e2 * dt;  // ∫ t e² dt, rectangle rule on the control samples
+      terms_.rmse[i] += e2;
+      terms_.itse[i] += row.t * e2 * sample_period_;  // ∫ t e² dt, rectangle rule on the control samples
     }
     // Smooth count of saturated samples: σ((max|B⁺τ_cmd| − u_max)/w_σ), σ(x) = 1/(1 + e^(−x)).
-    const double peak = (layout.pseudo_inverse() * row.tau_command).cwiseAbs().maxCoeff();
-    smooth += 1.0 / (1.0 + std::exp(-(peak - u_max) / w.saturation_width));
+    const double peak = (layout_->pseudo_inverse() * row.tau_command).cwiseAbs().maxCoeff();
+    smooth_ += 1.0 / (1.0 + std::exp(-(peak - layout_->max_thrust()) / weights_->saturation_width));
   }
-  for (int i = 0; i < kDof; ++i) t.rmse[i] = std::sqrt(t.rmse[i] / n);
-  t.smooth_saturation = smooth / n;
-  const metrics::ThrustMetrics thrust = metrics::ComputeThrust(log, dt);
-  t.total_variation = thrust.total_variation_per_s.sum();
-  t.saturation_fraction = thrust.saturation_fraction;
-  return t;
-}
+  void End(const sim::RunStatus& status) noexcept { thrust_.End(status); }
+
+  [[nodiscard]] long samples() const noexcept { return thrust_.samples(); }
+  /// @pre samples() > 0.
+  [[nodiscard]] TrackingTerms Terms() const {
+    TrackingTerms t = terms_;
+    const double n = static_cast<double>(samples());
+    for (int i = 0; i < kDof; ++i) t.rmse[i] = std::sqrt(t.rmse[i] / n);
+    t.smooth_saturation = smooth_ / n;
+    const metrics::ThrustMetrics thrust = thrust_.metrics().thrust;
+    t.total_variation = thrust.total_variation_per_s.sum();
+    t.saturation_fraction = thrust.saturation_fraction;
+    return t;
+  }
+
+ private:
+  const model::ThrusterLayout* layout_;
+  const TrackingWeights* weights_;
+  metrics::OnlineMetricsSink thrust_;
+  double sample_period_{0.0};
+  TrackingTerms terms_;
+  double smooth_{0.0};
+};
+static_assert(sim::LogSink<TrackingTermsSink>);
 
 }  // namespace
 
@@ -52,9 +80,6 @@ TrackingEvaluator::TrackingEvaluator(scenario::Scenario scenario, TrackingWeight
   scenario_.Validate();
   options_.integrator = sim::IntegratorKind::kRk4;
   options_.rk4_substeps = 1;
-  // Every 5th control sample is logged (an odd stride keeps period-2 chattering visible in the total variation);
-  // this cuts the log of a 150 s run from 91 MB to 18 MB per run (docs/tuning.md).
-  options_.log_every = kTrackingLogStride;
 }
 
 std::optional<TrackingTerms> TrackingEvaluator::Simulate(const control::FstsmcGains& gains) {
@@ -66,18 +91,19 @@ std::optional<TrackingTerms> TrackingEvaluator::Simulate(const control::FstsmcGa
   }
   control::Fstsmc controller(vehicle_, gains);
   sim::RunResult run;
+  TrackingTermsSink sink(layout_, weights_);
   if (scenario_.default_observer == "eshsmo") {
     observer::Eshsmo obs(vehicle_, observer_gains_.eshsmo);
-    run = sim::RunClosedLoop(scenario_, vehicle_, layout_, controller, obs, options_);
+    run = sim::RunClosedLoop(scenario_, vehicle_, layout_, controller, obs, options_, sink);
   } else if (scenario_.default_observer == "ffteso") {
     observer::Ffteso obs(vehicle_, observer_gains_.ffteso);
-    run = sim::RunClosedLoop(scenario_, vehicle_, layout_, controller, obs, options_);
+    run = sim::RunClosedLoop(scenario_, vehicle_, layout_, controller, obs, options_, sink);
   } else {
     observer::NoObserver obs;
-    run = sim::RunClosedLoop(scenario_, vehicle_, layout_, controller, obs, options_);
+    run = sim::RunClosedLoop(scenario_, vehicle_, layout_, controller, obs, options_, sink);
   }
-  if (!run.status.ok() || run.log.empty()) return std::nullopt;
-  TrackingTerms t = TermsOf(run, layout_, scenario_.dt * kTrackingLogStride, weights_);
+  if (!run.status.ok() || sink.samples() == 0) return std::nullopt;
+  TrackingTerms t = sink.Terms();
   if (!(t.rmse.allFinite() && t.itse.allFinite() && std::isfinite(t.total_variation))) return std::nullopt;
   return t;
 }

@@ -14,7 +14,8 @@
 
 namespace uuvsmc::tune {
 
-/// Log stride of the tracking runs (samples of the terms: every kTrackingLogStride-th control period).
+/// Sample stride of the tracking terms: every kTrackingLogStride-th control period (an odd stride keeps period-2
+/// chattering visible in the total variation; docs/tuning.md).
 inline constexpr int kTrackingLogStride = 5;
 
 class TrackingEvaluator {

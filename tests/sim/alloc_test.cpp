@@ -1,11 +1,16 @@
 // The per-sample path of RunClosedLoop does not allocate: a run of 1000 samples makes exactly as many heap
 // allocations as a run of 100 (the log is reserved up front; setup and the final message are the same), with each
-// of the three plant integrators. This file replaces the global operator new of the test_sim executable with a
+// of the three plant integrators; with the O(1) sink metrics::OnlineMetricsSink not even the bytes grow with the
+// horizon. This file replaces the global operator new of the test_sim executable with a
 // counting one; SUNDIALS allocates with malloc, which this cannot see (the benchmarks' malloc-level counter,
 // heap_allocs_per_run of BM_Run, covers CVODE and ARKODE).
 #include <boost/test/unit_test.hpp>
 
+#include <cmath>
+
+#include "uuvsmc/control/fstsmc.hpp"
 #include "uuvsmc/control/pid.hpp"
+#include "uuvsmc/metrics/online.hpp"
 #include "uuvsmc/model/thrusters.hpp"
 #include "uuvsmc/model/vehicle.hpp"
 #include "uuvsmc/model/vehicle_params.hpp"
@@ -45,6 +50,53 @@ BOOST_AUTO_TEST_CASE(allocations_do_not_grow_with_the_number_of_samples) {
       BOOST_TEST(short_run > 0);  // the counter works (the log reservation at least)
     }
   }
+}
+
+BOOST_AUTO_TEST_CASE(online_metrics_memory_does_not_depend_on_the_horizon) {
+  // paper-s1 with FSTSMC (RK4, one step per period): the heap allocations and bytes of a run with
+  // metrics::OnlineMetricsSink are the same for 20 s and 200 s (20 001 and 200 001 samples); those of the default
+  // FullLog grow by exactly the reserved rows, sizeof(LogRow) per extra sample, so the counter sees the log.
+  const model::Vehicle vehicle(model::VehicleParams::Paper());
+  const model::ThrusterLayout layout = model::ThrusterLayout::Paper();
+  struct Usage {
+    long allocations;
+    long bytes;
+    std::size_t message_length;  ///< the final status message ("completed at t=200 s"), the one string of a run
+  };
+  const auto run = [&](double t_end, bool online) {
+    scenario::Scenario s = scenario::FindBuiltinScenario("paper-s1");
+    s.t_end = t_end;
+    SimOptions o;
+    o.integrator = IntegratorKind::kRk4;
+    control::Fstsmc c(vehicle, control::FstsmcGains{});
+    observer::NoObserver obs;
+    metrics::OnlineMetricsSink metrics_sink(metrics::MetricsOptions{});
+    FullLog full_log;
+    const long count_before = uuvsmc::test::AllocationCount();
+    const long bytes_before = uuvsmc::test::AllocatedBytes();
+    const RunResult r = online ? RunClosedLoop(s, vehicle, layout, c, obs, o, metrics_sink)
+                               : RunClosedLoop(s, vehicle, layout, c, obs, o, full_log);
+    const Usage used{uuvsmc::test::AllocationCount() - count_before, uuvsmc::test::AllocatedBytes() - bytes_before,
+                     r.status.message.size()};
+    BOOST_TEST_REQUIRE(r.status.ok(), r.status.message);
+    BOOST_TEST((online ? metrics_sink.samples() : static_cast<long>(full_log.rows().size())) ==
+               std::lround(t_end / s.dt) + 1);
+    return used;
+  };
+  const Usage online_short = run(20.0, true);
+  const Usage online_long = run(200.0, true);
+  BOOST_TEST_MESSAGE("OnlineMetricsSink: " << online_long.allocations << " allocations, " << online_long.bytes
+                                           << " bytes for 200 s");
+  BOOST_TEST(online_long.allocations == online_short.allocations);
+  // Equal but for the one extra digit of the final message's time, which its heap string holds.
+  BOOST_TEST(online_long.message_length == online_short.message_length + 1);
+  BOOST_TEST(online_long.bytes - online_short.bytes == 1);
+  const Usage full_short = run(2.0, false);
+  const Usage full_long = run(20.0, false);
+  BOOST_TEST_MESSAGE("FullLog: " << full_long.bytes << " bytes for 20 s, sizeof(LogRow) = " << sizeof(LogRow));
+  BOOST_TEST(full_long.allocations == full_short.allocations);
+  BOOST_TEST(full_long.message_length == full_short.message_length + 1);
+  BOOST_TEST(full_long.bytes - full_short.bytes == 18000 * static_cast<long>(sizeof(LogRow)) + 1);
 }
 
 BOOST_AUTO_TEST_SUITE_END()

@@ -11,6 +11,8 @@ namespace uuvsmc::test {
 
 /// Number of global operator new calls so far in this executable.
 long AllocationCount() noexcept;
+/// Bytes requested by those calls so far (the sizes asked for, before alignment rounding).
+long AllocatedBytes() noexcept;
 
 }  // namespace uuvsmc::test
 
@@ -19,15 +21,18 @@ long AllocationCount() noexcept;
 namespace uuvsmc::test {
 namespace {
 std::atomic<long> g_allocation_count{0};
+std::atomic<long> g_allocated_bytes{0};
 
 void* CountedAllocate(std::size_t size) {
   g_allocation_count.fetch_add(1, std::memory_order_relaxed);
+  g_allocated_bytes.fetch_add(static_cast<long>(size), std::memory_order_relaxed);
   if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
   throw std::bad_alloc();
 }
 
 void* CountedAllocateAligned(std::size_t size, std::align_val_t alignment) {
   g_allocation_count.fetch_add(1, std::memory_order_relaxed);
+  g_allocated_bytes.fetch_add(static_cast<long>(size), std::memory_order_relaxed);
   const std::size_t a = static_cast<std::size_t>(alignment);
   const std::size_t rounded = ((size == 0 ? 1 : size) + a - 1) / a * a;  // aligned_alloc needs a multiple
   if (void* p = std::aligned_alloc(a, rounded)) return p;
@@ -36,6 +41,7 @@ void* CountedAllocateAligned(std::size_t size, std::align_val_t alignment) {
 }  // namespace
 
 long AllocationCount() noexcept { return g_allocation_count.load(std::memory_order_relaxed); }
+long AllocatedBytes() noexcept { return g_allocated_bytes.load(std::memory_order_relaxed); }
 
 }  // namespace uuvsmc::test
 

@@ -3,6 +3,7 @@
 /// initial state and the horizon of one closed-loop run [Paper, Sec. 5], readings in equations.md §8.
 #pragma once
 
+#include <concepts>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,13 @@ struct Trajectory {
   [[nodiscard]] signals::Reference Evaluate(double t) const noexcept;
   void Validate(const std::string& prefix) const;
 };
+
+/// A reference path: anything that gives the reference η_d, η̇_d, η̈_d at time t, noexcept.
+template <class P>
+concept Path = requires(const P& p, double t) {
+  { p.Evaluate(t) } noexcept -> std::same_as<signals::Reference>;
+};
+static_assert(Path<Trajectory>);
 
 /// A 6-vector signal s_i(t) = offset_i + amplitude_i · sin(ω_i t + p_i) · [sin(ω_i t + q_i) if product],
 /// the form of both the paper's current and its lumped disturbance [Paper, Sec. 5.3].

@@ -1,7 +1,8 @@
 /// @file
 /// The body of sim::RunClosedLoop (declared and documented in sim/closed_loop.hpp, which includes this file at
-/// its end). A header because the loop is a template over the controller and observer types; the non-template
-/// parts (messages, option validation) are in src/sim/closed_loop.cpp.
+/// its end). A header because the loop is a template over the controller, observer, plant and sink types; the
+/// non-template parts (messages, option validation) are in src/sim/closed_loop.cpp, the sinks' in
+/// src/sim/log_sinks.cpp.
 #pragma once
 
 #include <chrono>
@@ -18,7 +19,9 @@
 #include "uuvsmc/model/kinematics.hpp"
 #include "uuvsmc/model/thrusters.hpp"
 #include "uuvsmc/model/vehicle.hpp"
+#include "uuvsmc/observer/observer.hpp"
 #include "uuvsmc/scenario/scenario.hpp"
+#include "uuvsmc/sim/log_sinks.hpp"
 #include "uuvsmc/sim/noise.hpp"
 #include "uuvsmc/sim/plant.hpp"
 #include "uuvsmc/sim/run_types.hpp"
@@ -43,29 +46,21 @@ namespace detail {
 [[nodiscard]] RunStatus IntegratorSetupFailure(const std::exception& error, const Vector12& state);
 [[nodiscard]] RunStatus Completed(double t, const Vector12& state);
 
-/// Asks the kernel to back [data, data + bytes) with transparent huge pages (madvise(MADV_HUGEPAGE) on the 2 MiB
-/// aligned interior; Linux only, elsewhere nothing). A hint: errors are ignored, the memory is the same either way.
-/// The per-sample log of a long run is ~90 MB written once into fresh memory; on 4 KiB pages its page faults
-/// cost more than the simulation itself (benchmarks/README.md).
-void AdviseHugePages(void* data, std::size_t bytes) noexcept;
-
 /// Number of control periods N = ⌊t_end/dt⌋, tolerant of t_end/dt landing a hair below an integer.
 [[nodiscard]] inline long NumberOfPeriods(double t_end, double dt) noexcept {
   return static_cast<long>(std::floor(t_end / dt + 1e-9));
 }
 
-/// The loop for one plant type (Rk4Plant, CvodePlant or ArkodePlant); see RunClosedLoop.
-template <class Plant, class Controller, class Observer>
+/// The loop for one plant type (Rk4Plant, CvodePlant or ArkodePlant); see RunClosedLoop. The sink's Begin and End
+/// are RunClosedLoop's.
+template <Plant P, control::Controller C, observer::Observer O, LogSink Sink>
 void RunLoop(const scenario::Scenario& scenario, const model::Vehicle& vehicle, const model::ThrusterLayout& layout,
-             Controller& controller, Observer& observer, const SimOptions& options, Plant& plant, RunResult* result) {
+             C& controller, O& observer, const SimOptions& options, P& plant, Sink& sink, RunResult* result) {
   const double dt = scenario.dt;
   const int n_sub = scenario.observer_substeps;
   const double h_sub = dt / static_cast<double>(n_sub);
   const long n_periods = NumberOfPeriods(scenario.t_end, dt);
   const Matrix6& m_inv = vehicle.mass_matrix_inverse();
-
-  result->log.reserve(static_cast<std::size_t>(n_periods / options.log_every + 1));
-  AdviseHugePages(result->log.data(), result->log.capacity() * sizeof(LogRow));
 
   Vector12 x0;
   x0 << scenario.eta0, scenario.v_r0;
@@ -140,24 +135,22 @@ void RunLoop(const scenario::Scenario& scenario, const model::Vehicle& vehicle, 
       return;
     }
 
-    // 4. Log.
-    if (k % options.log_every == 0) {
-      LogRow row;
-      row.t = t;
-      row.eta = x.head<6>();
-      row.v_r = x.tail<6>();
-      row.eta_d = in.ref.eta_d;
-      row.error = PoseError(row.eta, in.ref.eta_d);
-      row.v_f = v_f;
-      row.v_f_hat = in.estimate.v_f_hat;
-      row.tau_md.noalias() = m_inv * tau_e;  // τ_MD = M⁻¹τ_E (equations.md §5.1)
-      row.tau_md_hat = in.estimate.tau_md_hat;
-      row.tau_command = tau_command;
-      row.tau_applied = alloc.tau_applied;
-      row.u = alloc.u;
-      row.saturated_mask = alloc.saturated_mask;
-      result->log.push_back(row);  // reserved: no allocation
-    }
+    // 4. The sample to the sink.
+    LogRow row;
+    row.t = t;
+    row.eta = x.head<6>();
+    row.v_r = x.tail<6>();
+    row.eta_d = in.ref.eta_d;
+    row.error = PoseError(row.eta, in.ref.eta_d);
+    row.v_f = v_f;
+    row.v_f_hat = in.estimate.v_f_hat;
+    row.tau_md.noalias() = m_inv * tau_e;  // τ_MD = M⁻¹τ_E (equations.md §5.1)
+    row.tau_md_hat = in.estimate.tau_md_hat;
+    row.tau_command = tau_command;
+    row.tau_applied = alloc.tau_applied;
+    row.u = alloc.u;
+    row.saturated_mask = alloc.saturated_mask;
+    sink.OnSample(SampleView{k, row, in, control::SlidingVariable(controller)});
     if (k == n_periods) break;
 
     // 5.–6. The plant over [t_k, t_{k+1}] with τ_applied held, cut at the observer sub-samples.
@@ -190,11 +183,11 @@ void RunLoop(const scenario::Scenario& scenario, const model::Vehicle& vehicle, 
 }
 
 /// Builds a SUNDIALS plant (CvodePlant or ArkodePlant; setup failures become the run's status) and runs the loop.
-template <class Plant, class Controller, class Observer>
+template <Plant P, control::Controller C, observer::Observer O, LogSink Sink>
 void RunWithSundialsPlant(const scenario::Scenario& scenario, const model::Vehicle& vehicle,
-                          const model::ThrusterLayout& layout, Controller& controller, Observer& observer,
-                          const SimOptions& options, const PlantModel& plant_model, RunResult* result) {
-  std::optional<Plant> plant;
+                          const model::ThrusterLayout& layout, C& controller, O& observer, const SimOptions& options,
+                          const PlantModel& plant_model, Sink& sink, RunResult* result) {
+  std::optional<P> plant;
   try {
     plant.emplace(plant_model, options);
   } catch (const std::exception& error) {
@@ -203,34 +196,46 @@ void RunWithSundialsPlant(const scenario::Scenario& scenario, const model::Vehic
     result->status = IntegratorSetupFailure(error, x0);
   }
   if (plant) {
-    RunLoop(scenario, vehicle, layout, controller, observer, options, *plant, result);
+    RunLoop(scenario, vehicle, layout, controller, observer, options, *plant, sink, result);
     result->stats = plant->stats();
   }
 }
 
 }  // namespace detail
 
-template <class Controller, class Observer>
+template <control::Controller C, observer::Observer O, LogSink Sink>
 RunResult RunClosedLoop(const scenario::Scenario& scenario, const model::Vehicle& vehicle,
-                        const model::ThrusterLayout& layout, Controller& controller, Observer& observer,
-                        const SimOptions& options) {
+                        const model::ThrusterLayout& layout, C& controller, O& observer, const SimOptions& options,
+                        Sink& sink) {
   scenario.Validate();
   options.Validate();
   const auto start = std::chrono::steady_clock::now();
   RunResult result;
+  sink.Begin(RunInfo{scenario.dt, detail::NumberOfPeriods(scenario.t_end, scenario.dt), options,
+                     vehicle.mass_matrix()});
   const PlantModel plant_model(vehicle, scenario.current, scenario.disturbance);
   if (options.integrator == IntegratorKind::kRk4) {
     Rk4Plant plant(plant_model, scenario.dt / static_cast<double>(options.rk4_substeps));
-    detail::RunLoop(scenario, vehicle, layout, controller, observer, options, plant, &result);
+    detail::RunLoop(scenario, vehicle, layout, controller, observer, options, plant, sink, &result);
     result.stats = plant.stats();
   } else if (options.integrator == IntegratorKind::kArkode) {
     detail::RunWithSundialsPlant<ArkodePlant>(scenario, vehicle, layout, controller, observer, options, plant_model,
-                                              &result);
+                                              sink, &result);
   } else {
     detail::RunWithSundialsPlant<CvodePlant>(scenario, vehicle, layout, controller, observer, options, plant_model,
-                                             &result);
+                                             sink, &result);
   }
+  sink.End(result.status);
   result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+template <control::Controller C, observer::Observer O>
+RunResult RunClosedLoop(const scenario::Scenario& scenario, const model::Vehicle& vehicle,
+                        const model::ThrusterLayout& layout, C& controller, O& observer, const SimOptions& options) {
+  FullLog log;
+  RunResult result = RunClosedLoop(scenario, vehicle, layout, controller, observer, options, log);
+  result.log = log.TakeRows();
   return result;
 }
 

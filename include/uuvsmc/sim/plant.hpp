@@ -8,15 +8,13 @@
 /// with τ_applied the thrust wrench held constant over each control period (zero-order hold), v_f(t) the
 /// scenario's current and τ_E(t) its disturbance.
 ///
-/// All integrators have the same interface:
-///   Reset(t0, x0);                          // the state at the start of the run
-///   BeginPeriod(tau_applied, t_period_end); // a new held input; CVODE re-initialises here, ARKODE resets
-///   AdvanceTo(t);                           // t ≤ t_period_end, called one or more times per period
-///   time(), state(), stats()
-/// Every call is noexcept and allocation-free and returns a PlantStatus; Describe() turns a failed one into the
-/// one-line message of a RunStatus (and allocates).
+/// All integrators satisfy the concept sim::Plant at the end of this header (Reset, BeginPeriod, AdvanceTo, time,
+/// state, stats, solver_message). Every call but solver_message is noexcept and allocation-free and the three
+/// stepping calls return a PlantStatus; Describe() turns a failed one into the one-line message of a RunStatus
+/// (and allocates).
 #pragma once
 
+#include <concepts>
 #include <memory>
 #include <string>
 
@@ -185,5 +183,23 @@ class ArkodePlant : public detail::SundialsPlant {
  private:
   struct Impl;
 };
+
+/// A plant integrator, as the closed loop drives it:
+///   Reset(t0, x0)                          the state at the start of the run
+///   BeginPeriod(tau_applied, t_period_end) a new held input; CVODE re-initialises here, ARKODE resets
+///   AdvanceTo(t)                           t ≤ t_period_end, called one or more times per period
+///   time(), state(), stats()               where it is and the work done so far
+///   solver_message()                       the integrator's last message (may allocate; only on failure)
+template <class P>
+concept Plant = requires(P& p, const P& cp, double t, const Vector12& x, const Vector6& tau) {
+  { p.Reset(t, x) } noexcept -> std::same_as<PlantStatus>;
+  { p.BeginPeriod(tau, t) } noexcept -> std::same_as<PlantStatus>;
+  { p.AdvanceTo(t) } noexcept -> std::same_as<PlantStatus>;
+  { cp.time() } noexcept -> std::same_as<double>;
+  { cp.state() } noexcept -> std::same_as<const Vector12&>;
+  { cp.stats() } noexcept -> std::same_as<const IntegratorStats&>;
+  { cp.solver_message() } -> std::same_as<std::string>;
+};
+static_assert(Plant<Rk4Plant> && Plant<CvodePlant> && Plant<ArkodePlant>);
 
 }  // namespace uuvsmc::sim

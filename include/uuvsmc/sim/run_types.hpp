@@ -30,7 +30,7 @@ struct SimOptions {
   int rk4_substeps{1};           ///< RK4 steps per control period: step ≤ dt / rk4_substeps
   long cvode_max_steps{100000};  ///< CVODE (ARKODE) steps allowed per CVode (ERKStepEvolve) call
   double divergence_limit{1e4};  ///< |η| or |v_r| component above which the run is declared diverged
-  int log_every{1};              ///< log one row every N control samples
+  int log_every{1};              ///< the default sink, FullLog, keeps one row every N control samples
   std::uint64_t seed{1};         ///< measurement-noise seed (sim/noise.hpp)
   /// Which derivative of v̂_f the loop hands the controller (ObserverEstimate::v_f_hat_dot), before the
   /// controller's own VfDotMode. kPeriodAverage: (v̂_f(t_k) − v̂_f(t_{k−1}))/Δt, exactly what the observer's
@@ -93,7 +93,7 @@ struct IntegratorStats {
 
 struct RunResult {
   RunStatus status;
-  std::vector<LogRow> log;
+  std::vector<LogRow> log;  ///< the FullLog of RunClosedLoop without a sink; empty when the caller passed a sink
   IntegratorStats stats;
   double wall_time_s{0.0};  ///< wall-clock time of the loop (steady_clock), s
 };

@@ -1,0 +1,164 @@
+/// @file
+/// Where the closed loop's samples go: the concept sim::LogSink and the built-in sinks. RunClosedLoop calls a
+/// sink's Begin once before the first sample, OnSample once per control sample (noexcept) and End once with the
+/// run's final status; the caller keeps the sink and reads its result afterwards.
+///
+/// | sink | keeps | memory of a 200 s, 1 kHz run (docs/architecture.md) |
+/// |---|---|---|
+/// | FullLog | every SimOptions::log_every-th row (the default sink, RunResult::log) | O(N) |
+/// | DecimatedLog | every N-th row | O(N / every) |
+/// | StreamingCsvLog | nothing: writes trajectory.csv rows to a std::ostream as they come | a 64 KiB buffer |
+/// | metrics::OnlineMetricsSink (metrics/online.hpp) | the tracking, observer and thrust metrics, online | O(1) |
+/// | TeeSink | two sinks fed the same samples | theirs |
+///
+/// FullLog, DecimatedLog and OnlineMetricsSink do not allocate per sample (the row vectors are reserved in Begin).
+#pragma once
+
+#include <concepts>
+#include <cstddef>
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+#include "uuvsmc/core/signals.hpp"
+#include "uuvsmc/core/types.hpp"
+#include "uuvsmc/sim/run_types.hpp"
+
+namespace uuvsmc::sim {
+
+/// What a sink learns before the first sample.
+struct RunInfo {
+  double dt{0.0};                ///< control period Δt (s)
+  long n_periods{0};             ///< N = ⌊t_end/Δt⌋: samples k = 0 … N if the run completes
+  const SimOptions& options;     ///< the run's options (FullLog takes its stride, log_every, from here)
+  const Matrix6& mass_matrix;    ///< the vehicle's M (for the disturbance error as a force)
+};
+
+/// One control sample as a sink sees it, valid for the duration of the OnSample call.
+struct SampleView {
+  long k{0};                             ///< sample index, t = k·Δt
+  const LogRow& row;                     ///< everything a log row holds
+  const signals::ControlInput& input;    ///< what the controller received: measurement, reference, estimate (with
+                                         ///< the loop's v̂_f-derivative feed applied)
+  const Vector6* sliding_variable{nullptr};  ///< the controller's sliding variable after this sample's Compute
+                                             ///< (control::SlidingVariable: FSTSMC s_k, STISMC σ_k), or nullptr
+};
+
+/// A log sink: `Begin(info)` before the first sample (may allocate, may throw), `OnSample(view)` once per control
+/// sample and `End(status)` once after the run, both noexcept.
+template <class S>
+concept LogSink = requires(S& s, const RunInfo& info, const SampleView& view, const RunStatus& status) {
+  s.Begin(info);
+  { s.OnSample(view) } noexcept;
+  { s.End(status) } noexcept;
+};
+
+/// Every `every`-th control sample (k = 0, every, 2·every, …) as a LogRow, in a vector reserved in Begin
+/// (N/every + 1 rows) and backed by transparent huge pages where available.
+class DecimatedLog {
+ public:
+  /// @throws InputError ("DecimatedLog.every") for every < 1.
+  explicit DecimatedLog(int every);
+
+  /// Clears the rows and reserves them for the whole run.
+  void Begin(const RunInfo& info);
+  void OnSample(const SampleView& view) noexcept {
+    if (view.k % every_ == 0) rows_.push_back(view.row);  // reserved: no allocation
+  }
+  void End(const RunStatus& /*status*/) noexcept {}
+
+  [[nodiscard]] int every() const noexcept { return every_; }
+  [[nodiscard]] const std::vector<LogRow>& rows() const noexcept { return rows_; }
+  /// Moves the rows out (the sink is empty afterwards).
+  [[nodiscard]] std::vector<LogRow> TakeRows() noexcept { return std::move(rows_); }
+
+ protected:
+  void set_every(int every) noexcept { every_ = every; }
+
+ private:
+  int every_;
+  std::vector<LogRow> rows_;
+};
+
+/// The default sink, what RunResult::log holds: every SimOptions::log_every-th sample (every sample by default),
+/// exactly the log the loop kept before sinks existed.
+class FullLog : public DecimatedLog {
+ public:
+  FullLog() : DecimatedLog(1) {}
+  /// Takes the stride from info.options.log_every, then reserves as DecimatedLog does.
+  void Begin(const RunInfo& info);
+};
+
+/// Writes the rows of trajectory.csv (the columns of io::TrajectoryCsv, the same formatter) to `out` as they come:
+/// the header in Begin, every `every`-th sample, and in End the last sample if it was not on the stride, so that
+/// the output equals io::TrajectoryCsv(FullLog rows, every) byte for byte. Memory is bounded: rows are formatted
+/// into a buffer that is written out whenever it exceeds 64 KiB, and at End. OnSample is noexcept; a failed write
+/// (or a formatting exception) stops the output and is reported by ok().
+class StreamingCsvLog {
+ public:
+  /// @throws InputError ("StreamingCsvLog.every") for every < 1.
+  explicit StreamingCsvLog(std::ostream& out, int every = 1);
+
+  void Begin(const RunInfo& info);
+  void OnSample(const SampleView& view) noexcept;
+  void End(const RunStatus& status) noexcept;
+
+  /// False once a write to the stream failed.
+  [[nodiscard]] bool ok() const noexcept { return ok_; }
+  [[nodiscard]] long rows_written() const noexcept { return rows_written_; }
+
+ private:
+  void Flush() noexcept;
+
+  std::ostream* out_;
+  int every_;
+  std::string buffer_;
+  LogRow last_;
+  bool last_written_{true};
+  bool ok_{true};
+  long rows_written_{0};
+};
+
+/// Feeds every call to two sinks, `first` then `second` (e.g. a FullLog and an OnlineMetricsSink of one run).
+template <LogSink A, LogSink B>
+class TeeSink {
+ public:
+  TeeSink(A& first, B& second) noexcept : first_(&first), second_(&second) {}
+  void Begin(const RunInfo& info) {
+    first_->Begin(info);
+    second_->Begin(info);
+  }
+  void OnSample(const SampleView& view) noexcept {
+    first_->OnSample(view);
+    second_->OnSample(view);
+  }
+  void End(const RunStatus& status) noexcept {
+    first_->End(status);
+    second_->End(status);
+  }
+
+ private:
+  A* first_;
+  B* second_;
+};
+
+/// The header line of trajectory.csv (with its newline): t, η, η_d, e (angles in degrees, suffix _deg), v_r, v_f,
+/// v̂_f, τ_MD, τ̂_MD, τ_cmd, τ_applied, u1…u8, saturated_mask. io::TrajectoryCsv and StreamingCsvLog both use it.
+void AppendCsvHeader(std::string* out);
+/// One row of trajectory.csv (with its newline), in the columns of AppendCsvHeader, numbers as {:.10g}.
+void AppendCsvRow(const LogRow& row, std::string* out);
+
+namespace detail {
+
+/// Asks the kernel to back [data, data + bytes) with transparent huge pages (madvise(MADV_HUGEPAGE) on the 2 MiB
+/// aligned interior; Linux only, elsewhere nothing). A hint: errors are ignored, the memory is the same either way.
+/// The per-sample log of a long run is ~90 MB written once into fresh memory; on 4 KiB pages its page faults
+/// cost more than the simulation itself (benchmarks/README.md).
+void AdviseHugePages(void* data, std::size_t bytes) noexcept;
+
+}  // namespace detail
+
+static_assert(LogSink<DecimatedLog> && LogSink<FullLog> && LogSink<StreamingCsvLog>);
+static_assert(LogSink<TeeSink<FullLog, DecimatedLog>>);
+
+}  // namespace uuvsmc::sim
