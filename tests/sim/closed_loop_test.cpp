@@ -42,17 +42,23 @@ struct ZeroController {
   }
 };
 
-/// Open loop that keeps every measurement it is given (capacity reserved by the test).
-struct RecordingController {
-  std::vector<Vector12>* measurements;
-  void Reset(const signals::ControlInput& /*first*/) noexcept {}
-  [[nodiscard]] StepStatus Compute(const signals::ControlInput& in, double /*dt*/, Vector6* tau_out) noexcept {
-    Vector12 y;
-    y << in.eta, in.v_r;
-    measurements->push_back(y);
-    tau_out->setZero();
-    return StepStatus::kOk;
+/// Keeps every measurement the controller is given and the true state of the same sample.
+struct MeasurementSink {
+  std::vector<Vector12> measured;
+  std::vector<Vector12> true_state;
+  void Begin(const RunInfo& info) {
+    measured.reserve(static_cast<std::size_t>(info.n_periods + 1));
+    true_state.reserve(static_cast<std::size_t>(info.n_periods + 1));
   }
+  void OnSample(const SampleView& view) noexcept {
+    Vector12 y;
+    y << view.input.eta, view.input.v_r;
+    measured.push_back(y);
+    Vector12 x;
+    x << view.row.eta, view.row.v_r;
+    true_state.push_back(x);
+  }
+  void End(const RunStatus& /*status*/) noexcept {}
 };
 
 /// A constant wrench until t_nan, then NaN.
@@ -311,23 +317,17 @@ BOOST_AUTO_TEST_CASE(measurement_noise_has_the_configured_statistics) {
   // has lag-1 autocorrelation and pair correlation with standard error 1/√N. Each check allows 5 standard errors
   // (two-sided p ≈ 6e-7 per check, about 3e-5 for the 48 checks; the seed is fixed in any case).
   const scenario::Scenario s = Short("paper-s1-noise", 4.0);
-  std::vector<Vector12> measured;
-  measured.reserve(4001);
-  RecordingController c{&measured};
+  ZeroController c;
   observer::NoObserver obs;
+  MeasurementSink sink;
   SimOptions o = Rk4Options();
   o.seed = 12345;
-  const RunResult r = RunClosedLoop(s, PaperVehicle(), PaperLayout(), c, obs, o);
+  const RunResult r = RunClosedLoop(s, PaperVehicle(), PaperLayout(), c, obs, o, sink);
   BOOST_TEST_REQUIRE(r.status.ok(), r.status.message);
-  BOOST_REQUIRE_EQUAL(measured.size(), r.log.size());
-  const int n = static_cast<int>(measured.size());
+  const int n = static_cast<int>(sink.measured.size());
   BOOST_REQUIRE_EQUAL(n, 4001);
-  std::vector<Vector12> noise(measured.size());
-  for (int k = 0; k < n; ++k) {
-    Vector12 x;
-    x << r.log[k].eta, r.log[k].v_r;
-    noise[k] = measured[k] - x;
-  }
+  std::vector<Vector12> noise(sink.measured.size());
+  for (int k = 0; k < n; ++k) noise[k] = sink.measured[k] - sink.true_state[k];
   const double nn = n;
   for (int i = 0; i < 12; ++i) {
     const double sigma = s.noise_sigma[i];
@@ -360,17 +360,13 @@ BOOST_AUTO_TEST_CASE(measurement_noise_has_the_configured_statistics) {
 
 BOOST_AUTO_TEST_CASE(no_noise_means_exact_measurements) {
   const scenario::Scenario s = Short("paper-s1", 0.05);
-  std::vector<Vector12> measured;
-  measured.reserve(51);
-  RecordingController c{&measured};
+  ZeroController c;
   observer::NoObserver obs;
-  const RunResult r = RunClosedLoop(s, PaperVehicle(), PaperLayout(), c, obs, SimOptions{});
+  MeasurementSink sink;
+  const RunResult r = RunClosedLoop(s, PaperVehicle(), PaperLayout(), c, obs, SimOptions{}, sink);
   BOOST_TEST_REQUIRE(r.status.ok(), r.status.message);
-  BOOST_REQUIRE_EQUAL(measured.size(), r.log.size());
-  for (std::size_t k = 0; k < measured.size(); ++k) {
-    BOOST_TEST(measured[k].head<6>() == r.log[k].eta);
-    BOOST_TEST(measured[k].tail<6>() == r.log[k].v_r);
-  }
+  BOOST_REQUIRE_EQUAL(sink.measured.size(), 51u);
+  for (std::size_t k = 0; k < sink.measured.size(); ++k) BOOST_TEST(sink.measured[k] == sink.true_state[k]);
 }
 
 BOOST_AUTO_TEST_CASE(thrust_is_held_over_each_period_and_equals_b_times_u) {

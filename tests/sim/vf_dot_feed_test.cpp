@@ -13,23 +13,12 @@ namespace {
 
 using uuvsmc::Vector6;
 
-/// A controller that wraps FSTSMC and records the estimates it receives.
-class RecordingController {
- public:
-  RecordingController(const uuvsmc::model::Vehicle& v, const uuvsmc::control::FstsmcGains& g) : inner_(v, g) {
-    received_.reserve(4000);
-  }
-  void Reset(const uuvsmc::signals::ControlInput& first) noexcept { inner_.Reset(first); }
-  [[nodiscard]] uuvsmc::StepStatus Compute(const uuvsmc::signals::ControlInput& in, double dt,
-                                           Vector6* tau_out) noexcept {
-    received_.push_back(in.estimate);
-    return inner_.Compute(in, dt, tau_out);
-  }
-  const std::vector<uuvsmc::signals::ObserverEstimate>& received() const { return received_; }
-
- private:
-  uuvsmc::control::Fstsmc inner_;
-  std::vector<uuvsmc::signals::ObserverEstimate> received_;
+/// Records the estimates the controller receives at every sample.
+struct EstimateSink {
+  std::vector<uuvsmc::signals::ObserverEstimate> received;
+  void Begin(const uuvsmc::sim::RunInfo& info) { received.reserve(static_cast<std::size_t>(info.n_periods + 1)); }
+  void OnSample(const uuvsmc::sim::SampleView& view) noexcept { received.push_back(view.input.estimate); }
+  void End(const uuvsmc::sim::RunStatus& /*status*/) noexcept {}
 };
 
 std::vector<uuvsmc::signals::ObserverEstimate> Run(int substeps, uuvsmc::sim::SimOptions::VfDotFeed feed) {
@@ -41,11 +30,13 @@ std::vector<uuvsmc::signals::ObserverEstimate> Run(int substeps, uuvsmc::sim::Si
   uuvsmc::sim::SimOptions o;
   o.integrator = uuvsmc::sim::IntegratorKind::kRk4;
   o.vf_dot_feed = feed;
-  RecordingController c(vehicle, uuvsmc::control::FstsmcGains{});
+  uuvsmc::control::Fstsmc c(vehicle, uuvsmc::control::FstsmcGains{});
   uuvsmc::observer::Eshsmo obs(vehicle, uuvsmc::observer::EshsmoGains{});
-  const auto r = uuvsmc::sim::RunClosedLoop(s, vehicle, layout, c, obs, o);
+  EstimateSink sink;
+  const auto r = uuvsmc::sim::RunClosedLoop(s, vehicle, layout, c, obs, o, sink);
   BOOST_REQUIRE(r.status.ok());
-  return c.received();
+  BOOST_REQUIRE_EQUAL(sink.received.size(), 2001u);
+  return sink.received;
 }
 
 }  // namespace

@@ -1,0 +1,271 @@
+// The log sinks (sim/log_sinks.hpp) against the default FullLog of the same run: DecimatedLog keeps exactly every
+// N-th row, StreamingCsvLog writes byte for byte what io::TrajectoryCsv writes from the FullLog, and the sink of a
+// stopped run has seen exactly the rows before the failure; the concepts reject near-miss types at compile time.
+#include <boost/test/unit_test.hpp>
+
+#include <limits>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "uuvsmc/control/fstsmc.hpp"
+#include "uuvsmc/control/pid.hpp"
+#include "uuvsmc/control/stismc.hpp"
+#include "uuvsmc/io/output.hpp"
+#include "uuvsmc/model/kinematics.hpp"
+#include "uuvsmc/model/thrusters.hpp"
+#include "uuvsmc/model/vehicle.hpp"
+#include "uuvsmc/model/vehicle_params.hpp"
+#include "uuvsmc/observer/eshsmo.hpp"
+#include "uuvsmc/observer/observer.hpp"
+#include "uuvsmc/scenario/scenario.hpp"
+#include "uuvsmc/sim/closed_loop.hpp"
+
+namespace uuvsmc::sim {
+namespace {
+
+// Near misses of the contracts, each one requirement off.
+struct ControllerWithoutNoexcept {
+  void Reset(const signals::ControlInput& /*first*/) noexcept {}
+  StepStatus Compute(const signals::ControlInput& /*in*/, double /*dt*/, Vector6* /*tau_out*/) { return {}; }
+};
+struct ControllerReturningBool {
+  void Reset(const signals::ControlInput& /*first*/) noexcept {}
+  bool Compute(const signals::ControlInput& /*in*/, double /*dt*/, Vector6* /*tau_out*/) noexcept { return true; }
+};
+struct ControllerWithoutReset {
+  StepStatus Compute(const signals::ControlInput& /*in*/, double /*dt*/, Vector6* /*tau_out*/) noexcept { return {}; }
+};
+struct ObserverWithThrowingStep {
+  void Reset(const Vector6& /*eta0*/, const Vector6& /*v_r0*/) noexcept {}
+  StepStatus Step(const Vector6& /*e*/, const Vector6& /*v*/, const Vector6& /*tau*/, double /*dt*/) { return {}; }
+  const signals::ObserverEstimate& estimate() const noexcept { return est; }
+  signals::ObserverEstimate est;
+};
+struct ObserverReturningEstimateByValue {
+  void Reset(const Vector6& /*eta0*/, const Vector6& /*v_r0*/) noexcept {}
+  StepStatus Step(const Vector6& /*e*/, const Vector6& /*v*/, const Vector6& /*tau*/, double /*dt*/) noexcept {
+    return {};
+  }
+  signals::ObserverEstimate estimate() const noexcept { return {}; }
+};
+struct SinkWithThrowingOnSample {
+  void Begin(const RunInfo& /*info*/) {}
+  void OnSample(const SampleView& /*view*/) {}
+  void End(const RunStatus& /*status*/) noexcept {}
+};
+struct SinkWithoutEnd {
+  void Begin(const RunInfo& /*info*/) {}
+  void OnSample(const SampleView& /*view*/) noexcept {}
+};
+struct PathReturningPose {
+  Vector6 Evaluate(double /*t*/) const noexcept { return Vector6::Zero(); }
+};
+struct PathWithoutNoexcept {
+  signals::Reference Evaluate(double /*t*/) const { return {}; }
+};
+struct PlantWithThrowingAdvance : Rk4Plant {
+  using Rk4Plant::Rk4Plant;
+  PlantStatus AdvanceTo(double /*t*/) { return {}; }
+};
+
+// The positive cases (the built-in types) are asserted in src/sim/closed_loop.cpp and the headers.
+static_assert(!control::Controller<ControllerWithoutNoexcept>);
+static_assert(!control::Controller<ControllerReturningBool>);
+static_assert(!control::Controller<ControllerWithoutReset>);
+static_assert(!observer::Observer<ObserverWithThrowingStep>);
+static_assert(!observer::Observer<ObserverReturningEstimateByValue>);
+static_assert(!LogSink<SinkWithThrowingOnSample>);
+static_assert(!LogSink<SinkWithoutEnd>);
+static_assert(!scenario::Path<PathReturningPose>);
+static_assert(!scenario::Path<PathWithoutNoexcept>);
+static_assert(!Plant<PlantWithThrowingAdvance>);
+static_assert(Plant<Rk4Plant>);  // the base of the near miss does satisfy it
+
+const model::Vehicle& PaperVehicle() {
+  static const model::Vehicle kVehicle(model::VehicleParams::Paper());
+  return kVehicle;
+}
+
+const model::ThrusterLayout& PaperLayout() {
+  static const model::ThrusterLayout kLayout = model::ThrusterLayout::Paper();
+  return kLayout;
+}
+
+scenario::Scenario Short(const std::string& name, double t_end) {
+  scenario::Scenario s = scenario::FindBuiltinScenario(name);
+  s.t_end = t_end;
+  return s;
+}
+
+bool SameRow(const LogRow& p, const LogRow& q) {
+  return p.t == q.t && p.eta == q.eta && p.v_r == q.v_r && p.eta_d == q.eta_d && p.error == q.error &&
+         p.v_f == q.v_f && p.v_f_hat == q.v_f_hat && p.tau_md == q.tau_md && p.tau_md_hat == q.tau_md_hat &&
+         p.tau_command == q.tau_command && p.tau_applied == q.tau_applied && p.u == q.u &&
+         p.saturated_mask == q.saturated_mask;
+}
+
+/// The sliding variable the sink is shown, and s_k = J(η)v_r + v̂_f − η̇_d + C e [Paper, Eqs. (36)–(37)] from the
+/// controller's input at the same sample.
+struct SlidingVariableSink {
+  Vector6 c;
+  long samples{0};
+  long missing{0};
+  double worst{0.0};
+  void Begin(const RunInfo& /*info*/) {}
+  void OnSample(const SampleView& view) noexcept {
+    ++samples;
+    if (view.sliding_variable == nullptr) {
+      ++missing;
+      return;
+    }
+    const signals::ControlInput& in = view.input;
+    Matrix6 j;
+    if (model::Jacobian(in.eta, &j) != StepStatus::kOk) return;
+    const Vector6 e = PoseError(in.eta, in.ref.eta_d);
+    const Vector6 s = j * in.v_r + in.estimate.v_f_hat - in.ref.eta_d_dot + c.cwiseProduct(e);
+    worst = std::max(worst, (*view.sliding_variable - s).cwiseAbs().maxCoeff());
+  }
+  void End(const RunStatus& /*status*/) noexcept {}
+};
+
+/// A constant wrench until t_nan, then NaN (the run stops there).
+struct NanAfterController {
+  double t_nan;
+  void Reset(const signals::ControlInput& /*first*/) noexcept {}
+  [[nodiscard]] StepStatus Compute(const signals::ControlInput& in, double /*dt*/, Vector6* tau_out) noexcept {
+    tau_out->setConstant(in.t >= t_nan ? std::numeric_limits<double>::quiet_NaN() : 100.0);
+    return StepStatus::kOk;
+  }
+};
+
+/// Counts Begin and End and remembers the status End got.
+struct CountingSink {
+  int begins{0};
+  int ends{0};
+  long samples{0};
+  RunStatusCode end_code{RunStatusCode::kOk};
+  void Begin(const RunInfo& /*info*/) { ++begins; }
+  void OnSample(const SampleView& /*view*/) noexcept { ++samples; }
+  void End(const RunStatus& status) noexcept {
+    ++ends;
+    end_code = status.code;
+  }
+};
+
+}  // namespace
+
+BOOST_AUTO_TEST_SUITE(log_sinks)
+
+BOOST_AUTO_TEST_CASE(decimated_log_keeps_exactly_every_nth_full_log_row) {
+  // paper-s2 with ESHSMO (estimates non-zero), 0.5 s = 501 samples; N = 7 keeps k = 0, 7, …, 497 (72 rows).
+  const scenario::Scenario s = Short("paper-s2", 0.5);
+  const auto run = [&](auto& sink) {
+    control::Fstsmc c(PaperVehicle(), control::FstsmcGains{});
+    observer::Eshsmo obs(PaperVehicle(), observer::EshsmoGains{});
+    const RunResult r = RunClosedLoop(s, PaperVehicle(), PaperLayout(), c, obs, SimOptions{}, sink);
+    BOOST_TEST_REQUIRE(r.status.ok(), r.status.message);
+    BOOST_TEST(r.log.empty());  // with a sink the rows are the sink's
+  };
+  FullLog full;
+  run(full);
+  DecimatedLog decimated(7);
+  run(decimated);
+  BOOST_REQUIRE_EQUAL(full.rows().size(), 501u);
+  BOOST_REQUIRE_EQUAL(decimated.rows().size(), 72u);
+  for (std::size_t i = 0; i < decimated.rows().size(); ++i) {
+    BOOST_TEST(SameRow(decimated.rows()[i], full.rows()[7 * i]), "row " << i);
+  }
+  // FullLog is what RunClosedLoop without a sink returns, and honours SimOptions::log_every the same way.
+  control::Fstsmc c(PaperVehicle(), control::FstsmcGains{});
+  observer::Eshsmo obs(PaperVehicle(), observer::EshsmoGains{});
+  SimOptions every7;
+  every7.log_every = 7;
+  const RunResult r = RunClosedLoop(s, PaperVehicle(), PaperLayout(), c, obs, every7);
+  BOOST_REQUIRE_EQUAL(r.log.size(), decimated.rows().size());
+  for (std::size_t i = 0; i < r.log.size(); ++i) BOOST_TEST(SameRow(r.log[i], decimated.rows()[i]), "row " << i);
+  BOOST_CHECK_THROW(DecimatedLog(0), InputError);
+}
+
+BOOST_AUTO_TEST_CASE(streaming_csv_equals_trajectory_csv_of_the_full_log) {
+  // 1.2 s of paper-s2 (1201 rows, ~1 MB of CSV at stride 1: many buffer flushes). Stride 7 ends off the stride
+  // (k = 1200), so the last row comes from End, as TrajectoryCsv always writes the last row.
+  const scenario::Scenario s = Short("paper-s2", 1.2);
+  FullLog full;
+  std::ostringstream csv1;
+  std::ostringstream csv7;
+  StreamingCsvLog stream1(csv1);
+  StreamingCsvLog stream7(csv7, 7);
+  TeeSink<StreamingCsvLog, StreamingCsvLog> streams(stream1, stream7);
+  TeeSink<FullLog, decltype(streams)> all(full, streams);
+  control::Fstsmc c(PaperVehicle(), control::FstsmcGains{});
+  observer::Eshsmo obs(PaperVehicle(), observer::EshsmoGains{});
+  const RunResult r = RunClosedLoop(s, PaperVehicle(), PaperLayout(), c, obs, SimOptions{}, all);
+  BOOST_TEST_REQUIRE(r.status.ok(), r.status.message);
+  BOOST_REQUIRE_EQUAL(full.rows().size(), 1201u);
+  BOOST_TEST(stream1.ok());
+  BOOST_TEST(stream7.ok());
+  BOOST_TEST(stream1.rows_written() == 1201);
+  BOOST_TEST(stream7.rows_written() == 173);  // k = 0, 7, …, 1197 and 1200
+  const std::string expected1 = io::TrajectoryCsv(full.rows(), 1);
+  const std::string expected7 = io::TrajectoryCsv(full.rows(), 7);
+  BOOST_TEST(expected1.size() > std::size_t{8} << 16);  // more than 8 buffers of 64 KiB
+  BOOST_TEST((csv1.str() == expected1));
+  BOOST_TEST((csv7.str() == expected7));
+}
+
+BOOST_AUTO_TEST_CASE(a_failed_stream_is_reported) {
+  const scenario::Scenario s = Short("paper-s1", 0.01);
+  std::ostringstream out;
+  out.setstate(std::ios::badbit);
+  StreamingCsvLog stream(out);
+  control::Pid pid(PaperVehicle(), control::PidGains{});
+  observer::NoObserver obs;
+  const RunResult r = RunClosedLoop(s, PaperVehicle(), PaperLayout(), pid, obs, SimOptions{}, stream);
+  BOOST_TEST(r.status.ok());
+  BOOST_TEST(!stream.ok());
+  BOOST_TEST(out.str().empty());
+}
+
+BOOST_AUTO_TEST_CASE(a_stopped_run_ends_the_sink_once_after_the_samples_before_the_failure) {
+  // NaN from t = 0.0105 s: samples k = 0 … 10 are complete, the run stops in k = 11 before its sample is taken.
+  const scenario::Scenario s = Short("paper-s1", 0.05);
+  NanAfterController c{0.0105};
+  observer::NoObserver obs;
+  CountingSink counter;
+  FullLog full;
+  TeeSink<CountingSink, FullLog> both(counter, full);
+  const RunResult r = RunClosedLoop(s, PaperVehicle(), PaperLayout(), c, obs, SimOptions{}, both);
+  BOOST_TEST((r.status.code == RunStatusCode::kNonFinite));
+  BOOST_TEST(counter.begins == 1);
+  BOOST_TEST(counter.ends == 1);
+  BOOST_TEST((counter.end_code == RunStatusCode::kNonFinite));
+  BOOST_TEST(counter.samples == 11);
+  BOOST_TEST(full.rows().size() == 11u);
+}
+
+BOOST_AUTO_TEST_CASE(the_sink_sees_the_controllers_sliding_variable_where_it_has_one) {
+  // FSTSMC on paper-s2 with ESHSMO: the view's s_k is the controller's, recomputed here from the view's input
+  // (rounding only: the same expression). PID has none: nullptr at every sample.
+  const scenario::Scenario s = Short("paper-s2", 0.3);
+  const control::FstsmcGains gains;
+  SlidingVariableSink fstsmc_sink{gains.C};
+  control::Fstsmc c(PaperVehicle(), gains);
+  observer::Eshsmo obs(PaperVehicle(), observer::EshsmoGains{});
+  const RunResult r = RunClosedLoop(s, PaperVehicle(), PaperLayout(), c, obs, SimOptions{}, fstsmc_sink);
+  BOOST_TEST_REQUIRE(r.status.ok(), r.status.message);
+  BOOST_TEST(fstsmc_sink.samples == 301);
+  BOOST_TEST(fstsmc_sink.missing == 0);
+  BOOST_TEST(fstsmc_sink.worst <= 1e-12);
+
+  SlidingVariableSink pid_sink{Vector6::Zero()};
+  control::Pid pid(PaperVehicle(), control::PidGains{});
+  observer::NoObserver none;
+  const RunResult rp = RunClosedLoop(s, PaperVehicle(), PaperLayout(), pid, none, SimOptions{}, pid_sink);
+  BOOST_TEST_REQUIRE(rp.status.ok(), rp.status.message);
+  BOOST_TEST(pid_sink.missing == 301);
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+}  // namespace uuvsmc::sim
