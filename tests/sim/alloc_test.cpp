@@ -7,6 +7,8 @@
 #include <boost/test/unit_test.hpp>
 
 #include <cmath>
+#include <ostream>
+#include <streambuf>
 
 #include "uuvsmc/control/fstsmc.hpp"
 #include "uuvsmc/control/pid.hpp"
@@ -22,6 +24,16 @@
 #include "counting_new.hpp"
 
 namespace uuvsmc::sim {
+namespace {
+
+/// A stream buffer that accepts and drops everything (the CSV sink's output, without a file).
+class DiscardingBuffer : public std::streambuf {
+ protected:
+  int overflow(int c) override { return traits_type::not_eof(c); }
+  std::streamsize xsputn(const char* /*s*/, std::streamsize n) override { return n; }
+};
+
+}  // namespace
 
 BOOST_AUTO_TEST_SUITE(allocation)
 
@@ -54,8 +66,9 @@ BOOST_AUTO_TEST_CASE(allocations_do_not_grow_with_the_number_of_samples) {
 
 BOOST_AUTO_TEST_CASE(online_metrics_memory_does_not_depend_on_the_horizon) {
   // paper-s1 with FSTSMC (RK4, one step per period): the heap allocations and bytes of a run with
-  // metrics::OnlineMetricsSink are the same for 20 s and 200 s (20 001 and 200 001 samples); those of the default
-  // FullLog grow by exactly the reserved rows, sizeof(LogRow) per extra sample, so the counter sees the log.
+  // metrics::OnlineMetricsSink, and those of StreamingCsvLog, are the same for 20 s and 200 s (20 001 and 200 001
+  // samples); those of the default FullLog grow by exactly the reserved rows, sizeof(LogRow) per extra sample, so
+  // the counter sees the log.
   const model::Vehicle vehicle(model::VehicleParams::Paper());
   const model::ThrusterLayout layout = model::ThrusterLayout::Paper();
   struct Usage {
@@ -63,7 +76,8 @@ BOOST_AUTO_TEST_CASE(online_metrics_memory_does_not_depend_on_the_horizon) {
     long bytes;
     std::size_t message_length;  ///< the final status message ("completed at t=200 s"), the one string of a run
   };
-  const auto run = [&](double t_end, bool online) {
+  enum class Sink { kOnline, kFull, kCsv };
+  const auto run = [&](double t_end, Sink which) {
     scenario::Scenario s = scenario::FindBuiltinScenario("paper-s1");
     s.t_end = t_end;
     SimOptions o;
@@ -72,27 +86,40 @@ BOOST_AUTO_TEST_CASE(online_metrics_memory_does_not_depend_on_the_horizon) {
     observer::NoObserver obs;
     metrics::OnlineMetricsSink metrics_sink(metrics::MetricsOptions{});
     FullLog full_log;
+    DiscardingBuffer discard;
+    std::ostream null_stream(&discard);
+    StreamingCsvLog csv(null_stream);
     const long count_before = uuvsmc::test::AllocationCount();
     const long bytes_before = uuvsmc::test::AllocatedBytes();
-    const RunResult r = online ? RunClosedLoop(s, vehicle, layout, c, obs, o, metrics_sink)
-                               : RunClosedLoop(s, vehicle, layout, c, obs, o, full_log);
+    const RunResult r = which == Sink::kOnline ? RunClosedLoop(s, vehicle, layout, c, obs, o, metrics_sink)
+                        : which == Sink::kFull ? RunClosedLoop(s, vehicle, layout, c, obs, o, full_log)
+                                               : RunClosedLoop(s, vehicle, layout, c, obs, o, csv);
     const Usage used{uuvsmc::test::AllocationCount() - count_before, uuvsmc::test::AllocatedBytes() - bytes_before,
                      r.status.message.size()};
     BOOST_TEST_REQUIRE(r.status.ok(), r.status.message);
-    BOOST_TEST((online ? metrics_sink.samples() : static_cast<long>(full_log.rows().size())) ==
-               std::lround(t_end / s.dt) + 1);
+    const long expected = std::lround(t_end / s.dt) + 1;
+    if (which == Sink::kOnline) BOOST_TEST(metrics_sink.samples() == expected);
+    if (which == Sink::kFull) BOOST_TEST(static_cast<long>(full_log.rows().size()) == expected);
+    if (which == Sink::kCsv) BOOST_TEST((csv.ok() && csv.rows_written() == expected));
     return used;
   };
-  const Usage online_short = run(20.0, true);
-  const Usage online_long = run(200.0, true);
+  const Usage online_short = run(20.0, Sink::kOnline);
+  const Usage online_long = run(200.0, Sink::kOnline);
   BOOST_TEST_MESSAGE("OnlineMetricsSink: " << online_long.allocations << " allocations, " << online_long.bytes
                                            << " bytes for 200 s");
   BOOST_TEST(online_long.allocations == online_short.allocations);
   // Equal but for the one extra digit of the final message's time, which its heap string holds.
   BOOST_TEST(online_long.message_length == online_short.message_length + 1);
   BOOST_TEST(online_long.bytes - online_short.bytes == 1);
-  const Usage full_short = run(2.0, false);
-  const Usage full_long = run(20.0, false);
+  // StreamingCsvLog (to a stream that discards): its buffer is bounded, the same for both horizons.
+  const Usage csv_short = run(20.0, Sink::kCsv);
+  const Usage csv_long = run(200.0, Sink::kCsv);
+  BOOST_TEST_MESSAGE("StreamingCsvLog: " << csv_long.allocations << " allocations, " << csv_long.bytes
+                                         << " bytes for 200 s");
+  BOOST_TEST(csv_long.allocations == csv_short.allocations);
+  BOOST_TEST(csv_long.bytes - csv_short.bytes == 1);
+  const Usage full_short = run(2.0, Sink::kFull);
+  const Usage full_long = run(20.0, Sink::kFull);
   BOOST_TEST_MESSAGE("FullLog: " << full_long.bytes << " bytes for 20 s, sizeof(LogRow) = " << sizeof(LogRow));
   BOOST_TEST(full_long.allocations == full_short.allocations);
   BOOST_TEST(full_long.message_length == full_short.message_length + 1);

@@ -8,10 +8,9 @@
 #include "uuvsmc/control/fstsmc.hpp"
 #include "uuvsmc/observer/eshsmo.hpp"
 #include "uuvsmc/sim/closed_loop.hpp"
+#include "uuvsmc/sim/log_sinks.hpp"
 
 namespace {
-
-using uuvsmc::Vector6;
 
 /// Records the estimates the controller receives at every sample.
 struct EstimateSink {
