@@ -90,9 +90,13 @@ const PathEntry* FindPath(std::string_view name) noexcept { return FindByName(kP
 const PathEntry* FindPath(scenario::Trajectory::Kind kind) noexcept { return FindByKind(kPaths, kind); }
 const IntegratorEntry* FindIntegrator(sim::IntegratorKind kind) noexcept { return FindByKind(kIntegrators, kind); }
 
-sim::RunResult RunClosedLoop(std::string_view controller, std::string_view observer, const GainSet& gains,
-                             const scenario::Scenario& scenario, const model::Vehicle& vehicle,
-                             const model::ThrusterLayout& layout, const sim::SimOptions& options) {
+namespace {
+
+// Fills one variant per kind list by name, then one std::visit over both runs the loop; `run` receives the
+// controller and observer and returns the result.
+template <class Run>
+sim::RunResult Dispatch(std::string_view controller, std::string_view observer, const GainSet& gains,
+                        const model::Vehicle& vehicle, const Run& run) {
   typename VariantOf<builtin::Controllers>::type c;
   if (!EmplaceByName(c, controller, vehicle, gains)) {
     throw InputError("--controller", std::string(controller), "one of " + Names(Controllers(), ", "));
@@ -108,10 +112,28 @@ sim::RunResult RunClosedLoop(std::string_view controller, std::string_view obser
         if constexpr (std::is_same_v<C, std::monostate> || std::is_same_v<O, std::monostate>) {
           return {};  // unreachable: both were emplaced above
         } else {
-          return sim::RunClosedLoop(scenario, vehicle, layout, ctrl, obs, options);
+          return run(ctrl, obs);
         }
       },
       c, o);
+}
+
+}  // namespace
+
+sim::RunResult RunClosedLoop(std::string_view controller, std::string_view observer, const GainSet& gains,
+                             const scenario::Scenario& scenario, const model::Vehicle& vehicle,
+                             const model::ThrusterLayout& layout, const sim::SimOptions& options) {
+  return Dispatch(controller, observer, gains, vehicle, [&](auto& ctrl, auto& obs) {
+    return sim::RunClosedLoop(scenario, vehicle, layout, ctrl, obs, options);
+  });
+}
+
+sim::RunResult RunClosedLoop(std::string_view controller, std::string_view observer, const GainSet& gains,
+                             const scenario::Scenario& scenario, const model::Vehicle& vehicle,
+                             const model::ThrusterLayout& layout, const sim::SimOptions& options, sim::SinkRef sink) {
+  return Dispatch(controller, observer, gains, vehicle, [&](auto& ctrl, auto& obs) {
+    return sim::RunClosedLoop(scenario, vehicle, layout, ctrl, obs, options, sink);
+  });
 }
 
 }  // namespace uuvsmc::registry

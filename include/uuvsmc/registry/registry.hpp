@@ -16,6 +16,7 @@
 #include "uuvsmc/registry/fields.hpp"
 #include "uuvsmc/registry/gain_set.hpp"
 #include "uuvsmc/scenario/scenario.hpp"
+#include "uuvsmc/sim/log_sinks.hpp"
 #include "uuvsmc/sim/run_types.hpp"
 
 namespace uuvsmc::registry {
@@ -84,5 +85,11 @@ inline constexpr std::string_view kDefaultVehicle = "paper";
                                            const GainSet& gains, const scenario::Scenario& scenario,
                                            const model::Vehicle& vehicle, const model::ThrusterLayout& layout,
                                            const sim::SimOptions& options);
+
+/// The same run with its samples handed to `sink` (sim::SinkRef wraps any sim::LogSink); RunResult::log is empty.
+[[nodiscard]] sim::RunResult RunClosedLoop(std::string_view controller, std::string_view observer,
+                                           const GainSet& gains, const scenario::Scenario& scenario,
+                                           const model::Vehicle& vehicle, const model::ThrusterLayout& layout,
+                                           const sim::SimOptions& options, sim::SinkRef sink);
 
 }  // namespace uuvsmc::registry
