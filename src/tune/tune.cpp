@@ -7,7 +7,8 @@
 #include <cmath>
 #include <limits>
 
-#include "gain_nlp.hpp"
+#include "gain_problem.hpp"
+#include "ipopt_adaptor.hpp"
 #include "tracking.hpp"
 #include "uuvsmc/core/format.hpp"
 #include "uuvsmc/core/status.hpp"

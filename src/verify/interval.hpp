@@ -1,5 +1,6 @@
 // Internal: outward-rounded interval arithmetic (Boost.Interval) for the independent re-check of the verdicts of
-// src/verify/verify.cpp. Not installed; tests include it through the src/ include path.
+// src/verify/observer_checks.cpp and controller_checks.cpp. Not installed; tests include it through the src/
+// include path.
 //
 // Rounding policy. Boost's rounded_arith_std switches the FPU rounding mode around each operation. That is only
 // sound if the compiler does not move floating-point operations across the mode switches, which GCC guarantees

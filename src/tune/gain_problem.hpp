@@ -1,9 +1,10 @@
-// Internal: the gain-synthesis NLP without Ipopt types (GainProblem: f, ∇f, g, ∇g of x), and the Ipopt driver
-// that solves it through Ipopt's C++ interface (gain_nlp.cpp holds the TNLP).
+// Internal: the gain-synthesis NLP of docs/tuning.md without Ipopt types: the variables and their box bounds
+// (ProblemSetup), the objective, the constraints g(x) ≥ 0 and their derivatives (GainProblem), and the sparsity of
+// the constraint Jacobian. Usable and testable without Ipopt; ipopt_adaptor.hpp solves it with Ipopt.
 #pragma once
 
 #include <optional>
-#include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -50,6 +51,10 @@ class GainProblem {
   }
   /// The performance constraint values (≥ 0 holds) of tracking terms.
   [[nodiscard]] Eigen::Vector4d PerformanceValues(const TrackingTerms& t) const;
+  /// (row, column) of every structural non-zero of the constraint Jacobian, row by row: an analytic row 6i + r
+  /// depends on log K₁ᵢ … log K₄ᵢ and m (C enters no constraint); a performance row is dense. Every entry of
+  /// Constraints' Jacobian outside this list is zero.
+  [[nodiscard]] std::vector<std::pair<int, int>> JacobianStructure() const;
   [[nodiscard]] int evaluations() const noexcept { return evaluations_; }
   /// The tracking terms at the last x where the objective was evaluated (kTracking).
   [[nodiscard]] const std::optional<TrackingTerms>& last_terms() const noexcept { return cached_terms_; }
@@ -81,30 +86,5 @@ class GainProblem {
   std::vector<TrackingTerms> fd_terms_;
   std::optional<Best> best_;
 };
-
-struct SolveSettings {
-  int max_iter{100};
-  double tol{1e-8};
-  double acceptable_tol{1e-6};
-  double constr_viol_tol{1e-10};
-  int print_level{0};
-  bool projection{false};     ///< marks the iterations reported to the progress callback
-  bool derivative_test{false};  ///< run Ipopt's first-order derivative checker, max_iter 0
-  double derivative_test_perturbation{1e-7};
-  double derivative_test_tol{1e-5};
-};
-
-struct SolveOutcome {
-  int status{0};  ///< Ipopt::ApplicationReturnStatus
-  std::string status_text;
-  Eigen::VectorXd x;
-  double objective{0.0};
-  int iterations{0};
-  std::vector<IterationInfo> history;
-  std::string journal;  ///< Ipopt's output when derivative_test (captured at the warning level)
-};
-
-[[nodiscard]] SolveOutcome SolveWithIpopt(GainProblem* problem, const SolveSettings& settings,
-                                          const ProgressCallback& progress);
 
 }  // namespace uuvsmc::tune

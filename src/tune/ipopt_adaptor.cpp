@@ -1,16 +1,14 @@
-// The gain-synthesis NLP (docs/tuning.md) and its Ipopt TNLP: 31 variables (log-gains, m), 36 constraints
-// g ≥ 0 with exact sparse Jacobian, limited-memory Hessian, progress through the intermediate callback.
-#include "gain_nlp.hpp"
+// The Ipopt adaptor of the gain-synthesis NLP (docs/tuning.md): a TNLP that hands Ipopt the bounds, values and
+// sparse Jacobian of a GainProblem, with limited-memory Hessian and progress through the intermediate callback.
+#include "ipopt_adaptor.hpp"
 
 #include <IpIpoptApplication.hpp>
 #include <IpJournalist.hpp>
 #include <IpTNLP.hpp>
 #include <algorithm>
-#include <cmath>
 #include <cstdarg>
 #include <cstdio>
 #include <limits>
-#include <thread>
 #include <utility>
 #include <vector>
 
@@ -19,178 +17,6 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInfinity = 2e19;  // Ipopt's default nlp_upper_bound_inf is 1e19
-
-bool Fixed(const ProblemSetup& s, int j) { return s.x_lower[j] == s.x_upper[j]; }
-
-}  // namespace
-
-// ---------------------------------------------------------------------------------------------------------------
-// GainProblem
-
-void GainProblem::Consider(const Eigen::VectorXd& x, double f, const std::optional<TrackingTerms>& terms) {
-  if (!std::isfinite(f) || (best_ && !(f < best_->f))) return;
-  Eigen::VectorXd g;
-  EvaluateConstraints(x, s_.margins, s_.assumptions, &g, nullptr);
-  if (!(g.minCoeff() >= -kFeasibilityTolerance)) return;
-  if (performance_rows() > 0 && !(terms && PerformanceValues(*terms).minCoeff() >= 0.0)) return;
-  best_ = Best{x, f, terms};
-}
-
-Eigen::Vector4d GainProblem::PerformanceValues(const TrackingTerms& t) const {
-  Eigen::Vector4d c;
-  for (int i = 0; i < 3; ++i) c[i] = 1.0 - t.rmse[i] / (s_.rmse_limit * s_.tracking_reference.rmse[i]);
-  c[3] = 1.0 - t.smooth_saturation / s_.saturation_limit;
-  return c;
-}
-
-const std::optional<TrackingTerms>& GainProblem::TermsAt(const Eigen::VectorXd& x) {
-  if (!(cached_x_.size() == x.size() && cached_x_ == x)) {
-    cached_x_ = x;
-    ++evaluations_;
-    cached_terms_ = s_.tracking->Simulate(GainsOf(x, s_.base));
-    if (cached_terms_) Consider(x, TrackingCost(*cached_terms_, s_.tracking_reference, s_.weights), cached_terms_);
-  }
-  return cached_terms_;
-}
-
-bool GainProblem::DifferencesAt(const Eigen::VectorXd& x) {
-  if (fd_x_.size() == x.size() && fd_x_ == x) return fd_ok_;
-  fd_x_ = x;
-  fd_ok_ = false;
-  if (!TermsAt(x)) return false;
-  // Forward differences in the log variables (relative steps in the gains) and in m, reusing the run at x; the
-  // step is chosen from the measured noise of the objective (docs/tuning.md "Finite differences"). The runs are
-  // independent, so they are spread over threads; each result lands in its own slot (deterministic).
-  fd_index_.clear();
-  for (int j = 0; j < kVariables; ++j) {
-    if (!Fixed(s_, j)) fd_index_.push_back(j);
-  }
-  const std::size_t n = fd_index_.size();
-  fd_step_.assign(n, 0.0);
-  fd_terms_.assign(n, TrackingTerms{});
-  std::vector<char> ok(n, 0);
-  const auto work = [&](std::size_t first, std::size_t stride) {
-    for (std::size_t k = first; k < n; k += stride) {
-      const int j = fd_index_[k];
-      Eigen::VectorXd xp = x;
-      // Step toward the interior so that x + h stays within the bounds.
-      fd_step_[k] = xp[j] + s_.fd_step <= s_.x_upper[j] ? s_.fd_step : -s_.fd_step;
-      xp[j] += fd_step_[k];
-      const std::optional<TrackingTerms> t = s_.tracking->Simulate(GainsOf(xp, s_.base));
-      if (t) {
-        fd_terms_[k] = *t;
-        ok[k] = 1;
-      }
-    }
-  };
-  const std::size_t threads = static_cast<std::size_t>(std::max(1, std::min(s_.threads, 64)));
-  std::vector<std::thread> pool;
-  for (std::size_t t = 1; t < threads; ++t) pool.emplace_back(work, t, threads);
-  work(0, threads);
-  for (std::thread& t : pool) t.join();
-  evaluations_ += static_cast<int>(n);
-  for (std::size_t k = 0; k < n; ++k) {  // in index order: deterministic
-    if (!ok[k]) return false;
-    Eigen::VectorXd xp = x;
-    xp[fd_index_[k]] += fd_step_[k];
-    Consider(xp, TrackingCost(fd_terms_[k], s_.tracking_reference, s_.weights), fd_terms_[k]);
-  }
-  fd_ok_ = true;
-  return true;
-}
-
-bool GainProblem::Objective(const Eigen::VectorXd& x, double* f) {
-  switch (s_.objective) {
-    case Objective::kBound: {
-      ++evaluations_;
-      *f = BoundObjective(x, s_.e0, s_.e0_dot, s_.assumptions, nullptr);
-      Consider(x, *f, std::nullopt);
-      return std::isfinite(*f);
-    }
-    case Objective::kGainSum: {
-      ++evaluations_;
-      double sum = 0.0;
-      for (int j = 0; j < kMIndex; ++j) {
-        if (!Fixed(s_, j)) sum += std::exp(x[j]);
-      }
-      *f = sum;
-      Consider(x, *f, std::nullopt);
-      return true;
-    }
-    case Objective::kProjection: {
-      ++evaluations_;
-      *f = (x - s_.x_reference).squaredNorm();
-      Consider(x, *f, std::nullopt);
-      return true;
-    }
-    case Objective::kTracking: {
-      const std::optional<TrackingTerms>& t = TermsAt(x);
-      if (!t) return false;
-      *f = TrackingCost(*t, s_.tracking_reference, s_.weights);
-      return std::isfinite(*f);
-    }
-  }
-  return false;
-}
-
-bool GainProblem::Gradient(const Eigen::VectorXd& x, Eigen::VectorXd* grad) {
-  grad->setZero(kVariables);
-  switch (s_.objective) {
-    case Objective::kBound: {
-      const double f = BoundObjective(x, s_.e0, s_.e0_dot, s_.assumptions, grad);
-      return std::isfinite(f) && grad->allFinite();
-    }
-    case Objective::kGainSum: {
-      for (int j = 0; j < kMIndex; ++j) {
-        if (!Fixed(s_, j)) (*grad)[j] = std::exp(x[j]);  // ∂e^y/∂y
-      }
-      return true;
-    }
-    case Objective::kProjection: {
-      *grad = 2.0 * (x - s_.x_reference);
-      return true;
-    }
-    case Objective::kTracking: {
-      if (!DifferencesAt(x)) return false;
-      const double f0 = TrackingCost(*cached_terms_, s_.tracking_reference, s_.weights);
-      for (std::size_t k = 0; k < fd_index_.size(); ++k) {
-        (*grad)[fd_index_[k]] = (TrackingCost(fd_terms_[k], s_.tracking_reference, s_.weights) - f0) / fd_step_[k];
-      }
-      return grad->allFinite();
-    }
-  }
-  return false;
-}
-
-bool GainProblem::Constraints(const Eigen::VectorXd& x, Eigen::VectorXd* g, Eigen::MatrixXd* jac) {
-  Eigen::VectorXd ga;
-  Eigen::MatrixXd ja;
-  EvaluateConstraints(x, s_.margins, s_.assumptions, &ga, jac != nullptr ? &ja : nullptr);
-  const int p = performance_rows();
-  g->resize(kConstraints + p);
-  g->head(kConstraints) = ga;
-  if (jac != nullptr) {
-    jac->setZero(kConstraints + p, kVariables);
-    jac->topRows(kConstraints) = ja;
-  }
-  if (p == 0) return ga.allFinite();
-  const std::optional<TrackingTerms>& t = TermsAt(x);
-  if (!t) return false;
-  const Eigen::Vector4d c0 = PerformanceValues(*t);
-  g->tail(p) = c0;
-  if (jac != nullptr) {
-    if (!DifferencesAt(x)) return false;
-    for (std::size_t k = 0; k < fd_index_.size(); ++k) {
-      jac->block(kConstraints, fd_index_[k], p, 1) = (PerformanceValues(fd_terms_[k]) - c0) / fd_step_[k];
-    }
-  }
-  return g->allFinite() && (jac == nullptr || jac->allFinite());
-}
-
-// ---------------------------------------------------------------------------------------------------------------
-// Ipopt
-
-namespace {
 
 /// Collects Ipopt's journal output in a string (for the derivative checker's report).
 class StringJournal : public Ipopt::Journal {
@@ -214,27 +40,6 @@ class StringJournal : public Ipopt::Journal {
   std::string* sink_;
 };
 
-/// Sparsity of the constraint Jacobian: analytic row 6i + r depends on log K₁ᵢ … log K₄ᵢ and m (C enters no
-/// constraint); a performance row is dense.
-constexpr int kJacobianPerRow = 5;
-
-int JacobianColumn(int row, int k) {
-  const int dof = row / kConstraintsPerDof;
-  return k < 4 ? kGainsPerDof * dof + 1 + k : kMIndex;
-}
-
-/// (row, column) of every structural non-zero, in Ipopt's order.
-std::vector<std::pair<int, int>> JacobianStructure(int performance_rows) {
-  std::vector<std::pair<int, int>> nz;
-  for (int r = 0; r < kConstraints; ++r) {
-    for (int c = 0; c < kJacobianPerRow; ++c) nz.emplace_back(r, JacobianColumn(r, c));
-  }
-  for (int r = 0; r < performance_rows; ++r) {
-    for (int c = 0; c < kVariables; ++c) nz.emplace_back(kConstraints + r, c);
-  }
-  return nz;
-}
-
 class GainTnlp : public Ipopt::TNLP {
  public:
   GainTnlp(GainProblem* problem, const SolveSettings& settings, const ProgressCallback& progress,
@@ -243,7 +48,7 @@ class GainTnlp : public Ipopt::TNLP {
         settings_(settings),
         progress_(progress),
         outcome_(outcome),
-        structure_(JacobianStructure(problem->performance_rows())) {}
+        structure_(problem->JacobianStructure()) {}
 
   bool get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac_g, Ipopt::Index& nnz_h_lag,
                     IndexStyleEnum& index_style) override {

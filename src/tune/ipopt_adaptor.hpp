@@ -1,0 +1,40 @@
+// Internal: the Ipopt adaptor of the gain-synthesis NLP (gain_problem.hpp): a TNLP over a GainProblem with
+// limited-memory Hessian, progress through the intermediate callback, and Ipopt's derivative checker.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "gain_problem.hpp"
+#include "uuvsmc/tune/tune.hpp"
+
+namespace uuvsmc::tune {
+
+struct SolveSettings {
+  int max_iter{100};
+  double tol{1e-8};
+  double acceptable_tol{1e-6};
+  double constr_viol_tol{1e-10};
+  int print_level{0};
+  bool projection{false};     ///< marks the iterations reported to the progress callback
+  bool derivative_test{false};  ///< run Ipopt's first-order derivative checker, max_iter 0
+  double derivative_test_perturbation{1e-7};
+  double derivative_test_tol{1e-5};
+};
+
+struct SolveOutcome {
+  int status{0};  ///< Ipopt::ApplicationReturnStatus
+  std::string status_text;
+  Eigen::VectorXd x;
+  double objective{0.0};
+  int iterations{0};
+  std::vector<IterationInfo> history;
+  std::string journal;  ///< Ipopt's output when derivative_test (captured at the warning level)
+};
+
+[[nodiscard]] SolveOutcome SolveWithIpopt(GainProblem* problem, const SolveSettings& settings,
+                                          const ProgressCallback& progress);
+
+}  // namespace uuvsmc::tune
