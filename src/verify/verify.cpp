@@ -51,14 +51,31 @@ double ReducedLoopStep(const DofGains& g, double dt_max) {
 
 }  // namespace
 
+namespace {
+
+/// A required check counts as holding when its verdict holds and the interval re-check neither contradicts it nor
+/// leaves it open.
+bool CountsAsHolding(const Check& c) noexcept {
+  return c.holds && c.certificate != Certificate::kDisagree && c.certificate != Certificate::kUndecided;
+}
+
+}  // namespace
+
 bool AllRequiredHold(const std::vector<Check>& checks) noexcept {
   for (const Check& c : checks) {
-    if (!c.required) continue;
-    if (!c.holds) return false;
-    if (c.certificate == Certificate::kDisagree || c.certificate == Certificate::kUndecided) return false;
+    if (c.required && !CountsAsHolding(c)) return false;
   }
   return true;
 }
+
+std::vector<const Check*> FailingRequiredChecks(const std::vector<Check>& checks) {
+  std::vector<const Check*> failing;
+  for (const Check& c : checks) {
+    if (c.required && !CountsAsHolding(c)) failing.push_back(&c);
+  }
+  return failing;
+}
+
 
 bool AllRequiredHoldWithPrefix(const std::vector<Check>& checks, const std::vector<std::string>& prefixes) {
   std::vector<Check> selected;

@@ -47,6 +47,10 @@ struct Check {
 /// re-check (a required check whose certificate is kDisagree or kUndecided does not count as holding).
 [[nodiscard]] bool AllRequiredHold(const std::vector<Check>& checks) noexcept;
 
+/// The required checks that do not count as holding in the sense of AllRequiredHold, in their order in checks
+/// (empty exactly when AllRequiredHold(checks)).
+[[nodiscard]] std::vector<const Check*> FailingRequiredChecks(const std::vector<Check>& checks);
+
 /// The first check with this id (and dof, when given); nullptr if there is none.
 [[nodiscard]] const Check* FindCheck(const std::vector<Check>& checks, const std::string& id,
                                      std::optional<int> dof = std::nullopt) noexcept;

@@ -1,0 +1,31 @@
+/// @file
+/// The text report of `uuvsmc tune` (docs/tuning.md): the header line, one progress line per Ipopt iteration, the
+/// result (Ipopt's status, objectives, tracking terms, start and tuned gains, smallest constraint slack), and the
+/// closing line that says whether the returned point passed verify. The verdicts are the library's
+/// (TuneResult::verified, verify::FailingRequiredChecks).
+#pragma once
+
+#include <string>
+
+#include "uuvsmc/tune/tune.hpp"
+
+namespace uuvsmc::io {
+
+/// "uuvsmc tune: objective …, scenario …, margin …, m …", with a final newline.
+[[nodiscard]] std::string TuneHeaderText(const tune::TuneOptions& options);
+
+/// One progress line of an Ipopt iteration (projection or solve), with a final newline.
+[[nodiscard]] std::string TuneProgressLine(const tune::IterationInfo& info);
+
+/// Ipopt's outcome, the objectives, the tracking terms (paper, start, tuned; kTracking), the start and the tuned
+/// gains, and the smallest constraint slack with its check id and DOF.
+[[nodiscard]] std::string TuneResultText(const tune::TuneOptions& options, const tune::TuneResult& result);
+
+/// The one line for stderr when the returned point fails verify: every failing required check with its margin and
+/// certificate.
+[[nodiscard]] std::string TuneVerifyFailureLine(const tune::TuneResult& result);
+
+/// The closing line when the returned point passes verify and was written to `path`.
+[[nodiscard]] std::string TuneWrittenLine(const tune::TuneResult& result, const std::string& path);
+
+}  // namespace uuvsmc::io

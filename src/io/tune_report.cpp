@@ -1,0 +1,84 @@
+// The text report of `uuvsmc tune` (docs/tuning.md).
+#include "uuvsmc/io/tune_report.hpp"
+
+#include <fmt/format.h>
+
+#include <string>
+#include <vector>
+
+#include "uuvsmc/core/types.hpp"
+#include "uuvsmc/verify/check.hpp"
+
+namespace uuvsmc::io {
+
+namespace {
+
+std::string G(double x) { return fmt::format("{:.6g}", x); }
+
+std::string Row(const char* name, const Vector6& v) {
+  return fmt::format("  {:<3} [{}, {}, {}, {}, {}, {}]\n", name, G(v[0]), G(v[1]), G(v[2]), G(v[3]), G(v[4]),
+                     G(v[5]));
+}
+
+std::string GainsText(const control::FstsmcGains& g) {
+  return fmt::format("  m   {}\n", G(g.m)) + Row("C", g.C) + Row("K1", g.K1) + Row("K2", g.K2) + Row("K3", g.K3) +
+         Row("K4", g.K4);
+}
+
+std::string TermsLine(const char* label, const tune::TrackingTerms& t) {
+  return fmt::format("  {:<10} RMSE x,y,z [{}, {}, {}] m, φ,θ,ψ [{}, {}, {}] deg; saturation {}; chattering {} N/s\n",
+                     label, G(t.rmse[0]), G(t.rmse[1]), G(t.rmse[2]), G(t.rmse[3] * 180.0 / 3.141592653589793),
+                     G(t.rmse[4] * 180.0 / 3.141592653589793), G(t.rmse[5] * 180.0 / 3.141592653589793),
+                     G(t.saturation_fraction), G(t.total_variation));
+}
+
+}  // namespace
+
+std::string TuneHeaderText(const tune::TuneOptions& o) {
+  return fmt::format("uuvsmc tune: objective {}, scenario {}, margin {}, m {}\n", tune::ToString(o.objective),
+                     o.scenario.name, G(o.margins.eigen), o.free_m ? "free" : "fixed at " + G(o.start.m));
+}
+
+std::string TuneProgressLine(const tune::IterationInfo& i) {
+  return fmt::format("  {:<10} iter {:>3}  objective {:>14.8g}  constraint violation {:>9.3g}  evaluations {}\n",
+                     i.projection ? "projection" : "solve", i.iteration, i.objective, i.constraint_violation,
+                     i.evaluations);
+}
+
+std::string TuneResultText(const tune::TuneOptions& o, const tune::TuneResult& r) {
+  std::string out;
+  out += fmt::format("Ipopt: {} after {} iterations (+ {} projection iterations); {} objective evaluations{}; "
+                     "wall {:.1f} s\n",
+                     r.ipopt_status_text, r.iterations, r.projection_iterations, r.evaluations,
+                     o.objective == tune::Objective::kTracking ? " (simulations)" : "", r.wall_time_s);
+  out += fmt::format("objective: start (projected) {}, final {}{}\n", G(r.objective_start), G(r.objective_final),
+                     r.returned_best_feasible ? " (the best feasible evaluated point, not Ipopt's last iterate)" : "");
+  if (r.tracking_reference) out += TermsLine("paper", *r.tracking_reference);
+  if (r.tracking_start) out += TermsLine("start", *r.tracking_start);
+  if (r.tracking_final) out += TermsLine("tuned", *r.tracking_final);
+  out += "start (the paper's gains projected into the feasible set):\n" + GainsText(r.start);
+  out += "tuned gains:\n" + GainsText(r.gains);
+  const int worst = r.constraints.argmin;
+  out += fmt::format("smallest constraint slack (margin subtracted): {} ({}[{}])\n", G(r.constraints.min_value),
+                     tune::kConstraintCheckIds[worst % tune::kConstraintsPerDof],
+                     kDofNames[worst / tune::kConstraintsPerDof]);
+  return out;
+}
+
+std::string TuneVerifyFailureLine(const tune::TuneResult& r) {
+  std::string out = "uuvsmc tune: the returned point fails verify (controller scope); nothing written:";
+  for (const verify::Check* c : verify::FailingRequiredChecks(r.verification.checks)) {
+    out += fmt::format(" {}{} margin {} ({})", c->id, c->dof ? std::string("[") + kDofNames[*c->dof] + "]" : "",
+                       G(c->margin), verify::ToString(c->certificate));
+  }
+  return out + "\n";
+}
+
+std::string TuneWrittenLine(const tune::TuneResult& r, const std::string& path) {
+  int required = 0;
+  for (const verify::Check& c : r.verification.checks) required += c.required ? 1 : 0;
+  return fmt::format("verify (controller scope, interval certificate): all {} required checks hold; wrote {}\n",
+                     required, path);
+}
+
+}  // namespace uuvsmc::io
