@@ -38,6 +38,7 @@ std::optional<double> ConvergenceTime(const std::vector<double>& t, const std::v
 }
 
 TrackingMetrics ComputeTracking(const std::vector<sim::LogRow>& log, const MetricsOptions& options) {
+  options.Validate();
   TrackingMetrics m;
   const std::size_t n = log.size();
   if (n == 0) return m;

@@ -81,6 +81,7 @@ void TuneOptions::Validate() const {
   RequireMargin("--margin", margins.lemma4);
   RequireMargin("--margin", margins.m);
   scenario.Validate();
+  verify.Validate();
   start.Validate();
   reference.Validate();
   for (int j = 0; j < kGainsPerDof; ++j) {

@@ -4,7 +4,9 @@
 #include <cmath>
 #include <limits>
 
+#include "uuvsmc/core/format.hpp"
 #include "uuvsmc/core/math.hpp"
+#include "uuvsmc/core/status.hpp"
 
 namespace uuvsmc::verify {
 
@@ -134,9 +136,24 @@ std::vector<ReducedLoopRun> CompareReducedLoopWithBound(const DofGains& g, const
   return runs;
 }
 
+void ObserverChannelOptions::Validate() const {
+  const auto require = [](const char* field, double x, bool ok, const char* allowed) {
+    if (!(std::isfinite(x) && ok)) throw InputError(field, FormatValue(x), allowed);
+  };
+  require("observer_channel.dt", dt, dt > 0.0 && dt <= 0.1, "a step in (0, 0.1] s");
+  require("observer_channel.e2_bound", e2_bound, e2_bound > 0.0, "a bound > 0");
+  require("observer_channel.lipschitz", lipschitz, lipschitz >= 0.0, "a Lipschitz constant >= 0");
+  require("observer_channel.xdot2_amplitude", xdot2_amplitude, xdot2_amplitude >= 0.0, "an amplitude >= 0");
+  require("observer_channel.xdot2_frequency", xdot2_frequency, xdot2_frequency > 0.0, "a frequency > 0 (rad/s)");
+  require("observer_channel.kappa_fraction", kappa_fraction, kappa_fraction > 0.0 && kappa_fraction < 1.0,
+          "a fraction in (0, 1)");
+  require("observer_channel.t2_horizon_cap", t2_horizon_cap, t2_horizon_cap > 0.0, "a horizon > 0 s");
+}
+
 std::vector<ObserverChannelRun> CompareObserverChannelWithBounds(const observer::EshsmoGains& gains,
                                                                  const ObserverChannelOptions& o,
                                                                  const std::vector<Vector2>& initial) {
+  o.Validate();
   BoundAssumptions as;
   as.lipschitz = o.lipschitz;
   as.xdot2_bound = o.xdot2_amplitude;

@@ -9,10 +9,13 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
 #include <utility>
 
 #include "checks.hpp"
+#include "uuvsmc/core/format.hpp"
 #include "uuvsmc/core/math.hpp"
+#include "uuvsmc/core/status.hpp"
 #include "uuvsmc/verify/matrices.hpp"
 
 namespace uuvsmc::verify {
@@ -76,6 +79,38 @@ std::vector<const Check*> FailingRequiredChecks(const std::vector<Check>& checks
   return failing;
 }
 
+void VerifyOptions::Validate() const {
+  const BoundAssumptions& a = assumptions;
+  const auto require = [](const char* field, double x, bool ok, const char* allowed) {
+    if (!(std::isfinite(x) && ok)) throw InputError(field, FormatValue(x), allowed);
+  };
+  require("verify.assumptions.weights.lambda1", a.weights.lambda1, a.weights.lambda1 > 0.0, "a positive weight");
+  require("verify.assumptions.weights.lambda2", a.weights.lambda2, a.weights.lambda2 > 0.0, "a positive weight");
+  require("verify.assumptions.lipschitz", a.lipschitz, a.lipschitz >= 0.0, "a Lipschitz constant >= 0");
+  require("verify.assumptions.xdot2_bound", a.xdot2_bound, a.xdot2_bound >= 0.0, "a bound >= 0");
+  require("verify.assumptions.sgn_integral_bound", a.sgn_integral_bound, a.sgn_integral_bound >= 0.0,
+          "a bound >= 0 (s)");
+  require("verify.assumptions.e2_bound_assumed", a.e2_bound_assumed, a.e2_bound_assumed > 0.0, "a bound > 0");
+  require("verify.assumptions.gamma_dot_bound", a.gamma_dot_bound, a.gamma_dot_bound >= 0.0, "a bound >= 0");
+  require("verify.assumptions.kappa_fraction", a.kappa_fraction, a.kappa_fraction > 0.0 && a.kappa_fraction < 1.0,
+          "a fraction in (0, 1)");
+  require("verify.identity_rel_tolerance", identity_rel_tolerance,
+          identity_rel_tolerance > 0.0 && identity_rel_tolerance < 1.0, "a relative tolerance in (0, 1)");
+  require("verify.reduced_loop_dt", reduced_loop_dt, reduced_loop_dt > 0.0 && reduced_loop_dt <= 0.1,
+          "a step in (0, 0.1] s");
+  const auto finite = [](const char* field, const auto& v) {
+    for (Eigen::Index i = 0; i < v.size(); ++i) {
+      if (!std::isfinite(v[i])) {
+        throw InputError(std::string(field) + "[" + std::to_string(i) + "]", FormatValue(v[i]), "a finite number");
+      }
+    }
+  };
+  finite("verify.initial.observer_e1", initial.observer_e1);
+  finite("verify.initial.observer_e2", initial.observer_e2);
+  finite("verify.initial.tracking_error", initial.tracking_error);
+  finite("verify.initial.tracking_error_rate", initial.tracking_error_rate);
+  finite("verify.initial.z", initial.z);
+}
 
 bool AllRequiredHoldWithPrefix(const std::vector<Check>& checks, const std::vector<std::string>& prefixes) {
   std::vector<Check> selected;
@@ -99,6 +134,7 @@ const Check* FindCheck(const std::vector<Check>& checks, const std::string& id, 
 
 std::vector<Check> VerifyGains(const control::FstsmcGains& controller, const observer::EshsmoGains& observer,
                                const VerifyOptions& options) {
+  options.Validate();
   std::vector<Check> checks;
   if (options.scope == VerifyScope::kFull) detail::ObserverChecks(observer, options, &checks);
   detail::ControllerChecks(controller, options, &checks);

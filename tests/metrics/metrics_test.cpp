@@ -97,4 +97,17 @@ BOOST_AUTO_TEST_CASE(options_are_validated) {
   BOOST_CHECK_THROW(o.Validate(), uuvsmc::InputError);
 }
 
+BOOST_AUTO_TEST_CASE(compute_tracking_validates_its_options) {
+  // Where the options enter the library: a band outside (0, 1) is an InputError naming it, not a silent result.
+  const auto log = MakeLog(1e-3, 100, [](double) { return uuvsmc::Vector6::Constant(1.0); });
+  uuvsmc::metrics::MetricsOptions o;
+  o.settling_band_alt = 1.0;
+  try {
+    (void)ComputeTracking(log, o);
+    BOOST_FAIL("no InputError");
+  } catch (const uuvsmc::InputError& e) {
+    BOOST_TEST(e.field() == "metrics.settling_band_alt");
+  }
+}
+
 BOOST_AUTO_TEST_SUITE_END()

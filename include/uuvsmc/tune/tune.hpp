@@ -136,7 +136,8 @@ struct TuneOptions {
   verify::VerifyOptions verify;  ///< assumptions (Y, κ fraction) for b₃, c₃, d₃; initial states are the scenario's
   TuneOptions();
   /// @throws InputError for a margin ≤ 0 or ≥ 1, bounds with lower > upper or ≤ 0, a start outside the bounds'
-  ///         domain (non-positive gains), max_iter < 0, fd_step ∉ (0, 0.1], or an invalid scenario.
+  ///         domain (non-positive gains), max_iter < 0, fd_step ∉ (0, 0.1], an invalid scenario, or invalid
+  ///         verify options (VerifyOptions::Validate).
   void Validate() const;
 };
 

@@ -39,6 +39,10 @@ struct VerifyOptions {
   double reduced_loop_dt{1e-3};  ///< s, RK4 step of (44); reduced further for stiff gains (see .cpp)
   /// kController: the observer's checks and bounds are not evaluated (the observer argument is ignored).
   VerifyScope scope{VerifyScope::kFull};
+
+  /// Λ's weights > 0; L_k, M_D, W, Y ≥ 0; ē > 0; κ fraction ∈ (0, 1); tolerance ∈ (0, 1); RK4 step ∈ (0, 0.1] s;
+  /// every initial state finite. @throws InputError naming the field ("verify.assumptions.lipschitz", …).
+  void Validate() const;
 };
 
 /// A bound with its comparison against simulation, for reporting.
@@ -74,10 +78,12 @@ struct VerifyReport {
 /// All checks for one gain set, in a fixed order (observer, controller, lemmas; per-DOF checks by DOF); in
 /// controller scope only the controller.* and lemma4.* checks (the observer argument is not used).
 /// Never throws for finite gains: a gain set that makes a quantity undefined fails the check that needs it.
+/// @throws InputError from options.Validate().
 [[nodiscard]] std::vector<Check> VerifyGains(const control::FstsmcGains& controller,
                                              const observer::EshsmoGains& observer, const VerifyOptions& options);
 
 /// Checks, bounds and (if options.simulate_bounds) bound-vs-simulation; in controller scope only T₃.
+/// @throws InputError from options.Validate().
 [[nodiscard]] VerifyReport RunVerification(const control::FstsmcGains& controller,
                                            const observer::EshsmoGains& observer, const VerifyOptions& options);
 
