@@ -7,6 +7,7 @@
 #include "uuvsmc/control/fstsmc.hpp"
 #include "uuvsmc/control/pid.hpp"
 #include "uuvsmc/control/stismc.hpp"
+#include "uuvsmc/core/errors.hpp"
 #include "uuvsmc/core/status.hpp"
 #include "uuvsmc/observer/eshsmo.hpp"
 #include "uuvsmc/observer/ffteso.hpp"
@@ -134,7 +135,7 @@ void WriteRunOutputs(const std::filesystem::path& dir, const Experiment& ex, con
                      int csv_every) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
-  if (ec) throw std::runtime_error("cannot create directory " + dir.string() + ": " + ec.message());
+  if (ec) throw IoError(dir.string(), "create directory", ec.message());
   io::WriteFileAtomically(dir / "trajectory.csv", io::TrajectoryCsv(result.run.log, csv_every));
   io::WriteFileAtomically(dir / "metrics.json", io::MetricsJson(Describe(ex), result.metrics, ex.metrics, result.run));
 }

@@ -5,6 +5,8 @@
 
 #include "cli/app.hpp"
 #include "uuvsmc/app/reproduce.hpp"
+#include "uuvsmc/core/errors.hpp"
+#include "uuvsmc/core/status.hpp"
 #include "uuvsmc/io/output.hpp"
 
 namespace uuvsmc::cli {
@@ -13,9 +15,8 @@ int RunReproduceCommand(const std::string& out_dir_text, bool quick, std::ostrea
   const std::filesystem::path out_dir = std::filesystem::path(out_dir_text.empty() ? "out/reproduce" : out_dir_text);
   std::error_code ec;
   std::filesystem::create_directories(out_dir, ec);
-  if (ec || !std::filesystem::is_directory(out_dir)) {
-    throw InputError("--out", out_dir.string(), "a directory that can be created and written");
-  }
+  if (ec) throw IoError(out_dir.string(), "create directory", ec.message());
+  if (!std::filesystem::is_directory(out_dir)) throw InputError("--out", out_dir.string(), "a directory");
   app::ReproduceOptions options;
   options.quick = quick;
   const app::Reproduction r = app::RunReproduction(options);

@@ -9,6 +9,8 @@
 #include "uuvsmc/build_info.hpp"
 #include "uuvsmc/core/format.hpp"
 #include "uuvsmc/core/math.hpp"
+#include "uuvsmc/core/errors.hpp"
+#include "uuvsmc/core/status.hpp"
 #include "uuvsmc/io/gains_yaml.hpp"
 #include "uuvsmc/io/output.hpp"
 #include "uuvsmc/io/scenario_yaml.hpp"
@@ -90,9 +92,8 @@ int RunSimulateCommand(const SimulateArgs& args, std::ostream& out, std::ostream
     out_dir = args.out;
     std::error_code ec;
     std::filesystem::create_directories(out_dir, ec);
-    if (ec || !std::filesystem::is_directory(out_dir)) {
-      throw InputError("--out", args.out, "a directory that can be created and written");
-    }
+    if (ec) throw IoError(out_dir.string(), "create directory", ec.message());
+    if (!std::filesystem::is_directory(out_dir)) throw InputError("--out", out_dir.string(), "a directory");
   }
 
   const app::ExperimentResult result = app::RunExperiment(ex);

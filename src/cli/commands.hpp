@@ -34,7 +34,8 @@ struct TuneArgs {
 /// `uuvsmc tune` (docs/tuning.md): progress and a report on `out`; writes the controller-only gains YAML only
 /// when the returned point passes verify in controller scope. @returns 0 written, 1 the point fails verify
 /// (the failing checks and margins on `err`, nothing written).
-/// @throws InputError for bad options (exit code 2, nothing written).
+/// @throws InputError for bad options (exit code 2, nothing written); IoError when the file cannot be written
+///         (exit code 4).
 int RunTuneCommand(const TuneArgs& args, std::ostream& out, std::ostream& err);
 
 }  // namespace uuvsmc::cli

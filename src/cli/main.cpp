@@ -1,5 +1,7 @@
-// The uuvsmc command-line tool. Exit codes (docs/architecture.md): 0 success; 1 a check failed (verify) or a run
-// diverged; 2 bad input, with one line on stderr naming the field, the value and what is allowed.
+// The uuvsmc command-line tool. Exit codes (docs/architecture.md "Exit codes", core/errors.hpp ExitCode): 0 success;
+// 1 a check failed (verify, tune) or a run failed numerically; 2 bad input, with one line on stderr naming the
+// field, the value and what is allowed; 3 reserved (inconclusive); 4 an output could not be created or written,
+// naming the path and the system's reason; 5 an internal error (a bug), asking for a report.
 #include <CLI/CLI.hpp>
 #include <exception>
 #include <iostream>
@@ -7,19 +9,12 @@
 
 #include "cli/app.hpp"
 #include "cli/commands.hpp"
-#include "uuvsmc/core/status.hpp"
+#include "cli/exit_codes.hpp"
+#include "uuvsmc/core/errors.hpp"
 
 namespace {
 
-constexpr int kExitBadInput = 2;
-
-std::string OneLine(std::string text) {
-  for (char& c : text) {
-    if (c == '\n' || c == '\r') c = ' ';
-  }
-  while (!text.empty() && text.back() == ' ') text.pop_back();
-  return text;
-}
+constexpr int kExitBadInput = static_cast<int>(uuvsmc::ExitCode::kBadInput);
 
 }  // namespace
 
@@ -102,7 +97,7 @@ int main(int argc, char** argv) {
     std::cout << "uuvsmc " << uuvsmc::cli::VersionString() << "\n";
     return 0;
   } catch (const CLI::ParseError& e) {
-    std::cerr << "uuvsmc: " << OneLine(e.what()) << " (see uuvsmc --help)\n";
+    std::cerr << "uuvsmc: " << uuvsmc::cli::OneLine(e.what()) << " (see uuvsmc --help)\n";
     return kExitBadInput;
   }
 
@@ -112,12 +107,8 @@ int main(int argc, char** argv) {
     if (*reproduce) return uuvsmc::cli::RunReproduceCommand(reproduce_out, reproduce_quick, std::cout, std::cerr);
     if (*verify) return uuvsmc::cli::RunVerifyCommand(verify_gains, verify_json, std::cout, std::cerr);
     if (*tune) return uuvsmc::cli::RunTuneCommand(tune_args, std::cout, std::cerr);
-  } catch (const uuvsmc::InputError& e) {
-    std::cerr << "uuvsmc: " << OneLine(e.what()) << "\n";
-    return kExitBadInput;
-  } catch (const std::exception& e) {
-    std::cerr << "uuvsmc: error: " << OneLine(e.what()) << "\n";
-    return kExitBadInput;
+  } catch (...) {
+    return uuvsmc::cli::ExitCodeFor(std::current_exception(), std::cerr);
   }
   return kExitBadInput;
 }

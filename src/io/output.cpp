@@ -1,15 +1,15 @@
 #include "uuvsmc/io/output.hpp"
 
+#include <fcntl.h>
 #include <fmt/format.h>
 #include <unistd.h>
 
-#include <cstdio>
-#include <fstream>
+#include <cerrno>
 #include <nlohmann/json.hpp>
-#include <stdexcept>
 
 #include "uuvsmc/build_info.hpp"
 #include "uuvsmc/core/math.hpp"
+#include "uuvsmc/core/errors.hpp"
 
 namespace uuvsmc::io {
 namespace {
@@ -37,23 +37,29 @@ void AppendSi(std::string* line, const auto& v) {
 }  // namespace
 
 void WriteFileAtomically(const std::filesystem::path& path, const std::string& content) {
-  const std::filesystem::path tmp = path.string() + ".tmp." + std::to_string(::getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error("cannot write " + tmp.string());
-    out.write(content.data(), static_cast<std::streamsize>(content.size()));
-    out.flush();
-    if (!out) {
-      std::filesystem::remove(tmp);
-      throw std::runtime_error("cannot write " + tmp.string());
+  // POSIX calls rather than a stream: each failure has its errno, which the error reports as the reason.
+  const std::string tmp = path.string() + ".tmp." + std::to_string(::getpid());
+  const auto fail = [&](int error_number, bool remove_tmp) {
+    if (remove_tmp) ::unlink(tmp.c_str());
+    throw IoError::FromErrno(path.string(), "write", error_number);
+  };
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+  if (fd < 0) fail(errno, false);
+  const char* p = content.data();
+  std::size_t left = content.size();
+  while (left > 0) {
+    const ssize_t n = ::write(fd, p, left);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      const int e = errno;
+      ::close(fd);
+      fail(e, true);
     }
+    p += n;
+    left -= static_cast<std::size_t>(n);
   }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::filesystem::remove(tmp);
-    throw std::runtime_error("cannot rename " + tmp.string() + " to " + path.string() + ": " + ec.message());
-  }
+  if (::close(fd) != 0) fail(errno, true);
+  if (::rename(tmp.c_str(), path.c_str()) != 0) fail(errno, true);
 }
 
 std::string TrajectoryCsv(const std::vector<sim::LogRow>& log, int every) {

@@ -136,4 +136,28 @@ BOOST_AUTO_TEST_CASE(the_arkode_integrator_is_selectable_and_recorded) {
   BOOST_TEST(j["integrator_stats"]["nonlinear_convergence_failures"].get<long>() == 0);
 }
 
+BOOST_AUTO_TEST_CASE(an_output_directory_that_cannot_be_created_is_exit_4_naming_the_path_and_reason) {
+  // A path below a regular file cannot be a directory, for root too (chmod would not stop root).
+  ScratchDir dir("cli_io_error");
+  { std::ofstream(dir.path() / "somefile") << "x"; }
+  const int before = CountEntries(dir.path());
+  const CliResult r = RunCli("simulate paper-s1 --t-end 1 --out somefile/sub", dir.path());
+  BOOST_TEST(r.exit_code == 4, "stderr: " << r.err);
+  BOOST_TEST(CountLines(r.err) == 1, "stderr: " << r.err);
+  BOOST_TEST(r.err == "uuvsmc: cannot create directory somefile/sub: Not a directory\n");
+  BOOST_TEST(r.out.empty());
+  BOOST_TEST(CountEntries(dir.path()) == before);
+}
+
+BOOST_AUTO_TEST_CASE(a_file_that_cannot_be_written_is_exit_4_naming_the_users_path) {
+  // /proc/self exists and is a directory, but no file can be created in it: the atomic writer's temporary
+  // file fails, and the message names the user's path, not the temporary name.
+  ScratchDir dir("cli_io_write");
+  const CliResult r = RunCli("tune --objective bound --quiet --out /proc/self/g.yaml", dir.path());
+  BOOST_TEST(r.exit_code == 4, "stderr: " << r.err);
+  BOOST_TEST(CountLines(r.err) == 1, "stderr: " << r.err);
+  BOOST_TEST(r.err == "uuvsmc: cannot write /proc/self/g.yaml: No such file or directory\n");
+  BOOST_TEST(r.err.find(".tmp.") == std::string::npos);
+}
+
 BOOST_AUTO_TEST_SUITE_END()

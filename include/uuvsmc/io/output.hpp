@@ -7,12 +7,15 @@
 #include <string>
 #include <vector>
 
+#include "uuvsmc/core/errors.hpp"
 #include "uuvsmc/metrics/metrics.hpp"
 #include "uuvsmc/sim/run_types.hpp"
 
 namespace uuvsmc::io {
 
-/// Writes content to path atomically. @throws std::runtime_error when the directory is not writable.
+/// Writes content to path atomically (a temporary path.tmp.PID in the same directory, renamed over path; removed
+/// on failure). @throws IoError naming path (not the temporary) with the system's reason when the directory
+/// cannot be written, the disk is full, or the rename fails.
 void WriteFileAtomically(const std::filesystem::path& path, const std::string& content);
 
 /// CSV of the log, one row per `every` control samples (and always the last). Columns (angles in degrees, with
