@@ -9,7 +9,6 @@ option(UUVSMC_BUILD_PROOFS "Build the symbolic proof checks (label proofs, needs
 option(UUVSMC_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(UUVSMC_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 option(UUVSMC_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
-option(UUVSMC_CHECK_RUNTIME_MALLOC "Define EIGEN_RUNTIME_NO_MALLOC so hot paths can assert no allocation" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -68,9 +67,6 @@ target_link_libraries(uuvsmc PUBLIC Eigen3::Eigen
                              PRIVATE SUNDIALS::cvode_shared SUNDIALS::arkode_shared SUNDIALS::nvecserial_shared
                                      PkgConfig::IPOPT yaml-cpp nlohmann_json::nlohmann_json fmt::fmt Boost::boost
                                      $<BUILD_INTERFACE:uuvsmc_warnings>)
-if(UUVSMC_CHECK_RUNTIME_MALLOC)
-  target_compile_definitions(uuvsmc PUBLIC EIGEN_RUNTIME_NO_MALLOC)
-endif()
 set_target_properties(uuvsmc PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 
 # Build information recorded in every report.
