@@ -141,7 +141,7 @@ void ObserverChannelOptions::Validate() const {
     if (!(std::isfinite(x) && ok)) throw InputError(field, FormatValue(x), allowed);
   };
   require("observer_channel.dt", dt, dt > 0.0 && dt <= 0.1, "a step in (0, 0.1] s");
-  require("observer_channel.e2_bound", e2_bound, e2_bound > 0.0, "a bound > 0");
+  require("observer_channel.e2_bound", e2_bound, e2_bound >= 0.0, "a bound >= 0");
   require("observer_channel.lipschitz", lipschitz, lipschitz >= 0.0, "a Lipschitz constant >= 0");
   require("observer_channel.xdot2_amplitude", xdot2_amplitude, xdot2_amplitude >= 0.0, "an amplitude >= 0");
   require("observer_channel.xdot2_frequency", xdot2_frequency, xdot2_frequency > 0.0, "a frequency > 0 (rad/s)");

@@ -90,7 +90,7 @@ void VerifyOptions::Validate() const {
   require("verify.assumptions.xdot2_bound", a.xdot2_bound, a.xdot2_bound >= 0.0, "a bound >= 0");
   require("verify.assumptions.sgn_integral_bound", a.sgn_integral_bound, a.sgn_integral_bound >= 0.0,
           "a bound >= 0 (s)");
-  require("verify.assumptions.e2_bound_assumed", a.e2_bound_assumed, a.e2_bound_assumed > 0.0, "a bound > 0");
+  require("verify.assumptions.e2_bound_assumed", a.e2_bound_assumed, a.e2_bound_assumed >= 0.0, "a bound >= 0");
   require("verify.assumptions.gamma_dot_bound", a.gamma_dot_bound, a.gamma_dot_bound >= 0.0, "a bound >= 0");
   require("verify.assumptions.kappa_fraction", a.kappa_fraction, a.kappa_fraction > 0.0 && a.kappa_fraction < 1.0,
           "a fraction in (0, 1)");

@@ -52,7 +52,7 @@ BOOST_AUTO_TEST_CASE(verify_options_name_the_bad_field) {
       {[&](verify::VerifyOptions& o) { o.assumptions.xdot2_bound = nan; }, "verify.assumptions.xdot2_bound"},
       {[](verify::VerifyOptions& o) { o.assumptions.sgn_integral_bound = -1.0; },
        "verify.assumptions.sgn_integral_bound"},
-      {[](verify::VerifyOptions& o) { o.assumptions.e2_bound_assumed = 0.0; }, "verify.assumptions.e2_bound_assumed"},
+      {[](verify::VerifyOptions& o) { o.assumptions.e2_bound_assumed = -0.1; }, "verify.assumptions.e2_bound_assumed"},
       {[](verify::VerifyOptions& o) { o.assumptions.gamma_dot_bound = -0.05; }, "verify.assumptions.gamma_dot_bound"},
       {[](verify::VerifyOptions& o) { o.assumptions.kappa_fraction = 1.0; }, "verify.assumptions.kappa_fraction"},
       {[](verify::VerifyOptions& o) { o.identity_rel_tolerance = 0.0; }, "verify.identity_rel_tolerance"},
@@ -92,6 +92,10 @@ BOOST_AUTO_TEST_CASE(observer_channel_options_name_the_bad_field) {
     BOOST_TEST(FieldOf([&] { (void)verify::CompareObserverChannelWithBounds({}, o, {verify::Vector2(0.01, 0.0)}); }) ==
                field);
   }
+  // ē = 0 is a valid (false) hypothesis: the simulation tests use it to see a violated assumption flagged.
+  verify::ObserverChannelOptions o;
+  o.e2_bound = 0.0;
+  BOOST_CHECK_NO_THROW(o.Validate());
 }
 
 BOOST_AUTO_TEST_CASE(failing_required_checks_are_those_all_required_hold_rejects) {

@@ -101,7 +101,7 @@ struct ObserverChannelOptions {
   double kappa_fraction{0.5};
   double t2_horizon_cap{400.0};  ///< s; the T₂ phase is integrated up to min(bound, cap) after reaching
 
-  /// dt ∈ (0, 0.1] s, ē > 0, L ≥ 0, amplitude ≥ 0, frequency > 0, κ fraction ∈ (0, 1), cap > 0 s, all finite.
+  /// dt ∈ (0, 0.1] s, ē ≥ 0 (ē = 0 is a hypothesis that fails), L ≥ 0, amplitude ≥ 0, frequency > 0, κ fraction ∈ (0, 1), cap > 0 s, all finite.
   /// @throws InputError naming the field ("observer_channel.dt", …).
   void Validate() const;
 };

@@ -40,7 +40,7 @@ struct VerifyOptions {
   /// kController: the observer's checks and bounds are not evaluated (the observer argument is ignored).
   VerifyScope scope{VerifyScope::kFull};
 
-  /// Λ's weights > 0; L_k, M_D, W, Y ≥ 0; ē > 0; κ fraction ∈ (0, 1); tolerance ∈ (0, 1); RK4 step ∈ (0, 0.1] s;
+  /// Λ's weights > 0; L_k, M_D, W, Y, ē ≥ 0; κ fraction ∈ (0, 1); tolerance ∈ (0, 1); RK4 step ∈ (0, 0.1] s;
   /// every initial state finite. @throws InputError naming the field ("verify.assumptions.lipschitz", …).
   void Validate() const;
 };
