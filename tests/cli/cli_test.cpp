@@ -1,5 +1,6 @@
 // The CLI's input validation: every bad input gets exit code 2, exactly one line on stderr naming the field, the
-// value and what is allowed, and nothing written (docs/architecture.md, exit codes).
+// value and what is allowed, and nothing written; an output the system cannot create or write gets exit code 4 and
+// one line naming the path and the reason (docs/architecture.md, exit codes).
 #include <boost/test/unit_test.hpp>
 #include <nlohmann/json.hpp>
 #include <fstream>
