@@ -7,7 +7,8 @@
 #include <cmath>
 #include <limits>
 
-#include "gain_nlp.hpp"
+#include "gain_problem.hpp"
+#include "ipopt_adaptor.hpp"
 #include "tracking.hpp"
 #include "uuvsmc/core/format.hpp"
 #include "uuvsmc/core/status.hpp"
@@ -80,6 +81,7 @@ void TuneOptions::Validate() const {
   RequireMargin("--margin", margins.lemma4);
   RequireMargin("--margin", margins.m);
   scenario.Validate();
+  verify.Validate();
   start.Validate();
   reference.Validate();
   for (int j = 0; j < kGainsPerDof; ++j) {

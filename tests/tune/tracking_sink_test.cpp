@@ -36,7 +36,7 @@ BOOST_AUTO_TEST_CASE(online_terms_equal_the_terms_of_the_decimated_log) {
   o.integrator = sim::IntegratorKind::kRk4;
   o.rk4_substeps = 1;
   control::Fstsmc c(vehicle, gains);
-  observer::Eshsmo obs(vehicle, io::GainsFile{}.eshsmo);
+  observer::Eshsmo obs(vehicle, observer::EshsmoGains{});
   sim::DecimatedLog log(kTrackingLogStride);
   const sim::RunResult r = sim::RunClosedLoop(s, vehicle, layout, c, obs, o, log);
   BOOST_TEST_REQUIRE(r.status.ok(), r.status.message);
