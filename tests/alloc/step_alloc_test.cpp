@@ -3,6 +3,9 @@
 // counts every allocation; the count must not change across the loops.
 #include <boost/test/unit_test.hpp>
 
+#include <Eigen/Core>
+#include <cstdlib>
+
 #include <vector>
 
 #include "uuvsmc/control/fstsmc.hpp"
@@ -75,6 +78,24 @@ BOOST_AUTO_TEST_CASE(counter_sees_allocations) {
   auto* v = new std::vector<double>(100, 1.0);
   delete v;
   BOOST_TEST(uuvsmc::test::AllocationCount() - before >= 2);
+}
+
+BOOST_AUTO_TEST_CASE(counter_sees_eigen_and_c_allocations) {
+  // Eigen's dynamic matrices allocate with std::malloc, not operator new: the counter must see them too, or the
+  // zero counts below would not cover a dynamic-size Eigen temporary in a hot path.
+  if constexpr (!uuvsmc::test::kCountsCAllocations) return;  // ASan owns malloc: only operator new is counted
+  long before = uuvsmc::test::AllocationCount();
+  {
+    Eigen::VectorXd v = Eigen::VectorXd::Constant(1000, 1.0);
+    BOOST_TEST(v.sum() == 1000.0);
+  }
+  BOOST_TEST(uuvsmc::test::AllocationCount() - before == 1);
+  before = uuvsmc::test::AllocationCount();
+  void* p = std::malloc(64);
+  void* q = std::calloc(4, 16);
+  std::free(p);
+  std::free(q);
+  BOOST_TEST(uuvsmc::test::AllocationCount() - before == 2);
 }
 
 BOOST_AUTO_TEST_CASE(controllers_do_not_allocate) {
