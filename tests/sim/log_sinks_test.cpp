@@ -20,6 +20,7 @@
 #include "uuvsmc/observer/observer.hpp"
 #include "uuvsmc/scenario/scenario.hpp"
 #include "uuvsmc/sim/closed_loop.hpp"
+#include "test_controllers.hpp"
 
 namespace uuvsmc::sim {
 namespace {
@@ -129,15 +130,7 @@ struct SlidingVariableSink {
   void End(const RunStatus& /*status*/) noexcept {}
 };
 
-/// A constant wrench until t_nan, then NaN (the run stops there).
-struct NanAfterController {
-  double t_nan;
-  void Reset(const signals::ControlInput& /*first*/) noexcept {}
-  [[nodiscard]] StepStatus Compute(const signals::ControlInput& in, double /*dt*/, Vector6* tau_out) noexcept {
-    tau_out->setConstant(in.t >= t_nan ? std::numeric_limits<double>::quiet_NaN() : 100.0);
-    return StepStatus::kOk;
-  }
-};
+using uuvsmc::test::NanAfterController;
 
 /// Counts Begin and End and remembers the status End got.
 struct CountingSink {
