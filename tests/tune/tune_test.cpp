@@ -11,6 +11,7 @@
 #include "uuvsmc/verify/bounds.hpp"
 #include "uuvsmc/verify/matrices.hpp"
 #include "uuvsmc/verify/verify.hpp"
+#include "tune_samples.hpp"
 
 namespace {
 
@@ -19,18 +20,7 @@ using uuvsmc::control::FstsmcGains;
 namespace tune = uuvsmc::tune;
 namespace verify = uuvsmc::verify;
 
-/// A generic gain set: every DOF different, every constraint satisfied with its 1e-3 margin, no
-/// repeated eigenvalues.
-FstsmcGains Generic() {
-  FstsmcGains g;
-  g.m = 3.3;
-  g.C << 0.8, 1.1, 0.6, 1.5, 2.0, 0.9;
-  g.K1 << 0.7, 1.2, 0.5, 1.9, 0.9, 1.4;
-  g.K2 << 0.3, 0.8, 1.3, 0.2, 0.6, 2.1;
-  g.K3 << 0.9, 1.7, 1.4, 2.5, 1.1, 2.6;
-  g.K4 << 3.0, 9.0, 6.0, 1.5, 4.0, 20.0;
-  return g;
-}
+FstsmcGains Generic() { return uuvsmc::test::GenericTuneGains(); }
 
 double Rel(double a, double b) { return std::abs(a - b) / std::max({std::abs(a), std::abs(b), 1e-300}); }
 
