@@ -1,6 +1,7 @@
 #include <fmt/format.h>
 
 #include <filesystem>
+#include <limits>
 #include <ostream>
 
 #include "cli/app.hpp"
@@ -15,6 +16,7 @@
 #include "uuvsmc/io/output.hpp"
 #include "uuvsmc/io/scenario_yaml.hpp"
 #include "uuvsmc/registry/registry.hpp"
+#include "uuvsmc/scenario/limits.hpp"
 #include "uuvsmc/scenario/scenario.hpp"
 
 namespace uuvsmc::cli {
@@ -25,7 +27,7 @@ namespace {
 
 scenario::Scenario ResolveScenario(const std::string& name) {
   const std::filesystem::path path(name);
-  if (path.extension() == ".yaml" || path.extension() == ".yml") return io::LoadScenarioYaml(path);
+  if (path.extension() == ".yaml" || path.extension() == ".yml") return io::LoadScenarioYaml(path, "SCENARIO");
   return scenario::FindBuiltinScenario(name);
 }
 
@@ -38,10 +40,17 @@ std::string FormatVector(const Vector6& v) {
 app::Experiment BuildExperiment(const SimulateArgs& args) {
   app::Experiment ex;
   ex.scenario = ResolveScenario(args.scenario);
+  // A name given as an option is checked here, under its flag; one from a file was checked by its parser.
+  if (!args.controller.empty() && registry::FindController(args.controller) == nullptr) {
+    throw InputError("--controller", args.controller, "one of " + registry::Names(registry::Controllers(), ", "));
+  }
+  if (!args.observer.empty() && registry::FindObserver(args.observer) == nullptr) {
+    throw InputError("--observer", args.observer, "one of " + registry::Names(registry::Observers(), ", "));
+  }
   ex.controller = args.controller.empty() ? ex.scenario.default_controller : args.controller;
   ex.observer = args.observer.empty() ? ex.scenario.default_observer : args.observer;
   if (!args.gains.empty()) {
-    ex.gains = io::LoadGainsYaml(args.gains);
+    ex.gains = io::LoadGainsYaml(args.gains, "--gains");
     // A gains file names its controller and observer types; explicit options win, else the file decides.
     if (args.controller.empty() && ex.gains.controller_given) ex.controller = ex.gains.controller_type;
     if (args.observer.empty() && ex.gains.observer_given) ex.observer = ex.gains.observer_type;
@@ -53,11 +62,21 @@ app::Experiment BuildExperiment(const SimulateArgs& args) {
   ex.options.integrator = integrator->kind;
   if (!args.rtol.empty()) ex.options.rtol = ParseDouble("--rtol", args.rtol, 1e-14, 0.1, "a number in [1e-14, 0.1]");
   if (!args.atol.empty()) ex.options.atol = ParseDouble("--atol", args.atol, 1e-16, 1.0, "a number in [1e-16, 1]");
-  if (!args.dt.empty()) ex.scenario.dt = ParseDouble("--dt", args.dt, 1e-6, 1.0, "a control period in [1e-6, 1] s");
+  namespace limits = scenario::limits;
+  if (!args.dt.empty()) {
+    ex.scenario.dt = ParseDouble("--dt", args.dt, limits::kDtMin, limits::kDtMax, limits::kDtAllowed);
+  }
   if (!args.t_end.empty()) {
-    ex.scenario.t_end = ParseDouble("--t-end", args.t_end, 1e-6, 1e5, "a horizon in (0, 1e5] s");
+    ex.scenario.t_end = ParseDouble("--t-end", args.t_end, std::numeric_limits<double>::denorm_min(),
+                                    limits::kTEndMax, limits::kTEndAllowed);
   }
   if (ex.scenario.t_end < ex.scenario.dt) {
+    // Blame what the user passed: --t-end if given, else --dt (the scenario itself has t_end >= dt).
+    if (args.t_end.empty()) {
+      throw InputError("--dt", FormatValue(ex.scenario.dt),
+                       "a control period of at most the horizon (t_end = " + FormatValue(ex.scenario.t_end) +
+                           " s of scenario " + ex.scenario.name + ")");
+    }
     throw InputError("--t-end", FormatValue(ex.scenario.t_end),
                      "a horizon of at least one control period (dt = " + FormatValue(ex.scenario.dt) + " s)");
   }
@@ -66,12 +85,17 @@ app::Experiment BuildExperiment(const SimulateArgs& args) {
   }
   if (!args.observer_substeps.empty()) {
     ex.scenario.observer_substeps =
-        static_cast<int>(ParseUnsigned("--observer-substeps", args.observer_substeps, 1, 10000,
-                                       "an integer in [1, 10000]"));
+        static_cast<int>(ParseUnsigned("--observer-substeps", args.observer_substeps,
+                                       limits::kObserverSubstepsMin, limits::kObserverSubstepsMax,
+                                       limits::kObserverSubstepsAllowed));
   }
   const double samples = ex.scenario.t_end / ex.scenario.dt;
   if (samples > 2e7) {
-    throw InputError("--t-end", FormatValue(ex.scenario.t_end),
+    // Named after what the user passed (--t-end, else --dt, else the scenario's own t_end).
+    const bool t_end_given = !args.t_end.empty();
+    const bool dt_given = !args.dt.empty();
+    throw InputError(t_end_given ? "--t-end" : dt_given ? "--dt" : "scenario.t_end",
+                     FormatValue(t_end_given || !dt_given ? ex.scenario.t_end : ex.scenario.dt),
                      "at most 2e7 control samples (t_end / dt = " + FormatValue(samples) + ")");
   }
   ex.Validate();

@@ -51,9 +51,15 @@ int RunTuneCommand(const TuneArgs& args, std::ostream& out, std::ostream& err) {
   }
   {
     const std::filesystem::path path(args.scenario);
-    o.scenario = path.extension() == ".yaml" || path.extension() == ".yml"
-                     ? io::LoadScenarioYaml(path)
-                     : scenario::FindBuiltinScenario(args.scenario);
+    if (path.extension() == ".yaml" || path.extension() == ".yml") {
+      o.scenario = io::LoadScenarioYaml(path, "--scenario");
+    } else {
+      try {
+        o.scenario = scenario::FindBuiltinScenario(args.scenario);
+      } catch (const InputError& e) {
+        throw InputError("--scenario", args.scenario, e.allowed());  // the flag the user wrote
+      }
+    }
   }
   if (!args.margin.empty()) {
     o.margins = tune::Margins::All(ParseDouble("--margin", args.margin, 1e-12, 0.5, "a margin in [1e-12, 0.5]"));

@@ -19,7 +19,7 @@ int RunVerifyCommand(const std::string& gains_path_or_empty, bool json, std::ost
   std::string source = "the paper's gains (Sec. 5.2–5.3; docs/equations.md §5.2, §6.1)";
   verify::VerifyOptions options;
   if (!gains_path_or_empty.empty()) {
-    const io::GainsFile file = io::LoadGainsYaml(gains_path_or_empty);
+    const io::GainsFile file = io::LoadGainsYaml(gains_path_or_empty, "--gains");
     if (file.controller_type != "fstsmc") {
       throw InputError("controller.type", file.controller_type, "verify checks the FSTSMC proof: fstsmc");
     }

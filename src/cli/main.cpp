@@ -12,6 +12,7 @@
 #include "cli/exit_codes.hpp"
 #include "uuvsmc/core/errors.hpp"
 #include "uuvsmc/core/status.hpp"
+#include "uuvsmc/io/read_file.hpp"
 #include "uuvsmc/registry/registry.hpp"
 
 namespace {
@@ -26,6 +27,52 @@ std::string IntegratorChoices() {
     out += (out.empty() ? "" : " | ") + std::string(e.name) + (e.kind == default_kind ? " (default)" : "");
   }
   return out;
+}
+
+/// The subcommand named by argv[1], or nullptr.
+const CLI::App* FindSubcommand(const CLI::App& app, int argc, char** argv) {
+  if (argc < 2) return nullptr;
+  for (const CLI::App* sub : app.get_subcommands({})) {
+    if (sub->get_name() == argv[1]) return sub;
+  }
+  return nullptr;
+}
+
+/// An option that takes a value, given as its last argument or followed by another option (`--gains --out x`), is
+/// named itself: CLI11 would take the next option as the value or blame a later argument.
+void RequireOptionValues(const CLI::App& sub, int argc, char** argv) {
+  for (int i = 2; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg.rfind("--", 0) != 0 || arg.find('=') != std::string::npos) continue;
+    const CLI::Option* opt = nullptr;
+    for (const CLI::Option* o : sub.get_options()) {
+      if (o->check_lname(arg.substr(2))) opt = o;
+    }
+    if (opt == nullptr || opt->get_items_expected_min() == 0) continue;  // unknown (CLI11 names it) or a flag
+    if (i + 1 == argc) throw uuvsmc::InputError(arg, "(missing)", "a value after " + arg + "; nothing follows it");
+    const std::string next = argv[i + 1];
+    if (next.size() > 2 && next.rfind("--", 0) == 0) {
+      throw uuvsmc::InputError(arg, "(missing)", "a value after " + arg + "; it is followed by the option " +
+                                                     uuvsmc::io::EscapeBytes(next));
+    }
+    ++i;  // the value
+  }
+}
+
+/// Every option given (and the positional SCENARIO) has a non-empty value in UTF-8: an empty value never means
+/// "the default" (leave the option out for that), and text that is not UTF-8 never reaches a report.
+void RequireGivenValues(const CLI::App& sub) {
+  for (const CLI::Option* opt : sub.get_options()) {
+    if (opt->count() == 0 || opt->get_items_expected_min() == 0) continue;  // not given, or a flag
+    for (const std::string& value : opt->results()) {
+      if (value.empty()) {
+        throw uuvsmc::InputError(opt->get_name(), "(empty)",
+                                 opt->nonpositional() ? "a value; leave the option out for its default"
+                                                      : "a built-in scenario name or a YAML file");
+      }
+      uuvsmc::io::RequireUtf8(opt->get_name(), value);
+    }
+  }
 }
 
 }  // namespace
@@ -101,6 +148,12 @@ int main(int argc, char** argv) {
   }
 
   try {
+    if (const CLI::App* sub = FindSubcommand(app, argc, argv)) RequireOptionValues(*sub, argc, argv);
+  } catch (...) {
+    return uuvsmc::cli::ExitCodeFor(std::current_exception(), std::cerr);
+  }
+
+  try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp&) {
     std::cout << app.help();
@@ -117,6 +170,7 @@ int main(int argc, char** argv) {
   }
 
   try {
+    for (const CLI::App* sub : app.get_subcommands()) RequireGivenValues(*sub);
     if (*simulate) return uuvsmc::cli::RunSimulateCommand(sim, std::cout, std::cerr);
     if (*scenarios) return uuvsmc::cli::RunScenariosCommand(std::cout);
     if (*reproduce) return uuvsmc::cli::RunReproduceCommand(reproduce_out, reproduce_quick, std::cout, std::cerr);

@@ -3,10 +3,8 @@
 #include <yaml-cpp/yaml.h>
 
 #include <charconv>
-#include <fstream>
 #include <set>
 #include <span>
-#include <sstream>
 #include <string>
 #include <string_view>
 #include <system_error>
@@ -16,7 +14,9 @@
 #include "uuvsmc/core/status.hpp"
 #include "uuvsmc/core/types.hpp"
 #include "uuvsmc/registry/fields.hpp"
+#include "uuvsmc/io/read_file.hpp"
 #include "uuvsmc/registry/registry.hpp"
+#include "yaml_input.hpp"
 
 namespace uuvsmc::io {
 namespace {
@@ -173,17 +173,17 @@ void EmitSection(YAML::Emitter& e, const char* name, const registry::GainsKind& 
 }  // namespace
 
 GainsFile ParseGainsYaml(const std::string& text) {
+  constexpr const char* kAllowed = "a YAML mapping with the keys controller, observer";
   YAML::Node root;
   try {
-    root = YAML::Load(text);
+    root = detail::OneDocument(YAML::LoadAll(text), "gains", kAllowed);
   } catch (const YAML::Exception& ex) {
     throw InputError("gains", "YAML syntax error at line " + std::to_string(ex.mark.line + 1) + ", column " +
                                   std::to_string(ex.mark.column + 1) + " (" + ex.msg + ")",
-                     "a YAML mapping with the keys controller, observer");
+                     kAllowed);
   }
   GainsFile out;
-  if (root.IsNull()) return out;  // an empty file: every default
-  if (!root.IsMap()) throw InputError("gains", Describe(root), "a YAML mapping with the keys controller, observer");
+  if (!root.IsMap()) throw InputError("gains", Describe(root), kAllowed);
   std::set<std::string> seen;
   for (const auto& entry : root) {
     const std::string key = KeyText(entry.first, "gains");
@@ -201,13 +201,8 @@ GainsFile ParseGainsYaml(const std::string& text) {
   return out;
 }
 
-GainsFile LoadGainsYaml(const std::string& path) {
-  std::ifstream file(path, std::ios::binary);
-  if (!file) throw InputError("gains file", path, "a readable YAML file");
-  std::ostringstream buffer;
-  buffer << file.rdbuf();
-  if (file.bad()) throw InputError("gains file", path, "a readable YAML file");
-  return ParseGainsYaml(buffer.str());
+GainsFile LoadGainsYaml(const std::string& path, const std::string& field) {
+  return ParseGainsYaml(ReadInputFile(path, field, "YAML gains file"));
 }
 
 std::string GainsToYaml(const GainsFile& gains) {

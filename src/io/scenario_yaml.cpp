@@ -2,14 +2,17 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include <fstream>
+#include <cmath>
 #include <set>
-#include <sstream>
+#include <string>
 
 #include "uuvsmc/core/format.hpp"
 #include "uuvsmc/core/math.hpp"
 #include "uuvsmc/core/status.hpp"
+#include "uuvsmc/io/read_file.hpp"
 #include "uuvsmc/registry/registry.hpp"
+#include "uuvsmc/scenario/limits.hpp"
+#include "yaml_input.hpp"
 
 namespace uuvsmc::io {
 namespace {
@@ -23,7 +26,7 @@ std::string Describe(const YAML::Node& node) {
 
 void RejectUnknownKeys(const YAML::Node& map, const std::string& path, const std::set<std::string>& allowed) {
   for (const auto& kv : map) {
-    const std::string key = kv.first.as<std::string>();
+    const std::string key = detail::KeyText(kv.first, path, Describe);
     if (!allowed.contains(key)) {
       std::string list;
       for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
@@ -55,7 +58,31 @@ Eigen::Matrix<double, N, 1> ReadVector(const YAML::Node& node, const std::string
 
 std::string ReadString(const YAML::Node& node, const std::string& field) {
   if (!node.IsScalar()) throw InputError(field, Describe(node), "a string");
+  RequireUtf8(field, node.Scalar());
   return node.Scalar();
+}
+
+/// The pitch entry [4] of an angle vector, checked in the unit it is written in (scenario/limits.hpp): degrees
+/// against 89 exactly, radians against DegToRad(89); before the conversion, so 89 deg is never let through by a
+/// rounding step.
+void RequirePitch(const Vector6& as_written, bool degrees, const std::string& field) {
+  const double limit = degrees ? scenario::limits::kMaxPitchDeg : DegToRad(scenario::limits::kMaxPitchDeg);
+  if (std::fabs(as_written[4]) >= limit) {
+    throw InputError(field + "[4]", FormatValue(as_written[4]),
+                     degrees ? "a pitch with |theta| < 89 deg (ZYX Euler angles are singular at +-90 deg)"
+                             : "a pitch with |theta| < 89 deg = " + FormatValue(limit) +
+                                   " rad (angle_unit rad; ZYX Euler angles are singular at +-90 deg)");
+  }
+}
+
+/// A controller or observer name of the scenario, one of the registry's.
+template <class List>
+std::string ReadKindName(const YAML::Node& node, const std::string& field, const List& list) {
+  const std::string word = ReadString(node, field);
+  for (const auto& entry : list) {
+    if (entry.name == word) return word;
+  }
+  throw InputError(field, word, "one of " + registry::Names(list, ", "));
 }
 
 void ReadSignal(const YAML::Node& node, const std::string& path, scenario::Signal6* s) {
@@ -78,16 +105,24 @@ void ReadSignal(const YAML::Node& node, const std::string& path, scenario::Signa
 scenario::Scenario ParseScenarioYaml(const std::string& text, const std::string& source) {
   YAML::Node root;
   try {
-    root = YAML::Load(text);
+    root = detail::OneDocument(YAML::LoadAll(text), source, "a YAML mapping of scenario keys");
   } catch (const YAML::Exception& e) {
     throw InputError(source, "(not valid YAML)", "a YAML mapping; parser says: " + std::string(e.what()));
   }
   if (!root.IsMap()) throw InputError(source, Describe(root), "a YAML mapping of scenario keys");
+  detail::RejectDuplicateKeys(root, "", Describe);
   RejectUnknownKeys(root, "", {"base", "name", "description", "angle_unit", "reference", "current", "disturbance",
                                "noise_sigma", "eta0", "v_r0", "t_end", "dt", "observer_substeps", "controller",
                                "observer"});
   scenario::Scenario s;
-  if (root["base"]) s = scenario::FindBuiltinScenario(ReadString(root["base"], "base"));
+  if (root["base"]) {
+    const std::string base = ReadString(root["base"], "base");
+    try {
+      s = scenario::FindBuiltinScenario(base);
+    } catch (const InputError& e) {
+      throw InputError("base", base, e.allowed());
+    }
+  }
   if (!root["name"]) throw InputError("name", "(missing)", "a scenario name");
   s.name = ReadString(root["name"], "name");
   if (root["description"]) s.description = ReadString(root["description"], "description");
@@ -100,9 +135,16 @@ scenario::Scenario ParseScenarioYaml(const std::string& text, const std::string&
       throw InputError("angle_unit", unit, "deg or rad");
     }
   }
+  const bool degrees = angle_scale != 1.0;
   auto scale_angles6 = [angle_scale](Vector6 v) {
     v.tail<3>() *= angle_scale;
     return v;
+  };
+  // An angle vector whose pitch is limited: checked as written, then converted.
+  auto read_pose = [&](const YAML::Node& node, const std::string& field) {
+    const Vector6 v = ReadVector<6>(node, field);
+    RequirePitch(v, degrees, field);
+    return scale_angles6(v);
   };
   if (const YAML::Node ref = root["reference"]) {
     if (!ref.IsMap()) throw InputError("reference", Describe(ref), "a mapping");
@@ -113,7 +155,7 @@ scenario::Scenario ParseScenarioYaml(const std::string& text, const std::string&
       if (path == nullptr) throw InputError("reference.kind", kind, registry::Names(registry::Paths(), " or "));
       s.reference.kind = path->kind;
     }
-    if (ref["center"]) s.reference.center = scale_angles6(ReadVector<6>(ref["center"], "reference.center"));
+    if (ref["center"]) s.reference.center = read_pose(ref["center"], "reference.center");
     if (ref["radius"]) s.reference.radius = ReadDouble(ref["radius"], "reference.radius");
     if (ref["omega"]) s.reference.omega = ReadDouble(ref["omega"], "reference.omega");
     if (ref["descent_rate"]) s.reference.descent_rate = ReadDouble(ref["descent_rate"], "reference.descent_rate");
@@ -126,29 +168,28 @@ scenario::Scenario ParseScenarioYaml(const std::string& text, const std::string&
     sigma.segment<3>(9) *= angle_scale;
     s.noise_sigma = sigma;
   }
-  if (root["eta0"]) s.eta0 = scale_angles6(ReadVector<6>(root["eta0"], "eta0"));
+  if (root["eta0"]) s.eta0 = read_pose(root["eta0"], "eta0");
   if (root["v_r0"]) s.v_r0 = scale_angles6(ReadVector<6>(root["v_r0"], "v_r0"));
   if (root["t_end"]) s.t_end = ReadDouble(root["t_end"], "t_end");
-  if (root["dt"]) s.dt = ReadDouble(root["dt"], "dt");
+  if (root["dt"]) s.dt = ReadDouble(root["dt"], "dt");  // limits: Validate (scenario.dt), as for --dt
   if (root["observer_substeps"]) {
     const double n = ReadDouble(root["observer_substeps"], "observer_substeps");
-    if (n != std::floor(n) || n < 1 || n > 10000) {
-      throw InputError("observer_substeps", FormatValue(n), "an integer in [1, 10000]");
+    if (n != std::floor(n) || n < scenario::limits::kObserverSubstepsMin ||
+        n > scenario::limits::kObserverSubstepsMax) {
+      throw InputError("observer_substeps", FormatValue(n), scenario::limits::kObserverSubstepsAllowed);
     }
     s.observer_substeps = static_cast<int>(n);
   }
-  if (root["controller"]) s.default_controller = ReadString(root["controller"], "controller");
-  if (root["observer"]) s.default_observer = ReadString(root["observer"], "observer");
+  if (root["controller"]) {
+    s.default_controller = ReadKindName(root["controller"], "controller", registry::Controllers());
+  }
+  if (root["observer"]) s.default_observer = ReadKindName(root["observer"], "observer", registry::Observers());
   s.Validate();
   return s;
 }
 
-scenario::Scenario LoadScenarioYaml(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError("SCENARIO", path.string(), "a readable YAML scenario file");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return ParseScenarioYaml(buffer.str(), path.string());
+scenario::Scenario LoadScenarioYaml(const std::filesystem::path& path, const std::string& field) {
+  return ParseScenarioYaml(ReadInputFile(path, field, "YAML scenario file"), EscapeBytes(path.string()));
 }
 
 }  // namespace uuvsmc::io

@@ -6,6 +6,7 @@
 #include "uuvsmc/core/format.hpp"
 #include "uuvsmc/core/math.hpp"
 #include "uuvsmc/core/status.hpp"
+#include "uuvsmc/scenario/limits.hpp"
 
 namespace uuvsmc::scenario {
 namespace {
@@ -48,7 +49,7 @@ void Trajectory::Validate(const std::string& prefix) const {
     if (!std::isfinite(value)) throw InputError(prefix + name, FormatValue(value), "a finite number");
   }
   if (radius < 0.0) throw InputError(prefix + ".radius", FormatValue(radius), "a number >= 0");
-  if (std::fabs(center[4]) >= DegToRad(89.0)) {
+  if (std::fabs(center[4]) >= DegToRad(limits::kMaxPitchDeg)) {
     throw InputError(prefix + ".center[4]", FormatValue(center[4]),
                      "a pitch with |theta| < 89 deg (ZYX Euler angles are singular at +-90 deg)");
   }
@@ -86,19 +87,19 @@ void Scenario::Validate() const {
   }
   RequireFiniteVector(p + ".eta0", eta0);
   RequireFiniteVector(p + ".v_r0", v_r0);
-  if (std::fabs(eta0[4]) >= DegToRad(89.0)) {
+  if (std::fabs(eta0[4]) >= DegToRad(limits::kMaxPitchDeg)) {
     throw InputError(p + ".eta0[4]", FormatValue(eta0[4]),
                      "a pitch with |theta| < 89 deg = 1.553 rad (angles are in rad; ZYX Euler singular at +-90 deg)");
   }
-  if (!(std::isfinite(dt) && dt > 0.0 && dt <= 1.0)) {
-    throw InputError(p + ".dt", FormatValue(dt), "a control period in (0, 1] s");
+  if (!(std::isfinite(dt) && dt >= limits::kDtMin && dt <= limits::kDtMax)) {
+    throw InputError(p + ".dt", FormatValue(dt), limits::kDtAllowed);
   }
-  if (!(std::isfinite(t_end) && t_end > 0.0 && t_end <= 1e5)) {
-    throw InputError(p + ".t_end", FormatValue(t_end), "a horizon in (0, 1e5] s");
+  if (!(std::isfinite(t_end) && t_end > 0.0 && t_end <= limits::kTEndMax)) {
+    throw InputError(p + ".t_end", FormatValue(t_end), limits::kTEndAllowed);
   }
   if (t_end < dt) throw InputError(p + ".t_end", FormatValue(t_end), "a horizon of at least one period dt");
-  if (observer_substeps < 1 || observer_substeps > 10000) {
-    throw InputError(p + ".observer_substeps", std::to_string(observer_substeps), "an integer in [1, 10000]");
+  if (observer_substeps < limits::kObserverSubstepsMin || observer_substeps > limits::kObserverSubstepsMax) {
+    throw InputError(p + ".observer_substeps", std::to_string(observer_substeps), limits::kObserverSubstepsAllowed);
   }
 }
 

@@ -40,7 +40,7 @@ BOOST_AUTO_TEST_CASE(bad_input_is_exit_2_and_writes_nothing) {
       {"tune --max-iter -3 --out g.yaml", "--max-iter"},
       {"tune --threads 0 --out g.yaml", "--threads"},
       {"tune --thrust-fraction 2 --out g.yaml", "--thrust-fraction"},
-      {"tune --scenario no-such-scenario --out g.yaml", "SCENARIO"},
+      {"tune --scenario no-such-scenario --out g.yaml", "--scenario = no-such-scenario"},
       {"tune --out missing_dir/g.yaml", "--out"},
   };
   for (const auto& c : cases) {

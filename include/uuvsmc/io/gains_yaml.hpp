@@ -26,13 +26,15 @@ using GainsFile = registry::GainSet;
 
 /// Parses gains YAML text and validates the selected gains.
 /// @throws InputError naming the field (e.g. "controller.K2", "observer.beta1"), the value and what is allowed:
-///         malformed YAML, an unknown key or type, a non-numeric value, a list without exactly 6 entries, or a
-///         value that the gains' Validate() rejects.
+///         malformed YAML, an empty or non-mapping document, a second YAML document, a key given twice or a key
+///         that is not a plain name, an unknown key or type, a non-numeric value, a list without exactly 6
+///         entries, or a value that the gains' Validate() rejects.
 [[nodiscard]] GainsFile ParseGainsYaml(const std::string& text);
 
-/// Reads and parses a gains file. @throws InputError ("gains file", path, …) if it cannot be read, and as
-/// ParseGainsYaml otherwise.
-[[nodiscard]] GainsFile LoadGainsYaml(const std::string& path);
+/// Reads (io::ReadInputFile: a regular, non-empty UTF-8 file of at most 1 MiB) and parses a gains file.
+/// @throws InputError (field, path, …) if it cannot be read — `field` is what the user wrote, "--gains" on the
+/// command line — and as ParseGainsYaml otherwise.
+[[nodiscard]] GainsFile LoadGainsYaml(const std::string& path, const std::string& field = "gains file");
 
 /// The YAML text of the selected controller and observer sections (both, or only the given one when exactly one
 /// of controller_given / observer_given is set: registry::GainSet); numbers in shortest round-trip form, so

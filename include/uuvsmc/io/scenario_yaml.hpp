@@ -4,7 +4,10 @@
 /// reference.center and noise_sigma), reference {kind: helix | setpoint, center[6], radius, omega, descent_rate},
 /// current and disturbance {offset[6], amplitude[6], frequency[6], phase[6], phase2[6] (rad), product},
 /// noise_sigma[12], eta0[6], v_r0[6], t_end, dt, observer_substeps, controller, observer.
-/// Unknown keys, wrong lengths and non-numbers throw InputError naming the key path.
+/// Unknown keys, wrong lengths and non-numbers throw InputError naming the key path; so do a key given twice (at
+/// any depth), a key that is not a plain name, a second YAML document, a string that is not UTF-8, a controller or
+/// observer that is not registered, and a value outside the limits of scenario/limits.hpp (dt in [1e-6, 1] s as for
+/// `--dt`; the pitch of eta0 and reference.center checked in the unit written: |theta| < 89 deg).
 #pragma once
 
 #include <filesystem>
@@ -15,6 +18,10 @@
 namespace uuvsmc::io {
 
 [[nodiscard]] scenario::Scenario ParseScenarioYaml(const std::string& text, const std::string& source);
-[[nodiscard]] scenario::Scenario LoadScenarioYaml(const std::filesystem::path& path);
+/// Reads the file with io::ReadInputFile (a regular, non-empty UTF-8 file of at most 1 MiB) and parses it.
+/// @throws InputError (field, path, …) when it cannot be read — `field` is what the user wrote: "SCENARIO" for
+/// `simulate`, "--scenario" for `tune` — and as ParseScenarioYaml otherwise.
+[[nodiscard]] scenario::Scenario LoadScenarioYaml(const std::filesystem::path& path,
+                                                  const std::string& field = "SCENARIO");
 
 }  // namespace uuvsmc::io
