@@ -117,11 +117,13 @@ scenario::Scenario ParseScenarioYaml(const std::string& text, const std::string&
   scenario::Scenario s;
   if (root["base"]) {
     const std::string base = ReadString(root["base"], "base");
-    try {
-      s = scenario::FindBuiltinScenario(base);
-    } catch (const InputError& e) {
-      throw InputError("base", base, e.allowed());
+    bool found = false;
+    std::string names;
+    for (const scenario::Scenario& builtin : scenario::BuiltinScenarios()) {
+      names += (names.empty() ? "" : ", ") + builtin.name;
+      if (builtin.name == base) s = builtin, found = true;
     }
+    if (!found) throw InputError("base", base, "a built-in scenario: one of " + names);
   }
   if (!root["name"]) throw InputError("name", "(missing)", "a scenario name");
   s.name = ReadString(root["name"], "name");

@@ -137,7 +137,7 @@ BOOST_AUTO_TEST_CASE(architecture_example_reads_as_the_paper_defaults) {
 }
 
 BOOST_AUTO_TEST_CASE(missing_sections_and_keys_keep_defaults) {
-  const GainsFile empty = ParseGainsYaml("");
+  const GainsFile empty = ParseGainsYaml("{}");  // an empty mapping: every default
   BOOST_TEST(empty.controller_type == "fstsmc");
   BOOST_TEST(!empty.controller_given);
   BOOST_TEST(!empty.observer_given);
@@ -217,6 +217,39 @@ BOOST_AUTO_TEST_CASE(load_from_file_and_unreadable_file) {
     BOOST_TEST(e.field() == "gains file");
     BOOST_TEST(e.value() == path.string());
   }
+}
+
+BOOST_AUTO_TEST_CASE(an_empty_document_a_second_document_and_a_list_key_are_bad_input) {
+  // An empty or comment-only text is no longer "the paper's gains" (issue: silent defaults).
+  for (const char* text : {"", "# nothing\n", "~\n"}) {
+    try {
+      (void)ParseGainsYaml(text);
+      BOOST_FAIL("no InputError for an empty document");
+    } catch (const InputError& e) {
+      BOOST_TEST(std::string(e.what()) == "gains = (empty): a YAML mapping with the keys controller, observer");
+    }
+  }
+  try {
+    (void)ParseGainsYaml("controller: {type: fstsmc}\n---\ncontroller: {type: pid}\n");
+    BOOST_FAIL("no InputError for a second document");
+  } catch (const InputError& e) {
+    BOOST_TEST(std::string(e.what()) == "gains = a second YAML document at line 3: a YAML mapping with the keys "
+                                        "controller, observer (one YAML document, no second ---)");
+  }
+  try {
+    (void)ParseGainsYaml("controller: {type: fstsmc, [1, 2]: 3}\n");
+    BOOST_FAIL("no InputError for a list as a key");
+  } catch (const InputError& e) {
+    BOOST_TEST(e.field() == "controller");
+    BOOST_TEST(e.allowed() == "keys must be plain names");
+  }
+}
+
+BOOST_AUTO_TEST_CASE(a_file_that_is_not_a_regular_file_is_named_under_the_callers_field) {
+  BOOST_CHECK_EXCEPTION((void)LoadGainsYaml("/dev/null", "--gains"), InputError, [](const InputError& e) {
+    return std::string(e.what()) == "--gains = /dev/null: a regular YAML gains file of at most 1048576 bytes "
+                                    "(1 MiB); this is a character device";
+  });
 }
 
 BOOST_AUTO_TEST_SUITE_END()

@@ -110,4 +110,64 @@ BOOST_AUTO_TEST_CASE(yaml_errors_name_the_key) {
   }
 }
 
+namespace {
+
+/// The message of the InputError that ParseScenarioYaml throws for `text`.
+std::string ScenarioError(const std::string& text) {
+  try {
+    (void)uuvsmc::io::ParseScenarioYaml(text, "s.yaml");
+  } catch (const uuvsmc::InputError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(yaml_pitch_limit_is_exact_in_the_unit_written) {
+  const std::string deg = "a pitch with |theta| < 89 deg (ZYX Euler angles are singular at +-90 deg)";
+  BOOST_TEST(ScenarioError("name: a\neta0: [0, 0, 0, 0, 89, 0]\n") == "eta0[4] = 89: " + deg);
+  BOOST_TEST(ScenarioError("name: a\neta0: [0, 0, 0, 0, -89, 0]\n") == "eta0[4] = -89: " + deg);
+  BOOST_TEST(ScenarioError("name: a\nreference: {center: [0, 0, 0, 0, -89, 0]}\n") ==
+             "reference.center[4] = -89: " + deg);
+  const auto s = uuvsmc::io::ParseScenarioYaml("name: a\neta0: [0, 0, 0, 0, 88.999999, 0]\n", "s.yaml");
+  BOOST_TEST(s.eta0[4] == 88.999999 * (std::numbers::pi / 180.0));
+  // In rad the limit is DegToRad(89) = 89 pi / 180 rounded once: 1.5533430342749535; the double below it passes.
+  BOOST_TEST(ScenarioError("name: a\nangle_unit: rad\neta0: [0, 0, 0, 0, -1.5533430342749535, 0]\n") ==
+             "eta0[4] = -1.5533430342749535: a pitch with |theta| < 89 deg = 1.5533430342749535 rad (angle_unit rad; "
+             "ZYX Euler angles are singular at +-90 deg)");
+  BOOST_TEST(ScenarioError("name: a\nangle_unit: rad\neta0: [0, 0, 0, 0, 1.5533430342749532, 0]\n") == "(no error)");
+}
+
+BOOST_AUTO_TEST_CASE(yaml_dt_limits_are_those_of_the_cli) {
+  BOOST_TEST(ScenarioError("name: a\ndt: 1e-6\nt_end: 1\n") == "(no error)");
+  BOOST_TEST(ScenarioError("name: a\ndt: 9.99e-7\nt_end: 1\n") ==
+             "scenario.dt = 9.99e-07: a control period in [1e-6, 1] s");
+  BOOST_TEST(ScenarioError("name: a\ndt: 5e-324\n") == "scenario.dt = 5e-324: a control period in [1e-6, 1] s");
+  BOOST_TEST(ScenarioError("name: a\ndt: 1\nt_end: 1\n") == "(no error)");
+  BOOST_TEST(ScenarioError("name: a\ndt: 1.0000000000000002\nt_end: 2\n") ==
+             "scenario.dt = 1.0000000000000002: a control period in [1e-6, 1] s");
+  BOOST_TEST(ScenarioError("name: a\nobserver_substeps: 10001\n") ==
+             "observer_substeps = 10001: an integer in [1, 10000]");
+}
+
+BOOST_AUTO_TEST_CASE(yaml_keys_once_one_document_plain_names_utf8) {
+  BOOST_TEST(ScenarioError("name: a\nreference: {radius: 1, radius: 2}\n") ==
+             "reference.radius = 2: each key at most once");
+  BOOST_TEST(ScenarioError("name: a\nt_end: 1\nt_end: 2\n") == "t_end = 2: each key at most once");
+  BOOST_TEST(ScenarioError("name: a\n...\n---\nname: b\n") ==
+             "s.yaml = a second YAML document at line 4: a YAML mapping of scenario keys (one YAML document, no "
+             "second ---)");
+  BOOST_TEST(ScenarioError("name: a\ncurrent: {{x: 1}: 2}\n") ==
+             "current = a mapping (a key): keys must be plain names");
+  BOOST_TEST(ScenarioError("name: a\nt_end: {x: 1}\n") == "t_end = a mapping: a number");
+  BOOST_TEST(ScenarioError("") == "s.yaml = null: a YAML mapping of scenario keys");
+  BOOST_TEST(ScenarioError("name: \"a\xff\"\n") == "name = a\\xff: valid UTF-8 text");
+  BOOST_TEST(ScenarioError("name: a\ndescription: \"\xc0\xaf\"\n") == "description = \\xc0\\xaf: valid UTF-8 text");
+  BOOST_TEST(ScenarioError("name: a\nbase: paper-s9\n") ==
+             "base = paper-s9: a built-in scenario: one of paper-s1, paper-s1-noise, paper-s2, pool-heading-depth, "
+             "pool-station-keeping");
+  BOOST_TEST(ScenarioError("name: a\nobserver: kalman\n") == "observer = kalman: one of eshsmo, ffteso, none");
+}
+
 BOOST_AUTO_TEST_SUITE_END()
