@@ -3,7 +3,6 @@
 #include <yaml-cpp/yaml.h>
 
 #include <charconv>
-#include <set>
 #include <span>
 #include <string>
 #include <string_view>
@@ -36,11 +35,6 @@ std::string JoinKeys(const std::vector<std::string>& keys) {
   std::string out;
   for (const auto& key : keys) out += (out.empty() ? "" : ", ") + key;
   return out;
-}
-
-std::string KeyText(const YAML::Node& key, const std::string& section) {
-  if (!key.IsScalar()) throw InputError(section, Describe(key), "keys must be plain names");
-  return key.Scalar();
 }
 
 /// A YAML scalar read as a double: the whole text must be a decimal or exponent number (std::from_chars).
@@ -79,8 +73,8 @@ std::string ParseWord(const YAML::Node& node, const std::string& field, const st
   throw InputError(field, Describe(node), allowed_text);
 }
 
-/// Checks the section is a mapping with a `type` among the kinds, no duplicate key and no key outside the kind's
-/// field table; returns the kind.
+/// Checks the section is a mapping with a `type` among the kinds and no key outside the kind's field table;
+/// returns the kind.
 const registry::GainsKind& ReadSectionType(const YAML::Node& section, const std::string& name,
                                            std::span<const registry::GainsKind> kinds) {
   std::vector<std::string> types;
@@ -93,11 +87,9 @@ const registry::GainsKind& ReadSectionType(const YAML::Node& section, const std:
   for (const registry::GainsKind& k : kinds) kind = k.name == type ? &k : kind;
   std::vector<std::string> allowed;
   for (const registry::GainField& f : kind->fields) allowed.emplace_back(f.key);
-  std::set<std::string> seen;
-  for (const auto& entry : section) {
-    const std::string key = KeyText(entry.first, name);
+  for (const auto& entry : section) {  // keys: plain and unique (detail::RejectDuplicateKeys, ParseGainsYaml)
+    const std::string key = entry.first.Scalar();
     const std::string field = name + "." + key;
-    if (!seen.insert(key).second) throw InputError(field, Describe(entry.second), "each key at most once");
     bool known = key == "type";
     for (const auto& allowed_key : allowed) known = known || key == allowed_key;
     if (!known) {
@@ -184,10 +176,9 @@ GainsFile ParseGainsYaml(const std::string& text) {
   }
   GainsFile out;
   if (!root.IsMap()) throw InputError("gains", Describe(root), kAllowed);
-  std::set<std::string> seen;
+  detail::RejectDuplicateKeys(root, "", Describe);  // the rule of every YAML input (scenario files too)
   for (const auto& entry : root) {
-    const std::string key = KeyText(entry.first, "gains");
-    if (!seen.insert(key).second) throw InputError(key, Describe(entry.second), "each key at most once");
+    const std::string key = entry.first.Scalar();
     if (key == "controller") {
       out.controller_type = ParseSection(entry.second, "controller", registry::Controllers(), &out).name;
       out.controller_given = true;

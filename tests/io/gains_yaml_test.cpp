@@ -243,6 +243,11 @@ BOOST_AUTO_TEST_CASE(an_empty_document_a_second_document_and_a_list_key_are_bad_
     BOOST_TEST(e.field() == "controller");
     BOOST_TEST(e.allowed() == "keys must be plain names");
   }
+  // Keys once, by the helper the scenario parser uses: at the top level and in a section.
+  BOOST_TEST(std::string(ErrorOf("controller: {type: fstsmc}\ncontroller: {type: pid}\n").what()) ==
+             "controller = {type: pid}: each key at most once");
+  BOOST_TEST(std::string(ErrorOf("observer: {type: eshsmo, type: ffteso}\n").what()) ==
+             "observer.type = 'ffteso': each key at most once");
 }
 
 BOOST_AUTO_TEST_CASE(a_file_that_is_not_a_regular_file_is_named_under_the_callers_field) {
