@@ -3,10 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <charconv>
-#include <fstream>
-#include <set>
 #include <span>
-#include <sstream>
 #include <string>
 #include <string_view>
 #include <system_error>
@@ -16,7 +13,9 @@
 #include "uuvsmc/core/status.hpp"
 #include "uuvsmc/core/types.hpp"
 #include "uuvsmc/registry/fields.hpp"
+#include "uuvsmc/io/read_file.hpp"
 #include "uuvsmc/registry/registry.hpp"
+#include "yaml_input.hpp"
 
 namespace uuvsmc::io {
 namespace {
@@ -36,11 +35,6 @@ std::string JoinKeys(const std::vector<std::string>& keys) {
   std::string out;
   for (const auto& key : keys) out += (out.empty() ? "" : ", ") + key;
   return out;
-}
-
-std::string KeyText(const YAML::Node& key, const std::string& section) {
-  if (!key.IsScalar()) throw InputError(section, Describe(key), "keys must be plain names");
-  return key.Scalar();
 }
 
 /// A YAML scalar read as a double: the whole text must be a decimal or exponent number (std::from_chars).
@@ -79,8 +73,8 @@ std::string ParseWord(const YAML::Node& node, const std::string& field, const st
   throw InputError(field, Describe(node), allowed_text);
 }
 
-/// Checks the section is a mapping with a `type` among the kinds, no duplicate key and no key outside the kind's
-/// field table; returns the kind.
+/// Checks the section is a mapping with a `type` among the kinds and no key outside the kind's field table;
+/// returns the kind.
 const registry::GainsKind& ReadSectionType(const YAML::Node& section, const std::string& name,
                                            std::span<const registry::GainsKind> kinds) {
   std::vector<std::string> types;
@@ -93,11 +87,9 @@ const registry::GainsKind& ReadSectionType(const YAML::Node& section, const std:
   for (const registry::GainsKind& k : kinds) kind = k.name == type ? &k : kind;
   std::vector<std::string> allowed;
   for (const registry::GainField& f : kind->fields) allowed.emplace_back(f.key);
-  std::set<std::string> seen;
-  for (const auto& entry : section) {
-    const std::string key = KeyText(entry.first, name);
+  for (const auto& entry : section) {  // keys: plain and unique (detail::RejectDuplicateKeys, ParseGainsYaml)
+    const std::string key = entry.first.Scalar();
     const std::string field = name + "." + key;
-    if (!seen.insert(key).second) throw InputError(field, Describe(entry.second), "each key at most once");
     bool known = key == "type";
     for (const auto& allowed_key : allowed) known = known || key == allowed_key;
     if (!known) {
@@ -173,21 +165,20 @@ void EmitSection(YAML::Emitter& e, const char* name, const registry::GainsKind& 
 }  // namespace
 
 GainsFile ParseGainsYaml(const std::string& text) {
+  constexpr const char* kAllowed = "a YAML mapping with the keys controller, observer";
   YAML::Node root;
   try {
-    root = YAML::Load(text);
+    root = detail::OneDocument(YAML::LoadAll(text), "gains", kAllowed);
   } catch (const YAML::Exception& ex) {
     throw InputError("gains", "YAML syntax error at line " + std::to_string(ex.mark.line + 1) + ", column " +
                                   std::to_string(ex.mark.column + 1) + " (" + ex.msg + ")",
-                     "a YAML mapping with the keys controller, observer");
+                     kAllowed);
   }
   GainsFile out;
-  if (root.IsNull()) return out;  // an empty file: every default
-  if (!root.IsMap()) throw InputError("gains", Describe(root), "a YAML mapping with the keys controller, observer");
-  std::set<std::string> seen;
+  if (!root.IsMap()) throw InputError("gains", Describe(root), kAllowed);
+  detail::RejectDuplicateKeys(root, "", Describe);  // the rule of every YAML input (scenario files too)
   for (const auto& entry : root) {
-    const std::string key = KeyText(entry.first, "gains");
-    if (!seen.insert(key).second) throw InputError(key, Describe(entry.second), "each key at most once");
+    const std::string key = entry.first.Scalar();
     if (key == "controller") {
       out.controller_type = ParseSection(entry.second, "controller", registry::Controllers(), &out).name;
       out.controller_given = true;
@@ -201,13 +192,8 @@ GainsFile ParseGainsYaml(const std::string& text) {
   return out;
 }
 
-GainsFile LoadGainsYaml(const std::string& path) {
-  std::ifstream file(path, std::ios::binary);
-  if (!file) throw InputError("gains file", path, "a readable YAML file");
-  std::ostringstream buffer;
-  buffer << file.rdbuf();
-  if (file.bad()) throw InputError("gains file", path, "a readable YAML file");
-  return ParseGainsYaml(buffer.str());
+GainsFile LoadGainsYaml(const std::string& path, const std::string& field) {
+  return ParseGainsYaml(ReadInputFile(path, field, "YAML gains file"));
 }
 
 std::string GainsToYaml(const GainsFile& gains) {
