@@ -95,13 +95,20 @@ io::RunDescription Describe(const Experiment& ex) {
   return desc;
 }
 
+void AddRunOutputs(io::OutputSet& outputs, const std::filesystem::path& folder, const Experiment& ex,
+                   const ExperimentResult& result, int csv_every) {
+  // Both documents are built before either is staged: a formatter that throws stages nothing.
+  const std::string csv = io::TrajectoryCsv(result.run.log, csv_every);
+  const std::string json = io::MetricsJson(Describe(ex), result.metrics, ex.metrics, result.run);
+  outputs.Add(folder / "trajectory.csv", csv);
+  outputs.Add(folder / "metrics.json", json);
+}
+
 void WriteRunOutputs(const std::filesystem::path& dir, const Experiment& ex, const ExperimentResult& result,
                      int csv_every) {
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec) throw IoError(dir.string(), "create directory", ec.message());
-  io::WriteFileAtomically(dir / "trajectory.csv", io::TrajectoryCsv(result.run.log, csv_every));
-  io::WriteFileAtomically(dir / "metrics.json", io::MetricsJson(Describe(ex), result.metrics, ex.metrics, result.run));
+  io::OutputSet outputs(dir, io::OutputKind::kDirectory);
+  AddRunOutputs(outputs, {}, ex, result, csv_every);
+  outputs.Commit();
 }
 
 }  // namespace uuvsmc::app

@@ -13,13 +13,13 @@ namespace uuvsmc::cli {
 
 int RunReproduceCommand(const std::string& out_dir_text, bool quick, std::ostream& out, std::ostream& err) {
   const std::filesystem::path out_dir = std::filesystem::path(out_dir_text.empty() ? "out/reproduce" : out_dir_text);
-  std::error_code ec;
-  std::filesystem::create_directories(out_dir, ec);
-  if (ec) throw IoError(out_dir.string(), "create directory", ec.message());
-  if (!std::filesystem::is_directory(out_dir)) throw InputError("--out", out_dir.string(), "a directory");
+  // Checked (created, probed, removed again) before any scenario runs.
+  io::CheckOutputTarget(out_dir, io::OutputKind::kDirectory, "--out", {"tables.txt", "tables.csv", "tables.json"});
   app::ReproduceOptions options;
   options.quick = quick;
   const app::Reproduction r = app::RunReproduction(options);
+  // One transaction: every run folder and the tables are staged, then moved into place together.
+  io::OutputSet outputs(out_dir, io::OutputKind::kDirectory);
   bool all_ok = true;
   for (const app::ReproductionRun& run : r.runs) {
     if (!run.result.run.status.ok()) {
@@ -29,12 +29,13 @@ int RunReproduceCommand(const std::string& out_dir_text, bool quick, std::ostrea
                          run.result.run.status.message);
       continue;
     }
-    app::WriteRunOutputs(out_dir / run.id, run.experiment, run.result, 10);
+    app::AddRunOutputs(outputs, run.id, run.experiment, run.result, 10);
   }
   const std::string tables = app::FormatTables(r);
-  io::WriteFileAtomically(out_dir / "tables.txt", tables);
-  io::WriteFileAtomically(out_dir / "tables.csv", app::TablesCsv(r));
-  io::WriteFileAtomically(out_dir / "tables.json", app::TablesJson(r));
+  outputs.Add("tables.txt", tables);
+  outputs.Add("tables.csv", app::TablesCsv(r));
+  outputs.Add("tables.json", app::TablesJson(r));
+  outputs.Commit();
   out << tables;
   out << fmt::format("\nwrote {}/tables.{{txt,csv,json}} and one folder per run{}\n", out_dir.string(),
                      quick ? " (quick mode: 20 s horizons, not comparable to the paper)" : "");

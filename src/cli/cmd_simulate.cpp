@@ -86,11 +86,9 @@ int RunSimulateCommand(const SimulateArgs& args, std::ostream& out, std::ostream
   }
   std::filesystem::path out_dir;
   if (!args.out.empty()) {
+    // Checked (created, probed, removed again) before the run, so an unwritable --out is found at once.
     out_dir = args.out;
-    std::error_code ec;
-    std::filesystem::create_directories(out_dir, ec);
-    if (ec) throw IoError(out_dir.string(), "create directory", ec.message());
-    if (!std::filesystem::is_directory(out_dir)) throw InputError("--out", out_dir.string(), "a directory");
+    io::CheckOutputTarget(out_dir, io::OutputKind::kDirectory, "--out", {"trajectory.csv", "metrics.json"});
   }
 
   const app::ExperimentResult result = app::RunExperiment(ex);

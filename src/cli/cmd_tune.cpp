@@ -73,15 +73,9 @@ int RunTuneCommand(const TuneArgs& args, std::ostream& out, std::ostream& err) {
   }
   o.free_m = args.free_m;
   const std::filesystem::path out_path(args.out.empty() ? std::string("tuned_gains.yaml") : args.out);
-  {
-    const std::filesystem::path dir = out_path.has_parent_path() ? out_path.parent_path() : ".";
-    std::error_code ec;
-    if (out_path.filename().empty() || !std::filesystem::is_directory(dir, ec) ||
-        std::filesystem::is_directory(out_path, ec)) {
-      throw InputError("--out", out_path.string(), "a file name in an existing directory");
-    }
-  }
   o.Validate();
+  // Checked (probed in its directory) before the solve; a device node, FIFO or directory is refused, never replaced.
+  io::CheckOutputTarget(out_path, io::OutputKind::kFile, "--out");
 
   out << io::TuneHeaderText(o);
   const tune::ProgressCallback progress = [&](const tune::IterationInfo& i) {
@@ -96,7 +90,9 @@ int RunTuneCommand(const TuneArgs& args, std::ostream& out, std::ostream& err) {
     err << io::TuneVerifyFailureLine(r);
     return 1;
   }
-  io::WriteFileAtomically(out_path, ControllerOnlyYaml(r.gains));
+  io::OutputSet outputs(out_path, io::OutputKind::kFile);
+  outputs.Add({}, ControllerOnlyYaml(r.gains));
+  outputs.Commit();
   out << io::TuneWrittenLine(r, out_path.string());
   return 0;
 }

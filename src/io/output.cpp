@@ -1,15 +1,19 @@
 #include "uuvsmc/io/output.hpp"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <fmt/format.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <stdexcept>
+#include <system_error>
 #include <nlohmann/json.hpp>
 
 #include "uuvsmc/build_info.hpp"
 #include "uuvsmc/core/math.hpp"
 #include "uuvsmc/core/errors.hpp"
+#include "uuvsmc/core/status.hpp"
 #include "uuvsmc/sim/log_sinks.hpp"
 
 namespace uuvsmc::io {
@@ -27,30 +31,327 @@ json ToJson(const metrics::Array6& a) {
 
 }  // namespace
 
-void WriteFileAtomically(const std::filesystem::path& path, const std::string& content) {
-  // POSIX calls rather than a stream: each failure has its errno, which the error reports as the reason.
-  const std::string tmp = path.string() + ".tmp." + std::to_string(::getpid());
-  const auto fail = [&](int error_number, bool remove_tmp) {
-    if (remove_tmp) ::unlink(tmp.c_str());
-    throw IoError::FromErrno(path.string(), "write", error_number);
+namespace {
+
+/// What a file-system entry of mode `mode` is, for messages ("a character device").
+std::string KindOf(mode_t mode) {
+  if (S_ISDIR(mode)) return "a directory";
+  if (S_ISREG(mode)) return "a regular file";
+  if (S_ISCHR(mode)) return "a character device";
+  if (S_ISBLK(mode)) return "a block device";
+  if (S_ISFIFO(mode)) return "a FIFO";
+  if (S_ISSOCK(mode)) return "a socket";
+  return "not a regular file";
+}
+
+/// Creates `path` (which must not exist), writes `content` and flushes it to disk; 0 or the errno of the call
+/// that failed (the file is removed then).
+int WriteNewFileSynced(const std::string& path, const std::string& content) {
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+  if (fd < 0) return errno;
+  const auto fail = [&](int error_number) {
+    ::close(fd);
+    ::unlink(path.c_str());
+    return error_number;
   };
-  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
-  if (fd < 0) fail(errno, false);
   const char* p = content.data();
   std::size_t left = content.size();
   while (left > 0) {
     const ssize_t n = ::write(fd, p, left);
     if (n < 0) {
       if (errno == EINTR) continue;
-      const int e = errno;
-      ::close(fd);
-      fail(e, true);
+      return fail(errno);
     }
     p += n;
     left -= static_cast<std::size_t>(n);
   }
-  if (::close(fd) != 0) fail(errno, true);
-  if (::rename(tmp.c_str(), path.c_str()) != 0) fail(errno, true);
+  if (::fsync(fd) != 0) return fail(errno);
+  if (::close(fd) != 0) {
+    const int e = errno;
+    ::unlink(path.c_str());
+    return e;
+  }
+  return 0;
+}
+
+/// Flushes a directory's entries (a rename into it) to disk; best effort, as not every file system can.
+void SyncDirectory(const std::filesystem::path& dir) noexcept {
+  const int fd = ::open(dir.empty() ? "." : dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd < 0) return;
+  (void)::fsync(fd);
+  ::close(fd);
+}
+
+std::filesystem::path ParentOrDot(const std::filesystem::path& p) {
+  return p.has_parent_path() ? p.parent_path() : std::filesystem::path(".");
+}
+
+std::string Suffix() { return std::to_string(::getpid()); }
+
+/// Creates, writes and removes a probe file in the existing directory `dir`; 0 or the errno.
+int ProbeDirectory(const std::filesystem::path& dir) {
+  const std::string probe = (dir / (".uuvsmc-probe." + Suffix())).string();
+  const int e = WriteNewFileSynced(probe, "p");
+  if (e == 0) ::unlink(probe.c_str());
+  return e;
+}
+
+/// The missing directories of `dir`, outermost first, up to its nearest existing ancestor, which must be a
+/// directory. @throws IoError naming `user_path` ("create directory") otherwise.
+std::vector<std::filesystem::path> MissingDirectories(const std::filesystem::path& dir,
+                                                      const std::filesystem::path& user_path) {
+  std::vector<std::filesystem::path> missing;
+  std::filesystem::path p = dir;
+  struct stat st{};
+  while (!p.empty() && ::lstat(p.c_str(), &st) != 0) {
+    if (errno != ENOENT) throw IoError::FromErrno(user_path.string(), "create directory", errno);
+    missing.push_back(p);
+    p = p.parent_path();
+  }
+  const std::filesystem::path ancestor = p.empty() ? std::filesystem::path(".") : p;
+  if (::stat(ancestor.c_str(), &st) != 0) throw IoError::FromErrno(user_path.string(), "create directory", errno);
+  if (!S_ISDIR(st.st_mode)) throw IoError::FromErrno(user_path.string(), "create directory", ENOTDIR);
+  return {missing.rbegin(), missing.rend()};
+}
+
+/// Creates `dirs` in order (outermost first); on failure removes those it created and throws IoError naming
+/// `user_path`. Returns the directories created.
+std::vector<std::filesystem::path> CreateDirectories(const std::vector<std::filesystem::path>& dirs,
+                                                     const std::filesystem::path& user_path) {
+  std::vector<std::filesystem::path> created;
+  for (const auto& d : dirs) {
+    if (::mkdir(d.c_str(), 0777) != 0) {
+      const int e = errno;
+      for (auto it = created.rbegin(); it != created.rend(); ++it) ::rmdir(it->c_str());
+      throw IoError::FromErrno(user_path.string(), "create directory", e);
+    }
+    created.push_back(d);
+  }
+  return created;
+}
+
+void RemoveDirectories(const std::vector<std::filesystem::path>& created) noexcept {
+  for (auto it = created.rbegin(); it != created.rend(); ++it) ::rmdir(it->c_str());
+}
+
+}  // namespace
+
+void WriteFileAtomically(const std::filesystem::path& path, const std::string& content) {
+  // POSIX calls rather than a stream: each failure has its errno, which the error reports as the reason.
+  struct stat st{};
+  if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) {
+    if (S_ISDIR(st.st_mode)) throw IoError::FromErrno(path.string(), "write", EISDIR);
+    throw IoError(path.string(), "write", "not a regular file (" + KindOf(st.st_mode) + ", never replaced)");
+  }
+  const std::string tmp = path.string() + ".tmp." + Suffix();
+  if (const int e = WriteNewFileSynced(tmp, content); e != 0) throw IoError::FromErrno(path.string(), "write", e);
+  if (::rename(tmp.c_str(), path.c_str()) != 0) {
+    const int e = errno;
+    ::unlink(tmp.c_str());
+    throw IoError::FromErrno(path.string(), "write", e);
+  }
+  SyncDirectory(ParentOrDot(path));
+}
+
+void CheckOutputTarget(const std::filesystem::path& target, OutputKind kind, const std::string& field,
+                       const std::vector<std::string>& files) {
+  struct stat st{};
+  if (kind == OutputKind::kFile) {
+    const std::filesystem::path dir = ParentOrDot(target);
+    if (target.filename().empty() || ::stat(dir.c_str(), &st) != 0 || !S_ISDIR(st.st_mode)) {
+      throw InputError(field, target.string(), "a file name in an existing directory");
+    }
+    if (::stat(target.c_str(), &st) == 0) {
+      if (S_ISDIR(st.st_mode)) throw InputError(field, target.string(), "a file name (it is a directory)");
+      if (!S_ISREG(st.st_mode)) {
+        throw InputError(field, target.string(),
+                         "a regular file (it is " + KindOf(st.st_mode) + ", which is never replaced)");
+      }
+    }
+    if (const int e = ProbeDirectory(dir); e != 0) throw IoError::FromErrno(target.string(), "write", e);
+    return;
+  }
+  if (::stat(target.c_str(), &st) == 0) {
+    if (!S_ISDIR(st.st_mode)) {
+      throw InputError(field, target.string(), "a directory (it is " + KindOf(st.st_mode) + ")");
+    }
+    for (const std::string& name : files) {
+      const std::filesystem::path path = target / name;
+      if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) {
+        throw InputError(field, target.string(),
+                         "a directory whose " + name + " is a regular file or missing (it is " +
+                             KindOf(st.st_mode) + ", which is never replaced)");
+      }
+    }
+    if (const int e = ProbeDirectory(target); e != 0) throw IoError::FromErrno(target.string(), "write in", e);
+    return;
+  }
+  if (errno != ENOENT) throw IoError::FromErrno(target.string(), "create directory", errno);
+  // Missing: create it (and its missing parents) to learn whether it can be, probe it, and remove it again, so
+  // that a run that fails later leaves no empty directory behind.
+  const std::vector<std::filesystem::path> created = CreateDirectories(MissingDirectories(target, target), target);
+  const int e = ProbeDirectory(target);
+  RemoveDirectories(created);
+  if (e != 0) throw IoError::FromErrno(target.string(), "write in", e);
+}
+
+OutputSet::OutputSet(std::filesystem::path target, OutputKind kind) : target_(std::move(target)), kind_(kind) {}
+
+OutputSet::~OutputSet() {
+  if (!committed_) Discard();
+}
+
+void OutputSet::Discard() noexcept {
+  if (!staging_.empty()) {
+    std::error_code ec;
+    std::filesystem::remove_all(staging_, ec);
+    staging_.clear();
+  }
+  RemoveDirectories(created_);
+  created_.clear();
+}
+
+void OutputSet::EnsureStaging() {
+  if (!staging_.empty()) return;
+  struct stat st{};
+  const std::string name = ".uuvsmc-staging." + Suffix();
+  if (kind_ == OutputKind::kDirectory && ::stat(target_.c_str(), &st) == 0 && S_ISDIR(st.st_mode)) {
+    target_existed_ = true;
+    staging_ = target_ / name;  // inside the target: the same file system as the files it replaces
+  } else {
+    // Beside the target, in its parent (created if missing, and removed again if nothing is committed).
+    const std::filesystem::path parent = ParentOrDot(target_);
+    created_ = CreateDirectories(MissingDirectories(parent, target_), target_);
+    target_existed_ = false;
+    std::string leaf(1, '.');  // built by appends: GCC 12's -Wrestrict misfires on "." + string
+    leaf.append(target_.filename().string()).append(name);
+    staging_ = parent / leaf;
+  }
+  if (::mkdir(staging_.c_str(), 0777) != 0) {
+    const int e = errno;
+    staging_.clear();
+    RemoveDirectories(created_);
+    created_.clear();
+    throw IoError::FromErrno(target_.string(), kind_ == OutputKind::kFile ? "write" : "write in", e);
+  }
+}
+
+void OutputSet::Add(const std::filesystem::path& relative, const std::string& content) {
+  if (committed_) throw std::logic_error("OutputSet::Add after Commit");
+  if (kind_ == OutputKind::kFile ? !relative.empty() : relative.empty()) {
+    throw std::invalid_argument("OutputSet::Add: relative path " + relative.string() + " does not fit the kind");
+  }
+  if (relative.is_absolute()) throw std::invalid_argument("OutputSet::Add: absolute path " + relative.string());
+  for (const auto& part : relative) {
+    if (part == "..") throw std::invalid_argument("OutputSet::Add: '..' in " + relative.string());
+  }
+  for (const auto& f : files_) {
+    if (f == relative) throw std::invalid_argument("OutputSet::Add: " + relative.string() + " given twice");
+  }
+  const std::filesystem::path user_path = kind_ == OutputKind::kFile ? target_ : target_ / relative;
+  EnsureStaging();
+  const std::filesystem::path staged = kind_ == OutputKind::kFile ? staging_ / target_.filename() : staging_ / relative;
+  std::error_code ec;
+  std::filesystem::create_directories(staged.parent_path(), ec);
+  if (ec) throw IoError(user_path.string(), "write", ec.message());
+  if (const int e = WriteNewFileSynced(staged.string(), content); e != 0) {
+    throw IoError::FromErrno(user_path.string(), "write", e);
+  }
+  files_.push_back(relative);
+}
+
+void OutputSet::Commit() {
+  if (committed_) throw std::logic_error("OutputSet::Commit twice");
+  if (files_.empty()) {
+    committed_ = true;
+    Discard();
+    return;
+  }
+  if (kind_ == OutputKind::kDirectory && !target_existed_) {
+    // The whole directory at once: the staging directory, complete, becomes the target.
+    if (::rename(staging_.c_str(), target_.c_str()) != 0) {
+      throw IoError::FromErrno(target_.string(), "create directory", errno);  // the destructor cleans up
+    }
+    staging_.clear();
+    created_.clear();
+    committed_ = true;
+    SyncDirectory(ParentOrDot(target_));
+    return;
+  }
+  // File by file, each moved only after all are complete. First every destination is checked (nothing is changed
+  // yet), then each old file is kept as a hard link in the staging directory before its replacement, so that a
+  // failed rename can put back everything moved before it.
+  const auto destination = [&](const std::filesystem::path& rel) {
+    return kind_ == OutputKind::kFile ? target_ : target_ / rel;
+  };
+  const auto staged = [&](const std::filesystem::path& rel) {
+    return kind_ == OutputKind::kFile ? staging_ / target_.filename() : staging_ / rel;
+  };
+  for (const auto& rel : files_) {
+    const std::filesystem::path dest = destination(rel);
+    // Every folder on the way must be a directory or missing.
+    std::filesystem::path folder = target_;
+    for (const auto& part : rel.parent_path()) {
+      folder /= part;
+      struct stat st{};
+      if (::stat(folder.c_str(), &st) == 0 && !S_ISDIR(st.st_mode)) {
+        throw IoError::FromErrno(dest.string(), "write", ENOTDIR);
+      }
+    }
+    struct stat st{};
+    if (::lstat(dest.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) {
+      if (S_ISDIR(st.st_mode)) throw IoError::FromErrno(dest.string(), "write", EISDIR);
+      throw IoError(dest.string(), "write", "not a regular file (" + KindOf(st.st_mode) + ", never replaced)");
+    }
+  }
+  struct Moved {
+    std::filesystem::path dest;
+    std::filesystem::path backup;  ///< empty: there was no old file
+  };
+  std::vector<Moved> moved;
+  std::vector<std::filesystem::path> made;  // folders created in the target
+  const std::filesystem::path backups = staging_ / ".uuvsmc-old";
+  const auto undo = [&]() noexcept {
+    for (auto it = moved.rbegin(); it != moved.rend(); ++it) {
+      if (it->backup.empty()) {
+        ::unlink(it->dest.c_str());
+      } else {
+        ::rename(it->backup.c_str(), it->dest.c_str());
+      }
+    }
+    RemoveDirectories(made);
+  };
+  int index = 0;
+  for (const auto& rel : files_) {
+    const std::filesystem::path dest = destination(rel);
+    try {
+      const std::vector<std::filesystem::path> folders = CreateDirectories(MissingDirectories(dest.parent_path(), dest), dest);
+      made.insert(made.end(), folders.begin(), folders.end());
+    } catch (const IoError&) {
+      undo();
+      throw;
+    }
+    Moved m{dest, {}};
+    struct stat st{};
+    if (::lstat(dest.c_str(), &st) == 0) {
+      std::error_code ec;
+      std::filesystem::create_directories(backups, ec);
+      m.backup = backups / std::to_string(index);
+      if (ec || ::link(dest.c_str(), m.backup.c_str()) != 0) m.backup.clear();  // no hard links: no way back
+    }
+    if (::rename(staged(rel).c_str(), dest.c_str()) != 0) {
+      const int e = errno;
+      if (!m.backup.empty()) ::unlink(m.backup.c_str());
+      undo();
+      throw IoError::FromErrno(dest.string(), "write", e);
+    }
+    moved.push_back(m);
+    ++index;
+  }
+  committed_ = true;
+  created_.clear();  // they hold the outputs now
+  for (const auto& m : moved) SyncDirectory(m.dest.parent_path());
+  Discard();  // the staging directory with the old versions
 }
 
 std::string TrajectoryCsv(const std::vector<sim::LogRow>& log, int every) {

@@ -44,7 +44,13 @@ struct ExperimentResult {
 /// What a report records of the experiment: identity, integrator settings, gains (YAML) and readings.
 [[nodiscard]] io::RunDescription Describe(const Experiment& experiment);
 
-/// Writes DIR/trajectory.csv (every csv_every-th sample) and DIR/metrics.json atomically; creates DIR.
+/// Stages FOLDER/trajectory.csv (every csv_every-th sample) and FOLDER/metrics.json (FOLDER relative to the
+/// target of `outputs`, empty for the target itself) in `outputs`; nothing is in place before outputs.Commit().
+void AddRunOutputs(io::OutputSet& outputs, const std::filesystem::path& folder, const Experiment& experiment,
+                   const ExperimentResult& result, int csv_every);
+
+/// Writes DIR/trajectory.csv (every csv_every-th sample) and DIR/metrics.json as one transaction
+/// (io::OutputSet): both or neither replace the previous ones; creates DIR.
 void WriteRunOutputs(const std::filesystem::path& dir, const Experiment& experiment, const ExperimentResult& result,
                      int csv_every);
 

@@ -1,6 +1,8 @@
 /// @file
-/// Writing results: trajectory.csv, metrics.json, and atomic file replacement (write to a temporary name in the
-/// same directory, then rename), so a failed run never leaves a half-written file or overwrites a good one.
+/// Writing results: trajectory.csv, metrics.json, and outputs as one transaction (docs/architecture.md
+/// "Outputs"): the target is checked before any work starts (CheckOutputTarget), every file is written complete and
+/// flushed into a staging directory beside the target (OutputSet), and moved into place only when all are, so a
+/// failure at any point leaves the previous outputs byte-identical and nothing new.
 #pragma once
 
 #include <filesystem>
@@ -13,10 +15,69 @@
 
 namespace uuvsmc::io {
 
-/// Writes content to path atomically (a temporary path.tmp.PID in the same directory, renamed over path; removed
-/// on failure). @throws IoError naming path (not the temporary) with the system's reason when the directory
-/// cannot be written, the disk is full, or the rename fails.
+/// Writes content to path atomically (a temporary path.tmp.PID in the same directory, flushed to disk with fsync,
+/// renamed over path; removed on failure). Only a regular file (or nothing) is ever replaced.
+/// @throws IoError naming path (not the temporary) with the system's reason when the directory cannot be written,
+/// the disk is full, the rename fails, or path is something other than a regular file (a directory: "Is a
+/// directory"; a device node, FIFO or socket: "not a regular file").
 void WriteFileAtomically(const std::filesystem::path& path, const std::string& content);
+
+/// What an output target is: one file (`tune --out FILE`) or a directory of files (`simulate --out DIR`,
+/// `reproduce --out DIR`).
+enum class OutputKind { kFile, kDirectory };
+
+/// Checks, before any work starts, that `target` can take the outputs, and leaves nothing behind: a directory
+/// target that is missing is created (with its missing parents) to probe it and removed again; a probe file is
+/// created, written and removed in the directory that will hold the outputs. `field` is what the user wrote
+/// (e.g. "--out") and names the target in an InputError; `files` are the names (relative paths) a directory
+/// target will hold, each of which must be a regular file or missing.
+/// @throws InputError(field, target, …) when the target is there but of the wrong kind: a directory where a file
+/// goes (also one of `files` taken by a directory), a file where a directory goes, a device node, FIFO or socket
+/// (never replaced); for kFile also when the parent directory is missing.
+/// @throws IoError naming target (never the probe's name) with the system's reason when a directory cannot be
+/// created ("create directory") or the probe cannot be written ("write"): read-only, no permission, full disk.
+void CheckOutputTarget(const std::filesystem::path& target, OutputKind kind, const std::string& field,
+                       const std::vector<std::string>& files = {});
+
+/// The outputs of one command, as one transaction. Each Add writes one file complete and flushed (fsync) into a
+/// staging directory beside the target (on the same file system: inside the target directory when it exists,
+/// else in its parent); Commit moves everything into place: a target directory that did not exist is the staging
+/// directory renamed (atomic); into an existing directory each file is renamed over its old version only after
+/// all are complete, and the old versions are restored if a rename fails. Destroyed without Commit (an exception,
+/// a failed run), it removes the staging directory: nothing new is left and nothing old is changed.
+/// Not thread-safe; one OutputSet per target.
+class OutputSet {
+ public:
+  /// kFile: `target` is the file, and Add takes the empty relative path. kDirectory: `target` is the directory.
+  OutputSet(std::filesystem::path target, OutputKind kind);
+  ~OutputSet();
+  OutputSet(const OutputSet&) = delete;
+  OutputSet& operator=(const OutputSet&) = delete;
+
+  /// Stages `content` as target/relative (kFile: relative is empty). relative is a relative path without `..`;
+  /// its folders are created in the staging directory. @throws IoError naming target/relative (the user's path)
+  /// with the system's reason; std::invalid_argument for a relative path that is absolute, has `..`, is given
+  /// twice, or does not match the kind.
+  void Add(const std::filesystem::path& relative, const std::string& content);
+
+  /// Moves every staged file into place (see the class comment); at most once. @throws IoError naming the user's
+  /// path that could not be replaced (an existing entry of the wrong kind: a directory where a file goes is "Is a
+  /// directory", a file where a folder goes "Not a directory", a device node "not a regular file"), after undoing
+  /// what it had moved.
+  void Commit();
+
+ private:
+  void EnsureStaging();
+  void Discard() noexcept;
+
+  std::filesystem::path target_;
+  OutputKind kind_;
+  std::filesystem::path staging_;                 ///< empty until the first Add
+  std::vector<std::filesystem::path> created_;    ///< missing parents of target_ created for staging (to undo)
+  std::vector<std::filesystem::path> files_;      ///< staged relative paths, in order
+  bool target_existed_{false};
+  bool committed_{false};
+};
 
 /// CSV of the log, one row per `every` control samples (and always the last). Columns (angles in degrees, with
 /// the suffix _deg; everything else SI): t, η, η_d, e, v_r, v_f, v̂_f, τ_MD, τ̂_MD, τ_cmd, τ_applied, u1…u8,
