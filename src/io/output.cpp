@@ -88,6 +88,12 @@ std::filesystem::path ParentOrDot(const std::filesystem::path& p) {
 
 std::string Suffix() { return std::to_string(::getpid()); }
 
+/// `p` without trailing separators ("out/" → "out"), so that its parent and name are those of the directory.
+std::filesystem::path WithoutTrailingSeparator(std::filesystem::path p) {
+  while (p.has_parent_path() && p.filename().empty() && p.parent_path() != p) p = p.parent_path();
+  return p;
+}
+
 /// Creates, writes and removes a probe file in the existing directory `dir`; 0 or the errno.
 int ProbeDirectory(const std::filesystem::path& dir) {
   const std::string probe = (dir / (".uuvsmc-probe." + Suffix())).string();
@@ -171,31 +177,34 @@ void CheckOutputTarget(const std::filesystem::path& target, OutputKind kind, con
     if (const int e = ProbeDirectory(dir); e != 0) throw IoError::FromErrno(target.string(), "write", e);
     return;
   }
-  if (::stat(target.c_str(), &st) == 0) {
+  const std::filesystem::path dir = WithoutTrailingSeparator(target);
+  if (::stat(dir.c_str(), &st) == 0) {
     if (!S_ISDIR(st.st_mode)) {
       throw InputError(field, target.string(), "a directory (it is " + KindOf(st.st_mode) + ")");
     }
     for (const std::string& name : files) {
-      const std::filesystem::path path = target / name;
+      const std::filesystem::path path = dir / name;
       if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) {
         throw InputError(field, target.string(),
                          "a directory whose " + name + " is a regular file or missing (it is " +
                              KindOf(st.st_mode) + ", which is never replaced)");
       }
     }
-    if (const int e = ProbeDirectory(target); e != 0) throw IoError::FromErrno(target.string(), "write in", e);
+    if (const int e = ProbeDirectory(dir); e != 0) throw IoError::FromErrno(target.string(), "write in", e);
     return;
   }
   if (errno != ENOENT) throw IoError::FromErrno(target.string(), "create directory", errno);
   // Missing: create it (and its missing parents) to learn whether it can be, probe it, and remove it again, so
   // that a run that fails later leaves no empty directory behind.
-  const std::vector<std::filesystem::path> created = CreateDirectories(MissingDirectories(target, target), target);
-  const int e = ProbeDirectory(target);
+  const std::vector<std::filesystem::path> created = CreateDirectories(MissingDirectories(dir, target), target);
+  const int e = ProbeDirectory(dir);
   RemoveDirectories(created);
   if (e != 0) throw IoError::FromErrno(target.string(), "write in", e);
 }
 
-OutputSet::OutputSet(std::filesystem::path target, OutputKind kind) : target_(std::move(target)), kind_(kind) {}
+OutputSet::OutputSet(std::filesystem::path target, OutputKind kind)
+    : target_(kind == OutputKind::kDirectory ? WithoutTrailingSeparator(std::move(target)) : std::move(target)),
+      kind_(kind) {}
 
 OutputSet::~OutputSet() {
   if (!committed_) Discard();
@@ -298,8 +307,8 @@ void OutputSet::Commit() {
         throw IoError::FromErrno(dest.string(), "write", ENOTDIR);
       }
     }
-    struct stat st{};
-    if (::lstat(dest.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) {
+    struct stat st{};  // followed, as the rename replaces a link to a regular file (and a dangling link)
+    if (::stat(dest.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) {
       if (S_ISDIR(st.st_mode)) throw IoError::FromErrno(dest.string(), "write", EISDIR);
       throw IoError(dest.string(), "write", "not a regular file (" + KindOf(st.st_mode) + ", never replaced)");
     }

@@ -60,6 +60,19 @@ BOOST_AUTO_TEST_CASE(a_new_directory_appears_whole_at_commit) {
   BOOST_TEST(CountEntries(dir.path()) == 6);  // a, a/b, out, out/x.txt, out/sub, out/sub/y.txt: no staging left
 }
 
+BOOST_AUTO_TEST_CASE(a_target_written_with_a_trailing_separator_is_the_same_directory) {
+  ScratchDir dir("io_set_slash");
+  CheckOutputTarget(dir.path().string() + "/a/out/", OutputKind::kDirectory, "--out");
+  BOOST_TEST(CountEntries(dir.path()) == 0);
+  for (const char* text : {"first\n", "second\n"}) {  // new, then existing
+    OutputSet set(dir.path().string() + "/a/out/", OutputKind::kDirectory);
+    set.Add("x.txt", text);
+    set.Commit();
+    BOOST_TEST(ReadAll(dir.path() / "a" / "out" / "x.txt") == text);
+    BOOST_TEST(CountEntries(dir.path()) == 3);  // a, a/out, a/out/x.txt
+  }
+}
+
 BOOST_AUTO_TEST_CASE(without_commit_nothing_is_left_not_even_the_parents) {
   ScratchDir dir("io_set_discard_new");
   {
