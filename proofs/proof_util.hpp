@@ -20,6 +20,15 @@ struct uuvsmc::verify::formulas::FormulaTraits<GiNaC::ex> {
   static GiNaC::numeric Rational(int num, int den = 1) { return GiNaC::numeric(num, den); }
 };
 
+/// The elementary functions of the formulas as GiNaC functions (a power stays a symbolic power).
+template <>
+struct uuvsmc::verify::formulas::ScalarFunctions<GiNaC::ex> {
+  static GiNaC::ex Sqrt(const GiNaC::ex& x) { return GiNaC::sqrt(x); }
+  static GiNaC::ex Abs(const GiNaC::ex& x) { return GiNaC::abs(x); }
+  static GiNaC::ex Pow(const GiNaC::ex& x, const GiNaC::ex& y) { return GiNaC::pow(x, y); }
+  static GiNaC::ex Log1p(const GiNaC::ex& x) { return GiNaC::log(1 + x); }
+};
+
 namespace uuvsmc_proofs {
 
 using GiNaC::ex;

@@ -1,10 +1,13 @@
 // Proof check for proofs/time_bounds.md: the comparison ODEs of Lemmas 2–4, their closed-form solutions, and the
-// hitting times that the convergence-time bounds T₀…T₃ are (corrected forms of docs/equations.md §7.2 and §7.6). Also
-// checks uuvsmc::verify::Lemma2Time, Lemma3Time and Lemma4Time against these formulas at sample arguments.
+// hitting times that the convergence-time bounds T₀…T₃ are (corrected forms of docs/equations.md §7.2 and §7.6). T₃'s
+// Lemma 4 time, its printed form, the exponent 1 − a₃ and V(0) = ξᵀΠξ are the templates of uuvsmc/verify/formulas.hpp
+// at symbolic arguments (the expressions verify evaluates and tune differentiates). Also checks
+// uuvsmc::verify::Lemma2Time, Lemma3Time and Lemma4Time against these formulas at sample arguments.
 #include <ginac/ginac.h>
 
 #include "proof_util.hpp"
 #include "uuvsmc/verify/bounds.hpp"
+#include "uuvsmc/verify/formulas.hpp"
 
 using namespace GiNaC;
 using uuvsmc_proofs::Ledger;
@@ -65,6 +68,32 @@ int main() {
   // The prefactor printed in Lemma 4, 1/(c−κ₂)^(1−a), is not 1/((c−κ₂)(1−a)): e.g. c − κ₂ = ½, a = ¾.
   ledger.ExpectNonZero("Lemma 4: printed prefactor (c-k2)^-(1-a) differs from 1/((c-k2)(1-a)) at c-k2 = 1/2, a = 3/4",
                        pow(numeric(1, 2), -numeric(1, 4)) - 1 / (numeric(1, 2) * numeric(1, 4)));
+
+  // ---- T₃ as the library computes it (verify/formulas.hpp at symbolic arguments).
+  namespace formulas = uuvsmc::verify::formulas;
+  const possymbol v0("V0"), m("m");
+  const ex lemma4_derived = log(((c - kappa2) * pow(v0, 1 - a) + b - kappa1) / (b - kappa1)) / ((c - kappa2) * (1 - a));
+  ledger.ExpectZero("code Lemma4Time = ln[((c-k2)V0^(1-a) + b - k1)/(b - k1)]/((c-k2)(1-a))",
+                    formulas::Lemma4Time<ex>(b, c, a, kappa1, kappa2, v0) - lemma4_derived);
+  ledger.ExpectZero("code Lemma4TimePrinted = ln[((c-k2)V0^(1-a) + b - k1)/(b - k1)]/(c-k2)^(1-a)",
+                    formulas::Lemma4TimePrinted<ex>(b, c, a, kappa1, kappa2, v0) -
+                        log(((c - kappa2) * pow(v0, 1 - a) + b - kappa1) / (b - kappa1)) / pow(c - kappa2, 1 - a));
+  // 1 − a₃ = 1/(2m−2): the exponent of V₀ in T₃ is the one of λ_min(Π) in b₃.
+  ledger.ExpectZero("code 1 - Lemma4Exponent(m) = 1/(2m - 2)", 1 - formulas::Lemma4Exponent<ex>(m) - 1 / (2 * m - 2));
+  {
+    const possymbol pi_min("pi_min"), pi1_min("pi1_min"), pi_max("pi_max");
+    ledger.ExpectZero("code B3 = lambda_min(Pi)^(1/(2m-2)) lambda_min(Pi1)/lambda_max(Pi)",
+                      formulas::B3<ex>(pi_min, pi1_min, pi_max, m) - pow(pi_min, 1 / (2 * m - 2)) * pi1_min / pi_max);
+  }
+  {
+    // V(0) of T₃: the library's fixed-order sum is the quadratic form ξᵀΠξ [Paper, Eq. (45)].
+    const possymbol k1("k1"), k2("k2"), k3("k3"), k4("k4"), xi0("xi0"), xi1("xi1"), xi2("xi2");
+    const formulas::ControllerGains<ex> gains{m, k1, k2, k3, k4};
+    const formulas::Array3<ex> pi = formulas::Pi(gains);
+    ledger.ExpectZero("code LyapunovV = xi^T Pi xi",
+                      formulas::LyapunovV(pi, std::array<ex, 3>{xi0, xi1, xi2}) -
+                          uuvsmc_proofs::QuadraticForm(uuvsmc_proofs::ToGinac(pi), xi0, xi1, xi2));
+  }
 
   // ---- The library's bounds against the closed forms.
   const double l2s[][4] = {{0.5, 0.2, 0.25, 9.0}, {2.0, 1.5, 0.5, 100.0}, {0.01, 3.0, 0.005, 1e6}};

@@ -1,17 +1,17 @@
 // The analytic parts of the gain-synthesis problem (docs/tuning.md): the controller-scope constraints of verify and
 // the Lemma 4 bound objective, with exact derivatives. Per DOF the six local variables are
 // (log C, log K₁, log K₂, log K₃, log K₄, m); matrix entries are forward-mode dual numbers (Eigen AutoDiff) in
-// them, computed by the templates of verify/formulas.hpp (Π, Π₁, Π₂ and the gain condition, the code verify runs
-// at doubles), and a simple eigenvalue λ of a symmetric A(θ) with unit eigenvector v has ∂λ/∂θ = vᵀ(∂A/∂θ)v.
+// them, computed by the templates of verify/formulas.hpp (Π, Π₁, Π₂, the gain condition, b₃, c₃, V(0) and Lemma 4's
+// time: the code verify runs at doubles, with the powers of verify/formulas_autodiff.hpp), and a simple eigenvalue λ of a symmetric A(θ) with unit eigenvector v has ∂λ/∂θ = vᵀ(∂A/∂θ)v.
 #include <Eigen/Eigenvalues>
 #include <cmath>
 #include <cstddef>
 #include <limits>
 #include <unsupported/Eigen/AutoDiff>
 
-#include "uuvsmc/core/math.hpp"
 #include "uuvsmc/tune/tune.hpp"
 #include "uuvsmc/verify/formulas.hpp"
+#include "uuvsmc/verify/formulas_autodiff.hpp"
 #include "uuvsmc/verify/matrices.hpp"
 
 namespace uuvsmc::tune {
@@ -93,17 +93,16 @@ DofQuantities Quantities(const AdGains& g) {
   q.pi = EigenExtremes(PiAd(g));
   q.pi1 = EigenExtremes(Pi1Ad(g));
   q.pi2 = EigenExtremes(Pi2Ad(g));
-  const Ad& m = g.m;
   // docs/equations.md §7.4 (boxed), divided by m²K₃K₄: 1 − K₂²[m³K₃/(m−1) + (2m−1)²K₁²]/(m²K₃K₄)
   const verify::formulas::GainConditionSides<Ad> sides = verify::formulas::GainConditionTerms(Scalars(g));
   q.gain_condition_relative = 1.0 - sides.rhs / sides.lhs;
   // b₃ = λ_min(Π)^(1/(2m−2)) λ_min(Π₁)/λ_max(Π), c₃ = λ_min(Π₂)/λ_max(Π)  [Paper, after Eq. (53)], corrected (50)
   if (q.pi.min.value() > 0.0) {
-    q.b3 = exp(log(q.pi.min) / (2.0 * m - 2.0)) * q.pi1.min / q.pi.max;
+    q.b3 = verify::formulas::B3(q.pi.min, q.pi1.min, q.pi.max, g.m);
   } else {
     q.b3 = Ad(kNaN, Derivs::Constant(kNaN));
   }
-  q.c3 = q.pi2.min / q.pi.max;
+  q.c3 = verify::formulas::C3(q.pi2.min, q.pi.max);
   return q;
 }
 
@@ -140,22 +139,16 @@ double BoundObjective(const Eigen::VectorXd& x, const Vector6& e0, const Vector6
     const AdGains g = LocalGains(x, i);
     const DofQuantities q = Quantities(g);
     if (!(q.b3.value() > 0.0 && q.c3.value() > 0.0)) return kNaN;
-    const Ad& m = g.m;
     // s(0) = ė(0) + C e(0) [Paper, Eq. (36)], z(0) = 0; V = ξᵀΠξ, ξ = [⌈s⌋^((m−1)/m), s, 0]  [Paper, Eq. (45)]
     const Ad s = e0_dot[i] + g.c * e0[i];
     if (s.value() == 0.0) continue;  // V(0) = 0: T₃ = 0 with zero gradient
-    const Ad abs_s = s.value() > 0.0 ? s : Ad(-s);
-    const Ad sp = exp((m - 1.0) / m * log(abs_s)) * (s.value() > 0.0 ? 1.0 : -1.0);
-    const AdMatrix3 pi = PiAd(g);
-    const Ad v0 = pi(0, 0) * sp * sp + 2.0 * pi(0, 1) * sp * s + pi(1, 1) * s * s;
-    // Lemma 4 (corrected), a = (2m−3)/(2m−2), κ₁ = f·b₃, κ₂ = f·c₃:
+    const Ad v0 = verify::formulas::LyapunovV(verify::formulas::Pi(Scalars(g)), verify::formulas::Xi(s, Ad(0.0), g.m));
+    // Lemma 4 (corrected), a = (2m−3)/(2m−2), κ₁ = f·b₃, κ₂ = f·c₃ (as verify::ComputeControllerConstants):
     //   T₃ = ln[1 + (c−κ₂)V₀^(1−a)/(b−κ₁)] / ((c−κ₂)(1−a))  [Paper, Lemma 4], docs/equations.md §7.6
-    const Ad one_minus_a = 1.0 / (2.0 * m - 2.0);
-    const Ad cc = (1.0 - as.kappa_fraction) * q.c3;
-    const Ad bb = (1.0 - as.kappa_fraction) * q.b3;
-    const Ad ratio = cc * exp(one_minus_a * log(v0)) / bb;
-    using std::log1p;
-    const Ad t = Ad(log1p(ratio.value()), ratio.derivatives() / (1.0 + ratio.value())) / (cc * one_minus_a);
+    const Ad fraction(as.kappa_fraction);
+    const Ad t = verify::formulas::Lemma4Time(q.b3, q.c3, verify::formulas::Lemma4Exponent(g.m),
+                                              verify::formulas::Kappa(fraction, q.b3),
+                                              verify::formulas::Kappa(fraction, q.c3), v0);
     total += t.value();
     if (grad != nullptr) {
       for (int l = 0; l < kLocal; ++l) (*grad)[GlobalIndex(i, l)] += t.derivatives()[l];

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 
+#include "uuvsmc/verify/formulas.hpp"
 #include "uuvsmc/verify/matrices.hpp"
 
 namespace uuvsmc::verify {
@@ -81,16 +82,14 @@ TimeBound Lemma4Time(double b, double c, double d, double a, double kappa1, doub
   }
   if (!(Finite(v0) && v0 >= 0.0)) return NotDefined("V(0) = " + G(v0) + " is not a finite V ≥ 0");
   if (d > 0.0 && InLemma4Region(v0, a, d, kappa1, kappa2)) return Defined(0.0);
-  const double cc = c - kappa2, bb = b - kappa1;
   // docs/equations.md §7.6: T ≤ ln[((c−κ₂)V₀^(1−a) + b − κ₁)/(b − κ₁)] / ((c−κ₂)(1−a))
-  return Defined(std::log1p(cc * std::pow(v0, 1.0 - a) / bb) / (cc * (1.0 - a)));
+  return Defined(formulas::Lemma4Time(b, c, a, kappa1, kappa2, v0));
 }
 
 double Lemma4TimePrinted(double b, double c, double a, double kappa1, double kappa2, double v0) noexcept {
-  const double cc = c - kappa2, bb = b - kappa1;
-  if (!(cc > 0.0 && bb > 0.0 && v0 >= 0.0)) return kNaN;
+  if (!(c - kappa2 > 0.0 && b - kappa1 > 0.0 && v0 >= 0.0)) return kNaN;
   // [Paper, Lemma 4], as printed: 1/(c−κ₂)^(1−a) in place of 1/((c−κ₂)(1−a))
-  return std::log1p(cc * std::pow(v0, 1.0 - a) / bb) / std::pow(cc, 1.0 - a);
+  return formulas::Lemma4TimePrinted(b, c, a, kappa1, kappa2, v0);
 }
 
 ObserverConstants ComputeObserverConstants(const observer::EshsmoGains& gains, const BoundAssumptions& as,
@@ -105,18 +104,15 @@ ObserverConstants ComputeObserverConstants(const observer::EshsmoGains& gains, c
   k.p_frobenius = std::sqrt(n) * p.norm();
   const double lk = as.lipschitz;
   // (22) with the corrected L_k² of (21), ε = ‖P‖/L_k: (1/ε)‖P‖² + εL_k² = 2‖P‖L_k  [Paper, Eq. (26)]
-  k.b0 = (k.lambda_min_lambda - 2.0 * k.p_max * lk) / k.p_max;
+  k.b0 = formulas::B0(k.lambda_min_lambda, k.p_max, lk);
   // as printed: ‖P‖_F and L_k: min over ε of (1/ε)‖P‖_F² + εL_k = 2‖P‖_F √L_k
-  k.b0_as_printed = (k.lambda_min_lambda - 2.0 * k.p_frobenius * std::sqrt(lk)) / k.p_max;
+  k.b0_as_printed = formulas::B0AsPrinted(k.lambda_min_lambda, k.p_frobenius, k.p_max, lk);
   // ‖B̄₁‖ of (24): per channel |·| ≤ (2|p₁₂|(β₂ + β₃W), 2|p₁₂|β₁ + 2|p₂₂|(β₂ + β₃W)), stacked over channels.
-  const double w = as.sgn_integral_bound;
-  const double b1a = 2.0 * std::abs(p(0, 1)) * (gains.beta2 + gains.beta3 * w);
-  const double b1b = 2.0 * std::abs(p(0, 1)) * gains.beta1 + 2.0 * std::abs(p(1, 1)) * (gains.beta2 + gains.beta3 * w);
-  k.b1_norm = std::sqrt(n * (b1a * b1a + b1b * b1b));
-  k.c0 = (2.0 * as.xdot2_bound * k.p_max + k.b1_norm) / std::sqrt(k.p_min);  // [Paper, Eq. (26)]
+  k.b1_norm = formulas::B1NormBound(p(0, 1), p(1, 1), gains.beta1, gains.beta2, gains.beta3, as.sgn_integral_bound, n);
+  k.c0 = formulas::C0(as.xdot2_bound, k.p_max, k.b1_norm, k.p_min);  // [Paper, Eq. (26)]
   if (k.b0 > 0.0 && k.p_min > 0.0) {
-    k.kappa0 = as.kappa_fraction * k.b0;
-    k.e_bar = (k.c0 / k.kappa0) / std::sqrt(k.p_min);  // [Paper, after Eq. (26)]
+    k.kappa0 = formulas::Kappa(as.kappa_fraction, k.b0);
+    k.e_bar = formulas::EBar(k.c0, k.kappa0, k.p_min);  // [Paper, after Eq. (26)]
   } else {
     k.kappa0 = kNaN;
     k.e_bar = kNaN;
@@ -137,7 +133,7 @@ ObserverConstants ComputeObserverConstants(const observer::EshsmoGains& gains, c
   k.mprime_norm = MPrimeDerived(k.mu1, k.mu2).norm();  // ‖[aI, bI]‖₂ = √(a² + b²)
   k.b2 = k.p2prime_min / k.p1prime_max;                                 // [Paper, Eq. (33)]
   k.c2 = as.xdot2_bound * k.mprime_norm / std::sqrt(k.p1prime_min);     // [Paper, Eq. (33)], corrected M′
-  k.kappa2 = as.kappa_fraction * k.b2;
+  k.kappa2 = formulas::Kappa(as.kappa_fraction, k.b2);
   return k;
 }
 
@@ -152,15 +148,15 @@ ControllerConstants ComputeControllerConstants(const DofGains& g, const BoundAss
   k.zeta_norm = Zeta(g).norm();
   if (k.pi_min > 0.0) {
     // Corrected (50)–(53): per DOF ‖ξ‖ ≥ |s|^((m−1)/m) = Ω^(−(m−1)), so Ω ≥ (λ_min(Π)/V)^(1/(2m−2)).
-    k.b3 = std::pow(k.pi_min, 1.0 / (2.0 * g.m - 2.0)) * k.pi1_min / k.pi_max;
-    k.d3 = as.gamma_dot_bound * k.zeta_norm / std::sqrt(k.pi_min);  // [Paper, after Eq. (53)]
+    k.b3 = formulas::B3(k.pi_min, k.pi1_min, k.pi_max, g.m);
+    k.d3 = formulas::D3(as.gamma_dot_bound, k.zeta_norm, k.pi_min);  // [Paper, after Eq. (53)]
   } else {
     k.b3 = kNaN;
     k.d3 = kNaN;
   }
-  k.c3 = k.pi2_min / k.pi_max;  // [Paper, after Eq. (53)]
-  k.kappa31 = as.kappa_fraction * k.b3;
-  k.kappa32 = as.kappa_fraction * k.c3;
+  k.c3 = formulas::C3(k.pi2_min, k.pi_max);  // [Paper, after Eq. (53)]
+  k.kappa31 = formulas::Kappa(as.kappa_fraction, k.b3);
+  k.kappa32 = formulas::Kappa(as.kappa_fraction, k.c3);
   return k;
 }
 

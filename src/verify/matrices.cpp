@@ -6,7 +6,6 @@
 #include <cmath>
 #include <limits>
 
-#include "uuvsmc/core/math.hpp"
 #include "uuvsmc/verify/formulas.hpp"
 
 namespace uuvsmc::verify {
@@ -139,14 +138,12 @@ Matrix3 Pi2(const DofGains& g) noexcept {
 RowVector3 Zeta(const DofGains& g) noexcept { return ToRow(formulas::Zeta(Scalars(g))); }  // [Paper, Eq. (46)]
 
 Vector3 Xi(double s, double z, double m) noexcept {
-  Vector3 xi;
-  xi << SignedPow(s, (m - 1.0) / m), s, z;  // [Paper, Eq. (45)]
-  return xi;
+  const std::array<double, 3> xi = formulas::Xi(s, z, m);  // [Paper, Eq. (45)]
+  return Vector3(xi[0], xi[1], xi[2]);
 }
 
 double LyapunovV(const DofGains& g, double s, double z) noexcept {
-  const Vector3 xi = Xi(s, z, g.m);
-  return xi.dot(Pi(g) * xi);  // [Paper, Eq. (45)]
+  return formulas::LyapunovV(formulas::Pi(Scalars(g)), formulas::Xi(s, z, g.m));  // [Paper, Eq. (45)]
 }
 
 double GainCondition(const DofGains& g) noexcept {

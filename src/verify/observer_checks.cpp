@@ -11,6 +11,7 @@
 
 #include "checks.hpp"
 #include "interval.hpp"
+#include "uuvsmc/verify/formulas.hpp"
 #include "uuvsmc/verify/matrices.hpp"
 
 namespace uuvsmc::verify::detail {
@@ -80,8 +81,9 @@ void ObserverChecks(const observer::EshsmoGains& og, const VerifyOptions& opt, s
   const Interval lam_min = Point(std::min(w.lambda1, w.lambda2));
   const Interval n = Point(static_cast<double>(kObserverChannels));
   // b₀ > 0 feasible [Paper, Eq. (26)]
+  const Interval b0 = formulas::B0(lam_min, pe[1], lk);
   {
-    const Tri iv = Positive(lam_min - Point(2.0) * pe[1] * lk);
+    const Tri iv = Positive(b0);
     out->push_back(SignCheck(
         "observer.b0_pos", std::nullopt, "(26)", true, k.b0, k.b0, iv,
         "b₀ = (λ_min(Λ) − 2‖P‖L_k)/λ_max(P) with the best ε = ‖P‖/L_k and the corrected L_k² of (21); L_k = " +
@@ -93,19 +95,16 @@ void ObserverChecks(const observer::EshsmoGains& og, const VerifyOptions& opt, s
     const Interval pf = boost::numeric::sqrt(n * (boost::numeric::square(pi[0][0]) +
                                                   Point(2.0) * boost::numeric::square(pi[0][1]) +
                                                   boost::numeric::square(pi[1][1])));
-    const Tri iv = Positive(lam_min - Point(2.0) * pf * boost::numeric::sqrt(lk));
+    const Tri iv = Positive(formulas::B0AsPrinted(lam_min, pf, pe[1], lk));
     out->push_back(SignCheck("observer.b0_pos_as_printed", std::nullopt, "(26)", false, k.b0_as_printed,
                              k.b0_as_printed, iv,
                              "b₀ as printed: L_k (not L_k²) in (21)–(22) and the Frobenius ‖P‖_F = " + G(k.p_frobenius) +
                                  " of the 24×24 P; best ε = ‖P‖_F/√L_k"));
   }
   // ‖B̄₁‖ bound and c₀ [Paper, Eqs. (24), (26)] in intervals
-  const Interval wi = Point(as.sgn_integral_bound);
-  const Interval b1a = Point(2.0) * boost::numeric::abs(pi[0][1]) * (Point(og.beta2) + Point(og.beta3) * wi);
-  const Interval b1b = Point(2.0) * boost::numeric::abs(pi[0][1]) * Point(og.beta1) +
-                       Point(2.0) * boost::numeric::abs(pi[1][1]) * (Point(og.beta2) + Point(og.beta3) * wi);
-  const Interval b1n = boost::numeric::sqrt(n * (boost::numeric::square(b1a) + boost::numeric::square(b1b)));
-  const Interval c0 = (Point(2.0) * Point(as.xdot2_bound) * pe[1] + b1n) / boost::numeric::sqrt(pe[0]);
+  const Interval b1n = formulas::B1NormBound(pi[0][1], pi[1][1], Point(og.beta1), Point(og.beta2), Point(og.beta3),
+                                             Point(as.sgn_integral_bound), n);
+  const Interval c0 = formulas::C0(Point(as.xdot2_bound), pe[1], b1n, pe[0]);
   {
     out->push_back(SignCheck("observer.c0_pos", std::nullopt, "(26)", true, k.c0, k.c0, Positive(c0),
                              "c₀ = (2M_D‖P‖ + ‖B̄₁‖)/√λ_min(P), M_D = " + G(as.xdot2_bound) + ", ‖B̄₁‖ ≤ " + G(k.b1_norm) +
@@ -125,8 +124,8 @@ void ObserverChecks(const observer::EshsmoGains& og, const VerifyOptions& opt, s
                                   "not defined: ē = (c₀/κ₀)/√λ_min(P) comes from Q₀ of (26), which needs b₀ > 0 "
                                   "(b₀ = " + G(k.b0) + ") [Lemma 3: c > 0]"));
   } else {
-    const Interval kappa0 = Point(as.kappa_fraction) * (lam_min - Point(2.0) * pe[1] * lk) / pe[1];
-    const Interval ebar = c0 / kappa0 / boost::numeric::sqrt(pe[0]);
+    const Interval kappa0 = formulas::Kappa(Point(as.kappa_fraction), b0);
+    const Interval ebar = formulas::EBar(c0, kappa0, pe[0]);
     const Tri iv = Positive(Point(og.beta1) - ebar);  // c₁ = 2√p₁₁(β₁ − ē) for P₁₁ = p₁₁I
     out->push_back(SignCheck("observer.c1_pos", std::nullopt, "(29)", true, k.c1, k.c1, iv,
                              "c₁ = (2β₁λ_min(P₁₁) − 2ē‖P₁₁‖)/√λ_max(P₁₁) with ē = (c₀/κ₀)/√λ_min(P) = " + G(k.e_bar) +
@@ -171,10 +170,11 @@ void ObserverChecks(const observer::EshsmoGains& og, const VerifyOptions& opt, s
   }
   {
     const RowVector2 printed = MPrimePrinted(k.mu1, k.mu2), derived = MPrimeDerived(k.mu1, k.mu2);
-    const double diff = printed[0] - derived[0];  // = μ₂² − μ₁²
+    const double diff = formulas::MPrimePrintedMinusDerived(k.mu1, k.mu2);  // = μ₂² − μ₁²
     const double scale = std::abs(derived[0]);
-    const Interval mu1 = Point(og.beta2) / Point(og.beta1), mu2 = Point(og.beta3) / Point(og.beta1);
-    const Tri iv = detail::WithinTolerance(boost::numeric::square(mu2) - boost::numeric::square(mu1), tol * scale);
+    const Interval mu1 = formulas::Mu1(Point(og.beta1), Point(og.beta2));
+    const Interval mu2 = formulas::Mu2(Point(og.beta1), Point(og.beta3));
+    const Tri iv = detail::WithinTolerance(formulas::MPrimePrintedMinusDerived(mu1, mu2), tol * scale);
     Check c = SignCheck("observer.Mprime_printed", std::nullopt, "(33)", false, diff, tol * scale - std::abs(diff), iv,
                         "printed M′₁₁ = 2μ₂ + μ₂² = " + G(printed[0]) + " against the derived μ₁² + 2μ₂ = " +
                             G(derived[0]) + " (equal only if μ₁ = μ₂); value = printed − derived");

@@ -1,8 +1,9 @@
 // The formula templates of include/uuvsmc/verify/formulas.hpp, instantiated as the library does: for double (verify),
 // for outward-rounded intervals (the certificate) and for Eigen AutoDiff (tune's Jacobians). At a few gain sets:
-// every interval result is a narrow enclosure of the double result; every AutoDiff value equals the double value
-// bit for bit, and its derivatives equal central differences of the double instantiation; and one DOF and one
-// observer channel against values worked out by hand.
+// every interval result is a narrow enclosure of the double result (where the formula needs only +, −, ×, ÷, √ and
+// |·|: the interval policy has no rigorous power); every AutoDiff value equals the double value bit for bit, and its
+// derivatives equal central differences of the double instantiation; and one DOF, one observer channel, the
+// observer's bound constants and Lemma 4's constants and time against values worked out by hand.
 #include <boost/test/unit_test.hpp>
 
 #include <array>
@@ -14,6 +15,7 @@
 #include <vector>
 
 #include "uuvsmc/verify/formulas.hpp"
+#include "uuvsmc/verify/formulas_autodiff.hpp"
 #include "verify/interval.hpp"
 
 namespace {
@@ -87,25 +89,79 @@ struct ObserverOutputs {
   }
 };
 
+/// The observer's bound constants of (24)–(26) at x = (λ_min(Λ), λ_min(P), λ_max(P), ‖P‖_F, L_k, p₁₂, p₂₂, β₁, β₂,
+/// β₃, W, channels, M_D, κ fraction, μ₁, μ₂), chained as verify::ComputeObserverConstants chains them.
+struct ObserverBoundOutputs {
+  static constexpr std::size_t kInputs = 16;
+  template <class S>
+  std::vector<S> operator()(const std::array<S, kInputs>& x) const {
+    const S b0 = formulas::B0(x[0], x[2], x[4]);
+    const S b1_norm = formulas::B1NormBound(x[5], x[6], x[7], x[8], x[9], x[10], x[11]);
+    const S c0 = formulas::C0(x[12], x[2], b1_norm, x[1]);
+    const S kappa0 = formulas::Kappa(x[13], b0);
+    return {b0, formulas::B0AsPrinted(x[0], x[3], x[2], x[4]), b1_norm, c0, kappa0, formulas::EBar(c0, kappa0, x[1]),
+            formulas::MPrimePrintedMinusDerived(x[14], x[15])};
+  }
+};
+
+/// V = ξᵀΠξ of one DOF at x = (m, k₁, k₂, k₃, k₄, ξ₀, ξ₁, ξ₂), ξ given (so that no power is needed).
+struct LyapunovOutputs {
+  static constexpr std::size_t kInputs = 8;
+  template <class S>
+  std::vector<S> operator()(const std::array<S, kInputs>& x) const {
+    const formulas::ControllerGains<S> g{x[0], x[1], x[2], x[3], x[4]};
+    return {formulas::LyapunovV(formulas::Pi(g), std::array<S, 3>{x[5], x[6], x[7]})};
+  }
+};
+
+/// The constants of (53) and Lemma 4's time at x = (m, λ_min(Π), λ_min(Π₁), λ_min(Π₂), λ_max(Π), Y, ‖ζ‖, κ fraction,
+/// k₁, k₂, k₃, k₄, s, z), chained as verify::ComputeControllerConstants and ComputeTimeBounds chain them (powers:
+/// AutoDiff and double only).
+struct ControllerBoundOutputs {
+  static constexpr std::size_t kInputs = 14;
+  template <class S>
+  std::vector<S> operator()(const std::array<S, kInputs>& x) const {
+    const S& m = x[0];
+    const S b3 = formulas::B3(x[1], x[2], x[4], m);
+    const S c3 = formulas::C3(x[3], x[4]);
+    const S a3 = formulas::Lemma4Exponent(m);
+    const S kappa31 = formulas::Kappa(x[7], b3), kappa32 = formulas::Kappa(x[7], c3);
+    const formulas::ControllerGains<S> g{m, x[8], x[9], x[10], x[11]};
+    const std::array<S, 3> xi = formulas::Xi(x[12], x[13], m);
+    const S v0 = formulas::LyapunovV(formulas::Pi(g), xi);
+    return {b3,
+            c3,
+            formulas::D3(x[5], x[6], x[1]),
+            xi[0],
+            formulas::SignedPow(S(-x[12]), a3),
+            v0,
+            formulas::Lemma4Time(b3, c3, a3, kappa31, kappa32, v0),
+            formulas::Lemma4TimePrinted(b3, c3, a3, kappa31, kappa32, v0)};
+  }
+};
+
 template <class F>
 using Inputs = std::array<double, F::kInputs>;
 
-/// Checks the three instantiations of F against each other at x; the derivatives only where `derivatives`.
-template <class F>
+/// Checks the instantiations of F against each other at x: double against AutoDiff always (the derivatives only
+/// where `derivatives`), and against intervals if constexpr `kIntervals`.
+template <class F, bool kIntervals = true>
 void CheckInstantiations(const F& f, const Inputs<F>& x, bool derivatives = true) {
   constexpr std::size_t n = F::kInputs;
   const std::vector<double> d = f(x);
 
   // Intervals: each enclosure contains the double result and is a few ulp wide.
-  std::array<Interval, n> xi;
-  for (std::size_t i = 0; i < n; ++i) xi[i] = Point(x[i]);
-  const std::vector<Interval> iv = f(xi);
-  BOOST_TEST_REQUIRE(iv.size() == d.size());
-  for (std::size_t k = 0; k < d.size(); ++k) {
-    BOOST_TEST_CONTEXT("interval output " << k << " = " << d[k]) {
-      BOOST_TEST(iv[k].lower() <= d[k]);
-      BOOST_TEST(d[k] <= iv[k].upper());
-      BOOST_TEST(iv[k].upper() - iv[k].lower() <= kWidthRelTol * std::max(kWidthScaleFloor, std::abs(d[k])));
+  if constexpr (kIntervals) {
+    std::array<Interval, n> xi;
+    for (std::size_t i = 0; i < n; ++i) xi[i] = Point(x[i]);
+    const std::vector<Interval> iv = f(xi);
+    BOOST_TEST_REQUIRE(iv.size() == d.size());
+    for (std::size_t k = 0; k < d.size(); ++k) {
+      BOOST_TEST_CONTEXT("interval output " << k << " = " << d[k]) {
+        BOOST_TEST(iv[k].lower() <= d[k]);
+        BOOST_TEST(d[k] <= iv[k].upper());
+        BOOST_TEST(iv[k].upper() - iv[k].lower() <= kWidthRelTol * std::max(kWidthScaleFloor, std::abs(d[k])));
+      }
     }
   }
 
@@ -241,6 +297,91 @@ BOOST_AUTO_TEST_CASE(one_observer_channel_by_hand) {
   BOOST_TEST(formulas::MPrimeDerived(mu1, mu2)[1] == -0.5);
   BOOST_TEST(formulas::MPrimePrinted(mu1, mu2)[0] == 0.5625);
   BOOST_TEST(formulas::MPrimePrinted(mu1, mu2)[1] == -0.5);
+}
+
+BOOST_AUTO_TEST_CASE(observer_bound_constants_agree_across_double_interval_and_autodiff) {
+  // (λ_min(Λ), λ_min(P), λ_max(P), ‖P‖_F, L_k, p₁₂, p₂₂, β₁, β₂, β₃, W, channels, M_D, f, μ₁, μ₂): the spectrum of
+  // P and the gains of the paper with Λ = I (P of l = (10, 1): eigenvalues 0.03799…, 10.1248…, ‖P‖_F of the 24×24
+  // P = √12 × 10.1262…), with L_k small enough for b₀ > 0 (ē needs it) and not so close to λ_min(Λ)/(2‖P‖) that ē's
+  // curvature in L_k spoils the central difference, and two generic sets.
+  const Inputs<ObserverBoundOutputs> sets[] = {
+      {1.0, 0.037994, 10.124756, 35.078, 0.02, -0.5, 10.1, 2.0, 20.0, 10.0, 1.0, 12.0, 0.028581, 0.5, 10.0, 5.0},
+      {1.0, 0.0625, 0.25, 0.5, 0.25, -0.5, 0.25, 2.5, 2.0, 1.0, 1.0, 4.0, 2.0, 0.5, 0.5, 0.25},
+      {2.3, 0.41, 1.7, 3.9, 0.3, 0.35, -0.8, 1.3, 0.7, 2.9, 1.6, 7.0, 0.11, 0.3, 1.9, 0.6}};
+  for (const auto& x : sets) {
+    BOOST_TEST_CONTEXT("lambda_min = " << x[0] << ", p = (" << x[1] << ", " << x[2] << "), L_k = " << x[4]) {
+      CheckInstantiations(ObserverBoundOutputs{}, x);
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(lyapunov_v_agrees_across_double_interval_and_autodiff) {
+  const Inputs<LyapunovOutputs> sets[] = {{3.0, 0.5, 0.01, 0.001, 0.001, -0.63, -5.25, 0.0},
+                                          {2.5, 1.25, 0.75, 2.0, 4.5, 1.7, 2.2, -0.4},
+                                          {5.3, 0.27, 3.1, 0.13, 8.2, -0.9, -0.8, 1.1}};
+  for (const auto& x : sets) {
+    BOOST_TEST_CONTEXT("m = " << x[0] << ", xi = (" << x[5] << ", " << x[6] << ", " << x[7] << ")") {
+      CheckInstantiations(LyapunovOutputs{}, x);
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(controller_bound_constants_and_lemma4_time_agree_across_double_and_autodiff) {
+  // (m, λ_min(Π), λ_min(Π₁), λ_min(Π₂), λ_max(Π), Y, ‖ζ‖, f, k₁, k₂, k₃, k₄, s, z); s < 0 and s > 0 both reach
+  // SignedPow's two branches (the outputs take ⌈s⌋ and ⌈−s⌋). The eigenvalues are O(1): the difference step is
+  // 1e-5 absolute below 1, and b₃ and T₃ are far from linear in an eigenvalue of 1e-3.
+  const Inputs<ControllerBoundOutputs> sets[] = {
+      {3.0, 0.9, 0.11, 1.2, 3.9, 0.05, 2.06, 0.5, 0.5, 0.01, 0.001, 0.001, -5.25, 0.0},
+      {2.5, 0.8, 0.35, 0.6, 4.4, 0.2, 2.7, 0.4, 1.25, 0.75, 2.0, 4.5, 1.7, -0.4},
+      {5.3, 0.06, 0.021, 0.17, 12.0, 0.09, 3.4, 0.25, 0.27, 3.1, 0.13, 8.2, 0.37, 1.1}};
+  for (const auto& x : sets) {
+    BOOST_TEST_CONTEXT("m = " << x[0] << ", s = " << x[12]) {
+      CheckInstantiations<ControllerBoundOutputs, false>(ControllerBoundOutputs{}, x);
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(observer_bound_constants_by_hand) {
+  // λ_min(Λ) = 1, λ_min(P) = 1/16, λ_max(P) = 1/4, ‖P‖_F = ½, L_k = ¼, by hand from (24)–(26):
+  //   b₀ = (1 − 2·¼·¼)/¼ = (7/8)·4 = 3.5;  as printed: (1 − 2·½·√¼)/¼ = ½·4 = 2;
+  //   p₁₂ = −½, p₂₂ = ¼, β = (5/2, 2, 1), W = 1, 4 channels: b₁ₐ = 2·½·(2 + 1) = 3, b₁ᵦ = 2·½·5/2 + 2·¼·3 = 4,
+  //   ‖B̄₁‖ ≤ √(4(9 + 16)) = 10;  M_D = 2: c₀ = (2·2·¼ + 10)/√(1/16) = 11·4 = 44;
+  //   κ₀ = ½·3.5 = 1.75, ē = (44/1.75)/¼ = 704/7;  μ = (½, ¼): printed − derived M′₁₁ = (½ + 1/16) − (¼ + ½) = −3/16.
+  BOOST_TEST(formulas::B0(1.0, 0.25, 0.25) == 3.5);
+  BOOST_TEST(formulas::B0AsPrinted(1.0, 0.5, 0.25, 0.25) == 2.0);
+  const double b1 = formulas::B1NormBound(-0.5, 0.25, 2.5, 2.0, 1.0, 1.0, 4.0);
+  BOOST_TEST(b1 == 10.0);
+  const double c0 = formulas::C0(2.0, 0.25, b1, 0.0625);
+  BOOST_TEST(c0 == 44.0);
+  const double kappa0 = formulas::Kappa(0.5, 3.5);
+  BOOST_TEST(kappa0 == 1.75);
+  BOOST_TEST(Close(formulas::EBar(c0, kappa0, 0.0625), 704.0 / 7.0, kHandRelTol));
+  BOOST_TEST(formulas::MPrimePrintedMinusDerived(0.5, 0.25) == -0.1875);
+}
+
+BOOST_AUTO_TEST_CASE(lemma4_constants_and_time_by_hand) {
+  // m = 3 (a₃ = ¾, 1/(2m−2) = ¼), λ_min(Π) = 16, λ_min(Π₁) = 3, λ_min(Π₂) = 2, λ_max(Π) = 4, by hand from (53):
+  //   b₃ = 16^¼·3/4 = 2·3/4 = 1.5, c₃ = 2/4 = ½, d₃ = Y‖ζ‖/√16 = ½·3/4 = 0.375 (Y = ½, ‖ζ‖ = 3).
+  // Lemma 4 with b = 2, c = 1, a = ¾, κ₁ = 1, κ₂ = ½, V₀ = 16: c − κ₂ = ½, b − κ₁ = 1, V₀^(1−a) = 16^¼ = 2, so
+  //   T = ln(1 + ½·2/1)/(½·¼) = 8 ln 2;  as printed: ln 2/(½)^¼ = 2^¼ ln 2.
+  // V of Π = [3.5, 0.5, −0.5; 0.5, 3.5, −0.5; −0.5, −0.5, 1] (one_dof_by_hand) at ξ = (8^(2/3) = 4, 8, 0), i.e.
+  // s = 8, z = 0: 3.5·16 + 2·0.5·4·8 + 3.5·64 = 56 + 32 + 224 = 312.
+  BOOST_TEST(Close(formulas::B3(16.0, 3.0, 4.0, 3.0), 1.5, kHandRelTol));
+  BOOST_TEST(formulas::C3(2.0, 4.0) == 0.5);
+  BOOST_TEST(formulas::D3(0.5, 3.0, 16.0) == 0.375);
+  const double a = formulas::Lemma4Exponent(3.0);
+  BOOST_TEST(a == 0.75);
+  BOOST_TEST(Close(formulas::Lemma4Time(2.0, 1.0, a, 1.0, 0.5, 16.0), 8.0 * std::log(2.0), kHandRelTol));
+  BOOST_TEST(Close(formulas::Lemma4TimePrinted(2.0, 1.0, a, 1.0, 0.5, 16.0), std::pow(2.0, 0.25) * std::log(2.0),
+                   kHandRelTol));
+  const formulas::ControllerGains<double> g{3.0, 1.0, 1.0, 2.0, 3.0};
+  const std::array<double, 3> xi = formulas::Xi(8.0, 0.0, 3.0);
+  BOOST_TEST(Close(xi[0], 4.0, kHandRelTol));
+  BOOST_TEST(xi[1] == 8.0);
+  BOOST_TEST(xi[2] == 0.0);
+  BOOST_TEST(Close(formulas::LyapunovV(formulas::Pi(g), xi), 312.0, kHandRelTol));
+  BOOST_TEST(Close(formulas::SignedPow(-8.0, 2.0 / 3.0), -4.0, kHandRelTol));
+  BOOST_TEST(formulas::SignedPow(0.0, 0.75) == 0.0);
 }
 
 BOOST_AUTO_TEST_SUITE_END()

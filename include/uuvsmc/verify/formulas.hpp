@@ -1,10 +1,12 @@
 /// @file
 /// The one source of every closed-form formula of the stability proofs (Theorem 1's P, Ā, μ, A′, P′₁, P′₂, M′;
-/// Theorem 2's Π, Π₁, Π₂, ζ, the gain condition, the printed inequality and Lemma 4's exponent), as function
-/// templates on the scalar. The library instantiates them for
+/// Theorem 2's Π, Π₁, Π₂, ζ, the gain condition, the printed inequality and Lemma 4's exponent; the bound constants
+/// b₀, c₀, ‖B̄₁‖, κ, ē of eqs. (24)–(26), b₃, c₃, d₃ of eq. (53), V = ξᵀΠξ of eq. (45) and Lemma 4's time), as
+/// function templates on the scalar. The library instantiates them for
 ///   - double in src/verify/matrices.cpp (the checks of `verify` and the bounds),
 ///   - outward-rounded intervals in src/verify/interval.cpp (the certificate of every verdict),
-///   - Eigen AutoDiff dual numbers in src/tune/analytic.cpp (the exact Jacobians of `tune`),
+///   - Eigen AutoDiff dual numbers in src/tune/analytic.cpp (the exact Jacobians of `tune`; with
+///     verify/formulas_autodiff.hpp, which every such translation unit includes),
 /// and the proof programs instantiate them for GiNaC::ex (proofs/*.cpp), so the identities of proofs/*.md are
 /// checked on the very expressions `verify` and `tune` evaluate.
 ///
@@ -12,12 +14,18 @@
 /// AutoDiff and Boost.Interval combine doubles with their scalars directly), and a constructor from that constant.
 /// Every constant is a rational num/den, exact in double (halves and small integers). A symbolic scalar whose
 /// doubles are inexact (GiNaC turns a double into a float) specialises FormulaTraits (proofs/proof_util.hpp).
+/// The few formulas with a square root, |·|, a power or log1p take them from ScalarFunctions<Scalar>: √ and |·|
+/// are found by argument-dependent lookup by default; x^y and log(1 + x) exist for double (std::pow, std::log1p),
+/// AutoDiff (verify/formulas_autodiff.hpp: the value by the double function, so it equals the double result bit
+/// for bit) and GiNaC (proofs/proof_util.hpp). The interval policy has no rigorous exp or log
+/// (src/verify/interval.hpp), so b₃, V and Lemma 4's time have no interval instantiation.
 ///
 /// The operation order of each formula is the one the double code has always used, so the double results are
 /// unchanged to the last bit. Matrices are row-major std::array (GiNaC::ex has no Eigen NumTraits).
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <cstddef>
 
 namespace uuvsmc::verify::formulas {
@@ -38,6 +46,29 @@ using Array2 = SquareArray<Scalar, 2>;
 template <class Scalar>
 using Array3 = SquareArray<Scalar, 3>;
 
+/// The elementary functions of the formulas for a scalar type. The default has √ and |·| by argument-dependent
+/// lookup (Boost.Interval, Eigen AutoDiff, GiNaC) and no power or log1p: a scalar that needs them specialises this.
+template <class Scalar, class Enable = void>
+struct ScalarFunctions {
+  static Scalar Sqrt(const Scalar& x) {
+    using std::sqrt;
+    return sqrt(x);
+  }
+  static Scalar Abs(const Scalar& x) {
+    using std::abs;
+    return abs(x);
+  }
+};
+
+/// double: the functions of <cmath>, as the double code has always called them.
+template <>
+struct ScalarFunctions<double> {
+  static double Sqrt(double x) noexcept { return std::sqrt(x); }
+  static double Abs(double x) noexcept { return std::abs(x); }
+  static double Pow(double x, double y) noexcept { return std::pow(x, y); }
+  static double Log1p(double x) noexcept { return std::log1p(x); }
+};
+
 namespace internal {
 /// The exact constant num/den for Scalar.
 template <class Scalar>
@@ -48,6 +79,22 @@ constexpr auto K(int num, int den = 1) {
 template <class Scalar>
 Scalar KS(int num, int den = 1) {
   return Scalar(FormulaTraits<Scalar>::Rational(num, den));
+}
+template <class Scalar>
+Scalar Sqrt(const Scalar& x) {
+  return ScalarFunctions<Scalar>::Sqrt(x);
+}
+template <class Scalar>
+Scalar Abs(const Scalar& x) {
+  return ScalarFunctions<Scalar>::Abs(x);
+}
+template <class Scalar>
+Scalar Pow(const Scalar& x, const Scalar& y) {
+  return ScalarFunctions<Scalar>::Pow(x, y);
+}
+template <class Scalar>
+Scalar Log1p(const Scalar& x) {
+  return ScalarFunctions<Scalar>::Log1p(x);
 }
 }  // namespace internal
 
@@ -119,6 +166,62 @@ std::array<Scalar, 2> MPrimeDerived(const Scalar& mu1, const Scalar& mu2) {
 template <class Scalar>
 std::array<Scalar, 2> MPrimePrinted(const Scalar& mu1, const Scalar& mu2) {
   return {internal::K<Scalar>(2) * mu2 + mu2 * mu2, -mu1};
+}
+
+// ----------------------------------------------------------------------------------------------------------------
+// Observer bound constants (Theorem 1, eqs. (24)–(26)), from the spectrum of one channel's P
+
+/// b₀ = (λ_min(Λ) − 2‖P‖L_k)/λ_max(P) with the best ε = ‖P‖/L_k and the corrected L_k² of (21):
+/// (1/ε)‖P‖² + εL_k² = 2‖P‖L_k [Paper, Eq. (26)]; p_max = λ_max(P) = ‖P‖.
+template <class Scalar>
+Scalar B0(const Scalar& lambda_min, const Scalar& p_max, const Scalar& lipschitz) {
+  return (lambda_min - internal::K<Scalar>(2) * p_max * lipschitz) / p_max;
+}
+
+/// b₀ as printed: L_k (not L_k²) in (21)–(22) and the Frobenius ‖P‖_F, best ε = ‖P‖_F/√L_k:
+/// (λ_min(Λ) − 2‖P‖_F√L_k)/λ_max(P) [Paper, Eq. (26)], as printed.
+template <class Scalar>
+Scalar B0AsPrinted(const Scalar& lambda_min, const Scalar& p_frobenius, const Scalar& p_max, const Scalar& lipschitz) {
+  return (lambda_min - internal::K<Scalar>(2) * p_frobenius * internal::Sqrt<Scalar>(lipschitz)) / p_max;
+}
+
+/// The bound on ‖B̄₁‖ of (24) over `channels` identical channels: per channel the two entries are at most
+/// b₁ₐ = 2|p₁₂|(β₂ + β₃W) and b₁ᵦ = 2|p₁₂|β₁ + 2|p₂₂|(β₂ + β₃W) (|sgn| ≤ 1, |∫sgn(e₁)| ≤ W), so
+/// ‖B̄₁‖ ≤ √(n(b₁ₐ² + b₁ᵦ²)) [Paper, Eq. (24)].
+template <class Scalar>
+Scalar B1NormBound(const Scalar& p12, const Scalar& p22, const Scalar& beta1, const Scalar& beta2,
+                   const Scalar& beta3, const Scalar& sgn_integral_bound, const Scalar& channels) {
+  using internal::Abs;
+  using internal::K;
+  const Scalar b1a = K<Scalar>(2) * Abs<Scalar>(p12) * (beta2 + beta3 * sgn_integral_bound);
+  const Scalar b1b =
+      K<Scalar>(2) * Abs<Scalar>(p12) * beta1 + K<Scalar>(2) * Abs<Scalar>(p22) * (beta2 + beta3 * sgn_integral_bound);
+  return internal::Sqrt<Scalar>(channels * (b1a * b1a + b1b * b1b));
+}
+
+/// c₀ = (2M_D‖P‖ + ‖B̄₁‖)/√λ_min(P) [Paper, Eq. (26)].
+template <class Scalar>
+Scalar C0(const Scalar& xdot2_bound, const Scalar& p_max, const Scalar& b1_norm, const Scalar& p_min) {
+  return (internal::K<Scalar>(2) * xdot2_bound * p_max + b1_norm) / internal::Sqrt<Scalar>(p_min);
+}
+
+/// κ = fraction × b, the κ ∈ (0, b) of Lemmas 2 and 4 (κ₀, κ₂, κ₃₁, κ₃₂).
+template <class Scalar>
+Scalar Kappa(const Scalar& fraction, const Scalar& b) {
+  return fraction * b;
+}
+
+/// ē = (c₀/κ₀)/√λ_min(P): in Q₀ = {V₀^½ < c₀/κ₀}, ‖e‖ < ē [Paper, after Eq. (26)].
+template <class Scalar>
+Scalar EBar(const Scalar& c0, const Scalar& kappa0, const Scalar& p_min) {
+  return (c0 / kappa0) / internal::Sqrt<Scalar>(p_min);
+}
+
+/// The printed M′₁₁ minus the derived one, (2μ₂ + μ₂²) − (μ₁² + 2μ₂) (= μ₂² − μ₁² in exact arithmetic)
+/// [Paper, Eq. (33)], docs/equations.md §7.3.
+template <class Scalar>
+Scalar MPrimePrintedMinusDerived(const Scalar& mu1, const Scalar& mu2) {
+  return MPrimePrinted(mu1, mu2)[0] - MPrimeDerived(mu1, mu2)[0];
 }
 
 // ----------------------------------------------------------------------------------------------------------------
@@ -220,6 +323,75 @@ template <class Scalar>
 Scalar Lemma4Exponent(const Scalar& m) {
   using internal::K;
   return (K<Scalar>(2) * m - K<Scalar>(3)) / (K<Scalar>(2) * m - K<Scalar>(2));
+}
+
+/// b₃ = λ_min(Π)^(1/(2m−2)) λ_min(Π₁)/λ_max(Π) of eq. (53), corrected: per DOF ‖ξ‖ ≥ |s|^((m−1)/m) = Ω^(−(m−1)),
+/// so Ω ≥ (λ_min(Π)/V)^(1/(2m−2)) (the √6^(1/(m−1)) of the paper comes from the false bound (50))
+/// [Paper, after Eq. (53)].
+template <class Scalar>
+Scalar B3(const Scalar& pi_min, const Scalar& pi1_min, const Scalar& pi_max, const Scalar& m) {
+  using internal::K;
+  return internal::Pow<Scalar>(pi_min, K<Scalar>(1) / (K<Scalar>(2) * m - K<Scalar>(2))) * pi1_min / pi_max;
+}
+
+/// c₃ = λ_min(Π₂)/λ_max(Π) [Paper, after Eq. (53)].
+template <class Scalar>
+Scalar C3(const Scalar& pi2_min, const Scalar& pi_max) {
+  return pi2_min / pi_max;
+}
+
+/// d₃ = Y‖ζ‖/√λ_min(Π), Y ≥ |Γ̇| (docs/equations.md §7.7) [Paper, after Eq. (53)].
+template <class Scalar>
+Scalar D3(const Scalar& gamma_dot_bound, const Scalar& zeta_norm, const Scalar& pi_min) {
+  return gamma_dot_bound * zeta_norm / internal::Sqrt<Scalar>(pi_min);
+}
+
+/// ⌈x⌋^a = sgn(x)|x|^a, 0 at x = 0 (the order of uuvsmc::SignedPow, core/math.hpp).
+template <class Scalar>
+Scalar SignedPow(const Scalar& x, const Scalar& a) {
+  using internal::K;
+  if (x == K<Scalar>(0)) return internal::KS<Scalar>(0);
+  const Scalar magnitude = internal::Pow<Scalar>(internal::Abs<Scalar>(x), a);
+  return x > K<Scalar>(0) ? magnitude : Scalar(-magnitude);
+}
+
+/// ξ = [⌈s⌋^((m−1)/m), s, z] [Paper, Eq. (45)].
+template <class Scalar>
+std::array<Scalar, 3> Xi(const Scalar& s, const Scalar& z, const Scalar& m) {
+  return {SignedPow<Scalar>(s, (m - internal::K<Scalar>(1)) / m), s, z};
+}
+
+/// V = ξᵀΠξ [Paper, Eq. (45)], in the order in which Eigen (SSE2, x86-64) evaluates the fixed-size
+/// xi.dot(Pi * xi) that the committed verification answers were computed with: rows 0 and 1 of Πξ as one packet,
+/// (Πᵣ₀ξ₀ + Πᵣ₁ξ₁) + Πᵣ₂ξ₂, row 2 as a pairwise sum Π₂₀ξ₀ + (Π₂₁ξ₁ + Π₂₂ξ₂), then
+/// (ξ₀(Πξ)₀ + ξ₁(Πξ)₁) + ξ₂(Πξ)₂. Fixing the order here makes V independent of Eigen's vectorisation.
+template <class Scalar>
+Scalar LyapunovV(const Array3<Scalar>& pi, const std::array<Scalar, 3>& xi) {
+  const Scalar y0 = pi[0][0] * xi[0] + pi[0][1] * xi[1] + pi[0][2] * xi[2];
+  const Scalar y1 = pi[1][0] * xi[0] + pi[1][1] * xi[1] + pi[1][2] * xi[2];
+  const Scalar y2 = pi[2][0] * xi[0] + (pi[2][1] * xi[1] + pi[2][2] * xi[2]);
+  return xi[0] * y0 + xi[1] * y1 + xi[2] * y2;
+}
+
+/// Lemma 4's time to Q (corrected, docs/equations.md §7.6): with ½ < a < 1, κ₁ ∈ (0, b), κ₂ ∈ (0, c),
+///   T = ln[1 + (c−κ₂)V₀^(1−a)/(b−κ₁)] / ((c−κ₂)(1−a))   [Paper, Lemma 4], proofs/time_bounds.md.
+/// The hypotheses and T = 0 inside Q are the caller's (verify::Lemma4Time).
+template <class Scalar>
+Scalar Lemma4Time(const Scalar& b, const Scalar& c, const Scalar& a, const Scalar& kappa1, const Scalar& kappa2,
+                  const Scalar& v0) {
+  using internal::K;
+  const Scalar cc = c - kappa2, bb = b - kappa1;
+  return internal::Log1p<Scalar>(cc * internal::Pow<Scalar>(v0, K<Scalar>(1) - a) / bb) / (cc * (K<Scalar>(1) - a));
+}
+
+/// Lemma 4's time as printed: 1/(c−κ₂)^(1−a) in place of 1/((c−κ₂)(1−a)) [Paper, Lemma 4], as printed.
+template <class Scalar>
+Scalar Lemma4TimePrinted(const Scalar& b, const Scalar& c, const Scalar& a, const Scalar& kappa1,
+                         const Scalar& kappa2, const Scalar& v0) {
+  using internal::K;
+  const Scalar cc = c - kappa2, bb = b - kappa1;
+  return internal::Log1p<Scalar>(cc * internal::Pow<Scalar>(v0, K<Scalar>(1) - a) / bb) /
+         internal::Pow<Scalar>(cc, K<Scalar>(1) - a);
 }
 
 }  // namespace uuvsmc::verify::formulas
