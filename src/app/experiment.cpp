@@ -2,11 +2,20 @@
 
 #include <fmt/format.h>
 
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <fstream>
+#include <optional>
 #include <stdexcept>
 
 #include "uuvsmc/core/errors.hpp"
 #include "uuvsmc/core/status.hpp"
 #include "uuvsmc/io/gains_yaml.hpp"
+#include "uuvsmc/io/output.hpp"
+#include "uuvsmc/metrics/online.hpp"
+#include "uuvsmc/sim/log_sinks.hpp"
 #include "uuvsmc/registry/registry.hpp"
 
 namespace uuvsmc::app {
@@ -39,6 +48,72 @@ ExperimentResult RunExperiment(const Experiment& ex) {
     result.metrics.tracking = metrics::ComputeTracking(log, ex.metrics);
     result.metrics.thrust = metrics::ComputeThrust(log, ex.scenario.dt);
     if (ex.observer != "none") result.metrics.observer = metrics::ComputeObserver(log, vehicle.mass_matrix());
+  }
+  return result;
+}
+
+namespace {
+
+/// Runs ex with the online metrics and, when given, a second sink; result.run.log stays empty.
+ExperimentResult RunOnline(const Experiment& ex, std::optional<sim::SinkRef> also) {
+  ex.Validate();
+  const registry::VehicleEntry& platform = *registry::FindVehicle(registry::kDefaultVehicle);
+  const model::Vehicle vehicle(platform.params());
+  const model::ThrusterLayout layout = platform.layout();
+  metrics::OnlineMetricsSink online(ex.metrics, ex.observer != "none", ex.options.log_every);
+  ExperimentResult result;
+  if (also) {
+    sim::TeeSink<metrics::OnlineMetricsSink, sim::SinkRef> tee(online, *also);
+    result.run = registry::RunClosedLoop(ex.controller, ex.observer, ex.gains, ex.scenario, vehicle, layout,
+                                         ex.options, sim::SinkRef(tee));
+  } else {
+    result.run = registry::RunClosedLoop(ex.controller, ex.observer, ex.gains, ex.scenario, vehicle, layout,
+                                         ex.options, sim::SinkRef(online));
+  }
+  if (online.samples() > 0) result.metrics = online.metrics();
+  return result;
+}
+
+}  // namespace
+
+ExperimentResult RunExperimentOnline(const Experiment& ex) { return RunOnline(ex, std::nullopt); }
+
+ExperimentResult RunExperimentToDirectory(const Experiment& ex, const std::filesystem::path& dir, int csv_every) {
+  const std::filesystem::path csv_path = dir / "trajectory.csv";
+  const std::string tmp = csv_path.string() + ".tmp." + std::to_string(::getpid());
+  ExperimentResult result;
+  {
+    std::ofstream csv;
+    csv.open(tmp, std::ios::binary | std::ios::trunc);
+    if (!csv) throw IoError::FromErrno(csv_path.string(), "write", errno);
+    sim::StreamingCsvLog stream(csv, csv_every);
+    try {
+      result = RunOnline(ex, sim::SinkRef(stream));
+    } catch (...) {
+      ::unlink(tmp.c_str());
+      throw;
+    }
+    csv.close();
+    if (!result.run.status.ok()) {
+      ::unlink(tmp.c_str());
+      return result;
+    }
+    if (!stream.ok() || !csv) {
+      const int error_number = errno;
+      ::unlink(tmp.c_str());
+      throw IoError::FromErrno(csv_path.string(), "write", error_number);
+    }
+  }
+  try {
+    io::WriteFileAtomically(dir / "metrics.json", io::MetricsJson(Describe(ex), result.metrics, ex.metrics, result.run));
+  } catch (...) {
+    ::unlink(tmp.c_str());
+    throw;
+  }
+  if (::rename(tmp.c_str(), csv_path.c_str()) != 0) {
+    const int error_number = errno;
+    ::unlink(tmp.c_str());
+    throw IoError::FromErrno(csv_path.string(), "write", error_number);
   }
   return result;
 }

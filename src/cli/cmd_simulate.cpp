@@ -69,12 +69,11 @@ app::Experiment BuildExperiment(const SimulateArgs& args) {
         static_cast<int>(ParseUnsigned("--observer-substeps", args.observer_substeps, 1, 10000,
                                        "an integer in [1, 10000]"));
   }
-  const double samples = ex.scenario.t_end / ex.scenario.dt;
-  if (samples > 2e7) {
-    throw InputError("--t-end", FormatValue(ex.scenario.t_end),
-                     "at most 2e7 control samples (t_end / dt = " + FormatValue(samples) + ")");
-  }
   ex.Validate();
+  // The shared run-length limits (sim::CheckRunLength), naming what the user wrote: the flag when one was given.
+  (void)sim::CheckRunLength(ex.scenario.t_end, ex.scenario.dt, ex.scenario.observer_substeps,
+                            !args.t_end.empty() ? "--t-end" : !args.dt.empty() ? "--dt" : "scenario.t_end",
+                            !args.observer_substeps.empty() ? "--observer-substeps" : "scenario.observer_substeps");
   return ex;
 }
 
@@ -93,7 +92,9 @@ int RunSimulateCommand(const SimulateArgs& args, std::ostream& out, std::ostream
     if (!std::filesystem::is_directory(out_dir)) throw InputError("--out", out_dir.string(), "a directory");
   }
 
-  const app::ExperimentResult result = app::RunExperiment(ex);
+  // No full log: the metrics online, trajectory.csv streamed to --out (memory independent of the horizon).
+  const app::ExperimentResult result =
+      out_dir.empty() ? app::RunExperimentOnline(ex) : app::RunExperimentToDirectory(ex, out_dir, csv_every);
   const auto& status = result.run.status;
   if (!status.ok()) {
     err << fmt::format("uuvsmc: run failed ({}) at t = {:.6g} s: {}; state = [{}]\n", sim::ToString(status.code),
@@ -106,7 +107,6 @@ int RunSimulateCommand(const SimulateArgs& args, std::ostream& out, std::ostream
     out << io::MetricsJson(app::Describe(ex), result.metrics, ex.metrics, result.run);
     return 0;
   }
-  app::WriteRunOutputs(out_dir, ex, result, csv_every);
   out << fmt::format("{} / {} / {}: RMSE {} (m, deg); wall {:.3f} s; wrote {}\n", ex.scenario.name, ex.controller,
                      ex.observer, FormatVector(result.metrics.tracking.rmse), result.run.wall_time_s,
                      out_dir.string());

@@ -57,6 +57,7 @@ ordered_json BoundsJson(const std::vector<verify::BoundReport>& bounds) {
     if (b.simulated) {
       j["simulation"] = ordered_json{{"runs", b.runs},
                                      {"all_within_bound", b.all_within},
+                                     {"runs_not_evaluated", b.not_evaluated},
                                      {"max_ratio", Number(b.max_ratio)},
                                      {"note", b.simulation_note}};
     } else {
@@ -122,8 +123,11 @@ std::string VerifyReportText(const verify::VerifyReport& r, const verify::Verify
     if (!b.bound.defined()) {
       tail = b.bound.reason;
     } else if (b.simulated) {
-      tail = fmt::format("{} runs, {}, max measured/bound = {}", b.runs,
-                         b.all_within ? "all within the bound" : "BOUND EXCEEDED OR NOT REACHED", G(b.max_ratio));
+      const char* verdict = b.not_evaluated > 0 ? "NOT EVALUATED (step budget)"
+                            : b.all_within        ? "all within the bound"
+                                                  : "BOUND EXCEEDED OR NOT REACHED";
+      tail = fmt::format("{} runs, {}, max measured/bound = {}", b.runs, verdict, G(b.max_ratio));
+      if (b.not_evaluated > 0) tail += "; " + b.simulation_note;
     } else {
       tail = b.simulation_note;
     }

@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <string>
@@ -60,10 +61,40 @@ void SimOptions::Validate() const {
   if (cvode_max_steps < 1) {
     throw InputError("sim.cvode_max_steps", std::to_string(cvode_max_steps), "an integer >= 1");
   }
-  if (!(std::isfinite(divergence_limit) && divergence_limit > 0.0)) {
-    throw InputError("sim.divergence_limit", FormatValue(divergence_limit), "a finite number > 0");
-  }
+  const auto limit = [](const char* field, double x) {
+    if (!(std::isfinite(x) && x > 0.0)) throw InputError(field, FormatValue(x), "a finite number > 0");
+  };
+  limit("sim.divergence.position", divergence.position);
+  limit("sim.divergence.angle", divergence.angle);
+  limit("sim.divergence.linear_velocity", divergence.linear_velocity);
+  limit("sim.divergence.angular_velocity", divergence.angular_velocity);
   if (log_every < 1) throw InputError("sim.log_every", std::to_string(log_every), "an integer >= 1");
+}
+
+long CheckRunLength(double t_end, double dt, int observer_substeps, const std::string& t_end_field,
+                    const std::string& substeps_field) {
+  const double periods = t_end / dt;
+  if (!(periods <= static_cast<double>(kMaxControlPeriods) * (1.0 + kHorizonRelativeTolerance))) {
+    throw InputError(t_end_field, FormatValue(t_end),
+                     fmt::format("at most {} control periods (t_end / dt = {:.9g}; docs/architecture.md \"Resource "
+                                 "limits\")",
+                                 kMaxControlPeriods, periods));
+  }
+  const double whole = std::round(periods);
+  if (!(std::fabs(periods - whole) <= kHorizonRelativeTolerance * std::max(1.0, periods))) {
+    throw InputError(t_end_field, FormatValue(t_end),
+                     fmt::format("a whole number of control periods dt = {} s (t_end / dt = {:.9g}; nearest: "
+                                 "t_end = {:.9g} s)",
+                                 FormatValue(dt), periods, std::max(whole, 1.0) * dt));
+  }
+  const long n = static_cast<long>(whole);
+  if (static_cast<double>(n) * static_cast<double>(observer_substeps) > static_cast<double>(kMaxObserverSubsteps)) {
+    throw InputError(substeps_field, std::to_string(observer_substeps),
+                     fmt::format("at most {} observer sub-steps per run ({} periods × {} = {:.6g})",
+                                 kMaxObserverSubsteps, n, observer_substeps,
+                                 static_cast<double>(n) * static_cast<double>(observer_substeps)));
+  }
+  return n;
 }
 
 const char* ToString(RunStatusCode code) noexcept {
@@ -79,7 +110,20 @@ const char* ToString(RunStatusCode code) noexcept {
 
 namespace detail {
 
-RunStatus StateFailure(RunStatusCode code, double t, const Vector12& x, double divergence_limit) {
+int DivergedComponent(const Vector12& x, const SimOptions::DivergenceLimits& limits, double* limit) noexcept {
+  for (int i = 0; i < 12; ++i) {
+    const double l = i < 3 ? limits.position : i < 6 ? limits.angle : i < 9 ? limits.linear_velocity
+                                                                          : limits.angular_velocity;
+    if (std::fabs(x[i]) > l) {
+      *limit = l;
+      return i;
+    }
+  }
+  *limit = 0.0;
+  return -1;
+}
+
+RunStatus StateFailure(RunStatusCode code, double t, const Vector12& x, const SimOptions::DivergenceLimits& limits) {
   RunStatus s{code, t, x, {}};
   switch (code) {
     case RunStatusCode::kNonFinite: {
@@ -89,10 +133,12 @@ RunStatus StateFailure(RunStatusCode code, double t, const Vector12& x, double d
       break;
     }
     case RunStatusCode::kDiverged: {
-      int i = 0;
-      x.cwiseAbs().maxCoeff(&i);
-      s.message = fmt::format("diverged at {}: |{}| = {:.6g} exceeds the divergence limit {:.6g}", Seconds(t),
-                              kStateNames[i], std::fabs(x[i]), divergence_limit);
+      static constexpr const char* kQuantity[4] = {"position", "angle", "linear_velocity", "angular_velocity"};
+      static constexpr const char* kUnit[4] = {"m", "rad", "m/s", "rad/s"};
+      double limit = 0.0;
+      const int i = std::max(DivergedComponent(x, limits, &limit), 0);
+      s.message = fmt::format("diverged at {}: |{}| = {:.6g} {} exceeds the divergence limit sim.divergence.{} = {:.6g}",
+                              Seconds(t), kStateNames[i], std::fabs(x[i]), kUnit[i / 3], kQuantity[i / 3], limit);
       break;
     }
     case RunStatusCode::kEulerSingularity:

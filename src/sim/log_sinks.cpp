@@ -12,6 +12,7 @@
 #include <sys/mman.h>
 #endif
 
+#include "uuvsmc/core/format.hpp"
 #include "uuvsmc/core/math.hpp"
 #include "uuvsmc/core/status.hpp"
 
@@ -38,6 +39,13 @@ DecimatedLog::DecimatedLog(int every) : every_(every) {
 }
 
 void DecimatedLog::Begin(const RunInfo& info) {
+  const long rows = info.n_periods / every_ + 1;
+  if (rows > kMaxLogRows) {
+    throw InputError("scenario.t_end", FormatValue(info.dt * static_cast<double>(info.n_periods)),
+                     fmt::format("a horizon whose log fits: at most {} logged rows ({} here, {:.3g} GB); run without "
+                                 "the full log (simulate without --out, or a streaming sink)",
+                                 kMaxLogRows, rows, static_cast<double>(rows) * sizeof(LogRow) * 1e-9));
+  }
   rows_.clear();
   rows_.reserve(static_cast<std::size_t>(info.n_periods / every_ + 1));
   detail::AdviseHugePages(rows_.data(), rows_.capacity() * sizeof(LogRow));

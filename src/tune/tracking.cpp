@@ -75,6 +75,8 @@ TrackingEvaluator::TrackingEvaluator(scenario::Scenario scenario, TrackingWeight
       vehicle_(registry::FindVehicle(registry::kDefaultVehicle)->params()),
       layout_(registry::FindVehicle(registry::kDefaultVehicle)->layout()) {
   scenario_.Validate();
+  (void)sim::CheckRunLength(scenario_.t_end, scenario_.dt, scenario_.observer_substeps, "scenario.t_end",
+                            "scenario.observer_substeps");
   if (registry::FindObserver(scenario_.default_observer) == nullptr) {
     throw InputError("observer", scenario_.default_observer, "one of " + registry::Names(registry::Observers(), ", "));
   }

@@ -104,8 +104,9 @@ std::vector<ReducedLoopRun> CompareReducedLoopWithBound(const DofGains& g, const
       ReducedLoopState x = x0;
       double t = 0.0;
       double excess = -std::numeric_limits<double>::infinity();
-      const long max_steps =
-          std::min<long>(kMaxReducedLoopSteps, static_cast<long>(std::ceil(run.bound / dt)) + 2);
+      const double needed = std::ceil(run.bound / dt) + 2.0;  // steps to cover the bound (a double: T may be huge)
+      const bool capped = !(needed <= static_cast<double>(kMaxReducedLoopSteps));
+      const long max_steps = capped ? kMaxReducedLoopSteps : static_cast<long>(needed);
       if (reached(run.v0)) {
         run.measured = 0.0;
       } else {
@@ -127,6 +128,7 @@ std::vector<ReducedLoopRun> CompareReducedLoopWithBound(const DofGains& g, const
           if (!std::isfinite(v)) break;
         }
       }
+      run.evaluated = std::isfinite(run.measured) || !capped;
       run.comparison_excess = std::isfinite(excess) ? excess : 0.0;
       run.within_bound = std::isfinite(run.measured) && run.measured <= run.bound;
       run.ratio = run.bound > 0.0 ? run.measured / run.bound : (run.measured == 0.0 ? 0.0 : kNaN);

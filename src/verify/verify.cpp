@@ -218,12 +218,24 @@ VerifyReport RunVerification(const control::FstsmcGains& controller, const obser
       r.simulated = true;
       r.runs = static_cast<int>(runs.size());
       r.all_within = !runs.empty();
+      double skipped_bound = 0.0;  // the largest bound of a run cut off by the step budget
       for (const ReducedLoopRun& run : runs) {
         r.all_within = r.all_within && run.within_bound;
+        if (!run.evaluated) {
+          ++r.not_evaluated;
+          skipped_bound = std::max(skipped_bound, run.bound);
+        }
         if (std::isfinite(run.ratio)) r.max_ratio = std::max(r.max_ratio, run.ratio);
       }
       r.simulation_note = fmt::format("reduced loop (44), RK4 Δt = {} s, 8 initial states × Γ̇ ∈ {{0, Y sin t}}",
                                       G(dt));
+      if (r.not_evaluated > 0) {
+        r.simulation_note += fmt::format(
+            "; {} of {} runs not evaluated: their bounds (up to {} s, {} steps) are over the budget of {} steps "
+            "per run, and they had not met the target when it ran out ({} s simulated)",
+            r.not_evaluated, runs.size(), G(skipped_bound), G(std::ceil(skipped_bound / dt) + 2.0),
+            kMaxReducedLoopSteps, G(static_cast<double>(kMaxReducedLoopSteps) * dt));
+      }
     } else if (options.simulate_bounds) {
       r.simulation_note = "not run: the bound is not defined";
     }

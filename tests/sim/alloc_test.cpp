@@ -10,6 +10,7 @@
 #include <ostream>
 #include <streambuf>
 
+#include "uuvsmc/app/experiment.hpp"
 #include "uuvsmc/control/fstsmc.hpp"
 #include "uuvsmc/control/pid.hpp"
 #include "uuvsmc/metrics/online.hpp"
@@ -124,6 +125,41 @@ BOOST_AUTO_TEST_CASE(online_metrics_memory_does_not_depend_on_the_horizon) {
   BOOST_TEST(full_long.allocations == full_short.allocations);
   BOOST_TEST(full_long.message_length == full_short.message_length + 1);
   BOOST_TEST(full_long.bytes - full_short.bytes == 18000 * static_cast<long>(sizeof(LogRow)) + 1);
+}
+
+BOOST_AUTO_TEST_CASE(simulate_memory_does_not_depend_on_the_horizon) {
+  // The path of `uuvsmc simulate` without --out (app::RunExperimentOnline: registry dispatch, online metrics): the
+  // same heap allocations and bytes for 2 s and 8 s (2001 and 8001 samples; the final messages "completed at
+  // t=2 s" and "t=8 s" have the same length). The full-log path, RunExperiment, grows by at least sizeof(LogRow)
+  // per extra sample, so the counter sees a log.
+  struct Usage {
+    long allocations;
+    long bytes;
+  };
+  enum class Path { kOnline, kFullLog };
+  const auto run = [&](double t_end, Path path) {
+    app::Experiment ex;
+    ex.scenario = scenario::FindBuiltinScenario("paper-s1");
+    ex.scenario.t_end = t_end;
+    ex.options.integrator = IntegratorKind::kRk4;
+    const long count_before = uuvsmc::test::AllocationCount();
+    const long bytes_before = uuvsmc::test::AllocatedBytes();
+    const app::ExperimentResult r = path == Path::kOnline ? app::RunExperimentOnline(ex) : app::RunExperiment(ex);
+    const Usage used{uuvsmc::test::AllocationCount() - count_before, uuvsmc::test::AllocatedBytes() - bytes_before};
+    BOOST_TEST_REQUIRE(r.run.status.ok(), r.run.status.message);
+    BOOST_TEST(r.metrics.tracking.rmse.allFinite());
+    return used;
+  };
+  const Usage online_short = run(2.0, Path::kOnline);
+  const Usage online_long = run(8.0, Path::kOnline);
+  BOOST_TEST_MESSAGE("RunExperimentOnline: " << online_long.allocations << " allocations, " << online_long.bytes
+                                             << " bytes for 8 s");
+  BOOST_TEST(online_long.allocations == online_short.allocations);
+  BOOST_TEST(online_long.bytes == online_short.bytes);
+  // The full log's 6000 extra rows, and the batch metrics' per-sample temporaries on top.
+  const Usage full_short = run(2.0, Path::kFullLog);
+  const Usage full_long = run(8.0, Path::kFullLog);
+  BOOST_TEST(full_long.bytes - full_short.bytes >= 6000 * static_cast<long>(sizeof(LogRow)));
 }
 
 BOOST_AUTO_TEST_SUITE_END()

@@ -163,8 +163,8 @@ BOOST_AUTO_TEST_CASE(options_are_validated_with_cli_field_names) {
   b.cvode_max_steps = 0;
   BOOST_TEST(field_of(b) == "sim.cvode_max_steps");
   b = o;
-  b.divergence_limit = -1.0;
-  BOOST_TEST(field_of(b) == "sim.divergence_limit");
+  b.divergence.position = -1.0;
+  BOOST_TEST(field_of(b) == "sim.divergence.position");
   b = o;
   b.log_every = 0;
   BOOST_TEST(field_of(b) == "sim.log_every");
@@ -264,7 +264,7 @@ BOOST_AUTO_TEST_CASE(divergence_stops_the_run) {
   for (const IntegratorKind kind : kAllIntegrators) {
     SimOptions o;
     o.integrator = kind;
-    o.divergence_limit = 50.0;
+    o.divergence.linear_velocity = 50.0;
     ZeroController c;
     observer::NoObserver obs;
     const RunResult r = RunClosedLoop(s, PaperVehicle(), PaperLayout(), c, obs, o);

@@ -116,4 +116,47 @@ BOOST_AUTO_TEST_CASE(table_and_a_gains_file) {
   BOOST_TEST(RunCli("verify --gains missing.yaml", dir.path()).exit_code == 2);
 }
 
+BOOST_AUTO_TEST_CASE(the_reduced_loop_simulation_keeps_to_its_step_budget_and_says_what_it_skipped) {
+  // K₁…K₄ = 1e-3 (the condition of Theorem 2 holds: m²k₃k₄ = 9e-6 > k₂²[m³k₃/(m−1) + (2m−1)²k₁²] = 1.35e-8):
+  // the per-run bounds of the reduced loop (from the spread of initial states, Γ̇ ≡ 0) are huge, and the RK4
+  // covered them step by step (95–137 s of wall time). Within the budget the runs that have not met their target
+  // are not evaluated: all_within_bound is false, the count and the note say so.
+  ScratchDir dir("verify_budget");
+  {
+    std::ofstream f(dir.path() / "slow.yaml");
+    f << "controller: { type: fstsmc, m: 3, C: [1,1,1,1,1,1], K1: [0.001,0.001,0.001,0.001,0.001,0.001],\n"
+         "              K2: [0.001,0.001,0.001,0.001,0.001,0.001], K3: [0.001,0.001,0.001,0.001,0.001,0.001],\n"
+         "              K4: [0.001,0.001,0.001,0.001,0.001,0.001] }\n";
+  }
+  const auto r = RunCli("verify --gains slow.yaml --json", dir.path());
+  BOOST_TEST_REQUIRE((r.exit_code == 0 || r.exit_code == 1), "stderr: " << r.err);
+  const json j = json::parse(r.out);
+  int t3 = 0, skipped = 0;
+  for (const json& b : j.at("bounds")) {
+    if (b.at("id") != "T3" || b.at("simulation").is_null()) continue;
+    ++t3;
+    const json& sim = b.at("simulation");
+    const int n = sim.at("runs_not_evaluated").get<int>();
+    if (n == 0) continue;
+    ++skipped;
+    BOOST_TEST(sim.at("all_within_bound") == false);
+    BOOST_TEST(n <= sim.at("runs").get<int>());
+    const std::string note = sim.at("note").get<std::string>();
+    BOOST_TEST(note.find("not evaluated") != std::string::npos, note);
+    BOOST_TEST(note.find("over the budget of 125000 steps per run") != std::string::npos, note);
+    BOOST_TEST(sim.at("max_ratio").get<double>() < 1.0);  // no evaluated run exceeded its bound
+  }
+  BOOST_TEST(t3 == 6);
+  BOOST_TEST(skipped > 0);
+  // The text report names the skipped runs too.
+  const auto text = RunCli("verify --gains slow.yaml", dir.path());
+  BOOST_TEST(text.out.find("NOT EVALUATED (step budget)") != std::string::npos, text.out);
+  // The paper's gains: every simulated bound is evaluated, nothing skipped, the verdicts those of the JSON above
+  // (json_for_the_paper_gains).
+  const json paper = json::parse(RunCli("verify --json", dir.path()).out);
+  for (const json& b : paper.at("bounds")) {
+    if (!b.at("simulation").is_null()) BOOST_TEST(b.at("simulation").at("runs_not_evaluated") == 0);
+  }
+}
+
 BOOST_AUTO_TEST_SUITE_END()

@@ -4,6 +4,7 @@
 /// what the verification suite re-runs.
 #pragma once
 
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -37,6 +38,19 @@ struct ExperimentResult {
 /// the registry's closed-loop dispatch (registry::RunClosedLoop).
 /// @throws InputError from Validate(); numerical failures are reported in run.status, never thrown.
 [[nodiscard]] ExperimentResult RunExperiment(const Experiment& experiment);
+
+/// The same run without a log: the metrics are computed online (metrics::OnlineMetricsSink, bit for bit those of
+/// RunExperiment), so memory does not grow with the horizon; run.log is empty.
+/// @throws InputError from Validate(); numerical failures are reported in run.status, never thrown.
+[[nodiscard]] ExperimentResult RunExperimentOnline(const Experiment& experiment);
+
+/// The online run with trajectory.csv streamed to DIR as it is computed (sim::StreamingCsvLog, every csv_every-th
+/// sample; byte-identical to WriteRunOutputs' file): memory does not grow with the horizon. The CSV goes to a
+/// temporary name in DIR; after a completed run metrics.json is written atomically, then the CSV renamed into
+/// place. A failed run writes nothing (the temporary is removed); DIR must exist.
+/// @throws InputError from Validate(); IoError naming DIR/trajectory.csv or DIR/metrics.json when a write fails.
+[[nodiscard]] ExperimentResult RunExperimentToDirectory(const Experiment& experiment,
+                                                        const std::filesystem::path& dir, int csv_every);
 
 /// The paper readings an experiment relies on, one line each (printed in every report).
 [[nodiscard]] std::string ReadingsSummary(const Experiment& experiment);

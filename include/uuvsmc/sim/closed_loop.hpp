@@ -29,7 +29,7 @@ namespace uuvsmc::sim {
 ///
 /// sink.Begin(RunInfo{dt, N, options, M}) is called before the plant is set up, where N = ⌊t_end/dt⌋. Then at each
 /// control sample t_k = k·dt, k = 0 … N:
-///  1. the true state x(t_k) = [η; v_r] is checked (finite, |x_i| ≤ divergence_limit, |cos θ| >
+///  1. the true state x(t_k) = [η; v_r] is checked (finite, |x_i| ≤ its SimOptions::divergence limit, |cos θ| >
 ///     model::kEulerCosThreshold);
 ///  2. y_k = x(t_k) + noise (sim/noise.hpp) is measured; at k = 0 the observer is Reset(y_0), for k ≥ 1 it takes the
 ///     last of its `scenario.observer_substeps` = n steps of length dt/n (see 6.);

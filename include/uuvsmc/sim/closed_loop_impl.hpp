@@ -29,26 +29,34 @@
 namespace uuvsmc::sim {
 namespace detail {
 
-/// kOk, or why the true state x cannot go on: non-finite, a component beyond the divergence limit, or θ at the
+/// kOk, or why the true state x cannot go on: non-finite, a component beyond the limit of its quantity, or θ at the
 /// Euler singularity. noexcept and allocation-free.
-[[nodiscard]] inline RunStatusCode CheckState(const Vector12& x, double divergence_limit) noexcept {
+[[nodiscard]] inline RunStatusCode CheckState(const Vector12& x, const SimOptions::DivergenceLimits& limits) noexcept {
   if (!x.allFinite()) return RunStatusCode::kNonFinite;
-  if (x.cwiseAbs().maxCoeff() > divergence_limit) return RunStatusCode::kDiverged;
+  const Vector12 a = x.cwiseAbs();
+  if (a.head<3>().maxCoeff() > limits.position || a.segment<3>(3).maxCoeff() > limits.angle ||
+      a.segment<3>(6).maxCoeff() > limits.linear_velocity || a.tail<3>().maxCoeff() > limits.angular_velocity) {
+    return RunStatusCode::kDiverged;
+  }
   if (std::fabs(std::cos(x[4])) <= model::kEulerCosThreshold) return RunStatusCode::kEulerSingularity;
   return RunStatusCode::kOk;
 }
 
 // Failure statuses with their one-line messages (src/sim/closed_loop.cpp). Only called when the run stops.
-[[nodiscard]] RunStatus StateFailure(RunStatusCode code, double t, const Vector12& x, double divergence_limit);
+/// The first component of x beyond the limit of its quantity (its limit in *limit), or −1.
+[[nodiscard]] int DivergedComponent(const Vector12& x, const SimOptions::DivergenceLimits& limits,
+                                    double* limit) noexcept;
+[[nodiscard]] RunStatus StateFailure(RunStatusCode code, double t, const Vector12& x,
+                                     const SimOptions::DivergenceLimits& limits);
 [[nodiscard]] RunStatus StepFailure(const char* who, StepStatus status, double t, const Vector12& state);
 [[nodiscard]] RunStatus NonFiniteValue(const char* what, double t, const Vector12& state);
 [[nodiscard]] RunStatus PlantFailure(const PlantStatus& status, const std::string& solver_message);
 [[nodiscard]] RunStatus IntegratorSetupFailure(const std::exception& error, const Vector12& state);
 [[nodiscard]] RunStatus Completed(double t, const Vector12& state);
 
-/// Number of control periods N = ⌊t_end/dt⌋, tolerant of t_end/dt landing a hair below an integer.
+/// Number of control periods N = round(t_end/dt): t_end is a whole number of periods (CheckRunLength).
 [[nodiscard]] inline long NumberOfPeriods(double t_end, double dt) noexcept {
-  return static_cast<long>(std::floor(t_end / dt + 1e-9));
+  return static_cast<long>(std::llround(t_end / dt));
 }
 
 /// The loop for one plant type (Rk4Plant, CvodePlant or ArkodePlant); see RunClosedLoop. The sink's Begin and End
@@ -81,8 +89,8 @@ void RunLoop(const scenario::Scenario& scenario, const model::Vehicle& vehicle, 
     const Vector12& x = plant.state();
 
     // 1. The true state.
-    if (const RunStatusCode code = CheckState(x, options.divergence_limit); code != RunStatusCode::kOk) {
-      result->status = StateFailure(code, t, x, options.divergence_limit);
+    if (const RunStatusCode code = CheckState(x, options.divergence); code != RunStatusCode::kOk) {
+      result->status = StateFailure(code, t, x, options.divergence);
       return;
     }
     const Vector6 v_f = scenario.current.Evaluate(t);        // true current, [Paper, Eq. (6)]
@@ -209,6 +217,8 @@ RunResult RunClosedLoop(const scenario::Scenario& scenario, const model::Vehicle
                         Sink& sink) {
   scenario.Validate();
   options.Validate();
+  (void)CheckRunLength(scenario.t_end, scenario.dt, scenario.observer_substeps, "scenario.t_end",
+                       "scenario.observer_substeps");
   const auto start = std::chrono::steady_clock::now();
   RunResult result;
   sink.Begin(RunInfo{scenario.dt, detail::NumberOfPeriods(scenario.t_end, scenario.dt), options,

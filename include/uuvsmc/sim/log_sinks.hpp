@@ -29,7 +29,7 @@ namespace uuvsmc::sim {
 /// What a sink learns before the first sample.
 struct RunInfo {
   double dt{0.0};                ///< control period Δt (s)
-  long n_periods{0};             ///< N = ⌊t_end/Δt⌋: samples k = 0 … N if the run completes
+  long n_periods{0};             ///< N = t_end/Δt (a whole number, sim::CheckRunLength): samples k = 0 … N
   const SimOptions& options;     ///< the run's options (FullLog takes its stride, log_every, from here)
   const Matrix6& mass_matrix;    ///< the vehicle's M (for the disturbance error as a force)
 };

@@ -12,6 +12,27 @@
 
 namespace uuvsmc::sim {
 
+/// Resource limits of one closed-loop run, shared by every command that simulates (simulate, reproduce, tune's
+/// tracking objective) and checked before anything is allocated (docs/architecture.md "Resource limits").
+/// The most control periods N = t_end/dt of one run: 2e7 (2e4 s at the paper's 1 kHz).
+inline constexpr long kMaxControlPeriods = 20000000;
+/// The most observer sub-steps N × observer_substeps of one run (the work of the observer and the plant cuts).
+inline constexpr long kMaxObserverSubsteps = 200000000;
+/// The most rows a FullLog or DecimatedLog may reserve: 4e6 × sizeof(LogRow) = 2.3 GB (2000 s at 2 kHz). Longer
+/// runs use the streaming sinks (StreamingCsvLog, metrics::OnlineMetricsSink), whose memory does not grow with the
+/// horizon.
+inline constexpr long kMaxLogRows = 4000000;
+/// How far t_end/dt may lie from a whole number of periods, relative to t_end/dt.
+inline constexpr double kHorizonRelativeTolerance = 1e-9;
+
+/// Checks a run's length before anything is allocated and returns N = t_end/dt, the whole number of periods run
+/// (the horizon run is N·dt, equal to t_end within kHorizonRelativeTolerance).
+/// @throws InputError naming t_end_field (e.g. "scenario.t_end" or "--t-end") when t_end is not a whole number of
+///         periods dt or N > kMaxControlPeriods, and substeps_field when N × observer_substeps >
+///         kMaxObserverSubsteps. dt > 0 and t_end > 0 finite are the caller's (Scenario::Validate's).
+long CheckRunLength(double t_end, double dt, int observer_substeps, const std::string& t_end_field,
+                    const std::string& substeps_field);
+
 /// The plant integrator: CVODE (adaptive Adams or BDF, the default and the reproduction's), ARKODE's ERKStep
 /// (adaptive explicit Runge–Kutta, the same tolerances) or fixed-step RK4 (sim/plant.hpp).
 enum class IntegratorKind { kCvode, kRk4, kArkode };
@@ -29,7 +50,15 @@ struct SimOptions {
   double atol{1e-10};            ///< CVODE and ARKODE absolute tolerance, all components (CLI --atol)
   int rk4_substeps{1};           ///< RK4 steps per control period: step ≤ dt / rk4_substeps
   long cvode_max_steps{100000};  ///< CVODE (ARKODE) steps allowed per CVode (ERKStepEvolve) call
-  double divergence_limit{1e4};  ///< |η| or |v_r| component above which the run is declared diverged
+  /// The run is declared diverged when one component of the true state exceeds the limit of its quantity. The
+  /// defaults stop no run that completes today; θ is also bounded by the Euler check (±89.4°).
+  struct DivergenceLimits {
+    double position{1e4};          ///< |x|, |y|, |z|, m
+    double angle{1e4};             ///< |φ|, |θ|, |ψ|, rad (ψ is not wrapped: a helix turns ω·t rad)
+    double linear_velocity{1e3};   ///< |u|, |v|, |w|, m/s
+    double angular_velocity{1e3};  ///< |p|, |q|, |r|, rad/s
+  };
+  DivergenceLimits divergence;
   int log_every{1};              ///< the default sink, FullLog, keeps one row every N control samples
   std::uint64_t seed{1};         ///< measurement-noise seed (sim/noise.hpp)
   /// Which derivative of v̂_f the loop hands the controller (ObserverEstimate::v_f_hat_dot), before the
@@ -39,7 +68,8 @@ struct SimOptions {
   /// sub-step-rate sign chattering of ESHSMO into a bias when sub-stepped (docs/controllers.md).
   enum class VfDotFeed { kPeriodAverage, kLastSubstep };
   VfDotFeed vf_dot_feed{VfDotFeed::kPeriodAverage};
-  /// @throws InputError ("--rtol", "--atol", "sim.rk4_substeps", "sim.cvode_max_steps", "sim.divergence_limit",
+  /// @throws InputError ("--rtol", "--atol", "sim.rk4_substeps", "sim.cvode_max_steps", "sim.divergence.position"
+  ///         (.angle, .linear_velocity, .angular_velocity),
   ///         "sim.log_every", "sim.cvode_method") for rtol ∉ (0, 1), atol ∉ (0, ∞), non-positive substeps, steps,
   ///         limits or log stride, or an unknown method.
   void Validate() const;
@@ -66,7 +96,7 @@ enum class RunStatusCode {
   kOk = 0,
   kEulerSingularity,   ///< θ reached ±90° (within model::kEulerCosThreshold)
   kNonFinite,          ///< a non-finite value in the state, the measurement or the control
-  kDiverged,           ///< a state component exceeded SimOptions::divergence_limit
+  kDiverged,           ///< a state component exceeded its SimOptions::divergence limit
   kIntegratorFailure,  ///< CVODE returned an error flag (message says which)
 };
 [[nodiscard]] const char* ToString(RunStatusCode code) noexcept;

@@ -54,6 +54,9 @@ struct ReducedLoopRun {
   double measured{0.0};  ///< s: first sample time at which the target is met (NaN if never within the horizon)
   double ratio{0.0};     ///< measured / bound (0 when both are 0)
   bool within_bound{false};
+  /// False when the bound needs more than kMaxReducedLoopSteps steps and the target was not met within them: the
+  /// run says nothing about the bound (within_bound is false, measured NaN) and is reported as not evaluated.
+  bool evaluated{true};
   /// Largest V(t_k)/V_cmp(t_k) − 1 over the samples where the comparison solution is defined and above the
   /// target: ≤ 0 up to integration error means the trajectory stays under the comparison ODE (Lemma 3 form).
   double comparison_excess{0.0};
@@ -64,10 +67,14 @@ struct ReducedLoopRun {
 /// κ₁, κ₂ of `constants`, compared with T₃. A fixed-step RK4 cannot resolve the last decades of a finite-time
 /// convergence under the non-Lipschitz ⌈s⌋^((m−2)/m) term, hence a floor rather than V = 0.
 inline constexpr double kVFloorFraction = 1e-8;
-inline constexpr long kMaxReducedLoopSteps = 4000000;
+/// The step budget of one run: verify's 6 DOFs × 16 runs then take at most ≈ 1.2e7 RK4 steps, a few seconds, whatever
+/// the gains (docs/architecture.md "Resource limits"). A bound beyond budget × dt (K₁…K₄ = 1e-3: T₃ ≈ 1e7 s) is
+/// checked only as far as the budget reaches.
+inline constexpr long kMaxReducedLoopSteps = 125000;
 
 /// Integrates (44) with RK4 at step dt (s) up to the bound (plus one step, at most kMaxReducedLoopSteps steps),
-/// from each (s₀, z₀) and profile.
+/// from each (s₀, z₀) and profile. A run whose target is not met within the budget while the bound lies beyond it
+/// has evaluated = false.
 [[nodiscard]] std::vector<ReducedLoopRun> CompareReducedLoopWithBound(
     const DofGains& g, const ControllerConstants& constants, double gamma_dot_bound,
     const std::vector<ReducedLoopState>& initial, const std::vector<GammaDotProfile>& profiles, double dt);

@@ -55,7 +55,8 @@ struct BoundReport {
   double printed{0.0};     ///< the paper's printed formula at the same arguments (NaN if undefined)
   bool simulated{false};
   int runs{0};
-  bool all_within{false};
+  bool all_within{false};  ///< every run evaluated and within the bound (false when any is not evaluated)
+  int not_evaluated{0};    ///< runs cut off by the step budget before the bound (the note says which budget)
   double max_ratio{0.0};   ///< largest measured/bound over the runs
   std::string simulation_note;
 };
