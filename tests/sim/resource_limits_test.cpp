@@ -200,14 +200,14 @@ BOOST_AUTO_TEST_CASE(a_failed_streamed_run_writes_nothing_and_keeps_the_previous
   app::Experiment ex;
   ex.scenario = scenario::FindBuiltinScenario("paper-s1");
   ex.scenario.t_end = 1.0;
-  ex.scenario.disturbance.offset[0] = 1e8;  // the run stops within milliseconds
+  ex.scenario.disturbance.offset[0] = 1e8;  // the run stops within 0.2 s (Euler singularity of the tumbling hull)
   ex.options.integrator = IntegratorKind::kRk4;
   uuvsmc::test::ScratchDir dir("streamed_failure");
   WriteFile(dir.path() / "trajectory.csv", "previous csv\n");
   WriteFile(dir.path() / "metrics.json", "{\"previous\": true}\n");
   const app::ExperimentResult r = app::RunExperimentToDirectory(ex, dir.path(), 10);
   BOOST_TEST(!r.run.status.ok());
-  BOOST_TEST(r.run.status.t < 0.1);
+  BOOST_TEST(r.run.status.t < 0.2);
   BOOST_TEST(uuvsmc::test::ReadAll(dir.path() / "trajectory.csv") == "previous csv\n");
   BOOST_TEST(uuvsmc::test::ReadAll(dir.path() / "metrics.json") == "{\"previous\": true}\n");
   BOOST_TEST(uuvsmc::test::CountEntries(dir.path()) == 2);
