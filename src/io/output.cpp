@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <stdexcept>
 #include <system_error>
@@ -245,7 +246,7 @@ void OutputSet::EnsureStaging() {
   }
 }
 
-void OutputSet::Add(const std::filesystem::path& relative, const std::string& content) {
+std::filesystem::path OutputSet::CheckRelative(const std::filesystem::path& relative) const {
   if (committed_) throw std::logic_error("OutputSet::Add after Commit");
   if (kind_ == OutputKind::kFile ? !relative.empty() : relative.empty()) {
     throw std::invalid_argument("OutputSet::Add: relative path " + relative.string() + " does not fit the kind");
@@ -254,18 +255,51 @@ void OutputSet::Add(const std::filesystem::path& relative, const std::string& co
   for (const auto& part : relative) {
     if (part == "..") throw std::invalid_argument("OutputSet::Add: '..' in " + relative.string());
   }
-  for (const auto& f : files_) {
-    if (f == relative) throw std::invalid_argument("OutputSet::Add: " + relative.string() + " given twice");
+  for (const auto* list : {&files_, &begun_}) {
+    for (const auto& f : *list) {
+      if (f == relative) throw std::invalid_argument("OutputSet::Add: " + relative.string() + " given twice");
+    }
   }
-  const std::filesystem::path user_path = kind_ == OutputKind::kFile ? target_ : target_ / relative;
+  return kind_ == OutputKind::kFile ? target_ : target_ / relative;
+}
+
+std::filesystem::path OutputSet::StagedPath(const std::filesystem::path& relative,
+                                            const std::filesystem::path& user_path) {
   EnsureStaging();
   const std::filesystem::path staged = kind_ == OutputKind::kFile ? staging_ / target_.filename() : staging_ / relative;
   std::error_code ec;
   std::filesystem::create_directories(staged.parent_path(), ec);
   if (ec) throw IoError(user_path.string(), "write", ec.message());
+  return staged;
+}
+
+void OutputSet::Add(const std::filesystem::path& relative, const std::string& content) {
+  const std::filesystem::path user_path = CheckRelative(relative);
+  const std::filesystem::path staged = StagedPath(relative, user_path);
   if (const int e = WriteNewFileSynced(staged.string(), content); e != 0) {
     throw IoError::FromErrno(user_path.string(), "write", e);
   }
+  files_.push_back(relative);
+}
+
+std::filesystem::path OutputSet::BeginStaged(const std::filesystem::path& relative) {
+  const std::filesystem::path user_path = CheckRelative(relative);
+  const std::filesystem::path staged = StagedPath(relative, user_path);
+  begun_.push_back(relative);
+  return staged;
+}
+
+void OutputSet::FinishStaged(const std::filesystem::path& relative) {
+  const auto it = std::find(begun_.begin(), begun_.end(), relative);
+  if (it == begun_.end()) throw std::logic_error("OutputSet::FinishStaged: " + relative.string() + " not begun");
+  const std::filesystem::path user_path = kind_ == OutputKind::kFile ? target_ : target_ / relative;
+  const std::filesystem::path staged = kind_ == OutputKind::kFile ? staging_ / target_.filename() : staging_ / relative;
+  const int fd = ::open(staged.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) throw IoError::FromErrno(user_path.string(), "write", errno);
+  const int sync_error = ::fsync(fd) == 0 ? 0 : errno;
+  ::close(fd);
+  if (sync_error != 0) throw IoError::FromErrno(user_path.string(), "write", sync_error);
+  begun_.erase(it);
   files_.push_back(relative);
 }
 

@@ -60,6 +60,14 @@ class OutputSet {
   /// twice, or does not match the kind.
   void Add(const std::filesystem::path& relative, const std::string& content);
 
+  /// Stages a file that the caller writes itself while the work goes on (trajectory.csv streamed during a run):
+  /// returns the staging path to create and write; FinishStaged(relative) then flushes it to disk and adds it to
+  /// the set. A file begun but not finished is discarded with the set. @throws as Add.
+  [[nodiscard]] std::filesystem::path BeginStaged(const std::filesystem::path& relative);
+  /// @throws IoError naming target/relative when the staged file cannot be flushed; std::logic_error when it was
+  ///         not begun.
+  void FinishStaged(const std::filesystem::path& relative);
+
   /// Moves every staged file into place (see the class comment); at most once. @throws IoError naming the user's
   /// path that could not be replaced (an existing entry of the wrong kind: a directory where a file goes is "Is a
   /// directory", a file where a folder goes "Not a directory", a device node "not a regular file"), after undoing
@@ -69,12 +77,17 @@ class OutputSet {
  private:
   void EnsureStaging();
   void Discard() noexcept;
+  /// Checks `relative` against the kind and the files staged so far; the user's path of the file.
+  std::filesystem::path CheckRelative(const std::filesystem::path& relative) const;
+  /// The staging path of `relative`, its folders created. @throws IoError naming `user_path`.
+  std::filesystem::path StagedPath(const std::filesystem::path& relative, const std::filesystem::path& user_path);
 
   std::filesystem::path target_;
   OutputKind kind_;
   std::filesystem::path staging_;                 ///< empty until the first Add
   std::vector<std::filesystem::path> created_;    ///< missing parents of target_ created for staging (to undo)
   std::vector<std::filesystem::path> files_;      ///< staged relative paths, in order
+  std::vector<std::filesystem::path> begun_;      ///< begun by BeginStaged, not yet finished
   bool target_existed_{false};
   bool committed_{false};
 };
