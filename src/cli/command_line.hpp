@@ -1,0 +1,159 @@
+// The command line of the uuvsmc executable: the CLI11 app with every subcommand and option, parsed on an argv
+// without running anything (main.cpp runs the command; fuzz/fuzz_cli.cpp drives the parse and the validation).
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <exception>
+#include <optional>
+#include <ostream>
+#include <string>
+
+#include "cli/app.hpp"
+#include "cli/commands.hpp"
+#include "cli/exit_codes.hpp"
+#include "uuvsmc/core/errors.hpp"
+#include "uuvsmc/registry/registry.hpp"
+#include "uuvsmc/sim/run_types.hpp"
+
+namespace uuvsmc::cli {
+
+/// "cvode (default) | arkode | rk4": the integrator registry, the default marked.
+inline std::string IntegratorChoices() {
+  const sim::IntegratorKind default_kind = sim::SimOptions{}.integrator;
+  std::string out;
+  for (const registry::IntegratorEntry& e : registry::Integrators()) {
+    out += (out.empty() ? "" : " | ") + std::string(e.name) + (e.kind == default_kind ? " (default)" : "");
+  }
+  return out;
+}
+
+/// Every subcommand's options, bound to the raw text they hold after Parse().
+class CommandLine {
+ public:
+  CommandLine() {
+    using registry::Names;
+    app_.require_subcommand(1);
+    app_.set_version_flag("--version", std::string("uuvsmc ") + VersionString());
+
+    simulate_ = app_.add_subcommand("simulate", "Run one closed-loop scenario");
+    simulate_->add_option("SCENARIO", sim_.scenario, "built-in scenario name (see `uuvsmc scenarios`) or YAML file")
+        ->required();
+    simulate_->add_option("--controller", sim_.controller,
+                          Names(registry::Controllers(), " | ") + " (default: the scenario's)");
+    simulate_->add_option("--observer", sim_.observer,
+                          Names(registry::Observers(), " | ") + " (default: the scenario's)");
+    simulate_->add_option("--gains", sim_.gains, "gains YAML file (default: the paper's gains)");
+    simulate_->add_option("--integrator", sim_.integrator, IntegratorChoices());
+    simulate_->add_option("--rtol", sim_.rtol, "CVODE/ARKODE relative tolerance (default 1e-8)");
+    simulate_->add_option("--atol", sim_.atol, "CVODE/ARKODE absolute tolerance (default 1e-10)");
+    simulate_->add_option("--dt", sim_.dt, "control period in s (default: the scenario's)");
+    simulate_->add_option("--t-end", sim_.t_end, "horizon in s (default: the scenario's)");
+    simulate_->add_option("--seed", sim_.seed, "measurement-noise seed (default 1)");
+    simulate_->add_option("--observer-substeps", sim_.observer_substeps,
+                          "observer steps per control period (default: the scenario's)");
+    simulate_->add_option("--csv-every", sim_.csv_every,
+                          "write every Nth control sample to trajectory.csv (default 10)");
+    simulate_->add_option("--out", sim_.out, "output directory for trajectory.csv and metrics.json");
+
+    scenarios_ = app_.add_subcommand("scenarios", "List the built-in scenarios");
+
+    reproduce_ =
+        app_.add_subcommand("reproduce", "Run the paper's scenarios and print Tables 2 and 3, paper beside ours");
+    reproduce_->add_option("--out", reproduce_out_, "output directory (default out/reproduce)");
+    reproduce_->add_flag("--quick", reproduce_quick_, "shorter horizons (smoke run; not comparable to the paper)");
+
+    verify_ = app_.add_subcommand("verify", "Check every stability condition of the paper for given gains");
+    verify_->add_option("--gains", verify_gains_, "gains YAML file (default: the paper's gains)");
+    verify_->add_flag("--json", verify_json_, "machine-readable output");
+
+    tune_ = app_.add_subcommand("tune", "Synthesise FSTSMC gains that satisfy Theorem 2's conditions (Ipopt)");
+    tune_->add_option("--objective", tune_args_.objective, "bound | tracking (default tracking)");
+    tune_->add_option("--scenario", tune_args_.scenario, "built-in scenario name or YAML file (default paper-s1)");
+    tune_->add_option("--margin", tune_args_.margin, "margin of every constraint (default 1e-3)");
+    tune_->add_option("--out", tune_args_.out, "gains YAML to write (default tuned_gains.yaml)");
+    tune_->add_option("--max-iter", tune_args_.max_iter,
+                      "Ipopt iterations of the main solve (default 40 tracking, 500 bound)");
+    tune_->add_option("--threads", tune_args_.threads, "threads for the finite differences (default 2)");
+    tune_->add_option("--thrust-fraction", tune_args_.thrust_fraction,
+                      "tracking: largest (smooth) fraction of samples with a saturated thruster (default: the paper "
+                      "gains')");
+    tune_->add_flag("--free-m", tune_args_.free_m, "let m vary (m >= 2 + margin); default m fixed at 3");
+    tune_->add_flag("--quiet", tune_args_.quiet, "no per-iteration progress");
+    tune_->add_option("--ipopt-print-level", tune_args_.ipopt_print_level,
+                      "Ipopt's own log level (default 0: none)");
+  }
+  CommandLine(const CommandLine&) = delete;
+  CommandLine& operator=(const CommandLine&) = delete;
+
+  /// Parses argv (argv[0] is the program name). @returns the exit code when the command line is answered without
+  /// running a command (help and version: 0 with the text on `out`; an unknown command word or a CLI11 parse error:
+  /// exit code 2 with one line on `err`), std::nullopt when a subcommand is to run (Run()).
+  std::optional<int> Parse(int argc, const char* const* argv, std::ostream& out, std::ostream& err) {
+    // An unknown command word is named explicitly (CLI11 would only say that a subcommand is required).
+    if (argc > 1 && argv[1][0] != '-') {
+      const std::string word = argv[1];
+      bool known = false;
+      for (const CLI::App* sub : app_.get_subcommands({})) known = known || sub->get_name() == word;
+      if (!known) {
+        err << "uuvsmc: COMMAND = " << word << ": one of simulate, scenarios, reproduce, verify, tune\n";
+        return kExitBadInput;
+      }
+    }
+    try {
+      app_.parse(argc, argv);
+    } catch (const CLI::CallForHelp&) {
+      out << app_.help();
+      return 0;
+    } catch (const CLI::CallForAllHelp&) {
+      out << app_.help("", CLI::AppFormatMode::All);
+      return 0;
+    } catch (const CLI::CallForVersion&) {
+      out << "uuvsmc " << VersionString() << "\n";
+      return 0;
+    } catch (const CLI::ParseError& e) {
+      err << "uuvsmc: " << OneLine(e.what()) << " (see uuvsmc --help)\n";
+      return kExitBadInput;
+    }
+    return std::nullopt;
+  }
+
+  /// Runs the parsed subcommand; what escapes it becomes its exit code and one line on `err` (ExitCodeFor).
+  int Run(std::ostream& out, std::ostream& err) {
+    try {
+      if (*simulate_) return RunSimulateCommand(sim_, out, err);
+      if (*scenarios_) return RunScenariosCommand(out);
+      if (*reproduce_) return RunReproduceCommand(reproduce_out_, reproduce_quick_, out, err);
+      if (*verify_) return RunVerifyCommand(verify_gains_, verify_json_, out, err);
+      if (*tune_) return RunTuneCommand(tune_args_, out, err);
+    } catch (...) {
+      return ExitCodeFor(std::current_exception(), err);
+    }
+    return kExitBadInput;
+  }
+
+  [[nodiscard]] bool simulate() const { return simulate_->parsed(); }
+  [[nodiscard]] bool verify() const { return verify_->parsed(); }
+  [[nodiscard]] bool tune() const { return tune_->parsed(); }
+  [[nodiscard]] const SimulateArgs& simulate_args() const { return sim_; }
+  [[nodiscard]] const std::string& verify_gains() const { return verify_gains_; }
+  [[nodiscard]] const TuneArgs& tune_args() const { return tune_args_; }
+
+ private:
+  static constexpr int kExitBadInput = static_cast<int>(ExitCode::kBadInput);
+
+  CLI::App app_{"uuvsmc: ESHSMO + FSTSMC trajectory tracking for a 6-DOF UUV, with verification of the paper's "
+                "claims"};
+  CLI::App* simulate_{nullptr};
+  CLI::App* scenarios_{nullptr};
+  CLI::App* reproduce_{nullptr};
+  CLI::App* verify_{nullptr};
+  CLI::App* tune_{nullptr};
+  SimulateArgs sim_;
+  std::string reproduce_out_;
+  bool reproduce_quick_{false};
+  std::string verify_gains_;
+  bool verify_json_{false};
+  TuneArgs tune_args_;
+};
+
+}  // namespace uuvsmc::cli
