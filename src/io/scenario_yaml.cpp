@@ -23,7 +23,10 @@ std::string Describe(const YAML::Node& node) {
 
 void RejectUnknownKeys(const YAML::Node& map, const std::string& path, const std::set<std::string>& allowed) {
   for (const auto& kv : map) {
-    const std::string key = kv.first.as<std::string>();
+    if (!kv.first.IsScalar()) {
+      throw InputError(path.empty() ? "scenario key" : path + " key", Describe(kv.first), "a plain name");
+    }
+    const std::string key = kv.first.Scalar();
     if (!allowed.contains(key)) {
       std::string list;
       for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
