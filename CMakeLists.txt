@@ -9,6 +9,7 @@ option(UUVSMC_BUILD_PROOFS "Build the symbolic proof checks (label proofs, needs
 option(UUVSMC_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(UUVSMC_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 option(UUVSMC_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(UUVSMC_BUILD_FUZZERS "Build the libFuzzer targets of fuzz/ (needs clang; label fuzz; fuzz/README.md)" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -88,7 +89,7 @@ target_link_libraries(uuvsmc_cli PRIVATE uuvsmc CLI11::CLI11 nlohmann_json::nloh
 
 # ---------------------------------------------------------------------------------------------------------------------
 # Tests: one Boost.Test executable per area (tests/<area>/*_test.cpp), label unit.
-if(UUVSMC_BUILD_TESTS OR UUVSMC_BUILD_VERIFICATION OR UUVSMC_BUILD_PROOFS)
+if(UUVSMC_BUILD_TESTS OR UUVSMC_BUILD_VERIFICATION OR UUVSMC_BUILD_PROOFS OR UUVSMC_BUILD_FUZZERS)
   enable_testing()
 endif()
 
@@ -137,6 +138,9 @@ if(UUVSMC_BUILD_PROOFS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/proofs/CMakeLists.
 endif()
 if(UUVSMC_BUILD_BENCHMARKS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/benchmarks/CMakeLists.txt)
   add_subdirectory(benchmarks)
+endif()
+if(UUVSMC_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
 endif()
 
 # ---------------------------------------------------------------------------------------------------------------------

@@ -1,0 +1,2 @@
+controller: &a {type: fstsmc, m: 3}
+observer: *a

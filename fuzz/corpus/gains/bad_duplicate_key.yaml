@@ -1,0 +1,4 @@
+controller:
+  type: fstsmc
+  m: 3
+  m: 4

@@ -1,0 +1,3 @@
+controller:
+  type: fstsmc
+  K2: [1, 2, 3]

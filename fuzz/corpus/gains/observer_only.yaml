@@ -1,0 +1,3 @@
+observer:
+  type: eshsmo
+  beta3: 12.5

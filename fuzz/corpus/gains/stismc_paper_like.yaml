@@ -1,0 +1,4 @@
+controller:
+  type: stismc
+  variant: paper_like
+  vf_dot_mode: omit

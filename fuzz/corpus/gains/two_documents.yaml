@@ -1,0 +1,4 @@
+--- 
+controller: {type: pid}
+--- 
+observer: {type: none}

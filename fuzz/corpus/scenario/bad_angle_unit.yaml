@@ -1,0 +1,2 @@
+name: x
+angle_unit: grad

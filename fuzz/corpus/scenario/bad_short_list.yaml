@@ -1,0 +1,2 @@
+name: x
+noise_sigma: [1, 2]

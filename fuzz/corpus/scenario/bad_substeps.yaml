@@ -1,0 +1,2 @@
+name: x
+observer_substeps: 2.5

@@ -1,0 +1,2 @@
+base: paper-s1
+name: paper-s1-copy

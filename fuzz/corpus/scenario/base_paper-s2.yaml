@@ -1,0 +1,2 @@
+base: paper-s2
+name: paper-s2-copy

@@ -1,0 +1,3 @@
+name: x
+t_end: 1
+dt: 0.3
