@@ -170,9 +170,17 @@ void EmitSection(YAML::Emitter& e, const char* name, const registry::GainsKind& 
   e << YAML::EndMap;
 }
 
-}  // namespace
+/// text with its line breaks as spaces: user text (a quoted key or value, a block mapping written back, yaml-cpp's
+/// message quoting a raw character) can hold them, and an InputError's message is one line (core/status.hpp).
+std::string OnOneLine(std::string text) {
+  for (char& c : text) {
+    if (c == '\n' || c == '\r') c = ' ';
+  }
+  return text;
+}
 
-GainsFile ParseGainsYaml(const std::string& text) {
+/// The parser; its InputErrors may hold line breaks from the user's text (the public function removes them).
+GainsFile ParseGainsYamlLines(const std::string& text) {
   YAML::Node root;
   try {
     root = YAML::Load(text);
@@ -199,6 +207,16 @@ GainsFile ParseGainsYaml(const std::string& text) {
     }
   }
   return out;
+}
+
+}  // namespace
+
+GainsFile ParseGainsYaml(const std::string& text) {
+  try {
+    return ParseGainsYamlLines(text);
+  } catch (const InputError& e) {
+    throw InputError(OnOneLine(e.field()), OnOneLine(e.value()), OnOneLine(e.allowed()));
+  }
 }
 
 GainsFile LoadGainsYaml(const std::string& path) {

@@ -76,9 +76,17 @@ void ReadSignal(const YAML::Node& node, const std::string& path, scenario::Signa
   }
 }
 
-}  // namespace
+/// text with its line breaks as spaces: user text (a quoted key or value, a block mapping written back, yaml-cpp's
+/// message quoting a raw character) can hold them, and an InputError's message is one line (core/status.hpp).
+std::string OnOneLine(std::string text) {
+  for (char& c : text) {
+    if (c == '\n' || c == '\r') c = ' ';
+  }
+  return text;
+}
 
-scenario::Scenario ParseScenarioYaml(const std::string& text, const std::string& source) {
+/// The parser; its InputErrors may hold line breaks from the user's text (the public function removes them).
+scenario::Scenario ParseScenarioYamlLines(const std::string& text, const std::string& source) {
   YAML::Node root;
   try {
     root = YAML::Load(text);
@@ -144,6 +152,16 @@ scenario::Scenario ParseScenarioYaml(const std::string& text, const std::string&
   if (root["observer"]) s.default_observer = ReadString(root["observer"], "observer");
   s.Validate();
   return s;
+}
+
+}  // namespace
+
+scenario::Scenario ParseScenarioYaml(const std::string& text, const std::string& source) {
+  try {
+    return ParseScenarioYamlLines(text, source);
+  } catch (const InputError& e) {
+    throw InputError(OnOneLine(e.field()), OnOneLine(e.value()), OnOneLine(e.allowed()));
+  }
 }
 
 scenario::Scenario LoadScenarioYaml(const std::filesystem::path& path) {

@@ -34,4 +34,23 @@ BOOST_AUTO_TEST_CASE(scenario_non_scalar_key_is_bad_input) {
   BOOST_TEST(ScenarioErrorOf("name: x\ncurrent: {? [] : 2}\n") == "current key = a list of 0: a plain name");
 }
 
+// fuzz_gains and fuzz_scenario: an InputError's message is one line (core/status.hpp), but the parsers put the
+// user's text into it as it was: a block mapping written back, a quoted scalar with a line break.
+BOOST_AUTO_TEST_CASE(messages_with_the_users_line_breaks_are_one_line) {
+  try {
+    (void)uuvsmc::io::ParseGainsYaml("a:\n  b: 1\n  c: 2\n");
+    BOOST_ERROR("no InputError");
+  } catch (const uuvsmc::InputError& e) {
+    BOOST_TEST(std::string(e.what()) == "a = b: 1 c: 2: unknown key; allowed at the top level: controller, observer");
+  }
+  try {
+    (void)uuvsmc::io::ParseGainsYaml("controller: {type: \"a\\nb\"}\n");
+    BOOST_ERROR("no InputError");
+  } catch (const uuvsmc::InputError& e) {
+    BOOST_TEST(std::string(e.what()) == "controller.type = 'a b': one of fstsmc, stismc, pid");
+  }
+  BOOST_TEST(ScenarioErrorOf("name: x\nt_end: \"1\\n2\"\n") == "t_end = 1 2: a number");
+  BOOST_TEST(ScenarioErrorOf("name: x\nangle_unit: \"g\\rrad\"\n") == "angle_unit = g rad: deg or rad");
+}
+
 BOOST_AUTO_TEST_SUITE_END()
