@@ -4,7 +4,8 @@
 // (scenario, gains file, every option: cli::BuildExperiment) and parses --csv-every; `verify` loads its gains file;
 // `tune`, `reproduce` and `scenarios` are parsed only (their validation is inside the Run*Command functions, next to
 // the work). Oracle (oracle.hpp): the parse answers with exit code 0 (help, version) or 2 with exactly one line on
-// stderr, or hands over to a command whose validation passes or raises InputError.
+// stderr, or hands over to a command whose validation passes or ends in exit code 2 with one line on stderr
+// (cli::ExitCodeFor, as the executable answers).
 //
 // Files: the target works in a fresh scratch directory holding gains.yaml and scenario.yaml (valid files, so that
 // argv can name them), and skips arguments containing '/' so that nothing outside it is read.
@@ -21,6 +22,7 @@
 
 #include "cli/app.hpp"
 #include "cli/command_line.hpp"
+#include "cli/exit_codes.hpp"
 #include "cli/parse.hpp"
 #include "oracle.hpp"
 #include "uuvsmc/app/experiment.hpp"
@@ -82,17 +84,24 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (*answered == 0 && !e.empty()) Finding("cli: exit code 0 with text on stderr: '" + e + "'");
     return 0;
   }
-  if (command_line.simulate()) {
-    uuvsmc::fuzz::ParsesOrInputError("cli simulate", [&] {
+  // The validation: what escapes it becomes the exit code and the stderr line as in CommandLine::Run.
+  try {
+    if (command_line.simulate()) {
       const uuvsmc::cli::SimulateArgs& a = command_line.simulate_args();
       (void)uuvsmc::cli::BuildExperiment(a);
       if (!a.csv_every.empty()) {
         (void)uuvsmc::cli::ParseUnsigned("--csv-every", a.csv_every, 1, 1000000, "an integer >= 1");
       }
-    });
-  } else if (command_line.verify() && !command_line.verify_gains().empty()) {
-    uuvsmc::fuzz::ParsesOrInputError("cli verify",
-                                     [&] { (void)uuvsmc::io::LoadGainsYaml(command_line.verify_gains()); });
+    } else if (command_line.verify() && !command_line.verify_gains().empty()) {
+      (void)uuvsmc::io::LoadGainsYaml(command_line.verify_gains());
+    }
+  } catch (...) {
+    std::ostringstream line;
+    const int code = uuvsmc::cli::ExitCodeFor(std::current_exception(), line);
+    const std::string e = line.str();
+    if (code != 2 || e.find('\n') != e.size() - 1 || e.find('\0') != std::string::npos) {
+      Finding("cli: the validation answered exit code " + std::to_string(code) + " with '" + e + "'");
+    }
   }
   return 0;
 }

@@ -28,8 +28,10 @@ bool ParsesOrInputError(const char* target, Body&& body) {
     return true;
   } catch (const InputError& e) {
     const std::string what = e.what();
-    if (what.empty() || what.find_first_of("\n\r") != std::string::npos) {
-      Finding(std::string(target) + ": InputError whose message is not one line: '" + what + "'");
+    const std::string parts = e.field() + e.value() + e.allowed();
+    if (what.empty() || what.find_first_of("\n\r") != std::string::npos ||
+        parts.find('\0') != std::string::npos) {
+      Finding(std::string(target) + ": InputError whose message is not one line (or holds a NUL): '" + what + "'");
     }
     return false;
   } catch (const std::exception& e) {

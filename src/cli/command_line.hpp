@@ -95,7 +95,8 @@ class CommandLine {
       bool known = false;
       for (const CLI::App* sub : app_.get_subcommands({})) known = known || sub->get_name() == word;
       if (!known) {
-        err << "uuvsmc: COMMAND = " << word << ": one of simulate, scenarios, reproduce, verify, tune\n";
+        err << "uuvsmc: " << OneLine("COMMAND = " + word + ": one of simulate, scenarios, reproduce, verify, tune")
+            << "\n";
         return kExitBadInput;
       }
     }

@@ -170,16 +170,17 @@ void EmitSection(YAML::Emitter& e, const char* name, const registry::GainsKind& 
   e << YAML::EndMap;
 }
 
-/// text with its line breaks as spaces: user text (a quoted key or value, a block mapping written back, yaml-cpp's
-/// message quoting a raw character) can hold them, and an InputError's message is one line (core/status.hpp).
+/// text with its line breaks and NUL bytes as spaces: user text (a quoted key or value, a block mapping written
+/// back, yaml-cpp's message quoting a raw character) can hold them, and an InputError's message is one line
+/// (core/status.hpp) that a NUL would cut short.
 std::string OnOneLine(std::string text) {
   for (char& c : text) {
-    if (c == '\n' || c == '\r') c = ' ';
+    if (c == '\n' || c == '\r' || c == '\0') c = ' ';
   }
   return text;
 }
 
-/// The parser; its InputErrors may hold line breaks from the user's text (the public function removes them).
+/// The parser; its InputErrors may hold line breaks and NULs from the user's text (the public function removes them).
 GainsFile ParseGainsYamlLines(const std::string& text) {
   YAML::Node root;
   try {

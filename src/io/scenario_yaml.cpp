@@ -76,16 +76,17 @@ void ReadSignal(const YAML::Node& node, const std::string& path, scenario::Signa
   }
 }
 
-/// text with its line breaks as spaces: user text (a quoted key or value, a block mapping written back, yaml-cpp's
-/// message quoting a raw character) can hold them, and an InputError's message is one line (core/status.hpp).
+/// text with its line breaks and NUL bytes as spaces: user text (a quoted key or value, a block mapping written
+/// back, yaml-cpp's message quoting a raw character) can hold them, and an InputError's message is one line
+/// (core/status.hpp) that a NUL would cut short.
 std::string OnOneLine(std::string text) {
   for (char& c : text) {
-    if (c == '\n' || c == '\r') c = ' ';
+    if (c == '\n' || c == '\r' || c == '\0') c = ' ';
   }
   return text;
 }
 
-/// The parser; its InputErrors may hold line breaks from the user's text (the public function removes them).
+/// The parser; its InputErrors may hold line breaks and NULs from the user's text (the public function removes them).
 scenario::Scenario ParseScenarioYamlLines(const std::string& text, const std::string& source) {
   YAML::Node root;
   try {

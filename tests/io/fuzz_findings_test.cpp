@@ -53,4 +53,17 @@ BOOST_AUTO_TEST_CASE(messages_with_the_users_line_breaks_are_one_line) {
   BOOST_TEST(ScenarioErrorOf("name: x\nangle_unit: \"g\\rrad\"\n") == "angle_unit = g rad: deg or rad");
 }
 
+// fuzz_scenario: a key with a NUL byte (YAML's "\0" escape) cut the message short: "uuvsmc: " and nothing else.
+BOOST_AUTO_TEST_CASE(messages_with_the_users_nul_bytes_are_whole) {
+  const std::string scenario = ScenarioErrorOf("\"a\\0b\": 1\n");
+  BOOST_TEST(scenario.rfind("a b = (unknown key): one of angle_unit, base, ", 0) == 0, scenario);
+  try {
+    (void)uuvsmc::io::ParseGainsYaml("controller: {type: \"a\\0b\"}\n");
+    BOOST_ERROR("no InputError");
+  } catch (const uuvsmc::InputError& e) {
+    BOOST_TEST(std::string(e.what()) == "controller.type = 'a b': one of fstsmc, stismc, pid");
+    BOOST_TEST(e.value() == "'a b'");
+  }
+}
+
 BOOST_AUTO_TEST_SUITE_END()
