@@ -100,9 +100,18 @@ void ReadSignal(const YAML::Node& node, const std::string& path, scenario::Signa
   }
 }
 
-}  // namespace
+/// text with its line breaks and NUL bytes as spaces: user text (a quoted key or value, a block mapping written
+/// back, yaml-cpp's message quoting a raw character) can hold them, and an InputError's message is one line
+/// (core/status.hpp) that a NUL would cut short.
+std::string OnOneLine(std::string text) {
+  for (char& c : text) {
+    if (c == '\n' || c == '\r' || c == '\0') c = ' ';
+  }
+  return text;
+}
 
-scenario::Scenario ParseScenarioYaml(const std::string& text, const std::string& source) {
+/// The parser; its InputErrors may hold line breaks and NULs from the user's text (the public function removes them).
+scenario::Scenario ParseScenarioYamlLines(const std::string& text, const std::string& source) {
   YAML::Node root;
   try {
     root = detail::OneDocument(YAML::LoadAll(text), source, "a YAML mapping of scenario keys");
@@ -188,6 +197,16 @@ scenario::Scenario ParseScenarioYaml(const std::string& text, const std::string&
   if (root["observer"]) s.default_observer = ReadKindName(root["observer"], "observer", registry::Observers());
   s.Validate();
   return s;
+}
+
+}  // namespace
+
+scenario::Scenario ParseScenarioYaml(const std::string& text, const std::string& source) {
+  try {
+    return ParseScenarioYamlLines(text, source);
+  } catch (const InputError& e) {
+    throw InputError(OnOneLine(e.field()), OnOneLine(e.value()), OnOneLine(e.allowed()));
+  }
 }
 
 scenario::Scenario LoadScenarioYaml(const std::filesystem::path& path, const std::string& field) {
