@@ -29,9 +29,11 @@ BOOST_AUTO_TEST_SUITE(fuzz_findings)
 // fuzz_scenario, seed corpus bad_complex_key.yaml: a key that is a list made yaml-cpp's "bad conversion" escape
 // from the unknown-key check.
 BOOST_AUTO_TEST_CASE(scenario_non_scalar_key_is_bad_input) {
-  BOOST_TEST(ScenarioErrorOf("? [name]\n: x\n") == "scenario key = a list of 1: a plain name");
-  BOOST_TEST(ScenarioErrorOf("name: x\nreference: {? {a: 1} : 2}\n") == "reference key = a mapping: a plain name");
-  BOOST_TEST(ScenarioErrorOf("name: x\ncurrent: {? [] : 2}\n") == "current key = a list of 0: a plain name");
+  BOOST_TEST(ScenarioErrorOf("? [name]\n: x\n") == "(top level) = a list of 1 (a key): keys must be plain names");
+  BOOST_TEST(ScenarioErrorOf("name: x\nreference: {? {a: 1} : 2}\n") ==
+             "reference = a mapping (a key): keys must be plain names");
+  BOOST_TEST(ScenarioErrorOf("name: x\ncurrent: {? [] : 2}\n") ==
+             "current = a list of 0 (a key): keys must be plain names");
 }
 
 // fuzz_gains and fuzz_scenario: an InputError's message is one line (core/status.hpp), but the parsers put the
