@@ -400,7 +400,7 @@ BOOST_AUTO_TEST_CASE(resolver_reports_a_missing_file_a_missing_section_and_a_mis
   BOOST_TEST((problems == expected), "reported:" << Joined(problems));
 
   // Mentions of material outside the repository, assembled from pieces.
-  const std::string outside = std::string("ok\nsee ..") + "/paper/x.txt and /work" + "/shared/docs\n";
+  const std::string outside = std::string("ok\nsee ..") + "/paper/x.txt and /work" + "/shared" + "/docs\n";
   const std::vector<std::string> mentions = FindOutsideMentions("docs/x" + kMd, outside);
   BOOST_TEST(mentions.size() == 2u);
   BOOST_TEST(mentions[0].starts_with("docs/x" + kMd + ":2: "));
