@@ -11,7 +11,7 @@ endif()
 set(UUVSMC_FUZZ_SANITIZERS -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
 
 set(uuvsmc_fuzz_instrumented)
-foreach(file IN ITEMS io/gains_yaml.cpp io/scenario_yaml.cpp control/gains.cpp control/gains_pid.cpp
+foreach(file IN ITEMS io/read_file.cpp io/gains_yaml.cpp io/scenario_yaml.cpp control/gains.cpp control/gains_pid.cpp
                       observer/gains.cpp scenario/scenario.cpp app/experiment.cpp cli/cmd_simulate.cpp)
   list(APPEND uuvsmc_fuzz_instrumented ${PROJECT_SOURCE_DIR}/src/${file})
 endforeach()

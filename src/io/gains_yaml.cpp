@@ -177,7 +177,7 @@ GainsFile ParseGainsYamlLines(const std::string& text) {
   constexpr const char* kAllowed = "a YAML mapping with the keys controller, observer";
   YAML::Node root;
   try {
-    root = detail::OneDocument(YAML::LoadAll(text), "gains", kAllowed);
+    root = detail::LoadOneDocument(text, "gains", kAllowed);
   } catch (const YAML::Exception& ex) {
     throw InputError("gains", "YAML syntax error at line " + std::to_string(ex.mark.line + 1) + ", column " +
                                   std::to_string(ex.mark.column + 1) + " (" + ex.msg + ")",
@@ -204,6 +204,9 @@ GainsFile ParseGainsYamlLines(const std::string& text) {
 }  // namespace
 
 GainsFile ParseGainsYaml(const std::string& text) {
+  // yaml-cpp 0.7 reads past what it decoded on text that is not UTF-8 (found by fuzz_gains under ASan, whose
+  // allocator fills new memory: a loop without end), so such text never reaches it.
+  if (!IsValidUtf8(text)) throw InputError("gains", "text with bytes that are not UTF-8", "YAML text in UTF-8");
   try {
     return ParseGainsYamlLines(text);
   } catch (const InputError& e) {

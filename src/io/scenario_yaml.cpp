@@ -114,7 +114,7 @@ std::string OnOneLine(std::string text) {
 scenario::Scenario ParseScenarioYamlLines(const std::string& text, const std::string& source) {
   YAML::Node root;
   try {
-    root = detail::OneDocument(YAML::LoadAll(text), source, "a YAML mapping of scenario keys");
+    root = detail::LoadOneDocument(text, source, "a YAML mapping of scenario keys");
   } catch (const YAML::Exception& e) {
     throw InputError(source, "(not valid YAML)", "a YAML mapping; parser says: " + std::string(e.what()));
   }
@@ -202,6 +202,8 @@ scenario::Scenario ParseScenarioYamlLines(const std::string& text, const std::st
 }  // namespace
 
 scenario::Scenario ParseScenarioYaml(const std::string& text, const std::string& source) {
+  // As ParseGainsYaml: yaml-cpp never sees text that is not UTF-8 (fuzz_scenario found a loop without end there).
+  if (!IsValidUtf8(text)) throw InputError(source, "text with bytes that are not UTF-8", "YAML text in UTF-8");
   try {
     return ParseScenarioYamlLines(text, source);
   } catch (const InputError& e) {

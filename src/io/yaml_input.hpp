@@ -2,10 +2,12 @@
 // in every mapping at every depth (docs/architecture.md "Resource limits", docs/scenarios.md).
 #pragma once
 
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <functional>
 #include <set>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -13,16 +15,55 @@
 
 namespace uuvsmc::io::detail {
 
-/// The one document of a YAML stream (a null node for an empty stream). @throws InputError (field, "a second YAML
-/// document at line N", allowed) for a stream of more than one document.
-inline YAML::Node OneDocument(const std::vector<YAML::Node>& documents, const std::string& field,
-                              const std::string& allowed) {
-  if (documents.empty()) return YAML::Node();
-  if (documents.size() > 1) {
-    throw InputError(field, "a second YAML document at line " + std::to_string(documents[1].Mark().line + 1),
+/// Records where the second document of a stream starts: the mark of its first node (as YAML::Node::Mark()).
+class SecondDocumentMark : public YAML::EventHandler {
+ public:
+  void OnDocumentStart(const YAML::Mark& /*mark*/) override { ++documents_; }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& mark, YAML::anchor_t /*anchor*/) override { Node(mark); }
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t /*anchor*/) override { Node(mark); }
+  void OnScalar(const YAML::Mark& mark, const std::string& /*tag*/, YAML::anchor_t /*anchor*/,
+                const std::string& /*value*/) override {
+    Node(mark);
+  }
+  void OnSequenceStart(const YAML::Mark& mark, const std::string& /*tag*/, YAML::anchor_t /*anchor*/,
+                       YAML::EmitterStyle::value /*style*/) override {
+    Node(mark);
+  }
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark& mark, const std::string& /*tag*/, YAML::anchor_t /*anchor*/,
+                  YAML::EmitterStyle::value /*style*/) override {
+    Node(mark);
+  }
+  void OnMapEnd() override {}
+  [[nodiscard]] const YAML::Mark& mark() const noexcept { return mark_; }
+
+ private:
+  void Node(const YAML::Mark& mark) {
+    if (documents_ == 2 && !seen_) {
+      mark_ = mark;
+      seen_ = true;
+    }
+  }
+  int documents_{0};
+  bool seen_{false};
+  YAML::Mark mark_;
+};
+
+/// The one document of the YAML text (a null node for an empty stream). yaml-cpp 0.7's LoadAll can loop without
+/// end on some malformed streams (found by fuzz_gains: ", er: [1, 2\n&"), so the text is parsed with Load and at
+/// most two documents are read to find a second one. @throws YAML::Exception for a syntax error, InputError
+/// (field, "a second YAML document at line N", allowed) for a stream of more than one document.
+inline YAML::Node LoadOneDocument(const std::string& text, const std::string& field, const std::string& allowed) {
+  YAML::Node first = YAML::Load(text);
+  std::istringstream in(text);
+  YAML::Parser parser(in);
+  SecondDocumentMark marks;
+  if (parser.HandleNextDocument(marks) && parser.HandleNextDocument(marks)) {
+    throw InputError(field, "a second YAML document at line " + std::to_string(marks.mark().line + 1),
                      allowed + " (one YAML document, no second ---)");
   }
-  return documents.front();
+  return first;
 }
 
 /// The text of a mapping key. @throws InputError (path, the key, "keys must be plain names") for a key that is a

@@ -68,4 +68,35 @@ BOOST_AUTO_TEST_CASE(messages_with_the_users_nul_bytes_are_whole) {
   }
 }
 
+// fuzz_gains and fuzz_scenario, seed corpus hang_not_utf8.yaml: text that is not UTF-8 (here 0xA7 and 0x97
+// bytes) made yaml-cpp 0.7 read memory it had not decoded; under ASan (which fills new memory) the parse never
+// ended. Both parsers now refuse such text before yaml-cpp sees it.
+BOOST_AUTO_TEST_CASE(text_that_is_not_utf8_never_reaches_yaml_cpp) {
+  const std::string scenario_text = ",eN amt[,a\x97, ma" + std::string(12, '\xa7') + "88" + std::string(21, '\xa7') +
+                                    "l\n\n";
+  BOOST_TEST(ScenarioErrorOf(scenario_text) == "s.yaml = text with bytes that are not UTF-8: YAML text in UTF-8");
+  const std::string gains_text = std::string(120, ',') + std::string(70, '\0') + "\xa9" + std::string(1, '\0') +
+                                 "\x80\xe7" + std::string(2, '\0') + "`a" + std::string(2, '\0') + "cont [\n";
+  try {
+    (void)uuvsmc::io::ParseGainsYaml(gains_text);
+    BOOST_FAIL("no InputError");
+  } catch (const uuvsmc::InputError& e) {
+    BOOST_TEST(std::string(e.what()) == "gains = text with bytes that are not UTF-8: YAML text in UTF-8");
+  }
+}
+
+// fuzz_gains and fuzz_scenario, seed corpus hang_loadall.yaml: yaml-cpp 0.7's LoadAll loops without end on these
+// malformed streams (its parser keeps reporting new empty documents). The parsers read at most two documents.
+BOOST_AUTO_TEST_CASE(malformed_streams_end_in_an_answer) {
+  for (const std::string& text : {std::string(", er: [1, 2\n&"), std::string("[a,? b],")}) {
+    try {
+      (void)uuvsmc::io::ParseGainsYaml(text);
+      BOOST_FAIL("no InputError for: " << text);
+    } catch (const uuvsmc::InputError& e) {
+      BOOST_TEST(std::string(e.what()).rfind("gains = ", 0) == 0, e.what());
+    }
+    BOOST_TEST(ScenarioErrorOf(text).rfind("s.yaml = ", 0) == 0);
+  }
+}
+
 BOOST_AUTO_TEST_SUITE_END()

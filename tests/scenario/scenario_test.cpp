@@ -162,8 +162,10 @@ BOOST_AUTO_TEST_CASE(yaml_keys_once_one_document_plain_names_utf8) {
              "current = a mapping (a key): keys must be plain names");
   BOOST_TEST(ScenarioError("name: a\nt_end: {x: 1}\n") == "t_end = a mapping: a number");
   BOOST_TEST(ScenarioError("") == "s.yaml = null: a YAML mapping of scenario keys");
-  BOOST_TEST(ScenarioError("name: \"a\xff\"\n") == "name = a\\xff: valid UTF-8 text");
-  BOOST_TEST(ScenarioError("name: a\ndescription: \"\xc0\xaf\"\n") == "description = \\xc0\\xaf: valid UTF-8 text");
+  // Text that is not UTF-8 is refused whole, before yaml-cpp sees it (tests/io/fuzz_findings_test.cpp).
+  BOOST_TEST(ScenarioError("name: \"a\xff\"\n") == "s.yaml = text with bytes that are not UTF-8: YAML text in UTF-8");
+  BOOST_TEST(ScenarioError("name: a\ndescription: \"\xc0\xaf\"\n") ==
+             "s.yaml = text with bytes that are not UTF-8: YAML text in UTF-8");
   BOOST_TEST(ScenarioError("name: a\nbase: paper-s9\n") ==
              "base = paper-s9: a built-in scenario: one of paper-s1, paper-s1-noise, paper-s2, pool-heading-depth, "
              "pool-station-keeping");
