@@ -15,11 +15,7 @@ using uuvsmc::test::CountEntries;
 using uuvsmc::test::RunCli;
 using uuvsmc::test::ScratchDir;
 
-int CountLines(const std::string& s) {
-  int n = 0;
-  for (char c : s) n += c == '\n' ? 1 : 0;
-  return n;
-}
+using uuvsmc::test::CountLines;
 
 struct BadInput {
   const char* args;

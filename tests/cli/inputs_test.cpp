@@ -26,14 +26,7 @@ void Write(const std::filesystem::path& p, const std::string& text) {
   f << text;
 }
 
-/// Every file below `dir` with its bytes.
-std::map<std::string, std::string> Snapshot(const std::filesystem::path& dir) {
-  std::map<std::string, std::string> out;
-  for (const auto& e : std::filesystem::recursive_directory_iterator(dir)) {
-    if (e.is_regular_file()) out[e.path().string()] = ReadAll(e.path());
-  }
-  return out;
-}
+using uuvsmc::test::Snapshot;
 
 struct Case {
   const char* args;

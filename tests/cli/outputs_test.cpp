@@ -24,28 +24,9 @@ using uuvsmc::test::ReadAll;
 using uuvsmc::test::RunCli;
 using uuvsmc::test::ScratchDir;
 
-/// Every entry below dir (hidden ones too), relative path → content for a regular file, a marker otherwise.
-std::map<std::string, std::string> Snapshot(const fs::path& dir) {
-  std::map<std::string, std::string> s;
-  for (const auto& e : fs::recursive_directory_iterator(dir)) {
-    const std::string rel = fs::relative(e.path(), dir).string();
-    if (rel == ".cli_stdout" || rel == ".cli_stderr") continue;
-    if (e.is_directory()) {
-      s[rel] = "<directory>";
-    } else if (e.is_regular_file()) {
-      s[rel] = "file:" + ReadAll(e.path());
-    } else {
-      s[rel] = "<other>";
-    }
-  }
-  return s;
-}
+using uuvsmc::test::Snapshot;
 
-int CountLines(const std::string& text) {
-  int n = 0;
-  for (char c : text) n += c == '\n' ? 1 : 0;
-  return n;
-}
+using uuvsmc::test::CountLines;
 
 /// A short paper-s1 run (1 s, two CSV rows) into dir/o: the "previous outputs" each test keeps.
 void WritePreviousOutputs(const fs::path& dir) {

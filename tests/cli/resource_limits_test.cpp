@@ -17,11 +17,7 @@ using uuvsmc::test::ReadAll;
 using uuvsmc::test::RunCli;
 using uuvsmc::test::ScratchDir;
 
-int CountLines(const std::string& s) {
-  int n = 0;
-  for (char c : s) n += c == '\n' ? 1 : 0;
-  return n;
-}
+using uuvsmc::test::CountLines;
 
 void Write(const std::filesystem::path& p, const std::string& text) { std::ofstream(p) << text; }
 

@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
 
@@ -66,6 +67,32 @@ inline int CountEntries(const std::filesystem::path& dir) {
     ++n;
   }
   return n;
+}
+
+/// Number of lines (newline characters) in `text`.
+inline int CountLines(const std::string& text) {
+  int n = 0;
+  for (char c : text) n += c == '\n' ? 1 : 0;
+  return n;
+}
+
+/// Every entry below `dir` (hidden ones too), relative path → "file:" + content for a regular file, "<directory>"
+/// or "<other>" otherwise; the CLI's own capture files (.cli_stdout, .cli_stderr) left out. Two equal snapshots
+/// mean the tree is byte-identical.
+inline std::map<std::string, std::string> Snapshot(const std::filesystem::path& dir) {
+  std::map<std::string, std::string> s;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(dir)) {
+    const std::string rel = std::filesystem::relative(e.path(), dir).string();
+    if (rel == ".cli_stdout" || rel == ".cli_stderr") continue;
+    if (e.is_directory()) {
+      s[rel] = "<directory>";
+    } else if (e.is_regular_file()) {
+      s[rel] = "file:" + ReadAll(e.path());
+    } else {
+      s[rel] = "<other>";
+    }
+  }
+  return s;
 }
 
 }  // namespace uuvsmc::test
