@@ -67,11 +67,14 @@ struct Outcome {
 };
 
 model::ThrusterLayout Layout(const Variant& v) {
-  auto thrusters = model::ThrusterLayout::Paper().thrusters();
-  if (v.port_positive) {
-    for (auto& t : thrusters) t.direction.y() = -t.direction.y();
+  const model::ThrusterLayout paper = model::ThrusterLayout::Paper();  // alive while its thrusters() span is read
+  std::vector<model::Thruster> thrusters(paper.thrusters().begin(), paper.thrusters().end());
+  for (auto& t : thrusters) {
+    if (v.port_positive) t.direction.y() = -t.direction.y();
+    t.min_thrust = -v.max_thrust;
+    t.max_thrust = v.max_thrust;
   }
-  return model::ThrusterLayout(thrusters, v.max_thrust);
+  return model::ThrusterLayout(std::move(thrusters));
 }
 
 /// As app::RunExperiment, with the variant's thruster layout.

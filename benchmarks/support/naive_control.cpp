@@ -189,13 +189,16 @@ VectorXd Controller::Compute(const VectorXd& eta, const VectorXd& v_r, const Vec
 }
 
 Allocator::Allocator(const model::ThrusterLayout& layout)
-    : b_(layout.configuration()), limit_(layout.max_thrust()) {
-  b_pinv_ = b_.transpose() * (b_ * b_.transpose()).inverse();  // B⁺ = Bᵀ (B Bᵀ)⁻¹
+    : b_(layout.configuration()), min_(layout.min_thrust()), max_(layout.max_thrust()) {
+  VectorXd w_inv(b_.cols());
+  for (Eigen::Index i = 0; i < b_.cols(); ++i) w_inv(i) = 1.0 / layout.thrusters()[static_cast<std::size_t>(i)].weight;
+  const Eigen::MatrixXd w_inv_bt = w_inv.asDiagonal() * b_.transpose();
+  b_pinv_ = w_inv_bt * (b_ * w_inv_bt).inverse();  // B_W⁺ = W⁻¹Bᵀ (B W⁻¹ Bᵀ)⁻¹
 }
 
 void Allocator::Allocate(const VectorXd& tau, VectorXd* u, VectorXd* tau_applied) const {
   *u = b_pinv_ * tau;
-  for (Eigen::Index i = 0; i < u->size(); ++i) (*u)(i) = std::min(limit_, std::max(-limit_, (*u)(i)));
+  for (Eigen::Index i = 0; i < u->size(); ++i) (*u)(i) = std::min(max_(i), std::max(min_(i), (*u)(i)));
   *tau_applied = b_ * *u;
 }
 

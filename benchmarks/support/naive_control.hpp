@@ -74,13 +74,14 @@ class Controller {
 class Allocator {
  public:
   explicit Allocator(const model::ThrusterLayout& layout);
-  /// u = sat(B⁺ τ), τ_applied = B u.
+  /// u = sat(B_W⁺ τ) clipped to each thruster's [min_i, max_i], τ_applied = B u.
   void Allocate(const Eigen::VectorXd& tau, Eigen::VectorXd* u, Eigen::VectorXd* tau_applied) const;
 
  private:
   Eigen::MatrixXd b_;
   Eigen::MatrixXd b_pinv_;
-  double limit_;
+  Eigen::VectorXd min_;
+  Eigen::VectorXd max_;
 };
 
 }  // namespace uuvsmc::bench::naive

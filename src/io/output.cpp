@@ -23,7 +23,7 @@ namespace {
 using nlohmann::json;
 
 json ToJson(const Vector6& v) { return json(std::vector<double>(v.data(), v.data() + 6)); }
-json ToJson(const Vector8& v) { return json(std::vector<double>(v.data(), v.data() + 8)); }
+json ToJson(const ThrusterVector& v) { return json(std::vector<double>(v.data(), v.data() + v.size())); }
 json ToJson(const metrics::Array6& a) {
   json out = json::array();
   for (const auto& x : a) out.push_back(x ? json(*x) : json(nullptr));
@@ -400,7 +400,8 @@ void OutputSet::Commit() {
 std::string TrajectoryCsv(const std::vector<sim::LogRow>& log, int every) {
   std::string out;
   out.reserve(log.size() / static_cast<std::size_t>(std::max(every, 1)) * 1200 + 4096);
-  sim::AppendCsvHeader(&out);  // the formatter is the sim's, shared with sim::StreamingCsvLog
+  // The formatter is the sim's, shared with sim::StreamingCsvLog; one column u_i per thruster of the rows.
+  sim::AppendCsvHeader(&out, log.empty() ? 0 : static_cast<int>(log.front().u.size()));
   const std::size_t step = static_cast<std::size_t>(std::max(every, 1));
   for (std::size_t k = 0; k < log.size(); ++k) {
     if (k % step != 0 && k + 1 != log.size()) continue;

@@ -5,6 +5,7 @@
 #include "uuvsmc/core/format.hpp"
 #include "uuvsmc/core/math.hpp"
 #include "uuvsmc/core/status.hpp"
+#include "uuvsmc/model/thrusters.hpp"
 
 namespace uuvsmc::metrics {
 namespace {
@@ -91,9 +92,10 @@ ThrustMetrics ComputeThrust(const std::vector<sim::LogRow>& log, double dt) {
   ThrustMetrics m;
   if (log.empty()) return m;
   std::size_t saturated = 0;
+  m.total_variation_per_s.setZero(log.front().u.size());
   for (std::size_t k = 0; k < log.size(); ++k) {
     if (log[k].saturated_mask != 0) ++saturated;
-    m.energy += log[k].u.squaredNorm() * dt;  // u is held over [t_k, t_k + dt)
+    m.energy += model::ThrustSquaredNorm(log[k].u) * dt;  // u is held over [t_k, t_k + dt)
     if (k > 0) m.total_variation_per_s += (log[k].u - log[k - 1].u).cwiseAbs();
   }
   const double duration = static_cast<double>(log.size()) * dt;

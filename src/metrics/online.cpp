@@ -8,6 +8,7 @@
 
 #include "uuvsmc/core/math.hpp"
 #include "uuvsmc/core/status.hpp"
+#include "uuvsmc/model/thrusters.hpp"
 
 namespace uuvsmc::metrics {
 namespace {
@@ -45,8 +46,9 @@ void OnlineMetricsSink::Begin(const sim::RunInfo& info) {
   sum_force_.setZero();
   saturated_ = 0;
   energy_ = 0.0;
-  total_variation_.setZero();
-  last_u_.setZero();
+  n_thrusters_ = info.n_thrusters;
+  total_variation_.setZero(n_thrusters_);
+  last_u_.setZero(n_thrusters_);
 }
 
 void OnlineMetricsSink::OnSample(const sim::SampleView& view) noexcept {
@@ -70,7 +72,8 @@ void OnlineMetricsSink::OnSample(const sim::SampleView& view) noexcept {
   sum_force_ += dforce.cwiseAbs2();
   // Thrust (ComputeThrust).
   if (row.saturated_mask != 0) ++saturated_;
-  energy_ += row.u.squaredNorm() * sample_period_;  // u is held over [t_k, t_k + dt)
+  energy_ += model::ThrustSquaredNorm(row.u) * sample_period_;  // u is held over [t_k, t_k + dt)
+  if (n_ == 0) total_variation_.setZero(row.u.size());  // the rows' count; inline capacity: no allocation
   if (n_ > 0) total_variation_ += (row.u - last_u_).cwiseAbs();
   last_u_ = row.u;
   ++n_;
@@ -81,6 +84,7 @@ void OnlineMetricsSink::End(const sim::RunStatus& /*status*/) noexcept {}
 RunMetrics OnlineMetricsSink::metrics() const {
   RunMetrics m;
   if (with_observer_) m.observer = ObserverMetrics{};
+  m.thrust.total_variation_per_s.setZero(n_thrusters_);  // one zero per thruster when no sample came
   if (n_ == 0) return m;
   const double n = static_cast<double>(n_);
   TrackingMetrics& t = m.tracking;

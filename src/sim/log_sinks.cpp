@@ -56,7 +56,7 @@ void FullLog::Begin(const RunInfo& info) {
   DecimatedLog::Begin(info);
 }
 
-void AppendCsvHeader(std::string* out) {
+void AppendCsvHeader(std::string* out, int n_thrusters) {
   const char* dof[6] = {"x", "y", "z", "phi_deg", "theta_deg", "psi_deg"};
   const char* vel[6] = {"u", "v", "w", "p", "q", "r"};
   const char* wrench[6] = {"X", "Y", "Z", "K", "M", "N"};
@@ -71,7 +71,7 @@ void AppendCsvHeader(std::string* out) {
   for (int i = 0; i < 6; ++i) *out += fmt::format(",tau_md_hat_{}", i + 1);
   for (const char* w : wrench) *out += fmt::format(",tau_cmd_{}", w);
   for (const char* w : wrench) *out += fmt::format(",tau_{}", w);
-  for (int i = 0; i < 8; ++i) *out += fmt::format(",u{}", i + 1);
+  for (int i = 0; i < n_thrusters; ++i) *out += fmt::format(",u{}", i + 1);
   *out += ",saturated_mask\n";
 }
 
@@ -95,13 +95,13 @@ StreamingCsvLog::StreamingCsvLog(std::ostream& out, int every) : out_(&out), eve
   if (every < 1) throw InputError("StreamingCsvLog.every", std::to_string(every), "an integer >= 1");
 }
 
-void StreamingCsvLog::Begin(const RunInfo& /*info*/) {
+void StreamingCsvLog::Begin(const RunInfo& info) {
   buffer_.clear();
   buffer_.reserve(kCsvFlushBytes + 4096);
   last_written_ = true;
   ok_ = static_cast<bool>(*out_);
   rows_written_ = 0;
-  AppendCsvHeader(&buffer_);
+  AppendCsvHeader(&buffer_, info.n_thrusters);
 }
 
 void StreamingCsvLog::OnSample(const SampleView& view) noexcept {

@@ -4,12 +4,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "uuvsmc/core/math.hpp"
 #include "uuvsmc/core/status.hpp"
 #include "uuvsmc/metrics/metrics.hpp"
 #include "uuvsmc/metrics/online.hpp"
 #include "uuvsmc/model/kinematics.hpp"
+#include "uuvsmc/model/thrusters.hpp"
 #include "uuvsmc/registry/registry.hpp"
 
 namespace uuvsmc::tune {
@@ -38,9 +40,18 @@ class TrackingTermsSink {
       terms_.rmse[i] += e2;
       terms_.itse[i] += row.t * e2 * sample_period_;  // ∫ t e² dt, rectangle rule on the control samples
     }
-    // Smooth count of saturated samples: σ((max|B⁺τ_cmd| − u_max)/w_σ), σ(x) = 1/(1 + e^(−x)).
-    const double peak = (layout_->pseudo_inverse() * row.tau_command).cwiseAbs().maxCoeff();
-    smooth_ += 1.0 / (1.0 + std::exp(-(peak - layout_->max_thrust()) / weights_->saturation_width));
+    // Smooth count of saturated samples: σ(excess/w_σ), σ(x) = 1/(1 + e^(−x)), with the excess of the command
+    // u = B_W⁺τ_cmd over its range, max_i max(u_i − max_i, min_i − u_i). For symmetric equal limits ±u_max it is
+    // max_i |u_i| − u_max bit for bit (each term is |u_i| − u_max, and rounding x − u_max is monotone in x).
+    const model::Allocation a = model::Allocate(*layout_, row.tau_command);
+    const ThrusterVector& lo = layout_->min_thrust();
+    const ThrusterVector& hi = layout_->max_thrust();
+    double excess = -std::numeric_limits<double>::infinity();
+    for (Eigen::Index i = 0; i < a.u_command.size(); ++i) {
+      const double ui = a.u_command[i];
+      excess = std::max(excess, std::max(ui - hi[i], lo[i] - ui));
+    }
+    smooth_ += 1.0 / (1.0 + std::exp(-excess / weights_->saturation_width));
   }
   void End(const sim::RunStatus& status) noexcept { thrust_.End(status); }
 
@@ -52,7 +63,7 @@ class TrackingTermsSink {
     for (int i = 0; i < kDof; ++i) t.rmse[i] = std::sqrt(t.rmse[i] / n);
     t.smooth_saturation = smooth_ / n;
     const metrics::ThrustMetrics thrust = thrust_.metrics().thrust;
-    t.total_variation = thrust.total_variation_per_s.sum();
+    t.total_variation = model::ThrustSum(thrust.total_variation_per_s);
     t.saturation_fraction = thrust.saturation_fraction;
     return t;
   }

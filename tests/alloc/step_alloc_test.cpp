@@ -4,12 +4,16 @@
 #include <boost/test/unit_test.hpp>
 
 #include <Eigen/Core>
+#include <cmath>
 #include <cstdlib>
 
+#include <random>
 #include <vector>
 
 #include "uuvsmc/control/fstsmc.hpp"
 #include "uuvsmc/control/stismc.hpp"
+#include "random_layouts.hpp"
+#include "uuvsmc/model/thrusters.hpp"
 #include "uuvsmc/model/vehicle.hpp"
 #include "uuvsmc/model/vehicle_params.hpp"
 #include "uuvsmc/observer/eshsmo.hpp"
@@ -118,6 +122,32 @@ BOOST_AUTO_TEST_CASE(observers_do_not_allocate) {
   BOOST_TEST(ObserverAllocations(eshsmo) == 0);
   uuvsmc::observer::Ffteso ffteso(vehicle, uuvsmc::observer::FftesoGains{});
   BOOST_TEST(ObserverAllocations(ffteso) == 0);
+}
+
+BOOST_AUTO_TEST_CASE(allocation_does_not_allocate_for_6_and_16_thrusters) {
+  // model::Allocate and the per-thruster sums of the metrics, for the smallest full-rank count and the capacity,
+  // with commands that saturate some thrusters and commands that saturate none.
+  std::mt19937_64 rng(11);
+  for (const int n : {6, uuvsmc::kMaxThrusters}) {
+    const uuvsmc::model::ThrusterLayout layout(uuvsmc::test::RandomThrusters(n, rng));
+    Vector6 tau;
+    tau << 30.0, -20.0, 10.0, 5.0, -5.0, 8.0;
+    double sink = 0.0;
+    int saturated = 0;
+    const long before = uuvsmc::test::AllocationCount();
+    for (int k = 0; k < kSteps; ++k) {
+      const uuvsmc::model::Allocation a = uuvsmc::model::Allocate(layout, (k % 2 == 0 ? 0.1 : 100.0) * tau);
+      sink += a.tau_applied[0] + uuvsmc::model::ThrustSquaredNorm(a.u) + uuvsmc::model::ThrustSum(a.u_command);
+      saturated += a.any_saturated() ? 1 : 0;
+    }
+    const long count = uuvsmc::test::AllocationCount() - before;
+    BOOST_TEST_CONTEXT("n = " << n) {
+      BOOST_TEST(count == 0);
+      BOOST_TEST(std::isfinite(sink));
+      BOOST_TEST(saturated > 0);  // both regimes ran
+      BOOST_TEST(saturated < kSteps);
+    }
+  }
 }
 
 BOOST_AUTO_TEST_SUITE_END()

@@ -78,6 +78,7 @@ BOOST_AUTO_TEST_CASE(thrust_indices) {
   for (int k = 0; k < 100; ++k) {
     auto& r = log[static_cast<std::size_t>(k)];
     r.t = k * dt;
+    r.u = uuvsmc::ThrusterVector::Zero(8);
     r.u[0] = (k % 2 == 0) ? 100.0 : -100.0;
     r.saturated_mask = k < 25 ? 0x2 : 0;
   }

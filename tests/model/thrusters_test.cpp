@@ -8,6 +8,8 @@
 #include <limits>
 #include <random>
 #include <string>
+#include <tuple>
+#include <vector>
 
 #include <Eigen/Geometry>
 #include <Eigen/QR>
@@ -20,11 +22,12 @@
 namespace {
 
 using uuvsmc::Matrix6;
-using uuvsmc::Matrix6x8;
-using uuvsmc::Matrix8x6;
 using uuvsmc::Vector3;
 using uuvsmc::Vector6;
-using uuvsmc::Vector8;
+// The paper's layout at its fixed size (the test's own types, independent of the library's thruster capacity).
+using Matrix6x8 = Eigen::Matrix<double, 6, 8>;
+using Matrix8x6 = Eigen::Matrix<double, 8, 6>;
+using Vector8 = Eigen::Matrix<double, 8, 1>;
 using uuvsmc::model::Allocate;
 using uuvsmc::model::Allocation;
 using uuvsmc::model::Thruster;
@@ -70,7 +73,8 @@ BOOST_AUTO_TEST_SUITE(thrusters)
 
 BOOST_AUTO_TEST_CASE(paper_configuration_matches_equations_md) {
   const ThrusterLayout layout = ThrusterLayout::Paper();
-  const Matrix6x8& b = layout.configuration();
+  BOOST_TEST(layout.size() == 8);
+  const Matrix6x8 b = layout.configuration();
   BOOST_TEST(Close(b, SymbolicB(), kRoundoff));
   // docs/equations.md §4.3, the numeric table.
   Matrix6x8 printed;
@@ -81,7 +85,10 @@ BOOST_AUTO_TEST_CASE(paper_configuration_matches_equations_md) {
       -0.1515, -0.1515, +0.1515, +0.1515, -0.9109, -0.9109, +0.9109, +0.9109,  //
       +1.5034, -1.5034, -1.5034, +1.5034, +0.1606, -0.1606, -0.1606, +0.1606;
   BOOST_TEST(Close(b, printed, kPrintedB));
-  BOOST_TEST(layout.max_thrust() == kMaxThrust);
+  BOOST_TEST(Close(layout.max_thrust(), Vector8::Constant(kMaxThrust), 0.0));
+  BOOST_TEST(Close(layout.min_thrust(), Vector8::Constant(-kMaxThrust), 0.0));
+  BOOST_TEST(layout.symmetric_limits());
+  for (const Thruster& t : layout.thrusters()) BOOST_TEST(t.weight == 1.0);
   // Why this convention (docs/equations.md §4.1): each horizontal thruster's yaw arm |x sin α − y cos α| is 1.503 m.
   for (int i = 0; i < 4; ++i) BOOST_TEST(std::fabs(b(5, i)) == 1.5034, boost::test_tools::tolerance(1e-4));
   // The mirrored convention (α → −α) would give 0.069 m: shown here with the positions of Table 1.
@@ -95,7 +102,7 @@ BOOST_AUTO_TEST_CASE(paper_configuration_matches_equations_md) {
 
 BOOST_AUTO_TEST_CASE(pseudo_inverse_is_right_inverse_of_full_rank_b) {
   const ThrusterLayout layout = ThrusterLayout::Paper();
-  const Matrix6x8& b = layout.configuration();
+  const Matrix6x8 b = layout.configuration();
   const Eigen::JacobiSVD<Matrix6x8> svd(b, Eigen::ComputeFullV);
   // Rank 6, with margin: σ_min is O(1) (the smallest is ≈ 1.6, for the roll/pitch/sway combination).
   BOOST_TEST(svd.singularValues()[5] > 0.5);
@@ -204,38 +211,83 @@ BOOST_AUTO_TEST_CASE(saturation_clips_and_reports) {
 }
 
 BOOST_AUTO_TEST_CASE(constructor_validates) {
-  const std::array<Thruster, uuvsmc::kThrusters> good = ThrusterLayout::Paper().thrusters();
-  auto expect_field = [&](const std::array<Thruster, uuvsmc::kThrusters>& t, double max_thrust,
-                          const std::string& field) {
+  const ThrusterLayout paper = ThrusterLayout::Paper();  // alive while its thrusters() span is read
+  const std::vector<Thruster> good(paper.thrusters().begin(), paper.thrusters().end());
+  auto expect_field = [&](const std::vector<Thruster>& t, const std::string& field) {
     try {
-      const ThrusterLayout layout(t, max_thrust);
+      const ThrusterLayout layout(t);
       BOOST_ERROR("no InputError for " << field);
     } catch (const uuvsmc::InputError& e) {
       BOOST_TEST(e.field() == field);
       BOOST_TEST(std::string(e.what()).find(field) != std::string::npos);
     }
   };
-  BOOST_CHECK_NO_THROW(ThrusterLayout(good, kMaxThrust));
-  expect_field(good, 0.0, "thrusters.max_thrust");
-  expect_field(good, -1.0, "thrusters.max_thrust");
-  expect_field(good, std::numeric_limits<double>::infinity(), "thrusters.max_thrust");
-  expect_field(good, std::numeric_limits<double>::quiet_NaN(), "thrusters.max_thrust");
+  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  BOOST_CHECK_NO_THROW(ThrusterLayout{good});
+  // Count: none, or more than the capacity (17 copies of a valid layout's thrusters).
+  expect_field({}, "thrusters");
+  std::vector<Thruster> many = good;
+  many.insert(many.end(), good.begin(), good.end());
+  many.push_back(good[0]);
+  BOOST_TEST(many.size() == 17u);
+  expect_field(many, "thrusters");
+  many.pop_back();
+  BOOST_CHECK_NO_THROW(ThrusterLayout{many});  // 16: the capacity itself is accepted
   auto bad = good;
   bad[2].direction = Vector3(1.0, 0.1, 0.0);
-  expect_field(bad, kMaxThrust, "thrusters[2].direction");
+  expect_field(bad, "thrusters[2].direction");
   bad = good;
-  bad[7].direction = Vector3(0.0, std::numeric_limits<double>::quiet_NaN(), 1.0);
-  expect_field(bad, kMaxThrust, "thrusters[7].direction");
+  bad[7].direction = Vector3(0.0, kNaN, 1.0);
+  expect_field(bad, "thrusters[7].direction");
   bad = good;
-  bad[5].position[1] = std::numeric_limits<double>::quiet_NaN();
-  expect_field(bad, kMaxThrust, "thrusters[5].position");
+  bad[3].direction = Vector3::Zero();
+  expect_field(bad, "thrusters[3].direction");
+  bad = good;
+  bad[5].position[1] = kNaN;
+  expect_field(bad, "thrusters[5].position");
+  bad = good;
+  bad[0].position[2] = kInf;
+  expect_field(bad, "thrusters[0].position");
+  // Limits: min >= max (equal, crossed), min > 0, max < 0, non-finite.
+  for (const auto& [lo, hi, field] : std::vector<std::tuple<double, double, std::string>>{
+           {0.0, 0.0, "thrusters[1].min"},
+           {-5.0, -10.0, "thrusters[1].max"},
+           {10.0, 20.0, "thrusters[1].min"},
+           {kNaN, 100.0, "thrusters[1].min"},
+           {-kInf, 100.0, "thrusters[1].min"},
+           {-100.0, kNaN, "thrusters[1].max"},
+           {-100.0, kInf, "thrusters[1].max"}}) {
+    BOOST_TEST_CONTEXT("min " << lo << ", max " << hi) {
+      bad = good;
+      bad[1].min_thrust = lo;
+      bad[1].max_thrust = hi;
+      expect_field(bad, field);
+    }
+  }
+  // One-sided thrusters are valid: [0, max] and [min, 0].
+  bad = good;
+  bad[4].min_thrust = 0.0;
+  bad[6].max_thrust = 0.0;
+  BOOST_CHECK_NO_THROW(ThrusterLayout{bad});
+  BOOST_TEST(!ThrusterLayout{bad}.symmetric_limits());
+  for (const double w : {0.0, -1.0, kNaN, kInf}) {
+    bad = good;
+    bad[6].weight = w;
+    expect_field(bad, "thrusters[6].weight");
+  }
   // Rank-deficient: four vertical thrusters replaced by copies of the horizontal ones cannot produce heave.
   bad = good;
   for (std::size_t i = 4; i < 8; ++i) bad[i] = good[i - 4];
-  expect_field(bad, kMaxThrust, "thrusters.configuration");
-  // Rank 1: all at the origin pushing forward.
-  std::array<Thruster, uuvsmc::kThrusters> degenerate{};
-  expect_field(degenerate, kMaxThrust, "thrusters.configuration");
+  expect_field(bad, "thrusters");
+  // Rank 1: all at the origin pushing forward: only surge.
+  expect_field(std::vector<Thruster>(8), "thrusters");
+  try {
+    const ThrusterLayout layout(std::vector<Thruster>(8));
+  } catch (const uuvsmc::InputError& e) {
+    BOOST_TEST(e.allowed() == "cannot actuate sway, heave, roll, pitch, yaw");
+    BOOST_TEST(e.value() == "rank 1 of 6");
+  }
 }
 
 BOOST_AUTO_TEST_SUITE_END()

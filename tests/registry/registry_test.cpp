@@ -80,7 +80,10 @@ BOOST_AUTO_TEST_CASE(the_paper_vehicle_is_the_models_paper_platform) {
   BOOST_TEST(p.mass == q.mass);
   BOOST_TEST(p.mass > 0.0);
   BOOST_TEST((p.added_mass == q.added_mass));
-  BOOST_TEST(v.layout().max_thrust() == uuvsmc::model::ThrusterLayout::Paper().max_thrust());
+  BOOST_TEST(v.layout().size() == 8);
+  BOOST_TEST((v.layout().max_thrust() == uuvsmc::model::ThrusterLayout::Paper().max_thrust()));
+  BOOST_TEST((v.layout().min_thrust() == uuvsmc::model::ThrusterLayout::Paper().min_thrust()));
+  BOOST_TEST((v.layout().configuration() == uuvsmc::model::ThrusterLayout::Paper().configuration()));
 }
 
 BOOST_AUTO_TEST_CASE(dispatch_equals_a_direct_run_of_the_same_types) {

@@ -377,7 +377,7 @@ BOOST_AUTO_TEST_CASE(thrust_is_held_over_each_period_and_equals_b_times_u) {
   const RunResult r = RunClosedLoop(s, PaperVehicle(), PaperLayout(), pid, obs, o);
   BOOST_TEST_REQUIRE(r.status.ok(), r.status.message);
   const model::Vehicle& vehicle = PaperVehicle();
-  const Matrix6x8& b = PaperLayout().configuration();
+  const ConfigurationMatrix& b = PaperLayout().configuration();
   auto f = [&](const Vector12& x, const Vector6& tau) {
     Matrix6 j;
     BOOST_REQUIRE(model::Jacobian(x.head<6>(), &j) == StepStatus::kOk);

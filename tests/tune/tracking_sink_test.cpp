@@ -50,8 +50,10 @@ BOOST_AUTO_TEST_CASE(online_terms_equal_the_terms_of_the_decimated_log) {
       t.rmse[i] += e2;
       t.itse[i] += row.t * e2 * dt;
     }
-    const double peak = (layout.pseudo_inverse() * row.tau_command).cwiseAbs().maxCoeff();
-    smooth += 1.0 / (1.0 + std::exp(-(peak - layout.max_thrust()) / w.saturation_width));
+    // The paper's symmetric form σ((max|u| − u_max)/w_σ), which the general excess over [min_i, max_i] equals bit
+    // for bit when every min = −max = −u_max.
+    const double peak = model::Allocate(layout, row.tau_command).u_command.cwiseAbs().maxCoeff();
+    smooth += 1.0 / (1.0 + std::exp(-(peak - layout.max_thrust().maxCoeff()) / w.saturation_width));
   }
   const double n = static_cast<double>(log.rows().size());
   for (int i = 0; i < kDof; ++i) t.rmse[i] = std::sqrt(t.rmse[i] / n);
@@ -59,7 +61,7 @@ BOOST_AUTO_TEST_CASE(online_terms_equal_the_terms_of_the_decimated_log) {
   BOOST_TEST(online->rmse == t.rmse);
   BOOST_TEST(online->itse == t.itse);
   BOOST_TEST(online->smooth_saturation == smooth / n);
-  BOOST_TEST(online->total_variation == thrust.total_variation_per_s.sum());
+  BOOST_TEST(online->total_variation == model::ThrustSum(thrust.total_variation_per_s));
   BOOST_TEST(online->saturation_fraction == thrust.saturation_fraction);
   BOOST_TEST(online->smooth_saturation > 0.0);  // the saturating start is in the window
 }

@@ -93,8 +93,8 @@ class OutputSet {
 };
 
 /// CSV of the log, one row per `every` control samples (and always the last). Columns (angles in degrees, with
-/// the suffix _deg; everything else SI): t, η, η_d, e, v_r, v_f, v̂_f, τ_MD, τ̂_MD, τ_cmd, τ_applied, u1…u8,
-/// saturated_mask. The header row names every column.
+/// the suffix _deg; everything else SI): t, η, η_d, e, v_r, v_f, v̂_f, τ_MD, τ̂_MD, τ_cmd, τ_applied, u1…un (one
+/// per thruster of the rows' layout; none for an empty log), saturated_mask. The header row names every column.
 [[nodiscard]] std::string TrajectoryCsv(const std::vector<sim::LogRow>& log, int every);
 
 /// Everything a report records besides the metrics: the run's identity and settings.

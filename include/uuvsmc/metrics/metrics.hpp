@@ -43,7 +43,7 @@ struct ObserverMetrics {
 
 struct ThrustMetrics {
   double saturation_fraction{0.0};         ///< fraction of control samples with any thruster at its limit
-  Vector8 total_variation_per_s{Vector8::Zero()};  ///< Σ_k |u_i(k+1) − u_i(k)| / T (N/s), the chattering index
+  ThrusterVector total_variation_per_s;    ///< Σ_k |u_i(k+1) − u_i(k)| / T (N/s), the chattering index; one per thruster
   double energy{0.0};                      ///< ∫ Σ_i u_i² dt (N²·s), a thrust-effort index
 };
 

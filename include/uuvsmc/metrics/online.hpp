@@ -93,8 +93,9 @@ class OnlineMetricsSink {
   // thrust
   long saturated_{0};
   double energy_{0.0};
-  Vector8 total_variation_{Vector8::Zero()};
-  Vector8 last_u_{Vector8::Zero()};
+  int n_thrusters_{0};  ///< RunInfo::n_thrusters (the rows' count replaces it at the first sample)
+  ThrusterVector total_variation_;
+  ThrusterVector last_u_;
 };
 
 static_assert(sim::LogSink<OnlineMetricsSink>);

@@ -1,55 +1,96 @@
 /// @file
-/// Thruster geometry, the 6×8 configuration matrix B and allocation with saturation [Paper, Eq. (10), Table 1],
-/// convention of docs/equations.md §4 (see docs/conventions.md for why this sign).
+/// Thruster geometry, the 6×n configuration matrix B and the weighted minimum-norm allocation with per-thruster
+/// saturation [Paper, Eq. (10), Table 1], convention of docs/equations.md §4 (see docs/conventions.md for why this
+/// sign). A layout has 1 … kMaxThrusters thrusters; the thruster-sized types keep their coefficients inline, so
+/// Allocate never allocates.
 #pragma once
 
-#include <array>
 #include <cstdint>
+#include <span>
+#include <type_traits>
+#include <vector>
 
 #include "uuvsmc/core/types.hpp"
 
 namespace uuvsmc::model {
 
-/// One thruster: position in B (m) and the unit direction of its thrust for a positive command.
+/// One thruster: position in B, the unit direction of its thrust for a positive command, its thrust range and its
+/// weight in the allocation's cost.
 struct Thruster {
-  Vector3 position{Vector3::Zero()};
-  Vector3 direction{Vector3::UnitX()};
+  Vector3 position{Vector3::Zero()};    ///< m, in B
+  Vector3 direction{Vector3::UnitX()};  ///< unit thrust direction for a positive command
+  double min_thrust{-1.0};              ///< N, most negative thrust (reverse); min_thrust <= 0
+  double max_thrust{1.0};               ///< N, largest forward thrust; max_thrust >= 0; min_thrust < max_thrust
+  double weight{1.0};                   ///< > 0: cost weight w_i of the weighted minimum-norm allocation
 };
 
-/// Eight thrusters; column i of B is [d_i; r_i × d_i].
+/// n thrusters (1 ≤ n ≤ kMaxThrusters); column i of B is [d_i; r_i × d_i]   docs/equations.md §4.1.
 class ThrusterLayout {
  public:
-  /// @throws InputError for a non-unit or non-finite direction, a non-finite position, a non-positive or
-  ///         non-finite limit, or a B of rank < 6.
-  ThrusterLayout(const std::array<Thruster, kThrusters>& thrusters, double max_thrust);
+  /// @throws InputError naming "thrusters" (count 0 or > kMaxThrusters), "thrusters[i].position" (non-finite),
+  ///   "thrusters[i].direction" (zero, non-unit or non-finite), "thrusters[i].min"/".max" (min >= max, min > 0,
+  ///   max < 0, non-finite), "thrusters[i].weight" (<= 0, non-finite), and "thrusters" for a layout that cannot
+  ///   actuate all six DOF, naming the DOF(s) it cannot move (e.g. "cannot actuate roll, pitch").
+  explicit ThrusterLayout(std::vector<Thruster> thrusters);
 
   /// The paper's Table 1: four horizontal thrusters at ±35°/145°/215° to Ox and four vertical ones tilted ±10°
-  /// from Oz; ±3600 N each [Paper, Sec. 5.1].
+  /// from Oz; ±3600 N each [Paper, Sec. 5.1]; unit weights.
   [[nodiscard]] static ThrusterLayout Paper();
 
-  [[nodiscard]] const std::array<Thruster, kThrusters>& thrusters() const noexcept { return thrusters_; }
-  [[nodiscard]] const Matrix6x8& configuration() const noexcept { return b_; }
-  /// B⁺ = Bᵀ (B Bᵀ)⁻¹, the minimum-norm right inverse.
-  [[nodiscard]] const Matrix8x6& pseudo_inverse() const noexcept { return b_pinv_; }
-  [[nodiscard]] double max_thrust() const noexcept { return max_thrust_; }
+  [[nodiscard]] int size() const noexcept { return static_cast<int>(thrusters_.size()); }
+  [[nodiscard]] std::span<const Thruster> thrusters() const noexcept { return thrusters_; }
+  /// B, 6 × n.
+  [[nodiscard]] const ConfigurationMatrix& configuration() const noexcept { return b_; }
+  /// B_W⁺ = W⁻¹Bᵀ(B W⁻¹ Bᵀ)⁻¹, W = diag(w_i), n × 6: the right inverse minimising Σ w_i u_i² (docs/equations.md
+  /// §4.4). With unit weights it is B⁺ = Bᵀ(B Bᵀ)⁻¹, computed by that formula.
+  [[nodiscard]] const AllocationMatrix& pseudo_inverse() const noexcept { return b_pinv_; }
+  [[nodiscard]] const ThrusterVector& min_thrust() const noexcept { return min_; }
+  [[nodiscard]] const ThrusterVector& max_thrust() const noexcept { return max_; }
+  /// Every min = −max and all maxima equal (the paper's ±u_max).
+  [[nodiscard]] bool symmetric_limits() const noexcept { return symmetric_; }
 
  private:
-  std::array<Thruster, kThrusters> thrusters_;
-  double max_thrust_;
-  Matrix6x8 b_;
-  Matrix8x6 b_pinv_;
+  std::vector<Thruster> thrusters_;
+  ConfigurationMatrix b_;
+  AllocationMatrix b_pinv_;
+  ThrusterVector min_;
+  ThrusterVector max_;
+  bool symmetric_{false};
 };
 
-/// Result of one allocation: u = sat(B⁺ τ_cmd), τ_applied = B u.
+/// Result of one allocation: u = sat(B_W⁺ τ_cmd), τ_applied = B u.
 struct Allocation {
-  Vector8 u_command{Vector8::Zero()};  ///< B⁺ τ_cmd before saturation, N
-  Vector8 u{Vector8::Zero()};          ///< saturated thrusts, N
-  Vector6 tau_applied{Vector6::Zero()};///< B u, the wrench the plant and the observer receive
-  std::uint8_t saturated_mask{0};      ///< bit i set when thruster i was clipped: |u_command,i| > max_thrust
+  ThrusterVector u_command;               ///< B_W⁺ τ_cmd before saturation, N (size n)
+  ThrusterVector u;                       ///< clipped to [min_i, max_i], N (size n)
+  Vector6 tau_applied{Vector6::Zero()};   ///< B u, the wrench the plant and the observer receive
+  std::uint16_t saturated_mask{0};        ///< bit i set when thruster i was clipped: u_command,i ∉ [min_i, max_i]
   [[nodiscard]] bool any_saturated() const noexcept { return saturated_mask != 0; }
 };
 
-/// u = sat(B⁺ τ) per thruster [docs/equations.md §4.4]. noexcept, allocation-free.
+/// u = sat(B_W⁺ τ) per thruster [docs/equations.md §4.4]. noexcept, allocation-free.
 [[nodiscard]] Allocation Allocate(const ThrusterLayout& layout, const Vector6& tau_command) noexcept;
+
+/// Σ u_i², summed in the order Eigen sums a fixed-size n-vector (so the paper's 8 thrusters give the bits of the
+/// former fixed-size Vector8). noexcept, allocation-free.
+[[nodiscard]] double ThrustSquaredNorm(const ThrusterVector& u) noexcept;
+/// Σ v_i, summed in the order Eigen sums a fixed-size n-vector (as ThrustSquaredNorm). noexcept, allocation-free.
+[[nodiscard]] double ThrustSum(const ThrusterVector& v) noexcept;
+
+namespace detail {
+
+/// Calls f(std::integral_constant<int, N>{}) for N = n (1 ≤ n ≤ kMaxThrusters; nothing otherwise), so a kernel is
+/// written once over fixed-size Eigen types and evaluated exactly as a fixed-size expression would be.
+template <int N = 1, class F>
+void WithThrusterCount(int n, F&& f) noexcept {
+  if constexpr (N <= kMaxThrusters) {
+    if (n == N) {
+      f(std::integral_constant<int, N>{});
+    } else {
+      WithThrusterCount<N + 1>(n, f);
+    }
+  }
+}
+
+}  // namespace detail
 
 }  // namespace uuvsmc::model

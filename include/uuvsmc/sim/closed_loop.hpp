@@ -27,7 +27,8 @@ namespace uuvsmc::sim {
 /// concepts control::Controller, observer::Observer and sim::LogSink; RunResult::log stays empty (the sink holds
 /// what was kept).
 ///
-/// sink.Begin(RunInfo{dt, N, options, M}) is called before the plant is set up, where N = ⌊t_end/dt⌋. Then at each
+/// sink.Begin(RunInfo{dt, N, options, M, n}) is called before the plant is set up, where N = ⌊t_end/dt⌋ and n =
+/// layout.size(). Then at each
 /// control sample t_k = k·dt, k = 0 … N:
 ///  1. the true state x(t_k) = [η; v_r] is checked (finite, |x_i| ≤ its SimOptions::divergence limit, |cos θ| >
 ///     model::kEulerCosThreshold);

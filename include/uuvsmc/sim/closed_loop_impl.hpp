@@ -222,7 +222,7 @@ RunResult RunClosedLoop(const scenario::Scenario& scenario, const model::Vehicle
   const auto start = std::chrono::steady_clock::now();
   RunResult result;
   sink.Begin(RunInfo{scenario.dt, detail::NumberOfPeriods(scenario.t_end, scenario.dt), options,
-                     vehicle.mass_matrix()});
+                     vehicle.mass_matrix(), layout.size()});
   const PlantModel plant_model(vehicle, scenario.current, scenario.disturbance);
   if (options.integrator == IntegratorKind::kRk4) {
     Rk4Plant plant(plant_model, scenario.dt / static_cast<double>(options.rk4_substeps));

@@ -32,6 +32,7 @@ struct RunInfo {
   long n_periods{0};             ///< N = t_end/Δt (a whole number, sim::CheckRunLength): samples k = 0 … N
   const SimOptions& options;     ///< the run's options (FullLog takes its stride, log_every, from here)
   const Matrix6& mass_matrix;    ///< the vehicle's M (for the disturbance error as a force)
+  int n_thrusters{0};            ///< thrusters of the layout (the columns u1…un of trajectory.csv)
 };
 
 /// One control sample as a sink sees it, valid for the duration of the OnSample call.
@@ -165,8 +166,9 @@ class SinkRef {
 };
 
 /// The header line of trajectory.csv (with its newline): t, η, η_d, e (angles in degrees, suffix _deg), v_r, v_f,
-/// v̂_f, τ_MD, τ̂_MD, τ_cmd, τ_applied, u1…u8, saturated_mask. io::TrajectoryCsv and StreamingCsvLog both use it.
-void AppendCsvHeader(std::string* out);
+/// v̂_f, τ_MD, τ̂_MD, τ_cmd, τ_applied, u1…un (n = n_thrusters), saturated_mask. io::TrajectoryCsv and
+/// StreamingCsvLog both use it.
+void AppendCsvHeader(std::string* out, int n_thrusters);
 /// One row of trajectory.csv (with its newline), in the columns of AppendCsvHeader, numbers as {:.10g}.
 void AppendCsvRow(const LogRow& row, std::string* out);
 

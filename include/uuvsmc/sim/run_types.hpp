@@ -88,8 +88,8 @@ struct LogRow {
   Vector6 tau_md_hat{Vector6::Zero()};
   Vector6 tau_command{Vector6::Zero()};
   Vector6 tau_applied{Vector6::Zero()};
-  Vector8 u{Vector8::Zero()};  ///< thrusts held over [t, t + dt)
-  std::uint8_t saturated_mask{0};
+  ThrusterVector u;  ///< thrusts held over [t, t + dt), one per thruster of the layout (N)
+  std::uint16_t saturated_mask{0};  ///< bit i set when thruster i was clipped (model::Allocation)
 };
 
 enum class RunStatusCode {
