@@ -149,7 +149,7 @@ void BM_FstsmcCompute(benchmark::State& state) {
 BENCHMARK(BM_FstsmcCompute);
 
 void BM_ReferenceEvaluate(benchmark::State& state) {
-  const scenario::Trajectory& helix = scenario::FindBuiltinScenario("paper-s1").reference;
+  const scenario::ReferencePath& helix = *scenario::FindBuiltinScenario("paper-s1").reference;
   OverSamples(state, [&](const Sample& smp) {
     const signals::Reference ref = helix.Evaluate(smp.t);  // η_d, η̇_d, η̈_d of Eq. (54)
     benchmark::DoNotOptimize(ref);

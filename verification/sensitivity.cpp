@@ -300,7 +300,7 @@ int main() {
     port.port_positive = true;
     vs.push_back(port);
     Variant nu0{"initial velocity", "ν(0) = J(η(0))⁻¹ η̇_d(0)", s1};
-    const auto ref0 = s1.scenario.reference.Evaluate(0.0);
+    const auto ref0 = s1.scenario.reference->Evaluate(0.0);
     nu0.ex.scenario.v_r0 = model::JacobianInverse(s1.scenario.eta0) * ref0.eta_d_dot;
     vs.push_back(nu0);
     for (double rtol : {1e-3, 1e-4, 1e-6}) {

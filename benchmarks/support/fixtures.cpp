@@ -30,14 +30,14 @@ std::vector<Sample> MakeSamples() {
     smp.t = row.t;
     smp.eta = row.eta;  // paper-s2 has no measurement noise: measured = true
     smp.v_r = row.v_r;
-    smp.ref = s.reference.Evaluate(row.t);
+    smp.ref = s.reference->Evaluate(row.t);
     smp.tau_applied = row.tau_applied;
     samples.push_back(smp);
   }
   if (samples.empty()) {  // keep the benchmarks runnable; the failure is already recorded
     Sample smp;
     smp.eta = s.eta0;
-    smp.ref = s.reference.Evaluate(0.0);
+    smp.ref = s.reference->Evaluate(0.0);
     samples.assign(static_cast<std::size_t>(kSampleCount), smp);
   }
   return samples;

@@ -3,8 +3,12 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <cstdlib>
+#include <memory>
+#include <optional>
 #include <set>
 #include <string>
+#include <vector>
 
 #include "uuvsmc/core/format.hpp"
 #include "uuvsmc/core/math.hpp"
@@ -100,6 +104,217 @@ void ReadSignal(const YAML::Node& node, const std::string& path, scenario::Signa
   }
 }
 
+/// A pose [x, y, z, φ, θ, ψ] (or [x, y, z] when `allow3`) in m and the file's angle unit, the pitch checked as
+/// written, returned in rad.
+Vector6 ReadPoseIn(const YAML::Node& node, const std::string& field, bool degrees, bool position_only) {
+  const int n = position_only ? 3 : 6;
+  if (!node.IsSequence() || node.size() != static_cast<std::size_t>(n)) {
+    throw InputError(field, Describe(node),
+                     position_only ? "a position [x, y, z] (m; heading: path sets the yaw)"
+                                   : "a pose of exactly 6 numbers [x, y, z, phi, theta, psi] (m, angle_unit)");
+  }
+  Vector6 v = Vector6::Zero();
+  for (int i = 0; i < n; ++i) v[i] = ReadDouble(node[static_cast<std::size_t>(i)], field + "[" + std::to_string(i) + "]");
+  if (!position_only) {
+    RequirePitch(v, degrees, field);
+    if (degrees) v.tail<3>() *= DegToRad(1.0);
+  }
+  return v;
+}
+
+const YAML::Node& Required(const YAML::Node& node, const std::string& field, const std::string& what) {
+  if (!node) throw InputError(field, "(missing)", what);
+  return node;
+}
+
+/// A table file (t, x, y, z, phi, theta, psi with a header), read by io::ReadInputFile; angles in `degrees` or rad.
+scenario::PathPtr ReadTable(const std::filesystem::path& file, const std::string& written, bool degrees) {
+  const std::string text = ReadInputFile(file, "reference.file", "CSV table file (t,x,y,z,phi,theta,psi)");
+  std::vector<double> times;
+  std::vector<Vector6> rows;
+  std::size_t pos = 0;
+  int line_no = 0;
+  bool header = false;
+  while (pos < text.size()) {
+    std::size_t end = text.find('\n', pos);
+    if (end == std::string::npos) end = text.size();
+    std::string line = text.substr(pos, end - pos);
+    pos = end + 1;
+    ++line_no;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    std::string compact;
+    for (const char c : line) {
+      if (c != ' ' && c != '\t') compact += c;
+    }
+    if (compact.empty()) continue;
+    const std::string field = "reference.file line " + std::to_string(line_no);
+    if (!header) {
+      if (compact != "t,x,y,z,phi,theta,psi") {
+        throw InputError(field, EscapeBytes(line), "the header t,x,y,z,phi,theta,psi");
+      }
+      header = true;
+      continue;
+    }
+    double values[7];
+    std::size_t start = 0;
+    for (int k = 0; k < 7; ++k) {
+      const std::size_t comma = compact.find(',', start);
+      if ((k < 6) == (comma == std::string::npos)) {
+        throw InputError(field, EscapeBytes(line), "7 comma-separated numbers t,x,y,z,phi,theta,psi");
+      }
+      const std::string cell = compact.substr(start, k < 6 ? comma - start : std::string::npos);
+      start = comma + 1;
+      char* stop = nullptr;
+      values[k] = std::strtod(cell.c_str(), &stop);
+      if (cell.empty() || stop != cell.c_str() + cell.size() || !std::isfinite(values[k])) {
+        throw InputError(field, EscapeBytes(line), "7 finite numbers t,x,y,z,phi,theta,psi");
+      }
+    }
+    Vector6 pose;
+    for (int k = 0; k < 6; ++k) pose[k] = values[k + 1];
+    RequirePitch(pose, degrees, field);
+    if (degrees) pose.tail<3>() *= DegToRad(1.0);
+    if (!times.empty() && !(values[0] > times.back())) {
+      throw InputError(field, "t = " + FormatValue(values[0]),
+                       "a time greater than the previous row's (" + FormatValue(times.back()) + " s)");
+    }
+    times.push_back(values[0]);
+    rows.push_back(pose);
+  }
+  if (!header) throw InputError("reference.file", written, "a CSV table with the header t,x,y,z,phi,theta,psi");
+  if (rows.size() < 2) {
+    throw InputError("reference.file", written + " (" + std::to_string(rows.size()) + " rows)",
+                     "a table of at least 2 rows");
+  }
+  return std::make_shared<const scenario::TablePath>(std::move(times), std::move(rows), file.string(),
+                                                     degrees ? "deg" : "rad", "reference");
+}
+
+/// The `reference` mapping: one kind (registry::Paths()) and its keys. Without `kind` the base's kind is kept,
+/// and a helix or set-point takes the keys it leaves out from the base's path.
+scenario::PathPtr ReadReference(const YAML::Node& ref, const scenario::PathPtr& base, bool degrees,
+                                const std::filesystem::path& base_dir) {
+  if (!ref.IsMap()) throw InputError("reference", Describe(ref), "a mapping");
+  std::string kind(base->kind());
+  if (ref["kind"]) {
+    kind = ReadString(ref["kind"], "reference.kind");
+    if (registry::FindPath(kind) == nullptr) {
+      throw InputError("reference.kind", kind, registry::Names(registry::Paths(), " or "));
+    }
+  } else if (registry::FindPath(kind) == nullptr) {
+    throw InputError("reference.kind", "(missing)", registry::Names(registry::Paths(), " or "));
+  }
+  std::set<std::string> keys = {"kind"};
+  {
+    std::string list(registry::FindPath(kind)->keys);
+    std::size_t start = 0;
+    while (start < list.size()) {
+      std::size_t comma = list.find(',', start);
+      if (comma == std::string::npos) comma = list.size();
+      std::string word = list.substr(start, comma - start);
+      while (!word.empty() && word.front() == ' ') word.erase(0, 1);
+      for (std::size_t bar; (bar = word.find(" | ")) != std::string::npos;) {
+        keys.insert(word.substr(0, bar));
+        word.erase(0, bar + 3);
+      }
+      keys.insert(word);
+      start = comma + 1;
+    }
+  }
+  RejectUnknownKeys(ref, "reference", keys);
+  const double angle = degrees ? DegToRad(1.0) : 1.0;
+  auto number = [&](const char* key) { return ReadDouble(ref[key], std::string("reference.") + key); };
+  auto required_number = [&](const char* key, const char* what) {
+    const std::string field = std::string("reference.") + key;
+    return ReadDouble(Required(ref[key], field, what), field);
+  };
+  auto optional_number = [&](const char* key) -> std::optional<double> {
+    if (!ref[key]) return std::nullopt;
+    return number(key);
+  };
+  const auto* base_helix = dynamic_cast<const scenario::HelixPath*>(base.get());
+  const auto* base_setpoint = dynamic_cast<const scenario::SetpointPath*>(base.get());
+  Vector6 center = base_helix != nullptr ? base_helix->center()
+                   : base_setpoint != nullptr ? base_setpoint->center()
+                                              : Vector6::Zero();
+  if (ref["center"]) center = ReadPoseIn(ref["center"], "reference.center", degrees, false);
+  if (kind == "setpoint") return std::make_shared<const scenario::SetpointPath>(center, "reference");
+  if (kind == "helix") {
+    double radius = base_helix != nullptr ? base_helix->radius() : 0.0;
+    double omega = base_helix != nullptr ? base_helix->omega() : 0.0;
+    double descent = base_helix != nullptr ? base_helix->descent_rate() : 0.0;
+    if (ref["radius"]) radius = number("radius");
+    if (ref["omega"]) omega = number("omega");
+    if (ref["descent_rate"]) descent = number("descent_rate");
+    return std::make_shared<const scenario::HelixPath>(center, radius, omega, descent, "reference");
+  }
+  if (kind == "line") {
+    scenario::LinePath::Params p;
+    const char* pose = "a pose [x, y, z, phi, theta, psi] (m, angle_unit)";
+    p.start = ReadPoseIn(Required(ref["start"], "reference.start", pose), "reference.start", degrees, false);
+    p.end = ReadPoseIn(Required(ref["end"], "reference.end", pose), "reference.end", degrees, false);
+    p.speed = optional_number("speed");
+    p.duration = optional_number("duration");
+    if (ref["t_start"]) p.t_start = number("t_start");
+    return std::make_shared<const scenario::LinePath>(p, "reference");
+  }
+  if (kind == "waypoints") {
+    scenario::WaypointsPath::Params p;
+    if (ref["heading"]) {
+      const std::string heading = ReadString(ref["heading"], "reference.heading");
+      if (heading != "path" && heading != "given") throw InputError("reference.heading", heading, "path or given");
+      p.heading_from_path = heading == "path";
+    }
+    const YAML::Node& list = Required(ref["waypoints"], "reference.waypoints", "a list of at least 2 waypoints");
+    if (!list.IsSequence()) throw InputError("reference.waypoints", Describe(list), "a list of at least 2 waypoints");
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      p.waypoints.push_back(ReadPoseIn(list[i], "reference.waypoints[" + std::to_string(i) + "]", degrees,
+                                       p.heading_from_path));
+    }
+    p.speed = optional_number("speed");
+    if (const YAML::Node times = ref["times"]) {
+      if (!times.IsSequence()) throw InputError("reference.times", Describe(times), "a list of times (s)");
+      for (std::size_t i = 0; i < times.size(); ++i) {
+        p.times.push_back(ReadDouble(times[i], "reference.times[" + std::to_string(i) + "]"));
+      }
+      if (p.times.empty()) throw InputError("reference.times", "a list of 0", "one time per waypoint");
+    }
+    return std::make_shared<const scenario::WaypointsPath>(std::move(p), "reference");
+  }
+  if (kind == "lawnmower") {
+    scenario::LawnmowerPath::Params p;
+    if (const YAML::Node origin = ref["origin"]) {
+      if (!origin.IsSequence() || origin.size() != 2) {
+        throw InputError("reference.origin", Describe(origin), "a position [x, y] (m)");
+      }
+      p.origin_x = ReadDouble(origin[0], "reference.origin[0]");
+      p.origin_y = ReadDouble(origin[1], "reference.origin[1]");
+    }
+    if (ref["heading"]) p.heading = number("heading") * angle;
+    p.row_length = required_number("row_length", "the length of a row (m)");
+    p.spacing = required_number("spacing", "the distance between rows (m)");
+    const double rows = required_number("rows", "the number of rows");
+    if (rows != std::floor(rows) || rows < 1 || rows > 10000) {
+      throw InputError("reference.rows", FormatValue(rows), "an integer in [1, 10000]");
+    }
+    p.rows = static_cast<int>(rows);
+    p.depth = required_number("depth", "the depth of the rows (m, positive down)");
+    p.speed = required_number("speed", "the speed along the rows (m/s)");
+    p.turn_radius = required_number("turn_radius", "the radius of the turns (m, at most spacing / 2)");
+    return std::make_shared<const scenario::LawnmowerPath>(p, "reference");
+  }
+  // table
+  const std::string written = ReadString(Required(ref["file"], "reference.file", "a CSV file"), "reference.file");
+  bool table_degrees = degrees;
+  if (ref["angle_unit"]) {
+    const std::string unit = ReadString(ref["angle_unit"], "reference.angle_unit");
+    if (unit != "deg" && unit != "rad") throw InputError("reference.angle_unit", unit, "deg or rad");
+    table_degrees = unit == "deg";
+  }
+  const std::filesystem::path file(written);
+  return ReadTable(file.is_absolute() ? file : base_dir / file, EscapeBytes(written), table_degrees);
+}
+
 /// text with its line breaks and NUL bytes as spaces: user text (a quoted key or value, a block mapping written
 /// back, yaml-cpp's message quoting a raw character) can hold them, and an InputError's message is one line
 /// (core/status.hpp) that a NUL would cut short.
@@ -111,7 +326,8 @@ std::string OnOneLine(std::string text) {
 }
 
 /// The parser; its InputErrors may hold line breaks and NULs from the user's text (the public function removes them).
-scenario::Scenario ParseScenarioYamlLines(const std::string& text, const std::string& source) {
+scenario::Scenario ParseScenarioYamlLines(const std::string& text, const std::string& source,
+                                          const std::filesystem::path& base_dir) {
   YAML::Node root;
   try {
     root = detail::LoadOneDocument(text, source, "a YAML mapping of scenario keys");
@@ -158,18 +374,7 @@ scenario::Scenario ParseScenarioYamlLines(const std::string& text, const std::st
     return scale_angles6(v);
   };
   if (const YAML::Node ref = root["reference"]) {
-    if (!ref.IsMap()) throw InputError("reference", Describe(ref), "a mapping");
-    RejectUnknownKeys(ref, "reference", {"kind", "center", "radius", "omega", "descent_rate"});
-    if (ref["kind"]) {
-      const std::string kind = ReadString(ref["kind"], "reference.kind");
-      const registry::PathEntry* path = registry::FindPath(kind);
-      if (path == nullptr) throw InputError("reference.kind", kind, registry::Names(registry::Paths(), " or "));
-      s.reference.kind = path->kind;
-    }
-    if (ref["center"]) s.reference.center = read_pose(ref["center"], "reference.center");
-    if (ref["radius"]) s.reference.radius = ReadDouble(ref["radius"], "reference.radius");
-    if (ref["omega"]) s.reference.omega = ReadDouble(ref["omega"], "reference.omega");
-    if (ref["descent_rate"]) s.reference.descent_rate = ReadDouble(ref["descent_rate"], "reference.descent_rate");
+    s.reference = ReadReference(ref, s.reference, degrees, base_dir);
   }
   if (root["current"]) ReadSignal(root["current"], "current", &s.current);
   if (root["disturbance"]) ReadSignal(root["disturbance"], "disturbance", &s.disturbance);
@@ -201,18 +406,20 @@ scenario::Scenario ParseScenarioYamlLines(const std::string& text, const std::st
 
 }  // namespace
 
-scenario::Scenario ParseScenarioYaml(const std::string& text, const std::string& source) {
+scenario::Scenario ParseScenarioYaml(const std::string& text, const std::string& source,
+                                     const std::filesystem::path& base_dir) {
   // As ParseGainsYaml: yaml-cpp never sees text that is not UTF-8 (fuzz_scenario found a loop without end there).
   if (!IsValidUtf8(text)) throw InputError(source, "text with bytes that are not UTF-8", "YAML text in UTF-8");
   try {
-    return ParseScenarioYamlLines(text, source);
+    return ParseScenarioYamlLines(text, source, base_dir);
   } catch (const InputError& e) {
     throw InputError(OnOneLine(e.field()), OnOneLine(e.value()), OnOneLine(e.allowed()));
   }
 }
 
 scenario::Scenario LoadScenarioYaml(const std::filesystem::path& path, const std::string& field) {
-  return ParseScenarioYaml(ReadInputFile(path, field, "YAML scenario file"), EscapeBytes(path.string()));
+  return ParseScenarioYaml(ReadInputFile(path, field, "YAML scenario file"), EscapeBytes(path.string()),
+                           path.parent_path());
 }
 
 }  // namespace uuvsmc::io

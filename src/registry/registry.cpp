@@ -38,8 +38,15 @@ constexpr std::array kVehicles{
 };
 
 constexpr std::array kPaths{
-    PathEntry{"helix", "helix about the centre [Paper, Eq. (54)]", scenario::Trajectory::Kind::kHelix},
-    PathEntry{"setpoint", "constant pose: the centre", scenario::Trajectory::Kind::kSetpoint},
+    PathEntry{"helix", "helix about the centre [Paper, Eq. (54)]", "center, radius, omega, descent_rate"},
+    PathEntry{"setpoint", "constant pose: the centre", "center"},
+    PathEntry{"line", "start pose to end pose, minimum-jerk time law, then holds the end",
+              "start, end, speed | duration, t_start"},
+    PathEntry{"waypoints", "quintic segments through poses, Catmull-Rom velocities, at rest at both ends",
+              "waypoints, speed | times, heading"},
+    PathEntry{"lawnmower", "survey rows joined by U-turns of two quarter circles, at rest at every join",
+              "origin, heading, row_length, spacing, rows, depth, speed, turn_radius"},
+    PathEntry{"table", "CSV rows t,x,y,z,phi,theta,psi, natural cubic spline", "file, angle_unit"},
 };
 
 template <class Entry, std::size_t N>
@@ -87,7 +94,6 @@ const GainsKind* FindObserver(std::string_view name) noexcept { return FindByNam
 const IntegratorEntry* FindIntegrator(std::string_view name) noexcept { return FindByName(kIntegrators, name); }
 const VehicleEntry* FindVehicle(std::string_view name) noexcept { return FindByName(kVehicles, name); }
 const PathEntry* FindPath(std::string_view name) noexcept { return FindByName(kPaths, name); }
-const PathEntry* FindPath(scenario::Trajectory::Kind kind) noexcept { return FindByKind(kPaths, kind); }
 const IntegratorEntry* FindIntegrator(sim::IntegratorKind kind) noexcept { return FindByKind(kIntegrators, kind); }
 
 namespace {

@@ -23,38 +23,6 @@ void RequireFiniteVector(const std::string& field, const auto& v) {
 
 }  // namespace
 
-signals::Reference Trajectory::Evaluate(double t) const noexcept {
-  signals::Reference ref;
-  ref.eta_d = center;
-  if (kind == Kind::kHelix) {
-    // [Paper, Eq. (54)]: x_d = R sin(ωt), y_d = R cos(ωt), z_d = w t (plus the centre).
-    const double s = std::sin(omega * t);
-    const double c = std::cos(omega * t);
-    ref.eta_d[0] += radius * s;
-    ref.eta_d[1] += radius * c;
-    ref.eta_d[2] += descent_rate * t;
-    ref.eta_d_dot[0] = radius * omega * c;
-    ref.eta_d_dot[1] = -radius * omega * s;
-    ref.eta_d_dot[2] = descent_rate;
-    ref.eta_d_ddot[0] = -radius * omega * omega * s;
-    ref.eta_d_ddot[1] = -radius * omega * omega * c;
-  }
-  return ref;
-}
-
-void Trajectory::Validate(const std::string& prefix) const {
-  RequireFiniteVector(prefix + ".center", center);
-  for (const auto& [name, value] : {std::pair{".radius", radius}, std::pair{".omega", omega},
-                                    std::pair{".descent_rate", descent_rate}}) {
-    if (!std::isfinite(value)) throw InputError(prefix + name, FormatValue(value), "a finite number");
-  }
-  if (radius < 0.0) throw InputError(prefix + ".radius", FormatValue(radius), "a number >= 0");
-  if (std::fabs(center[4]) >= DegToRad(limits::kMaxPitchDeg)) {
-    throw InputError(prefix + ".center[4]", FormatValue(center[4]),
-                     "a pitch with |theta| < 89 deg (ZYX Euler angles are singular at +-90 deg)");
-  }
-}
-
 Vector6 Signal6::Evaluate(double t) const noexcept {
   Vector6 out = offset;
   for (int i = 0; i < 6; ++i) {
@@ -76,7 +44,7 @@ void Signal6::Validate(const std::string& prefix) const {
 
 void Scenario::Validate() const {
   const std::string p = "scenario";
-  reference.Validate(p + ".reference");
+  if (reference == nullptr) throw InputError(p + ".reference", "(none)", "a reference path");
   current.Validate(p + ".current");
   disturbance.Validate(p + ".disturbance");
   RequireFiniteVector(p + ".noise_sigma", noise_sigma);
@@ -109,10 +77,7 @@ Scenario PaperS1() {
   Scenario s;
   s.name = "paper-s1";
   s.description = "Scenario 1 (Table 2): helix of Eq. (54), no current, no disturbance";
-  s.reference.kind = Trajectory::Kind::kHelix;
-  s.reference.radius = 5.0;
-  s.reference.omega = 0.05;
-  s.reference.descent_rate = 0.05;
+  s.reference = std::make_shared<const HelixPath>(Vector6::Zero(), 5.0, 0.05, 0.05);
   // η(0) = [−5, 8, 0.5, −2°, 2°, 2°], angles read as degrees (docs/equations.md §8.1, register item 12).
   s.eta0 << -5.0, 8.0, 0.5, DegToRad(-2.0), DegToRad(2.0), DegToRad(2.0);
   // T_end is not stated; 200 s is read off the paper's own numbers (docs/reproduction.md, register S7): its x, y, z
@@ -160,8 +125,9 @@ Scenario PoolHeadingDepth() {
   Scenario s;
   s.name = "pool-heading-depth";
   s.description = "Pool experiment E1 analogue (Fig. 13): heading 316 -> 300 deg, depth 1.86 -> 2.86 m";
-  s.reference.kind = Trajectory::Kind::kSetpoint;
-  s.reference.center << 0.0, 0.0, 2.86, 0.0, 0.0, DegToRad(300.0);
+  Vector6 target;
+  target << 0.0, 0.0, 2.86, 0.0, 0.0, DegToRad(300.0);
+  s.reference = std::make_shared<const SetpointPath>(target);
   s.eta0 << 0.0, 0.0, 1.86, 0.0, 0.0, DegToRad(316.0);
   s.t_end = 60.0;
   s.default_controller = "fstsmc";
@@ -173,7 +139,7 @@ Scenario PoolStationKeeping() {
   Scenario s;
   s.name = "pool-station-keeping";
   s.description = "Pool experiment E2 analogue (Figs. 15-16): station keeping at the origin in a 0.35 m/s current";
-  s.reference.kind = Trajectory::Kind::kSetpoint;
+  s.reference = std::make_shared<const SetpointPath>(Vector6::Zero());
   s.current.offset << 0.35, 0.0, 0.0, 0.0, 0.0, 0.0;
   s.eta0 << -1.0, -1.0, 0.0, 0.0, 0.0, 0.0;  // initial offset not stated: (−1 m, −1 m) (docs/equations.md §8.4)
   s.t_end = 60.0;

@@ -27,7 +27,7 @@ static_assert(control::Controller<control::Fstsmc> && control::Controller<contro
 static_assert(observer::Observer<observer::Eshsmo> && observer::Observer<observer::Ffteso> &&
               observer::Observer<observer::NoObserver>);
 static_assert(Plant<Rk4Plant> && Plant<CvodePlant> && Plant<ArkodePlant>);
-static_assert(scenario::Path<scenario::Trajectory>);
+static_assert(scenario::Path<scenario::ReferencePath>);
 // The optional sliding-variable accessor is found where it exists and not where it does not.
 static_assert(control::HasSlidingVariableS<control::Fstsmc> && control::HasSlidingVariableSigma<control::Stismc>);
 static_assert(!control::HasSlidingVariableS<control::Pid> && !control::HasSlidingVariableSigma<control::Pid>);

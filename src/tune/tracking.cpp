@@ -122,7 +122,7 @@ double TrackingCost(const TrackingTerms& t, const TrackingTerms& ref, const Trac
 }
 
 void InitialTrackingError(const scenario::Scenario& s, Vector6* e0, Vector6* e0_dot) {
-  const signals::Reference ref = s.reference.Evaluate(0.0);
+  const signals::Reference ref = s.reference->Evaluate(0.0);
   *e0 = PoseError(s.eta0, ref.eta_d);
   // ė̂(0) as the controller forms it at t = 0: every observer starts with v̂_f(0) = 0 [Paper, Eq. (35)].
   model::KinematicsTerms kin;

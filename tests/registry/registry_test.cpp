@@ -33,14 +33,16 @@ BOOST_AUTO_TEST_CASE(name_lists_are_the_cli_lists) {
   BOOST_TEST(reg::Names(reg::Observers(), ", ") == "eshsmo, ffteso, none");
   BOOST_TEST(reg::Names(reg::Integrators(), " | ") == "cvode | arkode | rk4");
   BOOST_TEST(reg::Names(reg::Vehicles(), ", ") == "paper");
-  BOOST_TEST(reg::Names(reg::Paths(), " or ") == "helix or setpoint");
+  BOOST_TEST(reg::Names(reg::Paths(), " or ") == "helix or setpoint or line or waypoints or lawnmower or table");
   BOOST_TEST(reg::FindController("pid") == &reg::Controllers()[2]);
   BOOST_TEST(reg::FindController("PID") == nullptr);
   BOOST_TEST(reg::FindObserver("none")->fields.empty());
   BOOST_TEST((reg::FindIntegrator("arkode")->kind == uuvsmc::sim::IntegratorKind::kArkode));
   BOOST_TEST(reg::FindIntegrator(uuvsmc::sim::IntegratorKind::kRk4)->name == "rk4");
-  BOOST_TEST((reg::FindPath("helix")->kind == uuvsmc::scenario::Trajectory::Kind::kHelix));
-  BOOST_TEST(reg::FindPath(uuvsmc::scenario::Trajectory::Kind::kSetpoint)->name == "setpoint");
+  BOOST_TEST(reg::FindPath("helix") == &reg::Paths()[0]);
+  BOOST_TEST(reg::FindPath("table")->keys == "file, angle_unit");
+  BOOST_TEST(reg::FindPath("circle") == nullptr);
+  for (const auto& k : reg::Paths()) BOOST_TEST(!k.description.empty());
   for (const auto& k : reg::Controllers()) BOOST_TEST(!k.description.empty());
   for (const auto& k : reg::Observers()) BOOST_TEST(!k.description.empty());
 }

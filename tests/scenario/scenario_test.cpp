@@ -21,7 +21,7 @@ BOOST_AUTO_TEST_SUITE(scenarios)
 BOOST_AUTO_TEST_CASE(paper_s1_reference_is_eq_54_with_derivatives) {
   const auto& s = FindBuiltinScenario("paper-s1");
   for (double t : {0.0, 1.3, 37.0, 149.9}) {
-    const auto ref = s.reference.Evaluate(t);
+    const auto ref = s.reference->Evaluate(t);
     // [Paper, Eq. (54)]: x_d = 5 sin(0.05 t), y_d = 5 cos(0.05 t), z_d = 0.05 t, angles 0.
     BOOST_TEST(std::fabs(ref.eta_d[0] - 5.0 * std::sin(0.05 * t)) < kExact);
     BOOST_TEST(std::fabs(ref.eta_d[1] - 5.0 * std::cos(0.05 * t)) < kExact);
@@ -29,8 +29,8 @@ BOOST_AUTO_TEST_CASE(paper_s1_reference_is_eq_54_with_derivatives) {
     BOOST_TEST(ref.eta_d.tail<3>().norm() == 0.0);
     // Derivatives against central differences of the evaluated reference (h = 1e-4: error O(h²·|x'''|) ~ 1e-11).
     const double h = 1e-4;
-    const auto ref_p = s.reference.Evaluate(t + h);
-    const auto ref_m = s.reference.Evaluate(t - h);
+    const auto ref_p = s.reference->Evaluate(t + h);
+    const auto ref_m = s.reference->Evaluate(t - h);
     const Vector6 d_fd = (ref_p.eta_d - ref_m.eta_d) / (2 * h);
     const Vector6 dd_fd = (ref_p.eta_d_dot - ref_m.eta_d_dot) / (2 * h);
     BOOST_TEST((d_fd - ref.eta_d_dot).norm() < 1e-9);
@@ -79,7 +79,9 @@ BOOST_AUTO_TEST_CASE(yaml_scenario_overrides_a_base_and_converts_degrees) {
       "test");
   BOOST_TEST(s.name == "short");
   BOOST_TEST(s.t_end == 12.5);
-  BOOST_TEST(s.reference.radius == 5.0);  // from the base
+  const auto* helix = dynamic_cast<const uuvsmc::scenario::HelixPath*>(s.reference.get());
+  BOOST_TEST_REQUIRE(helix != nullptr);
+  BOOST_TEST(helix->radius() == 5.0);  // from the base
   BOOST_TEST(std::fabs(s.eta0[4] + 20.0 * kPi / 180.0) < kExact);
   BOOST_TEST(s.current.Evaluate(3.0)[0] == 0.1);
   const auto r = uuvsmc::io::ParseScenarioYaml("name: r\nangle_unit: rad\neta0: [0, 0, 0, 0.1, 0.2, 0.3]\n", "t");

@@ -17,7 +17,9 @@
 
 namespace uuvsmc::io {
 
-[[nodiscard]] scenario::Scenario ParseScenarioYaml(const std::string& text, const std::string& source);
+/// `base_dir`: the folder a relative `reference.file` (kind table) is read from (the scenario file's folder).
+[[nodiscard]] scenario::Scenario ParseScenarioYaml(const std::string& text, const std::string& source,
+                                                   const std::filesystem::path& base_dir = {});
 /// Reads the file with io::ReadInputFile (a regular, non-empty UTF-8 file of at most 1 MiB) and parses it.
 /// @throws InputError (field, path, …) when it cannot be read — `field` is what the user wrote: "SCENARIO" for
 /// `simulate`, "--scenario" for `tune` — and as ParseScenarioYaml otherwise.

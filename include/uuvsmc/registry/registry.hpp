@@ -42,10 +42,11 @@ struct VehicleEntry {
   model::ThrusterLayout (*layout)() = nullptr;
 };
 
+/// A reference-path kind of the scenario file (`reference.kind`, scenario/path.hpp; built by io::ParseScenarioYaml).
 struct PathEntry {
   std::string_view name;
   std::string_view description;
-  scenario::Trajectory::Kind kind;
+  std::string_view keys;  ///< the keys of its `reference` mapping besides kind, for help text
 };
 
 /// The registries, in the order the CLI lists them (the first is the default where a default is by order).
@@ -61,7 +62,6 @@ struct PathEntry {
 [[nodiscard]] const IntegratorEntry* FindIntegrator(std::string_view name) noexcept;
 [[nodiscard]] const VehicleEntry* FindVehicle(std::string_view name) noexcept;
 [[nodiscard]] const PathEntry* FindPath(std::string_view name) noexcept;
-[[nodiscard]] const PathEntry* FindPath(scenario::Trajectory::Kind kind) noexcept;
 [[nodiscard]] const IntegratorEntry* FindIntegrator(sim::IntegratorKind kind) noexcept;
 
 /// The names of a registry joined by `separator`, e.g. Names(Controllers(), ", ") == "fstsmc, stismc, pid".

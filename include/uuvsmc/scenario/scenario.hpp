@@ -3,35 +3,14 @@
 /// initial state and the horizon of one closed-loop run [Paper, Sec. 5], readings in docs/equations.md §8.
 #pragma once
 
-#include <concepts>
 #include <string>
 #include <vector>
 
 #include "uuvsmc/core/signals.hpp"
 #include "uuvsmc/core/types.hpp"
+#include "uuvsmc/scenario/path.hpp"
 
 namespace uuvsmc::scenario {
-
-/// η_d(t) and its derivatives. kHelix: x = c_x + R sin(ωt), y = c_y + R cos(ωt), z = c_z + w t, angles = the
-/// centre's angles [Paper, Eq. (54)]. kSetpoint: η_d ≡ centre.
-struct Trajectory {
-  enum class Kind { kHelix, kSetpoint };
-  Kind kind{Kind::kSetpoint};
-  Vector6 center{Vector6::Zero()};  ///< helix centre / set-point (m, rad)
-  double radius{0.0};               ///< R, m
-  double omega{0.0};                ///< ω, rad/s
-  double descent_rate{0.0};         ///< w, m/s (positive is down)
-
-  [[nodiscard]] signals::Reference Evaluate(double t) const noexcept;
-  void Validate(const std::string& prefix) const;
-};
-
-/// A reference path: anything that gives the reference η_d, η̇_d, η̈_d at time t, noexcept.
-template <class P>
-concept Path = requires(const P& p, double t) {
-  { p.Evaluate(t) } noexcept -> std::same_as<signals::Reference>;
-};
-static_assert(Path<Trajectory>);
 
 /// A 6-vector signal s_i(t) = offset_i + amplitude_i · sin(ω_i t + p_i) · [sin(ω_i t + q_i) if product],
 /// the form of both the paper's current and its lumped disturbance [Paper, Sec. 5.3].
@@ -52,7 +31,8 @@ struct Signal6 {
 struct Scenario {
   std::string name;
   std::string description;
-  Trajectory reference;
+  /// The path the loop tracks (scenario/path.hpp), shared and immutable; a set-point at the origin by default.
+  PathPtr reference{std::make_shared<const SetpointPath>(Vector6::Zero())};
   Signal6 current;      ///< v_f(t), inertial current (m/s), [Paper, Eqs. (6)–(7)]
   Signal6 disturbance;  ///< τ_E(t) = τ_D(t) in B (N, N·m), [Paper, Eq. (8)], docs/equations.md §3.3 item 2
   Vector12 noise_sigma{Vector12::Zero()};  ///< σ of η (m, rad) then v_r (m/s, rad/s), [Paper, Sec. 5.2]
@@ -64,7 +44,8 @@ struct Scenario {
   std::string default_controller{"pid"};
   std::string default_observer{"none"};
 
-  /// @throws InputError naming the field (e.g. "scenario.t_end") for a non-finite, out-of-range value.
+  /// @throws InputError naming the field (e.g. "scenario.t_end") for a non-finite, out-of-range value or no
+  /// reference path (the path validated its own parameters when it was built).
   void Validate() const;
 };
 

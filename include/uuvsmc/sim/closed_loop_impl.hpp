@@ -122,7 +122,7 @@ void RunLoop(const scenario::Scenario& scenario, const model::Vehicle& vehicle, 
     in.t = t;
     in.eta = eta_meas;
     in.v_r = v_r_meas;
-    in.ref = scenario.reference.Evaluate(t);
+    in.ref = scenario.reference->Evaluate(t);
     in.estimate = observer.estimate();
     if (options.vf_dot_feed == SimOptions::VfDotFeed::kPeriodAverage && k > 0) {
       in.estimate.v_f_hat_dot = (in.estimate.v_f_hat - v_f_hat_previous) / dt;
