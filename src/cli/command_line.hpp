@@ -9,6 +9,7 @@
 #include <string>
 
 #include "cli/app.hpp"
+#include "cli/cmd_show.hpp"
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
 #include "uuvsmc/core/errors.hpp"
@@ -105,6 +106,14 @@ class CommandLine {
 
     scenarios_ = app_.add_subcommand("scenarios", "List the built-in scenarios");
 
+    show_ = app_.add_subcommand("show", "Print a complete, loadable YAML template: show scenario NAME | show gains");
+    show_->add_option("KIND", show_args_.kind, "scenario | gains")->required();
+    show_->add_option("NAME", show_args_.name, "show scenario: a built-in scenario name (see `uuvsmc scenarios`)");
+    show_->add_option("--controller", show_args_.controller,
+                      "show gains: " + Names(registry::Controllers(), " | ") + " (default fstsmc)");
+    show_->add_option("--observer", show_args_.observer,
+                      "show gains: " + Names(registry::Observers(), " | ") + " (default eshsmo)");
+
     reproduce_ =
         app_.add_subcommand("reproduce", "Run the paper's scenarios and print Tables 2 and 3, paper beside ours");
     reproduce_->add_option("--out", reproduce_out_, "output directory (default out/reproduce)");
@@ -144,7 +153,7 @@ class CommandLine {
       bool known = false;
       for (const CLI::App* sub : app_.get_subcommands({})) known = known || sub->get_name() == word;
       if (!known) {
-        err << "uuvsmc: " << OneLine("COMMAND = " + word + ": one of simulate, scenarios, reproduce, verify, tune")
+        err << "uuvsmc: " << OneLine("COMMAND = " + word + ": one of simulate, scenarios, show, reproduce, verify, tune")
             << "\n";
         return kExitBadInput;
       }
@@ -182,6 +191,7 @@ class CommandLine {
     try {
       if (*simulate_) return RunSimulateCommand(sim_, out, err);
       if (*scenarios_) return RunScenariosCommand(out);
+      if (*show_) return RunShowCommand(show_args_, out);
       if (*reproduce_) return RunReproduceCommand(reproduce_out_, reproduce_quick_, out, err);
       if (*verify_) return RunVerifyCommand(verify_gains_, verify_json_, out, err);
       if (*tune_) return RunTuneCommand(tune_args_, out, err);
@@ -205,6 +215,7 @@ class CommandLine {
                 "claims"};
   CLI::App* simulate_{nullptr};
   CLI::App* scenarios_{nullptr};
+  CLI::App* show_{nullptr};
   CLI::App* reproduce_{nullptr};
   CLI::App* verify_{nullptr};
   CLI::App* tune_{nullptr};
@@ -214,6 +225,7 @@ class CommandLine {
   std::string verify_gains_;
   bool verify_json_{false};
   TuneArgs tune_args_;
+  ShowArgs show_args_;
 };
 
 }  // namespace uuvsmc::cli

@@ -1,5 +1,6 @@
 #include "uuvsmc/io/scenario_yaml.hpp"
 
+#include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
@@ -122,7 +123,7 @@ Vector6 ReadPoseIn(const YAML::Node& node, const std::string& field, bool degree
   return v;
 }
 
-const YAML::Node& Required(const YAML::Node& node, const std::string& field, const std::string& what) {
+YAML::Node Required(const YAML::Node& node, const std::string& field, const std::string& what) {
   if (!node) throw InputError(field, "(missing)", what);
   return node;
 }
@@ -265,7 +266,7 @@ scenario::PathPtr ReadReference(const YAML::Node& ref, const scenario::PathPtr& 
       if (heading != "path" && heading != "given") throw InputError("reference.heading", heading, "path or given");
       p.heading_from_path = heading == "path";
     }
-    const YAML::Node& list = Required(ref["waypoints"], "reference.waypoints", "a list of at least 2 waypoints");
+    const YAML::Node list = Required(ref["waypoints"], "reference.waypoints", "a list of at least 2 waypoints");
     if (!list.IsSequence()) throw InputError("reference.waypoints", Describe(list), "a list of at least 2 waypoints");
     for (std::size_t i = 0; i < list.size(); ++i) {
       p.waypoints.push_back(ReadPoseIn(list[i], "reference.waypoints[" + std::to_string(i) + "]", degrees,
@@ -415,6 +416,56 @@ scenario::Scenario ParseScenarioYaml(const std::string& text, const std::string&
   } catch (const InputError& e) {
     throw InputError(OnOneLine(e.field()), OnOneLine(e.value()), OnOneLine(e.allowed()));
   }
+}
+
+namespace {
+
+/// A YAML double-quoted scalar: backslash, quote and control characters escaped.
+std::string Quoted(const std::string& text) {
+  std::string out = "\"";
+  for (const char c : text) {
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += c;
+    } else if (static_cast<unsigned char>(c) < 0x20) {
+      out += fmt::format("\\x{:02x}", static_cast<unsigned>(static_cast<unsigned char>(c)));
+    } else {
+      out += c;
+    }
+  }
+  return out + "\"";
+}
+
+std::string SignalYaml(const scenario::Signal6& s) {
+  using scenario::RoundTripList;
+  return fmt::format("{{offset: {}, amplitude: {}, frequency: {}, phase: {}, phase2: {}, product: {}}}",
+                     RoundTripList(s.offset.data(), 6), RoundTripList(s.amplitude.data(), 6),
+                     RoundTripList(s.frequency.data(), 6), RoundTripList(s.phase.data(), 6),
+                     RoundTripList(s.phase2.data(), 6), s.product ? "true" : "false");
+}
+
+}  // namespace
+
+std::string ScenarioToYaml(const scenario::Scenario& s) {
+  using scenario::RoundTrip;
+  using scenario::RoundTripList;
+  std::string out;
+  out += "# uuvsmc scenario (docs/scenarios.md); angles in rad, lengths in m, times in s\n";
+  out += "name: " + Quoted(s.name) + "\n";
+  out += "description: " + Quoted(s.description) + "\n";
+  out += "angle_unit: rad\n";
+  out += "reference: " + s.reference->ToYaml() + "\n";
+  out += "current: " + SignalYaml(s.current) + "\n";
+  out += "disturbance: " + SignalYaml(s.disturbance) + "\n";
+  out += "noise_sigma: " + RoundTripList(s.noise_sigma.data(), 12) + "\n";
+  out += "eta0: " + RoundTripList(s.eta0.data(), 6) + "\n";
+  out += "v_r0: " + RoundTripList(s.v_r0.data(), 6) + "\n";
+  out += "t_end: " + RoundTrip(s.t_end) + "\n";
+  out += "dt: " + RoundTrip(s.dt) + "\n";
+  out += "observer_substeps: " + std::to_string(s.observer_substeps) + "\n";
+  out += "controller: " + s.default_controller + "\n";
+  out += "observer: " + s.default_observer + "\n";
+  return out;
 }
 
 scenario::Scenario LoadScenarioYaml(const std::filesystem::path& path, const std::string& field) {

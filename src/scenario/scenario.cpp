@@ -149,11 +149,66 @@ Scenario PoolStationKeeping() {
   return s;
 }
 
+// Demonstrations of the other path kinds on the paper's vehicle, at its scale (the paper's helix: R = 5 m, about
+// 0.25 m/s): no current, no disturbance, FSTSMC without an observer.
+Scenario DemoLine() {
+  Scenario s;
+  s.name = "demo-line";
+  s.description = "line from (0, 0, 1) m to (10, 5, 3) m at 0.3 m/s mean, yaw toward the end (minimum-jerk)";
+  LinePath::Params p;
+  p.start << 0.0, 0.0, 1.0, 0.0, 0.0, 0.0;
+  p.end << 10.0, 5.0, 3.0, 0.0, 0.0, std::atan2(5.0, 10.0);
+  p.speed = 0.3;
+  s.reference = std::make_shared<const LinePath>(p);
+  s.eta0 << -0.5, 0.5, 0.5, 0.0, 0.0, DegToRad(5.0);
+  s.t_end = 60.0;
+  s.default_controller = "fstsmc";
+  s.default_observer = "none";
+  return s;
+}
+
+Scenario DemoWaypoints() {
+  Scenario s;
+  s.name = "demo-waypoints";
+  s.description = "five waypoints at 0.3 m/s, yaw along the path (quintic segments, Catmull-Rom velocities)";
+  WaypointsPath::Params p;
+  const double w[5][3] = {{0.0, 0.0, 1.0}, {10.0, 0.0, 1.0}, {15.0, 5.0, 2.0}, {10.0, 10.0, 2.0}, {0.0, 10.0, 1.0}};
+  for (const auto& q : w) p.waypoints.push_back((Vector6() << q[0], q[1], q[2], 0.0, 0.0, 0.0).finished());
+  p.speed = 0.3;
+  p.heading_from_path = true;
+  s.reference = std::make_shared<const WaypointsPath>(p);
+  s.eta0 << -0.5, -0.5, 0.5, 0.0, 0.0, 0.0;
+  s.t_end = 130.0;
+  s.default_controller = "fstsmc";
+  s.default_observer = "none";
+  return s;
+}
+
+Scenario DemoLawnmower() {
+  Scenario s;
+  s.name = "demo-lawnmower";
+  s.description = "survey: 3 rows of 10 m, 3 m apart, at 2 m depth, 0.4 m/s, turns of radius 1.5 m";
+  LawnmowerPath::Params p;
+  p.row_length = 10.0;
+  p.spacing = 3.0;
+  p.rows = 3;
+  p.depth = 2.0;
+  p.speed = 0.4;
+  p.turn_radius = 1.5;
+  s.reference = std::make_shared<const LawnmowerPath>(p);
+  s.eta0 << -0.5, -0.5, 1.5, 0.0, 0.0, 0.0;
+  s.t_end = 110.0;
+  s.default_controller = "fstsmc";
+  s.default_observer = "none";
+  return s;
+}
+
 }  // namespace
 
 const std::vector<Scenario>& BuiltinScenarios() {
   static const std::vector<Scenario> kScenarios = {PaperS1(), PaperS1Noise(), PaperS2(), PoolHeadingDepth(),
-                                                   PoolStationKeeping()};
+                                                   PoolStationKeeping(), DemoLine(), DemoWaypoints(),
+                                                   DemoLawnmower()};
   return kScenarios;
 }
 

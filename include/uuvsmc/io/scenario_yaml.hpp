@@ -26,4 +26,9 @@ namespace uuvsmc::io {
 [[nodiscard]] scenario::Scenario LoadScenarioYaml(const std::filesystem::path& path,
                                                   const std::string& field = "SCENARIO");
 
+/// The scenario as a complete YAML file (every key, `angle_unit: rad`, numbers in shortest round-trip form, the
+/// reference as its path's ReferencePath::ToYaml): ParseScenarioYaml of it gives the same scenario, bit for bit, for
+/// every built-in path kind (`uuvsmc show scenario NAME`).
+[[nodiscard]] std::string ScenarioToYaml(const scenario::Scenario& scenario);
+
 }  // namespace uuvsmc::io
