@@ -65,6 +65,31 @@ BOOST_AUTO_TEST_CASE(allocations_do_not_grow_with_the_number_of_samples) {
   }
 }
 
+BOOST_AUTO_TEST_CASE(the_other_path_kinds_do_not_allocate_per_sample) {
+  // demo-line, demo-waypoints and demo-lawnmower (scenario/path.hpp): a run of 1000 samples makes exactly as many
+  // heap allocations as one of 100 (RK4, PID): Evaluate allocates nothing.
+  const model::Vehicle vehicle(model::VehicleParams::Paper());
+  const model::ThrusterLayout layout = model::ThrusterLayout::Paper();
+  for (const char* name : {"demo-line", "demo-waypoints", "demo-lawnmower"}) {
+    auto count = [&](double t_end) {
+      scenario::Scenario s = scenario::FindBuiltinScenario(name);
+      s.t_end = t_end;
+      SimOptions o;
+      o.integrator = IntegratorKind::kRk4;
+      control::Pid pid(vehicle, control::PidGains{});
+      observer::NoObserver obs;
+      const long before = uuvsmc::test::AllocationCount();
+      const RunResult r = RunClosedLoop(s, vehicle, layout, pid, obs, o);
+      const long after = uuvsmc::test::AllocationCount();
+      BOOST_TEST_REQUIRE(r.status.ok(), r.status.message);
+      return after - before;
+    };
+    const long short_run = count(0.1);
+    BOOST_TEST(count(1.0) == short_run, name);
+    BOOST_TEST(short_run > 0);
+  }
+}
+
 BOOST_AUTO_TEST_CASE(online_metrics_memory_does_not_depend_on_the_horizon) {
   // paper-s1 with FSTSMC (RK4, one step per period): the heap allocations and bytes of a run with
   // metrics::OnlineMetricsSink, and those of StreamingCsvLog, are the same for 20 s and 200 s (20 001 and 200 001
