@@ -27,7 +27,9 @@ int RunShowCommand(const ShowArgs& args, std::ostream& out) {
     return 0;
   }
   if (args.kind == "gains") {
-    if (!args.name.empty()) throw InputError("NAME", args.name, "nothing after show gains (use --controller, --observer)");
+    if (!args.name.empty()) {
+      throw InputError("NAME", args.name, "nothing after show gains (use --controller, --observer)");
+    }
     registry::GainSet gains;  // the defaults: the paper's gains
     if (!args.controller.empty()) {
       if (registry::FindController(args.controller) == nullptr) {

@@ -105,7 +105,7 @@ void ReadSignal(const YAML::Node& node, const std::string& path, scenario::Signa
   }
 }
 
-/// A pose [x, y, z, φ, θ, ψ] (or [x, y, z] when `allow3`) in m and the file's angle unit, the pitch checked as
+/// A pose [x, y, z, φ, θ, ψ] (or [x, y, z] when `position_only`) in m and the file's angle unit, the pitch checked as
 /// written, returned in rad.
 Vector6 ReadPoseIn(const YAML::Node& node, const std::string& field, bool degrees, bool position_only) {
   const int n = position_only ? 3 : 6;
@@ -115,7 +115,9 @@ Vector6 ReadPoseIn(const YAML::Node& node, const std::string& field, bool degree
                                    : "a pose of exactly 6 numbers [x, y, z, phi, theta, psi] (m, angle_unit)");
   }
   Vector6 v = Vector6::Zero();
-  for (int i = 0; i < n; ++i) v[i] = ReadDouble(node[static_cast<std::size_t>(i)], field + "[" + std::to_string(i) + "]");
+  for (int i = 0; i < n; ++i) {
+    v[i] = ReadDouble(node[static_cast<std::size_t>(i)], field + "[" + std::to_string(i) + "]");
+  }
   if (!position_only) {
     RequirePitch(v, degrees, field);
     if (degrees) v.tail<3>() *= DegToRad(1.0);

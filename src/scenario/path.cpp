@@ -110,8 +110,8 @@ LinePath::LinePath(const Params& params, const std::string& prefix) : params_(pa
   RequireFinite(prefix + ".t_start", params_.t_start);
   if (params_.t_start < 0.0) throw InputError(prefix + ".t_start", FormatValue(params_.t_start), "a time >= 0 s");
   if (params_.speed.has_value() == params_.duration.has_value()) {
-    throw InputError(prefix + (params_.speed ? ".duration" : ".speed"), params_.speed ? "(given with speed)" : "(missing)",
-                     "exactly one of speed (m/s) and duration (s)");
+    throw InputError(prefix + (params_.speed ? ".duration" : ".speed"),
+                     params_.speed ? "(given with speed)" : "(missing)", "exactly one of speed (m/s) and duration (s)");
   }
   if (params_.end == params_.start) {
     throw InputError(prefix + ".end", PoseYaml(params_.end), "a pose different from start");
@@ -275,7 +275,9 @@ std::string WaypointsPath::ToYaml() const {
   }
   out += "]";
   if (params_.speed) out += ", speed: " + RoundTrip(*params_.speed);
-  if (!params_.times.empty()) out += ", times: " + RoundTripList(params_.times.data(), static_cast<int>(params_.times.size()));
+  if (!params_.times.empty()) {
+    out += ", times: " + RoundTripList(params_.times.data(), static_cast<int>(params_.times.size()));
+  }
   if (params_.heading_from_path) out += ", heading: path";
   return out + "}";
 }
@@ -332,7 +334,9 @@ LawnmowerPath::LawnmowerPath(const Params& params, const std::string& prefix) : 
     const double turn = along;  // yaw increases after an even row, decreases after an odd one
     add_arc(ex + r * nx, ey + r * ny, std::atan2(-ny, -nx), turn);
     const double straight = q.spacing - 2.0 * r;
-    if (straight > 1e-9 * q.spacing) add_line(ex + r * nx + r * along * dx, ey + r * ny + r * along * dy, nx, ny, straight);
+    if (straight > 1e-9 * q.spacing) {
+      add_line(ex + r * nx + r * along * dx, ey + r * ny + r * along * dy, nx, ny, straight);
+    }
     add_arc(ex + (q.spacing - r) * nx, ey + (q.spacing - r) * ny, std::atan2(along * dy, along * dx), turn);
   }
 }

@@ -66,8 +66,9 @@ BOOST_AUTO_TEST_CASE(the_loop_tracks_a_user_path_and_logs_its_errors) {
   for (const auto& row : result.log) {
     const double t = row.t;
     Vector6 expected;
-    expected << FigureEight::kA * std::sin(FigureEight::kW * t), 0.5 * FigureEight::kA * std::sin(2 * FigureEight::kW * t),
-        1.0 + 0.1 * t, 0.0, 0.0, 0.3 * std::sin(FigureEight::kW * t);
+    const double w = FigureEight::kW;
+    expected << FigureEight::kA * std::sin(w * t), 0.5 * FigureEight::kA * std::sin(2 * w * t), 1.0 + 0.1 * t, 0.0,
+        0.0, 0.3 * std::sin(w * t);
     BOOST_TEST((row.eta_d - expected).cwiseAbs().maxCoeff() <= 1e-14);
     Vector6 error = row.eta - expected;
     for (int i = 3; i < 6; ++i) error[i] = uuvsmc::WrapAngle(error[i]);

@@ -2,7 +2,7 @@ name: every-key
 description: all keys, radians
 angle_unit: rad
 reference:
-  kind: setpoint
+  kind: helix
   center: [1, 2, 3, 0, 0.1, 0.2]
   radius: 0
   omega: 0
