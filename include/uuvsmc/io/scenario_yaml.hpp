@@ -1,7 +1,9 @@
 /// @file
 /// Scenarios from YAML (docs/scenarios.md). Keys (all optional except name): base (a built-in scenario to start
 /// from), name, description, angle_unit (deg | rad, default deg: applies to the angles of eta0, v_r0's rates,
-/// reference.center and noise_sigma), reference {kind: helix | setpoint, center[6], radius, omega, descent_rate},
+/// the reference's poses and headings, a table's angles, and noise_sigma), reference {kind: one of
+/// registry::Paths() — helix | setpoint | line | waypoints | lawnmower | table — and that kind's keys
+/// (registry::PathEntry::keys, docs/scenarios.md "Reference paths")},
 /// current and disturbance {offset[6], amplitude[6], frequency[6], phase[6], phase2[6] (rad), product},
 /// noise_sigma[12], eta0[6], v_r0[6], t_end, dt, observer_substeps, controller, observer.
 /// Unknown keys, wrong lengths and non-numbers throw InputError naming the key path; so do a key given twice (at
@@ -17,11 +19,18 @@
 
 namespace uuvsmc::io {
 
-[[nodiscard]] scenario::Scenario ParseScenarioYaml(const std::string& text, const std::string& source);
+/// `base_dir`: the folder a relative `reference.file` (kind table) is read from (the scenario file's folder).
+[[nodiscard]] scenario::Scenario ParseScenarioYaml(const std::string& text, const std::string& source,
+                                                   const std::filesystem::path& base_dir = {});
 /// Reads the file with io::ReadInputFile (a regular, non-empty UTF-8 file of at most 1 MiB) and parses it.
 /// @throws InputError (field, path, …) when it cannot be read — `field` is what the user wrote: "SCENARIO" for
 /// `simulate`, "--scenario" for `tune` — and as ParseScenarioYaml otherwise.
 [[nodiscard]] scenario::Scenario LoadScenarioYaml(const std::filesystem::path& path,
                                                   const std::string& field = "SCENARIO");
+
+/// The scenario as a complete YAML file (every key, `angle_unit: rad`, numbers in shortest round-trip form, the
+/// reference as its path's ReferencePath::ToYaml): ParseScenarioYaml of it gives the same scenario, bit for bit, for
+/// every built-in path kind (`uuvsmc show scenario NAME`).
+[[nodiscard]] std::string ScenarioToYaml(const scenario::Scenario& scenario);
 
 }  // namespace uuvsmc::io
