@@ -3,6 +3,7 @@
 // stopped run has seen exactly the rows before the failure; the concepts reject near-miss types at compile time.
 #include <boost/test/unit_test.hpp>
 
+#include <algorithm>
 #include <limits>
 #include <sstream>
 #include <string>
@@ -12,6 +13,7 @@
 #include "uuvsmc/control/pid.hpp"
 #include "uuvsmc/control/stismc.hpp"
 #include "uuvsmc/io/output.hpp"
+#include "uuvsmc/metrics/metrics.hpp"
 #include "uuvsmc/model/kinematics.hpp"
 #include "uuvsmc/model/thrusters.hpp"
 #include "uuvsmc/model/vehicle.hpp"
@@ -205,6 +207,41 @@ BOOST_AUTO_TEST_CASE(streaming_csv_equals_trajectory_csv_of_the_full_log) {
   BOOST_TEST(expected1.size() > std::size_t{8} << 16);  // more than 8 buffers of 64 KiB
   BOOST_TEST((csv1.str() == expected1));
   BOOST_TEST((csv7.str() == expected7));
+}
+
+BOOST_AUTO_TEST_CASE(trajectory_csv_has_one_column_per_thruster_of_the_layout) {
+  // The paper's layout twice over (16 thrusters, the capacity): the header names u1…u16, every row has 62 + 16
+  // fields (t, 60 six-vector entries, n thrusts, the mask; 70 for the paper's 8), the stream equals the full-log
+  // writer, and the thrust metrics have one entry per thruster.
+  const model::ThrusterLayout paper = model::ThrusterLayout::Paper();
+  std::vector<model::Thruster> twice(paper.thrusters().begin(), paper.thrusters().end());
+  twice.insert(twice.end(), paper.thrusters().begin(), paper.thrusters().end());
+  const model::ThrusterLayout layout(twice);
+  const scenario::Scenario s = Short("paper-s2", 0.2);
+  FullLog full;
+  std::ostringstream csv;
+  StreamingCsvLog stream(csv);
+  TeeSink<FullLog, StreamingCsvLog> both(full, stream);
+  control::Fstsmc c(PaperVehicle(), control::FstsmcGains{});
+  observer::Eshsmo obs(PaperVehicle(), observer::EshsmoGains{});
+  const RunResult r = RunClosedLoop(s, PaperVehicle(), layout, c, obs, SimOptions{}, both);
+  BOOST_TEST_REQUIRE(r.status.ok(), r.status.message);
+  const std::string text = csv.str();
+  BOOST_TEST((text == io::TrajectoryCsv(full.rows(), 1)));
+  std::istringstream lines(text);
+  std::string line;
+  std::getline(lines, line);
+  BOOST_TEST(line.find(",tau_N,u1,u2,") != std::string::npos);
+  BOOST_TEST(line.size() > std::string(",u16,saturated_mask").size());
+  BOOST_TEST(line.substr(line.size() - std::string(",u16,saturated_mask").size()) == ",u16,saturated_mask");
+  int rows = 0;
+  do {
+    BOOST_TEST(std::count(line.begin(), line.end(), ',') + 1 == 62 + 16);
+    ++rows;
+  } while (std::getline(lines, line));
+  BOOST_TEST(rows == 1 + 201);
+  for (const LogRow& row : full.rows()) BOOST_TEST(row.u.size() == 16);
+  BOOST_TEST(metrics::ComputeThrust(full.rows(), s.dt).total_variation_per_s.size() == 16);
 }
 
 BOOST_AUTO_TEST_CASE(a_failed_stream_is_reported) {
