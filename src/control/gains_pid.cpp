@@ -9,12 +9,14 @@
 namespace uuvsmc::control {
 namespace {
 
-void RequirePositiveEntries(const char* name, const Vector6& diagonal) {
+/// Every entry finite and > 0 (allow_zero: >= 0, for K_i and K_d of a P or PD controller).
+void RequireEntries(const char* name, const Vector6& diagonal, bool allow_zero) {
   for (int i = 0; i < kDof; ++i) {
-    if (!(std::isfinite(diagonal[i]) && diagonal[i] > 0.0)) {
-      throw InputError(
-          std::string("controller.") + name + "[" + std::to_string(i) + "]", FormatValue(diagonal[i]),
-          std::string("a finite number > 0 (entry ") + std::to_string(i) + " is DOF " + kDofNames[i] + ")");
+    const bool ok = std::isfinite(diagonal[i]) && (allow_zero ? diagonal[i] >= 0.0 : diagonal[i] > 0.0);
+    if (!ok) {
+      throw InputError(std::string("controller.") + name + "[" + std::to_string(i) + "]", FormatValue(diagonal[i]),
+                       std::string(allow_zero ? "a finite number >= 0" : "a finite number > 0") + " (entry " +
+                           std::to_string(i) + " is DOF " + kDofNames[i] + ")");
     }
   }
 }
@@ -22,12 +24,15 @@ void RequirePositiveEntries(const char* name, const Vector6& diagonal) {
 }  // namespace
 
 void PidGains::Validate() const {
-  RequirePositiveEntries("kp", kp);
-  RequirePositiveEntries("ki", ki);
-  RequirePositiveEntries("kd", kd);
-  // s³ + K_d s² + K_p s + K_i is Hurwitz iff all coefficients are positive and K_d K_p > K_i (Routh–Hurwitz).
+  RequireEntries("kp", kp, false);
+  RequireEntries("ki", ki, true);
+  RequireEntries("kd", kd, true);
+  // With K_i > 0, s³ + K_d s² + K_p s + K_i is Hurwitz iff all coefficients are positive and K_d K_p > K_i
+  // (Routh–Hurwitz). K_i = 0 is a PD controller (s² + K_d s + K_p: stable for K_d > 0) or, with K_d = 0 too, a P
+  // controller (s² + K_p: undamped on the exact model; the plant's own damping is what damps it). Both are the
+  // user's choice and accepted.
   for (int i = 0; i < kDof; ++i) {
-    if (!(kd[i] * kp[i] > ki[i])) {
+    if (ki[i] > 0.0 && !(kd[i] * kp[i] > ki[i])) {
       throw InputError("controller.ki[" + std::to_string(i) + "]", FormatValue(ki[i]),
                        "a number < kd*kp = " + FormatValue(kd[i] * kp[i]) +
                            " (Routh-Hurwitz: s^3 + kd s^2 + kp s + ki must be stable; DOF " + kDofNames[i] + ")");

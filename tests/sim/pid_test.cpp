@@ -6,13 +6,19 @@
 #include <limits>
 #include <string>
 
+#include <Eigen/Geometry>
+
 #include "uuvsmc/control/gains.hpp"
 #include "uuvsmc/control/pid.hpp"
 #include "uuvsmc/core/math.hpp"
 #include "uuvsmc/core/status.hpp"
 #include "uuvsmc/model/kinematics.hpp"
 #include "uuvsmc/model/vehicle.hpp"
+#include "uuvsmc/model/thrusters.hpp"
 #include "uuvsmc/model/vehicle_params.hpp"
+#include "uuvsmc/observer/observer.hpp"
+#include "uuvsmc/scenario/scenario.hpp"
+#include "uuvsmc/sim/closed_loop.hpp"
 
 namespace uuvsmc::control {
 namespace {
@@ -147,6 +153,72 @@ BOOST_AUTO_TEST_CASE(singular_or_non_finite_input_returns_a_status_and_changes_n
   BOOST_TEST(static_cast<int>(pid.Compute(in, 0.0, &out)) == static_cast<int>(StepStatus::kNonFinite));
   BOOST_TEST(out == Vector6::Constant(42.0));
   BOOST_TEST(pid.integral() == integral);
+}
+
+BOOST_AUTO_TEST_CASE(zero_ki_and_kd_are_a_pd_and_a_p_controller) {
+  // K_i = 0 (PD) and K_i = K_d = 0 (P) are valid; negative or non-finite entries are not.
+  PidGains pd;
+  pd.ki.setZero();
+  BOOST_TEST(FieldOf(pd).empty());
+  PidGains p = pd;
+  p.kd.setZero();
+  BOOST_TEST(FieldOf(p).empty());
+  PidGains bad = pd;
+  bad.ki[4] = -0.0 - 1e-9;
+  BOOST_TEST(FieldOf(bad) == "controller.ki[4]");
+  bad = p;
+  bad.kd[2] = -1.0;
+  BOOST_TEST(FieldOf(bad) == "controller.kd[2]");
+  bad = p;
+  bad.ki[0] = std::nan("");
+  BOOST_TEST(FieldOf(bad) == "controller.ki[0]");
+  // K_d = 0 with K_i > 0 is s³ + K_p s + K_i: not Hurwitz, still rejected.
+  bad = p;
+  bad.ki[1] = 0.1;
+  BOOST_TEST(FieldOf(bad) == "controller.ki[1]");
+}
+
+BOOST_AUTO_TEST_CASE(p_and_pd_runs_command_the_hand_computed_first_wrench) {
+  // A set-point 1 m ahead, 0.5 m deeper, from η = 0 with surge u = 0.2 m/s, no current, disturbance or noise.
+  // At η = 0, ν = (u, 0, …): J = I, J̇ = 0, C(ν)ν = 0 (M₁₁ diagonal, no angular rate), D(ν)ν = (X_u + X_|u|u u) u
+  // in surge only and g(0) has only the moments −(y_g W − y_b B), x_g W − x_b B (Fossen 2011, Eq. 4.6). So the
+  // first command is τ = M a + D(ν)ν + g(0) with a = −K_p e − K_d ė, e = −(1, 0, 0.5, 0, 0, 0), ė = (u, 0, …), and
+  // M a = [m a₁; m r_g × a₁] + M_A a for a purely translational a.
+  const model::VehicleParams vp = model::VehicleParams::Paper();
+  scenario::Scenario s;
+  s.name = "pid-first-step";
+  s.reference.kind = scenario::Trajectory::Kind::kSetpoint;
+  s.reference.center << 1.0, 0.0, 0.5, 0.0, 0.0, 0.0;
+  s.v_r0 << 0.2, 0.0, 0.0, 0.0, 0.0, 0.0;
+  s.dt = 0.01;
+  s.t_end = 0.02;
+  PidGains pd;
+  pd.ki.setZero();
+  PidGains p = pd;
+  p.kd.setZero();
+  for (const PidGains& g : {p, pd}) {
+    Pid pid(PaperVehicle(), g);
+    observer::NoObserver obs;
+    const sim::RunResult r = sim::RunClosedLoop(s, PaperVehicle(), model::ThrusterLayout::Paper(), pid, obs,
+                                                sim::SimOptions{});
+    BOOST_TEST_REQUIRE(r.status.ok(), r.status.message);
+    BOOST_TEST_REQUIRE(r.log.size() >= 2u);
+    const double u = 0.2;
+    Vector6 a = Vector6::Zero();
+    a[0] = g.kp[0] * 1.0 - g.kd[0] * u;
+    a[2] = g.kp[2] * 0.5;
+    const Vector3 a1 = a.head<3>();
+    Vector6 expected = Vector6::Zero();
+    expected.head<3>() = vp.mass * a1;
+    expected.tail<3>() = vp.mass * vp.r_g.cross(a1);
+    expected += vp.added_mass * a;
+    expected[0] += (vp.linear_damping[0] + vp.quadratic_damping[0] * u) * u;
+    expected[3] += -(vp.r_g[1] * vp.weight - vp.r_b[1] * vp.buoyancy);
+    expected[4] += vp.r_g[0] * vp.weight - vp.r_b[0] * vp.buoyancy;
+    const Vector6 tau = r.log[0].tau_command;
+    BOOST_TEST((tau - expected).cwiseAbs().maxCoeff() <= 1e-9 * expected.cwiseAbs().maxCoeff(),
+               "tau = " << tau.transpose() << ", expected " << expected.transpose());
+  }
 }
 
 BOOST_AUTO_TEST_SUITE_END()

@@ -55,7 +55,8 @@ struct PidGains {
   Vector6 kp{(Vector6() << 1.4, 1.4, 1.4, 6.0, 6.0, 6.0).finished()};  ///< 1/s²
   Vector6 ki{(Vector6() << 0.2, 0.2, 0.2, 2.0, 2.0, 2.0).finished()};  ///< 1/s³
   Vector6 kd{(Vector6() << 2.2, 2.2, 2.2, 4.5, 4.5, 4.5).finished()};  ///< 1/s
-  /// @throws InputError ("controller.kp[2]", …) unless every entry is finite and > 0 and kd_i kp_i > ki_i.
+  /// @throws InputError ("controller.kp[2]", …) unless every entry is finite, kp_i > 0, ki_i ≥ 0, kd_i ≥ 0 and,
+  /// where ki_i > 0, kd_i kp_i > ki_i. ki = 0 is a PD controller, ki = kd = 0 a P controller.
   void Validate() const;
 };
 
