@@ -113,13 +113,23 @@ std::string ReadingsSummary(const Experiment& ex) {
                      "over the last {} of the run (register 15)\n",
                      ex.metrics.settling_band, ex.metrics.settling_band_alt, ex.metrics.steady_state_fraction);
   if (ex.controller == "fstsmc") {
-    out += "K2 = diag(0.01,0.01,0.01,100,100,100) (register 1); tau_MD = M0^-1 tau_D (register 6)\n";
+    // K₂ as run: the paper's reading (register 1) when it is the paper's, else what the gains file gave.
+    const Vector6& k2 = ex.gains.fstsmc.K2;
+    const bool papers = k2 == control::FstsmcGains{}.K2;
+    out += fmt::format("K2 = diag({}) ({}); tau_MD = M0^-1 tau_D (register 6)\n",
+                       fmt::join(k2.data(), k2.data() + 6, ","),
+                       papers ? "register 1" : "from the gains, not the paper's reading of register 1");
   }
-  if (ex.observer != "none") {
-    const auto mode = ex.controller == "stismc" ? ex.gains.stismc.vf_dot_mode : ex.gains.fstsmc.vf_dot_mode;
-    const char* mode_name = mode == control::VfDotMode::kLiteral    ? "literal"
-                            : mode == control::VfDotMode::kFiltered ? "filtered"
-                                                                    : "omit";
+  if (ex.observer != "none" && (ex.controller == "fstsmc" || ex.controller == "stismc")) {
+    // The derivative of v̂_f enters (41) and STISMC's law (not PID's): its mode as the controller's gains say.
+    const bool stismc = ex.controller == "stismc";
+    const auto mode = stismc ? ex.gains.stismc.vf_dot_mode : ex.gains.fstsmc.vf_dot_mode;
+    const double time_constant =
+        stismc ? ex.gains.stismc.vf_dot_filter_time_constant : ex.gains.fstsmc.vf_dot_filter_time_constant;
+    const std::string mode_name = mode == control::VfDotMode::kLiteral ? "literal"
+                                  : mode == control::VfDotMode::kFiltered
+                                      ? fmt::format("filtered (time constant {} s)", time_constant)
+                                      : "omit";
     out += fmt::format("d/dt v_f_hat in (41): {} (register 9), fed as the {} of the observer's sub-steps\n",
                        mode_name,
                        ex.options.vf_dot_feed == sim::SimOptions::VfDotFeed::kPeriodAverage
@@ -150,6 +160,10 @@ io::RunDescription Describe(const Experiment& ex) {
   used.observer_given = true;
   desc.gains_yaml = io::GainsToYaml(used);
   desc.readings = ReadingsSummary(ex);
+  desc.resolved_scenario = ex.scenario;
+  desc.vehicle = std::string(registry::kDefaultVehicle);  // the vehicle every run uses (RunExperiment)
+  desc.gains = used;
+  desc.options = ex.options;
   return desc;
 }
 

@@ -15,6 +15,7 @@
 #include "uuvsmc/core/math.hpp"
 #include "uuvsmc/core/errors.hpp"
 #include "uuvsmc/core/status.hpp"
+#include "uuvsmc/registry/registry.hpp"
 #include "uuvsmc/sim/log_sinks.hpp"
 
 namespace uuvsmc::io {
@@ -24,6 +25,7 @@ using nlohmann::json;
 
 json ToJson(const Vector6& v) { return json(std::vector<double>(v.data(), v.data() + 6)); }
 json ToJson(const Vector8& v) { return json(std::vector<double>(v.data(), v.data() + 8)); }
+json ToJson(const Vector12& v) { return json(std::vector<double>(v.data(), v.data() + 12)); }
 json ToJson(const metrics::Array6& a) {
   json out = json::array();
   for (const auto& x : a) out.push_back(x ? json(*x) : json(nullptr));
@@ -409,6 +411,95 @@ std::string TrajectoryCsv(const std::vector<sim::LogRow>& log, int every) {
   return out;
 }
 
+namespace {
+
+json SignalJson(const scenario::Signal6& s) {
+  return {{"offset", ToJson(s.offset)},       {"amplitude", ToJson(s.amplitude)}, {"frequency", ToJson(s.frequency)},
+          {"phase", ToJson(s.phase)},         {"phase2", ToJson(s.phase2)},       {"product", s.product}};
+}
+
+json ScenarioJson(const scenario::Scenario& s) {
+  std::string kind;
+  for (const registry::PathEntry& p : registry::Paths()) {
+    if (p.kind == s.reference.kind) kind = std::string(p.name);
+  }
+  return {{"name", s.name},
+          {"description", s.description},
+          {"units", "SI; angles and angular rates in rad and rad/s; frequencies and omega in rad/s"},
+          {"reference",
+           {{"kind", kind},
+            {"center", ToJson(s.reference.center)},
+            {"radius", s.reference.radius},
+            {"omega", s.reference.omega},
+            {"descent_rate", s.reference.descent_rate}}},
+          {"current", SignalJson(s.current)},
+          {"disturbance", SignalJson(s.disturbance)},
+          {"noise_sigma", ToJson(s.noise_sigma)},
+          {"eta0", ToJson(s.eta0)},
+          {"v_r0", ToJson(s.v_r0)},
+          {"t_end", s.t_end},
+          {"dt", s.dt},
+          {"observer_substeps", s.observer_substeps}};
+}
+
+/// {"type": kind, key: value, …} over the registry's field table of `kind`.
+json GainsSectionJson(const registry::GainsKind& kind, const registry::GainSet& g) {
+  json out = {{"type", std::string(kind.name)}};
+  for (const registry::GainField& f : kind.fields) {
+    const std::string key(f.key);
+    switch (f.shape) {
+      case registry::FieldShape::kScalar: out[key] = f.get_scalar(g); break;
+      case registry::FieldShape::kPerDof: out[key] = ToJson(f.get_per_dof(g)); break;
+      case registry::FieldShape::kEnum: out[key] = std::string(f.choices[f.get_choice(g)]); break;
+    }
+  }
+  return out;
+}
+
+json OptionsJson(const sim::SimOptions& o) {
+  std::string integrator;
+  for (const registry::IntegratorEntry& e : registry::Integrators()) {
+    if (e.kind == o.integrator) integrator = std::string(e.name);
+  }
+  return {{"name", integrator},
+          {"cvode_method", o.cvode_method == sim::CvodeMethod::kAdams ? "adams" : "bdf"},
+          {"rtol", o.rtol},
+          {"atol", o.atol},
+          {"rk4_substeps", o.rk4_substeps},
+          {"cvode_max_steps", o.cvode_max_steps},
+          {"divergence",
+           {{"position", o.divergence.position},
+            {"angle", o.divergence.angle},
+            {"linear_velocity", o.divergence.linear_velocity},
+            {"angular_velocity", o.divergence.angular_velocity}}},
+          {"log_every", o.log_every},
+          {"seed", o.seed},
+          {"vf_dot_feed", o.vf_dot_feed == sim::SimOptions::VfDotFeed::kPeriodAverage ? "period_average"
+                                                                                      : "last_substep"}};
+}
+
+json ExperimentObject(const RunDescription& run) {
+  const registry::GainsKind* controller = registry::FindController(run.gains.controller_type);
+  if (controller == nullptr) {
+    throw InputError("controller.type", run.gains.controller_type,
+                     "one of " + registry::Names(registry::Controllers(), ", "));
+  }
+  const registry::GainsKind* observer = registry::FindObserver(run.gains.observer_type);
+  if (observer == nullptr) {
+    throw InputError("observer.type", run.gains.observer_type,
+                     "one of " + registry::Names(registry::Observers(), ", "));
+  }
+  return {{"scenario", ScenarioJson(run.resolved_scenario)},
+          {"vehicle", {{"name", run.vehicle}}},
+          {"gains", {{"controller", GainsSectionJson(*controller, run.gains)},
+                     {"observer", GainsSectionJson(*observer, run.gains)}}},
+          {"integrator", OptionsJson(run.options)}};
+}
+
+}  // namespace
+
+std::string ExperimentJson(const RunDescription& run) { return ExperimentObject(run).dump(2) + "\n"; }
+
 std::string MetricsJson(const RunDescription& run, const metrics::RunMetrics& m,
                         const metrics::MetricsOptions& options, const sim::RunResult& result) {
   json j;
@@ -451,6 +542,7 @@ std::string MetricsJson(const RunDescription& run, const metrics::RunMetrics& m,
                    {"seed", run.seed},
                    {"gains_yaml", run.gains_yaml},
                    {"readings", run.readings}};
+  j["experiment"] = ExperimentObject(run);
   j["build"] = {{"version", build_info::kVersion},
                 {"git", build_info::kGitDescribe},
                 {"build_type", build_info::kBuildType},

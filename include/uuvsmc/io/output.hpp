@@ -11,6 +11,8 @@
 
 #include "uuvsmc/core/errors.hpp"
 #include "uuvsmc/metrics/metrics.hpp"
+#include "uuvsmc/registry/gain_set.hpp"
+#include "uuvsmc/scenario/scenario.hpp"
 #include "uuvsmc/sim/run_types.hpp"
 
 namespace uuvsmc::io {
@@ -111,9 +113,20 @@ struct RunDescription {
   std::uint64_t seed{0};
   std::string gains_yaml;    ///< the gains used, as YAML text
   std::string readings;      ///< the paper readings used (one line each)
+  /// The resolved experiment, recorded in full in metrics.json's "experiment" member (ExperimentJson).
+  scenario::Scenario resolved_scenario;  ///< every field as run (after --dt, --t-end, … were applied)
+  std::string vehicle{"paper"};          ///< the vehicle's name (registry::Vehicles())
+  registry::GainSet gains;               ///< controller_type / observer_type are the kinds that ran
+  sim::SimOptions options;               ///< the integrator settings
 };
 
-/// metrics.json in the documented schema (docs/architecture.md), plus "status", "build", "settings",
+/// The "experiment" member of metrics.json: {"scenario": every field of the resolved scenario as values (SI,
+/// angles in rad), "vehicle": {"name"}, "gains": {"controller": {"type", every field of that kind's gains},
+/// "observer": {…}} (the fields of the registry's tables, with their YAML keys), "integrator": every setting of
+/// sim::SimOptions}. @throws InputError for a controller or observer kind that is not registered.
+[[nodiscard]] std::string ExperimentJson(const RunDescription& run);
+
+/// metrics.json in the documented schema (docs/architecture.md), plus "status", "build", "settings", "experiment",
 /// "convergence_time_alt", "final_error" and "observer_error.disturbance_rmse_force". Convergence times that are
 /// not defined are null.
 [[nodiscard]] std::string MetricsJson(const RunDescription& run, const metrics::RunMetrics& m,
