@@ -1,0 +1,76 @@
+#include "uuvsmc/verify/assumptions.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include <Eigen/SVD>
+
+namespace uuvsmc::verify {
+
+Vector6 RestoringStiffness(const model::VehicleParams& p) noexcept {
+  // g = [−(W − B) f; f × a] with f = Rᵀe_z = (−sθ, cθ sφ, cθ cφ) and a = W r_G − B r_B (model/vehicle.cpp): at
+  // η = 0, ∂f/∂φ = e_y and ∂f/∂θ = −e_x, so ∂g₄/∂φ = (e_y × a)ₓ = a_z and ∂g₅/∂θ = −(e_x × a)_y = a_z; the force
+  // part has no diagonal term (∂g₁/∂x = ∂g₂/∂y = ∂g₃/∂z = 0) and g does not depend on ψ.
+  const double a_z = p.weight * p.r_g[2] - p.buoyancy * p.r_b[2];
+  Vector6 g = Vector6::Zero();
+  g[3] = a_z;
+  g[4] = a_z;
+  return g;
+}
+
+namespace {
+
+/// ‖[0 1; −k, −d]‖₂ (the largest singular value).
+double BlockNorm(double k, double d) noexcept {
+  Eigen::Matrix2d a;
+  a << 0.0, 1.0, -k, -d;
+  return Eigen::JacobiSVD<Eigen::Matrix2d>(a).singularValues()(0);
+}
+
+}  // namespace
+
+double DeriveLipschitz(const model::Vehicle& vehicle) noexcept {
+  const Vector6 g = RestoringStiffness(vehicle.params());
+  const Matrix6& m = vehicle.mass_matrix();
+  double best = 0.0;
+  for (int i = 0; i < kDof; ++i) {
+    best = std::max(best, BlockNorm(g[i] / m(i, i), vehicle.params().linear_damping[i] / m(i, i)));
+  }
+  return best;
+}
+
+double DeriveXdot2Bound(const model::Vehicle& vehicle, const scenario::Scenario& scenario) noexcept {
+  const Matrix6& m = vehicle.mass_matrix();
+  double sum = 0.0;
+  for (int i = 0; i < kDof; ++i) {
+    const double current = std::fabs(scenario.current.amplitude[i] * scenario.current.frequency[i]);
+    const double disturbance = std::fabs(scenario.disturbance.amplitude[i] * scenario.disturbance.frequency[i]) / m(i, i);
+    sum += current * current + disturbance * disturbance;
+  }
+  return std::sqrt(sum);
+}
+
+DerivedAssumptions DeriveAssumptions(const model::Vehicle& vehicle, const scenario::Scenario& scenario) {
+  DerivedAssumptions out;
+  BoundAssumptions& a = out.assumptions;
+  a.lipschitz = DeriveLipschitz(vehicle);
+  a.xdot2_bound = DeriveXdot2Bound(vehicle, scenario);
+  out.provenance = {
+      fmt::format("weights = lambda1 {}, lambda2 {}: default (docs/verification.md Options)", a.weights.lambda1,
+                  a.weights.lambda2),
+      fmt::format("lipschitz = {}: largest spectral norm over DOF of [0 1; -G_ii/M_ii, -D_ii/M_ii] of the vehicle "
+                  "(G = restoring stiffness at eta = 0, M = M_RB + M_A, D = linear damping)",
+                  a.lipschitz),
+      fmt::format("xdot2_bound = {}: ||[|A w| of the current; |A w| / M_ii of the disturbance]|| of scenario {}",
+                  a.xdot2_bound, scenario.name),
+      fmt::format("sgn_integral_bound = {} s: default", a.sgn_integral_bound),
+      fmt::format("e2_bound_assumed = {}: default", a.e2_bound_assumed),
+      fmt::format("gamma_dot_bound = {}: default", a.gamma_dot_bound),
+      fmt::format("kappa_fraction = {}: default", a.kappa_fraction),
+  };
+  return out;
+}
+
+}  // namespace uuvsmc::verify
