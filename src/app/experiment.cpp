@@ -78,7 +78,8 @@ ExperimentResult RunOnline(const Experiment& ex, std::optional<sim::SinkRef> als
 
 ExperimentResult RunExperimentOnline(const Experiment& ex) { return RunOnline(ex, std::nullopt); }
 
-ExperimentResult RunExperimentToDirectory(const Experiment& ex, const std::filesystem::path& dir, int csv_every) {
+ExperimentResult RunExperimentToDirectory(const Experiment& ex, const std::filesystem::path& dir, int csv_every,
+                                          bool log_sliding) {
   // One transaction (io::OutputSet): trajectory.csv is streamed into the staging directory while the run goes,
   // metrics.json staged after it, and both moved into place only when both are complete. A run that fails, or a
   // write that fails, leaves the previous outputs as they were.
@@ -89,7 +90,7 @@ ExperimentResult RunExperimentToDirectory(const Experiment& ex, const std::files
   {
     std::ofstream csv(staged_csv, std::ios::binary | std::ios::trunc);
     if (!csv) throw IoError::FromErrno(csv_path.string(), "write", errno);
-    sim::StreamingCsvLog stream(csv, csv_every);
+    sim::StreamingCsvLog stream(csv, csv_every, log_sliding);
     result = RunOnline(ex, sim::SinkRef(stream));
     csv.close();
     if (!result.run.status.ok()) return result;  // the set is discarded: nothing new is written

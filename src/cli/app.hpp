@@ -22,6 +22,7 @@ struct SimulateArgs {
   std::string observer_substeps;
   std::string csv_every;
   std::string out;
+  bool log_sliding{false};  // --log-sliding: trajectory.csv gets the controller's sliding variable s_1…s_6
 };
 
 [[nodiscard]] const char* VersionString();

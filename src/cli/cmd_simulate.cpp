@@ -103,6 +103,9 @@ int RunSimulateCommand(const SimulateArgs& args, std::ostream& out, std::ostream
   if (!args.csv_every.empty()) {
     csv_every = static_cast<int>(ParseUnsigned("--csv-every", args.csv_every, 1, 1000000, "an integer >= 1"));
   }
+  if (args.log_sliding && args.out.empty()) {
+    throw InputError("--log-sliding", "given", "only with --out DIR (the columns go to DIR/trajectory.csv)");
+  }
   std::filesystem::path out_dir;
   if (!args.out.empty()) {
     // Checked (created, probed, removed again) before the run, so an unwritable --out is found at once.
@@ -112,7 +115,8 @@ int RunSimulateCommand(const SimulateArgs& args, std::ostream& out, std::ostream
 
   // No full log: the metrics online, trajectory.csv streamed to --out (memory independent of the horizon).
   const app::ExperimentResult result =
-      out_dir.empty() ? app::RunExperimentOnline(ex) : app::RunExperimentToDirectory(ex, out_dir, csv_every);
+      out_dir.empty() ? app::RunExperimentOnline(ex)
+                      : app::RunExperimentToDirectory(ex, out_dir, csv_every, args.log_sliding);
   const auto& status = result.run.status;
   if (!status.ok()) {
     err << fmt::format("uuvsmc: run failed ({}) at t = {:.6g} s: {}; state = [{}]\n", sim::ToString(status.code),

@@ -102,6 +102,8 @@ class CommandLine {
     simulate_->add_option("--csv-every", sim_.csv_every,
                           "write every Nth control sample to trajectory.csv (default 10)");
     simulate_->add_option("--out", sim_.out, "output directory for trajectory.csv and metrics.json");
+    simulate_->add_flag("--log-sliding", sim_.log_sliding,
+                        "add the controller's sliding variable s_1..s_6 to trajectory.csv (NaN for pid)");
 
     scenarios_ = app_.add_subcommand("scenarios", "List the built-in scenarios");
 

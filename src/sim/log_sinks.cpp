@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <iterator>
+#include <limits>
 #include <ostream>
 #include <string>
 
@@ -22,6 +23,7 @@ namespace {
 /// Written out once the buffer holds this much (a row is ~1.2 kB).
 constexpr std::size_t kCsvFlushBytes = std::size_t{64} << 10;
 
+/// Translational components as they are (m, m/s, m/s²), rotational ones in degrees (deg, deg/s, deg/s²).
 void AppendAngles(std::string* line, const Vector6& v) {
   for (int i = 0; i < 6; ++i) {
     const double x = i < 3 ? v[i] : RadToDeg(v[i]);
@@ -56,42 +58,52 @@ void FullLog::Begin(const RunInfo& info) {
   DecimatedLog::Begin(info);
 }
 
-void AppendCsvHeader(std::string* out) {
+void AppendCsvHeader(std::string* out, bool sliding) {
   const char* dof[6] = {"x", "y", "z", "phi_deg", "theta_deg", "psi_deg"};
-  const char* vel[6] = {"u", "v", "w", "p", "q", "r"};
+  const char* vel[6] = {"u", "v", "w", "p_deg_s", "q_deg_s", "r_deg_s"};
+  // The rotational components of v_f and τ_MD (i = 4, 5, 6) are rates and accelerations in degrees.
+  const char* rate_suffix[6] = {"", "", "", "_deg_s", "_deg_s", "_deg_s"};
+  const char* accel_suffix[6] = {"", "", "", "_deg_s2", "_deg_s2", "_deg_s2"};
   const char* wrench[6] = {"X", "Y", "Z", "K", "M", "N"};
   *out += "t";
   for (const char* d : dof) *out += fmt::format(",{}", d);
   for (const char* d : dof) *out += fmt::format(",{}_d", d);
   for (const char* d : dof) *out += fmt::format(",e_{}", d);
   for (const char* v : vel) *out += fmt::format(",{}", v);
-  for (int i = 0; i < 6; ++i) *out += fmt::format(",v_f_{}", i + 1);
-  for (int i = 0; i < 6; ++i) *out += fmt::format(",v_f_hat_{}", i + 1);
-  for (int i = 0; i < 6; ++i) *out += fmt::format(",tau_md_{}", i + 1);
-  for (int i = 0; i < 6; ++i) *out += fmt::format(",tau_md_hat_{}", i + 1);
+  for (int i = 0; i < 6; ++i) *out += fmt::format(",v_f_{}{}", i + 1, rate_suffix[i]);
+  for (int i = 0; i < 6; ++i) *out += fmt::format(",v_f_hat_{}{}", i + 1, rate_suffix[i]);
+  for (int i = 0; i < 6; ++i) *out += fmt::format(",tau_md_{}{}", i + 1, accel_suffix[i]);
+  for (int i = 0; i < 6; ++i) *out += fmt::format(",tau_md_hat_{}{}", i + 1, accel_suffix[i]);
   for (const char* w : wrench) *out += fmt::format(",tau_cmd_{}", w);
   for (const char* w : wrench) *out += fmt::format(",tau_{}", w);
   for (int i = 0; i < 8; ++i) *out += fmt::format(",u{}", i + 1);
-  *out += ",saturated_mask\n";
+  *out += ",saturated_mask";
+  if (sliding) {
+    for (int i = 0; i < 6; ++i) *out += fmt::format(",s_{}{}", i + 1, rate_suffix[i]);
+  }
+  *out += "\n";
 }
 
-void AppendCsvRow(const LogRow& r, std::string* out) {
+void AppendCsvRow(const LogRow& r, std::string* out, const Vector6* sliding) {
   fmt::format_to(std::back_inserter(*out), "{:.10g}", r.t);
   AppendAngles(out, r.eta);
   AppendAngles(out, r.eta_d);
   AppendAngles(out, r.error);
-  AppendSi(out, r.v_r);
-  AppendSi(out, r.v_f);
-  AppendSi(out, r.v_f_hat);
-  AppendSi(out, r.tau_md);
-  AppendSi(out, r.tau_md_hat);
+  AppendAngles(out, r.v_r);
+  AppendAngles(out, r.v_f);
+  AppendAngles(out, r.v_f_hat);
+  AppendAngles(out, r.tau_md);
+  AppendAngles(out, r.tau_md_hat);
   AppendSi(out, r.tau_command);
   AppendSi(out, r.tau_applied);
   AppendSi(out, r.u);
-  fmt::format_to(std::back_inserter(*out), ",{}\n", static_cast<int>(r.saturated_mask));
+  fmt::format_to(std::back_inserter(*out), ",{}", static_cast<int>(r.saturated_mask));
+  if (sliding != nullptr) AppendAngles(out, *sliding);
+  *out += "\n";
 }
 
-StreamingCsvLog::StreamingCsvLog(std::ostream& out, int every) : out_(&out), every_(every) {
+StreamingCsvLog::StreamingCsvLog(std::ostream& out, int every, bool sliding)
+    : out_(&out), every_(every), sliding_(sliding) {
   if (every < 1) throw InputError("StreamingCsvLog.every", std::to_string(every), "an integer >= 1");
 }
 
@@ -101,16 +113,25 @@ void StreamingCsvLog::Begin(const RunInfo& /*info*/) {
   last_written_ = true;
   ok_ = static_cast<bool>(*out_);
   rows_written_ = 0;
-  AppendCsvHeader(&buffer_);
+  last_s_.setConstant(std::numeric_limits<double>::quiet_NaN());
+  AppendCsvHeader(&buffer_, sliding_);
 }
 
 void StreamingCsvLog::OnSample(const SampleView& view) noexcept {
   if (!ok_) return;
   last_ = view.row;
+  if (sliding_) {
+    // A controller without a sliding variable (PID) gets NaN columns.
+    if (view.sliding_variable != nullptr) {
+      last_s_ = *view.sliding_variable;
+    } else {
+      last_s_.setConstant(std::numeric_limits<double>::quiet_NaN());
+    }
+  }
   last_written_ = view.k % every_ == 0;
   if (!last_written_) return;
   try {
-    AppendCsvRow(view.row, &buffer_);
+    AppendCsvRow(view.row, &buffer_, sliding_ ? &last_s_ : nullptr);
     ++rows_written_;
   } catch (...) {  // fmt or std::string out of memory
     ok_ = false;
@@ -122,7 +143,7 @@ void StreamingCsvLog::OnSample(const SampleView& view) noexcept {
 void StreamingCsvLog::End(const RunStatus& /*status*/) noexcept {
   if (ok_ && !last_written_) {
     try {
-      AppendCsvRow(last_, &buffer_);
+      AppendCsvRow(last_, &buffer_, sliding_ ? &last_s_ : nullptr);
       ++rows_written_;
       last_written_ = true;
     } catch (...) {

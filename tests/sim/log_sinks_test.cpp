@@ -4,6 +4,7 @@
 #include <boost/test/unit_test.hpp>
 
 #include <limits>
+#include <numbers>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -257,6 +258,117 @@ BOOST_AUTO_TEST_CASE(the_sink_sees_the_controllers_sliding_variable_where_it_has
   const RunResult rp = RunClosedLoop(s, PaperVehicle(), PaperLayout(), pid, none, SimOptions{}, pid_sink);
   BOOST_TEST_REQUIRE(rp.status.ok(), rp.status.message);
   BOOST_TEST(pid_sink.missing == 301);
+}
+
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+/// The comma-separated fields of one CSV line (no quoting in trajectory.csv).
+std::vector<std::string> Fields(const std::string& line) {
+  std::vector<std::string> out;
+  std::stringstream ss(line);
+  std::string f;
+  while (std::getline(ss, f, ',')) out.push_back(f);
+  return out;
+}
+
+std::vector<std::string> Lines(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream ss(text);
+  std::string line;
+  while (std::getline(ss, line)) out.push_back(line);
+  return out;
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(every_angular_column_is_in_degrees_and_named_so) {
+  // One row with known rotational rates and accelerations: π/4 rad/s is 45 deg/s, π rad/s² is 180 deg/s²; the
+  // translational components and the wrenches stay as they are.
+  LogRow row;
+  row.t = 0.5;
+  row.eta << 1.0, 2.0, 3.0, kPi / 2.0, -kPi / 6.0, kPi;
+  row.v_r << 0.25, -0.5, 0.75, kPi / 4.0, -kPi / 2.0, kPi / 180.0;
+  row.v_f << 0.1, 0.0, 0.0, kPi / 4.0, 0.0, 0.0;
+  row.tau_md << 0.0, 0.0, 0.0, 0.0, kPi, 0.0;
+  row.tau_command << 10.0, 0.0, 0.0, 5.0, 0.0, 0.0;
+  std::string text;
+  AppendCsvHeader(&text);
+  AppendCsvRow(row, &text);
+  const std::vector<std::string> lines = Lines(text);
+  BOOST_TEST_REQUIRE(lines.size() == 2u);
+  const std::vector<std::string> header = Fields(lines[0]);
+  const std::vector<std::string> values = Fields(lines[1]);
+  BOOST_TEST_REQUIRE(header.size() == values.size());
+  BOOST_TEST(header.size() == 1u + 10u * 6u + 8u + 1u);  // t, ten 6-vectors, u1…u8, saturated_mask
+  const auto value = [&](const std::string& name) {
+    for (std::size_t i = 0; i < header.size(); ++i) {
+      if (header[i] == name) return std::stod(values[i]);
+    }
+    BOOST_FAIL("no column " << name);
+    return 0.0;
+  };
+  BOOST_TEST(value("phi_deg") == 90.0, boost::test_tools::tolerance(1e-9));
+  BOOST_TEST(value("theta_deg") == -30.0, boost::test_tools::tolerance(1e-9));
+  BOOST_TEST(value("u") == 0.25);
+  BOOST_TEST(value("p_deg_s") == 45.0, boost::test_tools::tolerance(1e-9));
+  BOOST_TEST(value("q_deg_s") == -90.0, boost::test_tools::tolerance(1e-9));
+  BOOST_TEST(value("r_deg_s") == 1.0, boost::test_tools::tolerance(1e-9));
+  BOOST_TEST(value("v_f_1") == 0.1);
+  BOOST_TEST(value("v_f_4_deg_s") == 45.0, boost::test_tools::tolerance(1e-9));
+  BOOST_TEST(value("tau_md_5_deg_s2") == 180.0, boost::test_tools::tolerance(1e-9));
+  BOOST_TEST(value("tau_cmd_X") == 10.0);
+  BOOST_TEST(value("tau_cmd_K") == 5.0);  // N m, not converted
+  // Every column name with an angular unit says it; no other suffix.
+  for (const std::string& h : header) {
+    const bool angular = h.ends_with("_deg") || h.ends_with("_deg_s") || h.ends_with("_deg_s2");
+    const bool rotational_rate = h == "p" || h == "q" || h == "r";
+    BOOST_TEST(!rotational_rate, h);
+    if (h.starts_with("v_f_") && (h[h.size() - 1] >= '4' && h[h.size() - 1] <= '6')) BOOST_TEST(angular, h);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(sliding_columns_only_when_asked_and_nan_without_a_sliding_variable) {
+  // FSTSMC on a short paper-s1: the streamed s_1…s_6 are the view's sliding variable (rotations in deg/s), the rest
+  // of every line is the file without the columns; PID writes NaN there.
+  const scenario::Scenario s = Short("paper-s1", 0.02);
+  std::ostringstream plain_csv, sliding_csv;
+  StreamingCsvLog plain(plain_csv, 5);
+  StreamingCsvLog sliding(sliding_csv, 5, true);
+  SlidingVariableSink check{control::FstsmcGains{}.C};
+  TeeSink<StreamingCsvLog, StreamingCsvLog> both(plain, sliding);
+  TeeSink<TeeSink<StreamingCsvLog, StreamingCsvLog>, SlidingVariableSink> all(both, check);
+  control::Fstsmc c(PaperVehicle(), control::FstsmcGains{});
+  observer::NoObserver obs;
+  const RunResult r = RunClosedLoop(s, PaperVehicle(), PaperLayout(), c, obs, SimOptions{}, all);
+  BOOST_TEST_REQUIRE(r.status.ok(), r.status.message);
+  const std::vector<std::string> a = Lines(plain_csv.str());
+  const std::vector<std::string> b = Lines(sliding_csv.str());
+  BOOST_TEST_REQUIRE(a.size() == b.size());
+  BOOST_TEST(a.size() == 6u);  // header, k = 0, 5, 10, 15, 20
+  BOOST_TEST(b[0] == a[0] + ",s_1,s_2,s_3,s_4_deg_s,s_5_deg_s,s_6_deg_s");
+  for (std::size_t i = 1; i < a.size(); ++i) {
+    BOOST_TEST(b[i].starts_with(a[i] + ","));
+    BOOST_TEST(Fields(b[i]).size() == Fields(a[i]).size() + 6u);
+  }
+  // The last sample's s (the controller's state after the run), recomputed from its definition by the sink.
+  const std::vector<std::string> last = Fields(b.back());
+  for (int i = 0; i < 6; ++i) {
+    const double expected = i < 3 ? c.s()[i] : c.s()[i] * 180.0 / kPi;
+    BOOST_TEST(std::stod(last[last.size() - 6 + static_cast<std::size_t>(i)]) == expected,
+               boost::test_tools::tolerance(1e-9));
+  }
+  BOOST_TEST(check.missing == 0);
+  BOOST_TEST(check.worst <= 1e-12);
+
+  std::ostringstream pid_csv;
+  StreamingCsvLog pid_stream(pid_csv, 5, true);
+  control::Pid pid(PaperVehicle(), control::PidGains{});
+  const RunResult rp = RunClosedLoop(s, PaperVehicle(), PaperLayout(), pid, obs, SimOptions{}, pid_stream);
+  BOOST_TEST_REQUIRE(rp.status.ok(), rp.status.message);
+  const std::vector<std::string> pid_last = Fields(Lines(pid_csv.str()).back());
+  for (std::size_t i = pid_last.size() - 6; i < pid_last.size(); ++i) BOOST_TEST(pid_last[i] == "nan");
 }
 
 BOOST_AUTO_TEST_SUITE_END()

@@ -47,10 +47,12 @@ struct ExperimentResult {
 /// The online run with trajectory.csv streamed to DIR as it is computed (sim::StreamingCsvLog, every csv_every-th
 /// sample; byte-identical to WriteRunOutputs' file): memory does not grow with the horizon. The CSV goes to a
 /// temporary name in DIR; after a completed run metrics.json is written atomically, then the CSV renamed into
-/// place. A failed run writes nothing (the temporary is removed); DIR must exist.
+/// place. A failed run writes nothing (the temporary is removed); DIR must exist. `log_sliding` adds the columns
+/// s_1…s_6 of the controller's sliding variable (docs/outputs.md; NaN for PID); off, the file is as before.
 /// @throws InputError from Validate(); IoError naming DIR/trajectory.csv or DIR/metrics.json when a write fails.
 [[nodiscard]] ExperimentResult RunExperimentToDirectory(const Experiment& experiment,
-                                                        const std::filesystem::path& dir, int csv_every);
+                                                        const std::filesystem::path& dir, int csv_every,
+                                                        bool log_sliding = false);
 
 /// The paper readings an experiment relies on, one line each (printed in every report).
 [[nodiscard]] std::string ReadingsSummary(const Experiment& experiment);

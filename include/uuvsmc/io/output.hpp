@@ -94,9 +94,9 @@ class OutputSet {
   bool committed_{false};
 };
 
-/// CSV of the log, one row per `every` control samples (and always the last). Columns (angles in degrees, with
-/// the suffix _deg; everything else SI): t, η, η_d, e, v_r, v_f, v̂_f, τ_MD, τ̂_MD, τ_cmd, τ_applied, u1…u8,
-/// saturated_mask. The header row names every column.
+/// CSV of the log, one row per `every` control samples (and always the last). Columns (every angular quantity in
+/// degrees, with the suffix _deg, _deg_s or _deg_s2; everything else SI; docs/outputs.md): t, η, η_d, e, v_r, v_f,
+/// v̂_f, τ_MD, τ̂_MD, τ_cmd, τ_applied, u1…u8, saturated_mask. The header row names every column.
 [[nodiscard]] std::string TrajectoryCsv(const std::vector<sim::LogRow>& log, int every);
 
 /// Everything a report records besides the metrics: the run's identity and settings.

@@ -96,8 +96,9 @@ class FullLog : public DecimatedLog {
 /// (or a formatting exception) stops the output and is reported by ok().
 class StreamingCsvLog {
  public:
-  /// @throws InputError ("StreamingCsvLog.every") for every < 1.
-  explicit StreamingCsvLog(std::ostream& out, int every = 1);
+  /// `sliding`: add the columns s_1…s_6 of the controller's sliding variable (SampleView::sliding_variable; NaN
+  /// for a controller without one). @throws InputError ("StreamingCsvLog.every") for every < 1.
+  explicit StreamingCsvLog(std::ostream& out, int every = 1, bool sliding = false);
 
   void Begin(const RunInfo& info);
   void OnSample(const SampleView& view) noexcept;
@@ -112,8 +113,10 @@ class StreamingCsvLog {
 
   std::ostream* out_;
   int every_;
+  bool sliding_{false};
   std::string buffer_;
   LogRow last_;
+  Vector6 last_s_{Vector6::Zero()};  ///< the sliding variable of last_ (when sliding_)
   bool last_written_{true};
   bool ok_{true};
   long rows_written_{0};
@@ -164,11 +167,14 @@ class SinkRef {
   void (*end_)(void*, const RunStatus&) noexcept;
 };
 
-/// The header line of trajectory.csv (with its newline): t, η, η_d, e (angles in degrees, suffix _deg), v_r, v_f,
-/// v̂_f, τ_MD, τ̂_MD, τ_cmd, τ_applied, u1…u8, saturated_mask. io::TrajectoryCsv and StreamingCsvLog both use it.
-void AppendCsvHeader(std::string* out);
-/// One row of trajectory.csv (with its newline), in the columns of AppendCsvHeader, numbers as {:.10g}.
-void AppendCsvRow(const LogRow& row, std::string* out);
+/// The header line of trajectory.csv (with its newline): t, η, η_d, e, v_r, v_f, v̂_f, τ_MD, τ̂_MD, τ_cmd,
+/// τ_applied, u1…u8, saturated_mask and, with `sliding`, the controller's sliding variable s_1…s_6. Every angular
+/// quantity is in degrees (angles deg, rates deg/s, accelerations deg/s², the suffix _deg, _deg_s, _deg_s2 on the
+/// name); the rest SI (docs/outputs.md). io::TrajectoryCsv and StreamingCsvLog both use it.
+void AppendCsvHeader(std::string* out, bool sliding = false);
+/// One row of trajectory.csv (with its newline), in the columns of AppendCsvHeader, numbers as {:.10g}; `sliding`
+/// (or nullptr for no such columns) the sliding variable's six values (rotational ones converted to degrees).
+void AppendCsvRow(const LogRow& row, std::string* out, const Vector6* sliding = nullptr);
 
 namespace detail {
 
