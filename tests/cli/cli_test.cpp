@@ -41,6 +41,7 @@ const BadInput kBadInputs[] = {
     {"simulate paper-s1 --seed 1.5 --out o", "--seed"},
     {"simulate paper-s1 --csv-every 0 --out o", "--csv-every"},
     {"simulate paper-s1 --observer-substeps 0 --out o", "--observer-substeps"},
+    {"simulate paper-s1 --t-end 0.01 --log-sliding", "--log-sliding"},  // nowhere to write the columns
     {"simulate paper-s1 --gains missing.yaml --out o", "missing.yaml"},
     {"simulate missing.yaml --out o", "missing.yaml"},
     {"simulate paper-s1 --no-such-option 1 --out o", "--no-such-option"},

@@ -8,10 +8,12 @@
 #include <sys/types.h>
 
 #include <boost/test/unit_test.hpp>
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <sstream>
 #include <string>
 
 #include "run_cli.hpp"
@@ -51,6 +53,32 @@ BOOST_AUTO_TEST_CASE(a_second_run_replaces_both_files_and_leaves_nothing_else) {
   BOOST_TEST(after.at("notes.txt") == "file:mine");
   BOOST_TEST(after.at("metrics.json").find("\"t_end\": 2.0") != std::string::npos);
   BOOST_TEST(CountLines(after.at("trajectory.csv")) == 4);  // header, t = 0, 1, 2
+}
+
+BOOST_AUTO_TEST_CASE(log_sliding_adds_six_columns_to_every_line_and_nothing_else) {
+  // The same run with and without --log-sliding (docs/outputs.md): each line of the second file is the line of the
+  // first plus six fields; the header names them s_1 … s_6_deg_s.
+  ScratchDir dir("cli_log_sliding");
+  const CliResult plain = RunCli("simulate paper-s1 --t-end 0.05 --csv-every 10 --out a", dir.path());
+  const CliResult sliding = RunCli("simulate paper-s1 --t-end 0.05 --csv-every 10 --log-sliding --out b", dir.path());
+  BOOST_TEST_REQUIRE(plain.exit_code == 0, "stderr: " << plain.err);
+  BOOST_TEST_REQUIRE(sliding.exit_code == 0, "stderr: " << sliding.err);
+  std::istringstream a(ReadAll(dir.path() / "a" / "trajectory.csv"));
+  std::istringstream b(ReadAll(dir.path() / "b" / "trajectory.csv"));
+  std::string la, lb;
+  int lines = 0;
+  while (std::getline(a, la)) {
+    BOOST_TEST_REQUIRE(static_cast<bool>(std::getline(b, lb)));
+    if (lines == 0) {
+      BOOST_TEST(lb == la + ",s_1,s_2,s_3,s_4_deg_s,s_5_deg_s,s_6_deg_s");
+    } else {
+      BOOST_TEST(lb.starts_with(la + ","));
+      BOOST_TEST(std::count(lb.begin(), lb.end(), ',') == std::count(la.begin(), la.end(), ',') + 6);
+    }
+    ++lines;
+  }
+  BOOST_TEST(!std::getline(b, lb));
+  BOOST_TEST(lines == 7);  // header, k = 0, 10, …, 40, and the last sample k = 49
 }
 
 BOOST_AUTO_TEST_CASE(a_failed_run_leaves_no_empty_output_directory) {
