@@ -143,6 +143,7 @@ io::RunDescription Describe(const Experiment& ex) {
   desc.atol = ex.options.atol;
   desc.observer_substeps = ex.scenario.observer_substeps;
   desc.seed = ex.options.seed;
+  desc.attitude = ex.options.attitude == sim::AttitudeKind::kQuaternion ? "quaternion" : "euler";
   registry::GainSet used = ex.gains;  // record the types that ran, whatever the file said, and both sections
   used.controller_type = ex.controller;
   used.observer_type = ex.observer;
@@ -156,7 +157,8 @@ io::RunDescription Describe(const Experiment& ex) {
 void AddRunOutputs(io::OutputSet& outputs, const std::filesystem::path& folder, const Experiment& ex,
                    const ExperimentResult& result, int csv_every) {
   // Both documents are built before either is staged: a formatter that throws stages nothing.
-  const std::string csv = io::TrajectoryCsv(result.run.log, csv_every);
+  const std::string csv =
+      io::TrajectoryCsv(result.run.log, csv_every, ex.options.attitude == sim::AttitudeKind::kQuaternion);
   const std::string json = io::MetricsJson(Describe(ex), result.metrics, ex.metrics, result.run);
   outputs.Add(folder / "trajectory.csv", csv);
   outputs.Add(folder / "metrics.json", json);

@@ -14,6 +14,7 @@ struct SimulateArgs {
   std::string observer;
   std::string gains;
   std::string integrator{"cvode"};
+  std::string attitude;  // empty: euler (the default)
   std::string rtol;
   std::string atol;
   std::string dt;

@@ -60,6 +60,11 @@ app::Experiment BuildExperiment(const SimulateArgs& args) {
     throw InputError("--integrator", args.integrator, "one of " + registry::Names(registry::Integrators(), ", "));
   }
   ex.options.integrator = integrator->kind;
+  if (args.attitude == "quaternion") {
+    ex.options.attitude = sim::AttitudeKind::kQuaternion;
+  } else if (!args.attitude.empty() && args.attitude != "euler") {
+    throw InputError("--attitude", args.attitude, "one of euler, quaternion");
+  }
   if (!args.rtol.empty()) ex.options.rtol = ParseDouble("--rtol", args.rtol, 1e-14, 0.1, "a number in [1e-14, 0.1]");
   if (!args.atol.empty()) ex.options.atol = ParseDouble("--atol", args.atol, 1e-16, 1.0, "a number in [1e-16, 1]");
   namespace limits = scenario::limits;

@@ -92,6 +92,9 @@ class CommandLine {
                           Names(registry::Observers(), " | ") + " (default: the scenario's)");
     simulate_->add_option("--gains", sim_.gains, "gains YAML file (default: the paper's gains)");
     simulate_->add_option("--integrator", sim_.integrator, IntegratorChoices());
+    simulate_->add_option("--attitude", sim_.attitude,
+                          "euler (default) | quaternion: the plant's attitude coordinates (quaternion: regular at "
+                          "theta = +-90 deg)");
     simulate_->add_option("--rtol", sim_.rtol, "CVODE/ARKODE relative tolerance (default 1e-8)");
     simulate_->add_option("--atol", sim_.atol, "CVODE/ARKODE absolute tolerance (default 1e-10)");
     simulate_->add_option("--dt", sim_.dt, "control period in s (default: the scenario's)");

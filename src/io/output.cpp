@@ -397,14 +397,14 @@ void OutputSet::Commit() {
   Discard();  // the staging directory with the old versions
 }
 
-std::string TrajectoryCsv(const std::vector<sim::LogRow>& log, int every) {
+std::string TrajectoryCsv(const std::vector<sim::LogRow>& log, int every, bool quaternion) {
   std::string out;
   out.reserve(log.size() / static_cast<std::size_t>(std::max(every, 1)) * 1200 + 4096);
-  sim::AppendCsvHeader(&out);  // the formatter is the sim's, shared with sim::StreamingCsvLog
+  sim::AppendCsvHeader(&out, quaternion);  // the formatter is the sim's, shared with sim::StreamingCsvLog
   const std::size_t step = static_cast<std::size_t>(std::max(every, 1));
   for (std::size_t k = 0; k < log.size(); ++k) {
     if (k % step != 0 && k + 1 != log.size()) continue;
-    sim::AppendCsvRow(log[k], &out);
+    sim::AppendCsvRow(log[k], &out, quaternion);
   }
   return out;
 }
@@ -449,6 +449,7 @@ std::string MetricsJson(const RunDescription& run, const metrics::RunMetrics& m,
                    {"atol", run.atol},
                    {"observer_substeps", run.observer_substeps},
                    {"seed", run.seed},
+                   {"attitude", run.attitude},
                    {"gains_yaml", run.gains_yaml},
                    {"readings", run.readings}};
   j["build"] = {{"version", build_info::kVersion},

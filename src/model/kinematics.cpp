@@ -1,5 +1,6 @@
 #include "uuvsmc/model/kinematics.hpp"
 
+#include <Eigen/Geometry>
 #include <cmath>
 
 #include "uuvsmc/core/math.hpp"
@@ -216,6 +217,53 @@ StepStatus ComputeKinematics(const Vector6& eta, const Vector6& nu, KinematicsTe
   // J̇ = blockdiag(R S(ω), Ṫ)   docs/equations.md §2
   FillJacobianDerivative(t, r, nu.tail<3>(), &out->j_dot);
   return StepStatus::kOk;
+}
+
+Vector4 QuaternionProduct(const Vector4& a, const Vector4& b) noexcept {
+  const Vector3 ea = a.tail<3>();
+  const Vector3 eb = b.tail<3>();
+  Vector4 out;
+  out[0] = a[0] * b[0] - ea.dot(eb);
+  out.tail<3>() = a[0] * eb + b[0] * ea + ea.cross(eb);
+  return out;
+}
+
+Vector4 QuaternionFromEuler(const Vector3& theta) noexcept {
+  // Half angles of q_x(φ) = [cos φ/2, sin φ/2, 0, 0], q_y(θ), q_z(ψ); the product q_z ⊗ q_y ⊗ q_x written out.
+  const double cphi = std::cos(0.5 * theta[0]), sphi = std::sin(0.5 * theta[0]);
+  const double cth = std::cos(0.5 * theta[1]), sth = std::sin(0.5 * theta[1]);
+  const double cpsi = std::cos(0.5 * theta[2]), spsi = std::sin(0.5 * theta[2]);
+  Vector4 q;
+  q[0] = cphi * cth * cpsi + sphi * sth * spsi;
+  q[1] = sphi * cth * cpsi - cphi * sth * spsi;
+  q[2] = cphi * sth * cpsi + sphi * cth * spsi;
+  q[3] = cphi * cth * spsi - sphi * sth * cpsi;
+  return q;
+}
+
+Vector3 EulerFromQuaternion(const Vector4& q) noexcept {
+  const double w = q[0], x = q[1], y = q[2], z = q[3];
+  // ‖q‖² R(q/‖q‖), the entries used: homogeneous of degree 2, so the scale of q cancels in every atan2.
+  const double r11 = w * w + x * x - y * y - z * z;
+  const double r21 = 2.0 * (x * y + w * z);
+  const double r31 = 2.0 * (x * z - w * y);
+  const double r32 = 2.0 * (y * z + w * x);
+  const double r33 = w * w - x * x - y * y + z * z;
+  return {std::atan2(r32, r33), std::atan2(-r31, std::hypot(r11, r21)), std::atan2(r21, r11)};
+}
+
+Matrix3 QuaternionRotation(const Vector4& q) noexcept {
+  const Vector3 e = q.tail<3>();
+  const Matrix3 s = Skew(e);
+  return Matrix3::Identity() + 2.0 * q[0] * s + 2.0 * s * s;
+}
+
+Vector4 QuaternionRate(const Vector4& q, const Vector3& omega) noexcept {
+  const Vector3 e = q.tail<3>();
+  Vector4 out;
+  out[0] = -0.5 * e.dot(omega);
+  out.tail<3>() = 0.5 * (q[0] * omega + e.cross(omega));
+  return out;
 }
 
 }  // namespace uuvsmc::model

@@ -51,6 +51,9 @@ void SimOptions::Validate() const {
   if (cvode_method != CvodeMethod::kAdams && cvode_method != CvodeMethod::kBdf) {
     throw InputError("sim.cvode_method", std::to_string(static_cast<int>(cvode_method)), "one of adams, bdf");
   }
+  if (attitude != AttitudeKind::kEuler && attitude != AttitudeKind::kQuaternion) {
+    throw InputError("--attitude", std::to_string(static_cast<int>(attitude)), "one of euler, quaternion");
+  }
   if (!(std::isfinite(rtol) && rtol > 0.0 && rtol < 1.0)) {
     throw InputError("--rtol", FormatValue(rtol), "a number in (0, 1)");
   }

@@ -108,7 +108,7 @@ CvodePlant::CvodePlant(const PlantModel& model, const SimOptions& options)
     ThrowIfFailed(CVodeSetNonlinearSolver(p.mem, p.nls), "CVodeSetNonlinearSolver");
   } else {
     // BDF with CVODE's default Newton iteration and a dense direct solver (difference-quotient Jacobian).
-    p.a = detail::ThrowIfNull(SUNDenseMatrix(12, 12, p.ctx), "SUNDenseMatrix");
+    p.a = detail::ThrowIfNull(SUNDenseMatrix(p.size(), p.size(), p.ctx), "SUNDenseMatrix");
     p.ls = detail::ThrowIfNull(SUNLinSol_Dense(p.y, p.a, p.ctx), "SUNLinSol_Dense");
     ThrowIfFailed(CVodeSetLinearSolver(p.mem, p.ls, p.a), "CVodeSetLinearSolver");
   }

@@ -56,7 +56,7 @@ void FullLog::Begin(const RunInfo& info) {
   DecimatedLog::Begin(info);
 }
 
-void AppendCsvHeader(std::string* out) {
+void AppendCsvHeader(std::string* out, bool quaternion) {
   const char* dof[6] = {"x", "y", "z", "phi_deg", "theta_deg", "psi_deg"};
   const char* vel[6] = {"u", "v", "w", "p", "q", "r"};
   const char* wrench[6] = {"X", "Y", "Z", "K", "M", "N"};
@@ -72,10 +72,12 @@ void AppendCsvHeader(std::string* out) {
   for (const char* w : wrench) *out += fmt::format(",tau_cmd_{}", w);
   for (const char* w : wrench) *out += fmt::format(",tau_{}", w);
   for (int i = 0; i < 8; ++i) *out += fmt::format(",u{}", i + 1);
-  *out += ",saturated_mask\n";
+  *out += ",saturated_mask";
+  if (quaternion) *out += ",q_w,q_x,q_y,q_z";
+  *out += '\n';
 }
 
-void AppendCsvRow(const LogRow& r, std::string* out) {
+void AppendCsvRow(const LogRow& r, std::string* out, bool quaternion) {
   fmt::format_to(std::back_inserter(*out), "{:.10g}", r.t);
   AppendAngles(out, r.eta);
   AppendAngles(out, r.eta_d);
@@ -88,20 +90,23 @@ void AppendCsvRow(const LogRow& r, std::string* out) {
   AppendSi(out, r.tau_command);
   AppendSi(out, r.tau_applied);
   AppendSi(out, r.u);
-  fmt::format_to(std::back_inserter(*out), ",{}\n", static_cast<int>(r.saturated_mask));
+  fmt::format_to(std::back_inserter(*out), ",{}", static_cast<int>(r.saturated_mask));
+  if (quaternion) AppendSi(out, r.q);
+  *out += '\n';
 }
 
 StreamingCsvLog::StreamingCsvLog(std::ostream& out, int every) : out_(&out), every_(every) {
   if (every < 1) throw InputError("StreamingCsvLog.every", std::to_string(every), "an integer >= 1");
 }
 
-void StreamingCsvLog::Begin(const RunInfo& /*info*/) {
+void StreamingCsvLog::Begin(const RunInfo& info) {
+  quaternion_ = info.options.attitude == AttitudeKind::kQuaternion;
   buffer_.clear();
   buffer_.reserve(kCsvFlushBytes + 4096);
   last_written_ = true;
   ok_ = static_cast<bool>(*out_);
   rows_written_ = 0;
-  AppendCsvHeader(&buffer_);
+  AppendCsvHeader(&buffer_, quaternion_);
 }
 
 void StreamingCsvLog::OnSample(const SampleView& view) noexcept {
@@ -110,7 +115,7 @@ void StreamingCsvLog::OnSample(const SampleView& view) noexcept {
   last_written_ = view.k % every_ == 0;
   if (!last_written_) return;
   try {
-    AppendCsvRow(view.row, &buffer_);
+    AppendCsvRow(view.row, &buffer_, quaternion_);
     ++rows_written_;
   } catch (...) {  // fmt or std::string out of memory
     ok_ = false;
@@ -122,7 +127,7 @@ void StreamingCsvLog::OnSample(const SampleView& view) noexcept {
 void StreamingCsvLog::End(const RunStatus& /*status*/) noexcept {
   if (ok_ && !last_written_) {
     try {
-      AppendCsvRow(last_, &buffer_);
+      AppendCsvRow(last_, &buffer_, quaternion_);
       ++rows_written_;
       last_written_ = true;
     } catch (...) {

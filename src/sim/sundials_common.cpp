@@ -8,6 +8,8 @@
 #include <type_traits>
 #include <utility>
 
+#include "uuvsmc/model/kinematics.hpp"
+
 namespace uuvsmc::sim::detail {
 
 template <typename Plant>
@@ -29,12 +31,25 @@ SundialsCore::~SundialsCore() {
 
 void SundialsCore::CreateContextAndVector(FlagNameFn flag_name) {
   ThrowIfFailed(SUNContext_Create(nullptr, &ctx), "SUNContext_Create", flag_name);
-  y = ThrowIfNull(N_VMake_Serial(12, x.data(), ctx), "N_VMake_Serial");
+  y = ThrowIfNull(N_VMake_Serial(size(), quaternion ? z.data() : x.data(), ctx), "N_VMake_Serial");
 }
 
 int SundialsCore::Rhs(sunrealtype t, N_Vector y_in, N_Vector y_dot, void* user_data) noexcept {
   auto* self = static_cast<SundialsCore*>(user_data);
   try {
+    if (self->quaternion) {
+      const Vector13 z_in = Eigen::Map<const Vector13>(N_VGetArrayPointer(y_in));
+      Vector13 z_dot;
+      const StepStatus s = self->model.QuaternionDerivative(t, z_in, self->tau, &z_dot);
+      if (s != StepStatus::kOk) {
+        self->rhs_failure = s;
+        self->rhs_failure_t = t;
+        self->rhs_failure_x = EulerState(z_in, self->x);
+        return 1;
+      }
+      Eigen::Map<Vector13>(N_VGetArrayPointer(y_dot)) = z_dot;
+      return 0;
+    }
     const Vector12 x = Eigen::Map<const Vector12>(N_VGetArrayPointer(y_in));
     Vector12 x_dot;
     const StepStatus s = self->model.Derivative(t, x, self->tau, &x_dot);
@@ -89,6 +104,7 @@ PlantStatus SundialsCore::ResetState(double t0, const Vector12& x0) noexcept {
   t = t0;
   t_period_end = t0;
   x = x0;
+  z = QuaternionState(x0);
   tau.setZero();
   period_open = false;
   stats = IntegratorStats{};
@@ -109,6 +125,9 @@ PlantStatus SundialsCore::HoldInput(const Vector6& tau_applied, double t_end) no
   }
   tau = tau_applied;  // zero-order hold over [t, t_end]
   t_period_end = t_end;
+  // The normalisation policy (sim/plant.hpp): before the solver restarts from y. x's angles are unchanged (Θ(q) does
+  // not depend on ‖q‖).
+  if (quaternion) z.segment<4>(3).normalize();
   last_message[0] = '\0';
   return Ok();
 }
@@ -131,6 +150,7 @@ bool SundialsCore::StartAdvance(double t_target, PlantStatus* done) noexcept {
 
 PlantStatus SundialsCore::FinishAdvance(const SolverCalls& calls, double t_target, int flag, double t_reached,
                                         double t_failed, int stats_flag) noexcept {
+  if (quaternion) x = EulerState(z, x);  // the solver wrote z; x follows it, its angles unwrapped
   if (flag < 0) {
     t = t_failed;
     PlantStatus s = Failure(RunStatusCode::kIntegratorFailure, calls.advance, flag, t_target);
@@ -171,6 +191,10 @@ double SundialsPlant::time() const noexcept {
 }
 const Vector12& SundialsPlant::state() const noexcept {
   return core_->x;
+}
+Vector4 SundialsPlant::quaternion() const noexcept {
+  if (core_->quaternion) return core_->z.segment<4>(3);
+  return model::QuaternionFromEuler(core_->x.segment<3>(3));
 }
 const IntegratorStats& SundialsPlant::stats() const noexcept {
   return core_->stats;

@@ -47,14 +47,19 @@ struct SolverCalls {
 };
 
 struct SundialsCore {
-  SundialsCore(const PlantModel& m, const SimOptions& o) : model(m), options(o) {}
+  SundialsCore(const PlantModel& m, const SimOptions& o)
+      : model(m), options(o), quaternion(o.attitude == AttitudeKind::kQuaternion) {}
   SundialsCore(const SundialsCore&) = delete;
   SundialsCore& operator=(const SundialsCore&) = delete;
   /// Frees the N_Vector and the context, after the derived Impl has freed the solver memory and its solvers.
   virtual ~SundialsCore();
 
-  /// Creates the SUNContext and the serial N_Vector y wrapping x (throws like ThrowIfFailed / ThrowIfNull).
+  /// Creates the SUNContext and the serial N_Vector y wrapping x, or z with the quaternion attitude (throws like
+  /// ThrowIfFailed / ThrowIfNull).
   void CreateContextAndVector(FlagNameFn flag_name);
+
+  /// The length of the integrated state: 12, or 13 with the quaternion attitude.
+  [[nodiscard]] int size() const noexcept { return quaternion ? 13 : 12; }
 
   /// The user data (and error-handler data) to give the solver: Rhs and ErrorHandler cast it back.
   [[nodiscard]] void* user_data() noexcept { return this; }
@@ -93,7 +98,9 @@ struct SundialsCore {
 
   PlantModel model;
   SimOptions options;
-  Vector12 x{Vector12::Zero()};  ///< the state; the N_Vector y wraps this storage
+  bool quaternion;               ///< options.attitude is kQuaternion: y wraps z, and x is computed from it
+  Vector12 x{Vector12::Zero()};  ///< the state; the N_Vector y wraps this storage with the Euler attitude
+  Vector13 z{Vector13::Zero()};  ///< [p_N; q; v_r], what y wraps with the quaternion attitude (sim/plant.hpp)
   Vector6 tau{Vector6::Zero()};  ///< the held input of the current period
   double t{0.0};
   double t_period_end{0.0};

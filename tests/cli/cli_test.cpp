@@ -3,6 +3,8 @@
 // one line naming the path and the reason (docs/architecture.md, exit codes).
 #include <boost/test/unit_test.hpp>
 #include <nlohmann/json.hpp>
+#include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <string>
 
@@ -29,6 +31,7 @@ const BadInput kBadInputs[] = {
     {"simulate paper-s1 --observer kalman --out o", "--observer"},
     {"simulate paper-s1 --integrator euler --out o", "--integrator"},
     {"simulate paper-s1 --integrator arkode45 --out o", "one of cvode, arkode, rk4"},
+    {"simulate paper-s1 --attitude quat --out o", "--attitude = quat: one of euler, quaternion"},
     {"simulate paper-s1 --rtol abc --out o", "--rtol"},
     {"simulate paper-s1 --rtol -1 --out o", "--rtol"},
     {"simulate paper-s1 --rtol 0.5 --out o", "--rtol"},
@@ -131,6 +134,34 @@ BOOST_AUTO_TEST_CASE(the_arkode_integrator_is_selectable_and_recorded) {
   BOOST_TEST(j["integrator_stats"]["reinitialisations"].get<long>() == 1000);
   BOOST_TEST(j["integrator_stats"]["steps"].get<long>() >= 1000);
   BOOST_TEST(j["integrator_stats"]["nonlinear_convergence_failures"].get<long>() == 0);
+}
+
+BOOST_AUTO_TEST_CASE(the_quaternion_attitude_is_selectable_and_recorded) {
+  // The same run with --attitude quaternion and with the default: metrics.json records the option, and only the
+  // quaternion run's trajectory.csv has the q_w…q_z columns (four more fields in every line, the same count of
+  // lines); with a trajectory far from θ = ±90° the tracking RMSE agrees to the sixth digit.
+  ScratchDir dir("cli_quaternion_run");
+  const CliResult q = RunCli("simulate paper-s1 --attitude quaternion --t-end 1 --out q", dir.path());
+  BOOST_TEST_REQUIRE(q.exit_code == 0, "stderr: " << q.err);
+  const CliResult e = RunCli("simulate paper-s1 --attitude euler --t-end 1 --out e", dir.path());
+  BOOST_TEST_REQUIRE(e.exit_code == 0, "stderr: " << e.err);
+  const auto jq = nlohmann::json::parse(uuvsmc::test::ReadAll(dir.path() / "q" / "metrics.json"));
+  const auto je = nlohmann::json::parse(uuvsmc::test::ReadAll(dir.path() / "e" / "metrics.json"));
+  BOOST_TEST(jq["settings"]["attitude"] == "quaternion");
+  BOOST_TEST(je["settings"]["attitude"] == "euler");
+  for (std::size_t i = 0; i < 6; ++i) {
+    const double a = jq["tracking"]["rmse"][i].get<double>();
+    const double b = je["tracking"]["rmse"][i].get<double>();
+    BOOST_TEST(std::fabs(a - b) <= 1e-6 * std::fabs(b) + 1e-12);
+  }
+  const std::string csv_q = uuvsmc::test::ReadAll(dir.path() / "q" / "trajectory.csv");
+  const std::string csv_e = uuvsmc::test::ReadAll(dir.path() / "e" / "trajectory.csv");
+  const std::string header_q = csv_q.substr(0, csv_q.find('\n'));
+  const std::string header_e = csv_e.substr(0, csv_e.find('\n'));
+  BOOST_TEST(header_q == header_e + ",q_w,q_x,q_y,q_z");
+  BOOST_TEST(CountLines(csv_q) == CountLines(csv_e));
+  BOOST_TEST(std::count(csv_q.begin(), csv_q.end(), ',') ==
+             std::count(csv_e.begin(), csv_e.end(), ',') + 4 * static_cast<long>(CountLines(csv_e)));
 }
 
 BOOST_AUTO_TEST_CASE(an_output_directory_that_cannot_be_created_is_exit_4_naming_the_path_and_reason) {

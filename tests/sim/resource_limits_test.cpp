@@ -97,7 +97,7 @@ BOOST_AUTO_TEST_CASE(a_run_that_is_not_a_whole_number_of_periods_is_refused_befo
 }
 
 BOOST_AUTO_TEST_CASE(a_full_log_beyond_its_row_cap_is_refused_before_it_reserves) {
-  // 2e7 periods at stride 1 would reserve 2e7 × 576 B = 11.5 GB: refused, nothing reserved; stride 5 fits
+  // 2e7 periods at stride 1 would reserve 2e7 × 608 B = 12.2 GB: refused, nothing reserved; stride 5 fits
   // ((2e7 − 5)/5 + 1 = 4e6 rows, the cap).
   SimOptions o;
   FullLog log;

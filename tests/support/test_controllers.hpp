@@ -20,4 +20,15 @@ struct NanAfterController {
   }
 };
 
+/// Open loop: a constant commanded wrench, whatever the state (no check of |cos θ|, unlike the controllers of
+/// src/control, so a run can pitch through ±90°).
+struct ConstantWrenchController {
+  Vector6 tau;
+  void Reset(const signals::ControlInput& /*first*/) noexcept {}
+  [[nodiscard]] StepStatus Compute(const signals::ControlInput& /*in*/, double /*dt*/, Vector6* tau_out) noexcept {
+    *tau_out = tau;
+    return StepStatus::kOk;
+  }
+};
+
 }  // namespace uuvsmc::test

@@ -8,9 +8,11 @@
 namespace uuvsmc {
 
 using Vector3 = Eigen::Matrix<double, 3, 1>;
+using Vector4 = Eigen::Matrix<double, 4, 1>;  ///< a quaternion [w, x, y, z], scalar first
 using Vector6 = Eigen::Matrix<double, 6, 1>;
 using Vector8 = Eigen::Matrix<double, 8, 1>;
 using Vector12 = Eigen::Matrix<double, 12, 1>;
+using Vector13 = Eigen::Matrix<double, 13, 1>;  ///< the plant state [p_N, q, v_r] of the quaternion attitude
 using Matrix3 = Eigen::Matrix<double, 3, 3>;
 using Matrix6 = Eigen::Matrix<double, 6, 6>;
 using Matrix6x8 = Eigen::Matrix<double, 6, 8>;

@@ -94,8 +94,9 @@ class OutputSet {
 
 /// CSV of the log, one row per `every` control samples (and always the last). Columns (angles in degrees, with
 /// the suffix _deg; everything else SI): t, η, η_d, e, v_r, v_f, v̂_f, τ_MD, τ̂_MD, τ_cmd, τ_applied, u1…u8,
-/// saturated_mask. The header row names every column.
-[[nodiscard]] std::string TrajectoryCsv(const std::vector<sim::LogRow>& log, int every);
+/// saturated_mask, and with `quaternion` (a run of sim::AttitudeKind::kQuaternion) q_w, q_x, q_y, q_z last. The
+/// header row names every column.
+[[nodiscard]] std::string TrajectoryCsv(const std::vector<sim::LogRow>& log, int every, bool quaternion = false);
 
 /// Everything a report records besides the metrics: the run's identity and settings.
 struct RunDescription {
@@ -109,6 +110,7 @@ struct RunDescription {
   double atol{0.0};
   int observer_substeps{1};
   std::uint64_t seed{0};
+  std::string attitude{"euler"};  ///< the plant's attitude coordinates: euler or quaternion (sim::AttitudeKind)
   std::string gains_yaml;    ///< the gains used, as YAML text
   std::string readings;      ///< the paper readings used (one line each)
 };

@@ -51,4 +51,25 @@ struct KinematicsTerms {
 /// untouched, J⁻¹ included; kOk otherwise.
 [[nodiscard]] StepStatus ComputeKinematics(const Vector6& eta, const Vector6& nu, KinematicsTerms* out) noexcept;
 
+// Unit quaternions q = [η, ε₁, ε₂, ε₃] = [w, x, y, z] (scalar first), body to NED, [Fossen 2011, Sec. 2.2.2];
+// docs/equations.md §2.1. Regular for every attitude (the plant's quaternion option, sim::AttitudeKind).
+
+/// The Hamilton product a ⊗ b.
+[[nodiscard]] Vector4 QuaternionProduct(const Vector4& a, const Vector4& b) noexcept;
+
+/// q(Θ) = q_z(ψ) ⊗ q_y(θ) ⊗ q_x(φ), the unit quaternion of R(Θ) = R_z(ψ) R_y(θ) R_x(φ), with w ≥ 0 for |θ| ≤ 90°
+/// and |φ|, |ψ| ≤ 180°.
+[[nodiscard]] Vector4 QuaternionFromEuler(const Vector3& theta) noexcept;
+
+/// The ZYX Euler angles of q: φ = atan2(R₃₂, R₃₃), θ = atan2(−R₃₁, √(R₁₁² + R₂₁²)), ψ = atan2(R₂₁, R₁₁), with the
+/// entries of R written as quadratic forms of q, so a q that is not of unit norm gives the angles of q/‖q‖. φ, ψ in
+/// (−π, π], θ in [−π/2, π/2] (at θ = ±90° only φ ∓ ψ is defined; the split is atan2's).
+[[nodiscard]] Vector3 EulerFromQuaternion(const Vector4& q) noexcept;
+
+/// R(q) = I₃ + 2η S(ε) + 2 S(ε)² [Fossen 2011, Eq. (2.72)], for a unit q (no normalisation).
+[[nodiscard]] Matrix3 QuaternionRotation(const Vector4& q) noexcept;
+
+/// q̇ = ½ q ⊗ [0, ω] = ½ [−εᵀω; η ω + ε × ω], ω the body angular velocity [Fossen 2011, Eq. (2.87)].
+[[nodiscard]] Vector4 QuaternionRate(const Vector4& q, const Vector3& omega) noexcept;
+
 }  // namespace uuvsmc::model

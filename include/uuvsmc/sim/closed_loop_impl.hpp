@@ -30,15 +30,18 @@ namespace uuvsmc::sim {
 namespace detail {
 
 /// kOk, or why the true state x cannot go on: non-finite, a component beyond the limit of its quantity, or θ at the
-/// Euler singularity. noexcept and allocation-free.
-[[nodiscard]] inline RunStatusCode CheckState(const Vector12& x, const SimOptions::DivergenceLimits& limits) noexcept {
+/// Euler singularity (only when the plant integrates Euler angles, `euler_attitude`). noexcept and allocation-free.
+[[nodiscard]] inline RunStatusCode CheckState(const Vector12& x, const SimOptions::DivergenceLimits& limits,
+                                              bool euler_attitude = true) noexcept {
   if (!x.allFinite()) return RunStatusCode::kNonFinite;
   const Vector12 a = x.cwiseAbs();
   if (a.head<3>().maxCoeff() > limits.position || a.segment<3>(3).maxCoeff() > limits.angle ||
       a.segment<3>(6).maxCoeff() > limits.linear_velocity || a.tail<3>().maxCoeff() > limits.angular_velocity) {
     return RunStatusCode::kDiverged;
   }
-  if (std::fabs(std::cos(x[4])) <= model::kEulerCosThreshold) return RunStatusCode::kEulerSingularity;
+  if (euler_attitude && std::fabs(std::cos(x[4])) <= model::kEulerCosThreshold) {
+    return RunStatusCode::kEulerSingularity;
+  }
   return RunStatusCode::kOk;
 }
 
@@ -69,6 +72,7 @@ void RunLoop(const scenario::Scenario& scenario, const model::Vehicle& vehicle, 
   const double h_sub = dt / static_cast<double>(n_sub);
   const long n_periods = NumberOfPeriods(scenario.t_end, dt);
   const Matrix6& m_inv = vehicle.mass_matrix_inverse();
+  const bool euler_attitude = options.attitude == AttitudeKind::kEuler;
 
   Vector12 x0;
   x0 << scenario.eta0, scenario.v_r0;
@@ -89,7 +93,7 @@ void RunLoop(const scenario::Scenario& scenario, const model::Vehicle& vehicle, 
     const Vector12& x = plant.state();
 
     // 1. The true state.
-    if (const RunStatusCode code = CheckState(x, options.divergence); code != RunStatusCode::kOk) {
+    if (const RunStatusCode code = CheckState(x, options.divergence, euler_attitude); code != RunStatusCode::kOk) {
       result->status = StateFailure(code, t, x, options.divergence);
       return;
     }
@@ -158,6 +162,7 @@ void RunLoop(const scenario::Scenario& scenario, const model::Vehicle& vehicle, 
     row.tau_applied = alloc.tau_applied;
     row.u = alloc.u;
     row.saturated_mask = alloc.saturated_mask;
+    row.q = plant.quaternion();
     sink.OnSample(SampleView{k, row, in, control::SlidingVariable(controller)});
     if (k == n_periods) break;
 
@@ -225,7 +230,7 @@ RunResult RunClosedLoop(const scenario::Scenario& scenario, const model::Vehicle
                      vehicle.mass_matrix()});
   const PlantModel plant_model(vehicle, scenario.current, scenario.disturbance);
   if (options.integrator == IntegratorKind::kRk4) {
-    Rk4Plant plant(plant_model, scenario.dt / static_cast<double>(options.rk4_substeps));
+    Rk4Plant plant(plant_model, scenario.dt / static_cast<double>(options.rk4_substeps), options.attitude);
     detail::RunLoop(scenario, vehicle, layout, controller, observer, options, plant, sink, &result);
     result.stats = plant.stats();
   } else if (options.integrator == IntegratorKind::kArkode) {

@@ -89,7 +89,8 @@ class FullLog : public DecimatedLog {
   void Begin(const RunInfo& info);
 };
 
-/// Writes the rows of trajectory.csv (the columns of io::TrajectoryCsv, the same formatter) to `out` as they come:
+/// Writes the rows of trajectory.csv (the columns of io::TrajectoryCsv, the same formatter, with the quaternion
+/// columns when RunInfo::options.attitude is kQuaternion) to `out` as they come:
 /// the header in Begin, every `every`-th sample, and in End the last sample if it was not on the stride, so that
 /// the output equals io::TrajectoryCsv(FullLog rows, every) byte for byte. Memory is bounded: rows are formatted
 /// into a buffer that is written out whenever it exceeds 64 KiB, and at End. OnSample is noexcept; a failed write
@@ -114,6 +115,7 @@ class StreamingCsvLog {
   int every_;
   std::string buffer_;
   LogRow last_;
+  bool quaternion_{false};  ///< the run integrates a quaternion: the q columns are written
   bool last_written_{true};
   bool ok_{true};
   long rows_written_{0};
@@ -165,10 +167,11 @@ class SinkRef {
 };
 
 /// The header line of trajectory.csv (with its newline): t, η, η_d, e (angles in degrees, suffix _deg), v_r, v_f,
-/// v̂_f, τ_MD, τ̂_MD, τ_cmd, τ_applied, u1…u8, saturated_mask. io::TrajectoryCsv and StreamingCsvLog both use it.
-void AppendCsvHeader(std::string* out);
+/// v̂_f, τ_MD, τ̂_MD, τ_cmd, τ_applied, u1…u8, saturated_mask, and with `quaternion` (the run's
+/// AttitudeKind::kQuaternion) q_w, q_x, q_y, q_z last. io::TrajectoryCsv and StreamingCsvLog both use it.
+void AppendCsvHeader(std::string* out, bool quaternion = false);
 /// One row of trajectory.csv (with its newline), in the columns of AppendCsvHeader, numbers as {:.10g}.
-void AppendCsvRow(const LogRow& row, std::string* out);
+void AppendCsvRow(const LogRow& row, std::string* out, bool quaternion = false);
 
 namespace detail {
 

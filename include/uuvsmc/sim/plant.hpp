@@ -8,6 +8,17 @@
 /// with τ_applied the thrust wrench held constant over each control period (zero-order hold), v_f(t) the
 /// scenario's current and τ_E(t) its disturbance.
 ///
+/// With SimOptions::attitude = AttitudeKind::kQuaternion every integrator integrates z = [p_N; q; v_r] ∈ R¹³
+/// instead (docs/equations.md §2.1), regular at θ = ±90°:
+///   ṗ_N = R(q) v_r,lin + v_f,lin,   q̇ = ½ q ⊗ [0, ω],  ω = v_r,ang + T⁻¹(Θ(q)) v_f,ang   [Fossen 2011, Eq. (2.87)]
+///   v̇_r as above, the restoring forces from the down axis R(q)ᵀe_z.
+/// Normalisation policy: q ← q/‖q‖ at the start of every control period (BeginPeriod, where CVODE re-initialises
+/// and ARKODE resets anyway), so within a period the solvers integrate the unconstrained ODE and their error test
+/// covers all 13 components. The plant still reports the 12-vector x = [η; v_r] (state()), η's Euler angles
+/// Θ(q) by the ZYX convention of model/kinematics.hpp with φ and ψ unwrapped to the multiple of 2π nearest their
+/// previous values (a helix's ψ keeps turning as with kEuler), and q itself (quaternion()). No right-hand side of
+/// this form refuses at θ = ±90° (no kEulerSingularity from the plant).
+///
 /// All integrators satisfy the concept sim::Plant at the end of this header (Reset, BeginPeriod, AdvanceTo, time,
 /// state, stats, solver_message). Every call but solver_message is noexcept and allocation-free and the three
 /// stepping calls return a PlantStatus; Describe() turns a failed one into the one-line message of a RunStatus
@@ -37,6 +48,11 @@ class PlantModel {
   [[nodiscard]] StepStatus Derivative(double t, const Vector12& x, const Vector6& tau_applied,
                                       Vector12* x_dot_out) const noexcept;
 
+  /// ż at time t for z = [p_N; q; v_r] (the quaternion attitude; header comment). Regular for every attitude.
+  /// @returns kNonFinite for a non-finite z, v_f(t), τ_E(t) or result; *z_dot_out is untouched then.
+  [[nodiscard]] StepStatus QuaternionDerivative(double t, const Vector13& z, const Vector6& tau_applied,
+                                                Vector13* z_dot_out) const noexcept;
+
   [[nodiscard]] const model::Vehicle& vehicle() const noexcept { return vehicle_; }
   [[nodiscard]] const scenario::Signal6& current() const noexcept { return current_; }
   [[nodiscard]] const scenario::Signal6& disturbance() const noexcept { return disturbance_; }
@@ -46,6 +62,13 @@ class PlantModel {
   scenario::Signal6 current_;
   scenario::Signal6 disturbance_;
 };
+
+/// z = [p_N; q(Θ); v_r] of x = [η; v_r] (model::QuaternionFromEuler).
+[[nodiscard]] Vector13 QuaternionState(const Vector12& x) noexcept;
+
+/// x = [p_N; Θ(q); v_r] of z (model::EulerFromQuaternion), with φ and ψ moved by the multiple of 2π that brings them
+/// nearest to reference[3] and reference[5] (the previous state), so that they stay continuous.
+[[nodiscard]] Vector12 EulerState(const Vector13& z, const Vector12& reference) noexcept;
 
 /// Outcome of one plant call. On failure `t` and `state` say where it stopped: for a failing right-hand side the
 /// time and state of that evaluation (e.g. θ at the singularity), otherwise the last point reached.
@@ -73,8 +96,9 @@ struct PlantStatus {
 class Rk4Plant {
  public:
   /// @param max_step h_max (s), e.g. dt / rk4_substeps; must be finite and positive.
+  /// @param attitude the attitude coordinates integrated (AttitudeKind::kQuaternion: z ∈ R¹³, header comment).
   /// @throws InputError ("sim.rk4_substeps") for a non-positive or non-finite max_step.
-  Rk4Plant(const PlantModel& model, double max_step);
+  Rk4Plant(const PlantModel& model, double max_step, AttitudeKind attitude = AttitudeKind::kEuler);
 
   [[nodiscard]] PlantStatus Reset(double t0, const Vector12& x0) noexcept;
   [[nodiscard]] PlantStatus BeginPeriod(const Vector6& tau_applied, double t_period_end) noexcept;
@@ -82,17 +106,28 @@ class Rk4Plant {
 
   [[nodiscard]] double time() const noexcept { return t_; }
   [[nodiscard]] const Vector12& state() const noexcept { return x_; }
+  /// The attitude as a quaternion [w, x, y, z]: the integrated q (kQuaternion) or q(Θ) of state() (kEuler).
+  [[nodiscard]] Vector4 quaternion() const noexcept;
   [[nodiscard]] const IntegratorStats& stats() const noexcept { return stats_; }
   [[nodiscard]] const PlantModel& model() const noexcept { return model_; }
   /// Always empty (RK4 has no solver messages); present for interface symmetry with CvodePlant.
   [[nodiscard]] std::string solver_message() const { return {}; }
 
  private:
+  /// AdvanceTo's steps on the integrated state (x_ with kEuler, z_ with kQuaternion, X its type).
+  template <class X>
+  [[nodiscard]] PlantStatus Integrate(double t, X* state) noexcept;
+  /// The reported 12-vector of an integrated state (x itself, or EulerState(z, x_)).
+  [[nodiscard]] Vector12 Reported(const Vector12& x) const noexcept { return x; }
+  [[nodiscard]] Vector12 Reported(const Vector13& z) const noexcept { return EulerState(z, x_); }
+
   PlantModel model_;
   double max_step_;
+  AttitudeKind attitude_;
   double t_{0.0};
   double t_period_end_{0.0};
   Vector12 x_{Vector12::Zero()};
+  Vector13 z_{Vector13::Zero()};  ///< the integrated state with kQuaternion
   Vector6 tau_{Vector6::Zero()};
   IntegratorStats stats_;
 };
@@ -107,6 +142,8 @@ class SundialsPlant {
  public:
   [[nodiscard]] double time() const noexcept;
   [[nodiscard]] const Vector12& state() const noexcept;
+  /// The attitude as a quaternion [w, x, y, z]: the integrated q (kQuaternion) or q(Θ) of state() (kEuler).
+  [[nodiscard]] Vector4 quaternion() const noexcept;
   /// Steps, right-hand-side evaluations and error-test failures since Reset, cumulative over all
   /// re-initialisations (`reinitialisations` counts them, one per BeginPeriod), updated after every CVode or
   /// ERKStepEvolve call. CVODE also counts nonlinear convergence failures.
@@ -189,6 +226,7 @@ class ArkodePlant : public detail::SundialsPlant {
 ///   BeginPeriod(tau_applied, t_period_end) a new held input; CVODE re-initialises here, ARKODE resets
 ///   AdvanceTo(t)                           t ≤ t_period_end, called one or more times per period
 ///   time(), state(), stats()               where it is and the work done so far
+///   quaternion()                           the attitude as a unit quaternion (LogRow::q)
 ///   solver_message()                       the integrator's last message (may allocate; only on failure)
 template <class P>
 concept Plant = requires(P& p, const P& cp, double t, const Vector12& x, const Vector6& tau) {
@@ -197,6 +235,7 @@ concept Plant = requires(P& p, const P& cp, double t, const Vector12& x, const V
   { p.AdvanceTo(t) } noexcept -> std::same_as<PlantStatus>;
   { cp.time() } noexcept -> std::same_as<double>;
   { cp.state() } noexcept -> std::same_as<const Vector12&>;
+  { cp.quaternion() } noexcept -> std::same_as<Vector4>;
   { cp.stats() } noexcept -> std::same_as<const IntegratorStats&>;
   { cp.solver_message() } -> std::same_as<std::string>;
 };

@@ -18,7 +18,7 @@ namespace uuvsmc::sim {
 inline constexpr long kMaxControlPeriods = 20000000;
 /// The most observer sub-steps N × observer_substeps of one run (the work of the observer and the plant cuts).
 inline constexpr long kMaxObserverSubsteps = 200000000;
-/// The most rows a FullLog or DecimatedLog may reserve: 4e6 × sizeof(LogRow) = 2.3 GB (2000 s at 2 kHz). Longer
+/// The most rows a FullLog or DecimatedLog may reserve: 4e6 × sizeof(LogRow) = 2.4 GB (2000 s at 2 kHz). Longer
 /// runs use the streaming sinks (StreamingCsvLog, metrics::OnlineMetricsSink), whose memory does not grow with the
 /// horizon.
 inline constexpr long kMaxLogRows = 4000000;
@@ -43,8 +43,15 @@ enum class IntegratorKind { kCvode, kRk4, kArkode };
 /// direct linear solver (difference-quotient Jacobian) is kept for comparison and for stiff variants.
 enum class CvodeMethod { kAdams, kBdf };
 
+/// How the plant integrates the attitude (sim/plant.hpp). kEuler: the ZYX Euler angles of η, [Paper, Eq. (6)] as
+/// written, singular at θ = ±90° (the default, the paper's and the reproduction's). kQuaternion: a unit quaternion
+/// (docs/equations.md §2.1), regular everywhere; the plant still reports η with Euler angles computed from it, so
+/// the loop, the observer and the controller see the same 12-vector.
+enum class AttitudeKind { kEuler, kQuaternion };
+
 struct SimOptions {
   IntegratorKind integrator{IntegratorKind::kCvode};
+  AttitudeKind attitude{AttitudeKind::kEuler};  ///< the plant's attitude coordinates (CLI --attitude)
   CvodeMethod cvode_method{CvodeMethod::kAdams};
   double rtol{1e-8};             ///< CVODE and ARKODE relative tolerance (CLI --rtol)
   double atol{1e-10};            ///< CVODE and ARKODE absolute tolerance, all components (CLI --atol)
@@ -90,6 +97,9 @@ struct LogRow {
   Vector6 tau_applied{Vector6::Zero()};
   Vector8 u{Vector8::Zero()};  ///< thrusts held over [t, t + dt)
   std::uint8_t saturated_mask{0};
+  /// The true attitude as a unit quaternion [w, x, y, z] (the plant's integrated one with AttitudeKind::kQuaternion,
+  /// q(Θ) of η's Euler angles with kEuler).
+  Vector4 q{1.0, 0.0, 0.0, 0.0};
 };
 
 enum class RunStatusCode {
