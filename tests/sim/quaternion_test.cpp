@@ -101,6 +101,42 @@ BOOST_AUTO_TEST_CASE(free_rotation_follows_the_closed_form) {
   BOOST_TEST(arkode_error < 1e-9);
 }
 
+BOOST_AUTO_TEST_CASE(open_loop_manoeuvre_agrees_with_the_euler_plant) {
+  // The smooth open-loop manoeuvre of the plant tests (every term of (6) + (8): held wrench, sinusoidal τ_E,
+  // varying current, all angles and velocities non-zero) with an angular current added (an Euler-angle rate in
+  // (6), a body rate T⁻¹(Θ) v_f,ang in the quaternion form): both attitude coordinates, RK4 at 1 ms, agree to 1e-10
+  // over 10 s, and the quaternion plant's q is q(Θ) of the Euler plant's angles.
+  scenario::Signal6 current;
+  current.amplitude << 0.2, -0.1, 0.05, 0.02, -0.03, 0.04;
+  current.frequency.setConstant(0.3);
+  current.phase << 0.0, 0.5, 1.0, 0.2, 0.4, 0.6;
+  scenario::Signal6 disturbance;
+  disturbance.amplitude << 2000.0, 1500.0, 1000.0, 500.0, 800.0, 1000.0;
+  disturbance.frequency << 0.7, 0.9, 0.5, 1.1, 0.6, 0.8;
+  disturbance.phase << 0.1, 0.2, 0.3, 0.4, 0.5, 0.6;
+  const PlantModel plant_model(PaperVehicle(), current, disturbance);
+  const Vector6 tau = (Vector6() << 500.0, -300.0, 200.0, 100.0, -150.0, 250.0).finished();
+  Vector12 x0;
+  x0 << 0.0, 0.0, 0.0, DegToRad(10.0), DegToRad(-5.0), DegToRad(20.0), 0.5, -0.2, 0.1, 0.05, -0.05, 0.1;
+  Rk4Plant euler(plant_model, 1e-3, AttitudeKind::kEuler);
+  Rk4Plant quat(plant_model, 1e-3, AttitudeKind::kQuaternion);
+  BOOST_TEST_REQUIRE(euler.Reset(0.0, x0).ok());
+  BOOST_TEST_REQUIRE(quat.Reset(0.0, x0).ok());
+  double worst = 0.0, worst_q = 0.0;
+  for (int k = 1; k <= 10000; ++k) {
+    const double t = k * 1e-3;
+    BOOST_TEST_REQUIRE(euler.BeginPeriod(tau, t).ok());
+    BOOST_TEST_REQUIRE(euler.AdvanceTo(t).ok());
+    BOOST_TEST_REQUIRE(quat.BeginPeriod(tau, t).ok());
+    BOOST_TEST_REQUIRE(quat.AdvanceTo(t).ok());
+    worst = std::max(worst, (euler.state() - quat.state()).cwiseAbs().maxCoeff());
+    worst_q = std::max(worst_q, (euler.quaternion() - quat.quaternion()).cwiseAbs().maxCoeff());
+  }
+  BOOST_TEST_MESSAGE("open-loop manoeuvre, Euler against quaternion: " << worst << " in x, " << worst_q << " in q");
+  BOOST_TEST(worst < 1e-10);
+  BOOST_TEST(worst_q < 1e-10);
+}
+
 BOOST_AUTO_TEST_CASE(yaw_keeps_turning_past_a_half_turn) {
   // A free rotation about the vertical at r = 1 rad/s (the set-up of the test above, θ = φ = 0): ψ(t) = ψ₀ + t,
   // continuous through ±180° and whole turns (10 s = 1.6 turns), as the Euler plant's ψ.
