@@ -58,7 +58,7 @@ void FullLog::Begin(const RunInfo& info) {
   DecimatedLog::Begin(info);
 }
 
-void AppendCsvHeader(std::string* out, int n_thrusters, bool sliding) {
+void AppendCsvHeader(std::string* out, int n_thrusters, bool quaternion, bool sliding) {
   const char* dof[6] = {"x", "y", "z", "phi_deg", "theta_deg", "psi_deg"};
   const char* vel[6] = {"u", "v", "w", "p_deg_s", "q_deg_s", "r_deg_s"};
   // The rotational components of v_f and τ_MD (i = 4, 5, 6) are rates and accelerations in degrees.
@@ -78,13 +78,14 @@ void AppendCsvHeader(std::string* out, int n_thrusters, bool sliding) {
   for (const char* w : wrench) *out += fmt::format(",tau_{}", w);
   for (int i = 0; i < n_thrusters; ++i) *out += fmt::format(",u{}", i + 1);
   *out += ",saturated_mask";
+  if (quaternion) *out += ",q_w,q_x,q_y,q_z";
   if (sliding) {
     for (int i = 0; i < 6; ++i) *out += fmt::format(",s_{}{}", i + 1, rate_suffix[i]);
   }
   *out += "\n";
 }
 
-void AppendCsvRow(const LogRow& r, std::string* out, const Vector6* sliding) {
+void AppendCsvRow(const LogRow& r, std::string* out, bool quaternion, const Vector6* sliding) {
   fmt::format_to(std::back_inserter(*out), "{:.10g}", r.t);
   AppendAngles(out, r.eta);
   AppendAngles(out, r.eta_d);
@@ -98,6 +99,7 @@ void AppendCsvRow(const LogRow& r, std::string* out, const Vector6* sliding) {
   AppendSi(out, r.tau_applied);
   AppendSi(out, r.u);
   fmt::format_to(std::back_inserter(*out), ",{}", static_cast<int>(r.saturated_mask));
+  if (quaternion) AppendSi(out, r.q);
   if (sliding != nullptr) AppendAngles(out, *sliding);
   *out += "\n";
 }
@@ -108,13 +110,14 @@ StreamingCsvLog::StreamingCsvLog(std::ostream& out, int every, bool sliding)
 }
 
 void StreamingCsvLog::Begin(const RunInfo& info) {
+  quaternion_ = info.options.attitude == AttitudeKind::kQuaternion;
   buffer_.clear();
   buffer_.reserve(kCsvFlushBytes + 4096);
   last_written_ = true;
   ok_ = static_cast<bool>(*out_);
   rows_written_ = 0;
   last_s_.setConstant(std::numeric_limits<double>::quiet_NaN());
-  AppendCsvHeader(&buffer_, info.n_thrusters, sliding_);
+  AppendCsvHeader(&buffer_, info.n_thrusters, quaternion_, sliding_);
 }
 
 void StreamingCsvLog::OnSample(const SampleView& view) noexcept {
@@ -131,7 +134,7 @@ void StreamingCsvLog::OnSample(const SampleView& view) noexcept {
   last_written_ = view.k % every_ == 0;
   if (!last_written_) return;
   try {
-    AppendCsvRow(view.row, &buffer_, sliding_ ? &last_s_ : nullptr);
+    AppendCsvRow(view.row, &buffer_, quaternion_, sliding_ ? &last_s_ : nullptr);
     ++rows_written_;
   } catch (...) {  // fmt or std::string out of memory
     ok_ = false;
@@ -143,7 +146,7 @@ void StreamingCsvLog::OnSample(const SampleView& view) noexcept {
 void StreamingCsvLog::End(const RunStatus& /*status*/) noexcept {
   if (ok_ && !last_written_) {
     try {
-      AppendCsvRow(last_, &buffer_, sliding_ ? &last_s_ : nullptr);
+      AppendCsvRow(last_, &buffer_, quaternion_, sliding_ ? &last_s_ : nullptr);
       ++rows_written_;
       last_written_ = true;
     } catch (...) {

@@ -90,7 +90,8 @@ class FullLog : public DecimatedLog {
   void Begin(const RunInfo& info);
 };
 
-/// Writes the rows of trajectory.csv (the columns of io::TrajectoryCsv, the same formatter) to `out` as they come:
+/// Writes the rows of trajectory.csv (the columns of io::TrajectoryCsv, the same formatter, with the quaternion
+/// columns when RunInfo::options.attitude is kQuaternion) to `out` as they come:
 /// the header in Begin, every `every`-th sample, and in End the last sample if it was not on the stride, so that
 /// the output equals io::TrajectoryCsv(FullLog rows, every) byte for byte. Memory is bounded: rows are formatted
 /// into a buffer that is written out whenever it exceeds 64 KiB, and at End. OnSample is noexcept; a failed write
@@ -118,6 +119,7 @@ class StreamingCsvLog {
   std::string buffer_;
   LogRow last_;
   Vector6 last_s_{Vector6::Zero()};  ///< the sliding variable of last_ (when sliding_)
+  bool quaternion_{false};  ///< the run integrates a quaternion: the q columns are written
   bool last_written_{true};
   bool ok_{true};
   long rows_written_{0};
@@ -169,13 +171,14 @@ class SinkRef {
 };
 
 /// The header line of trajectory.csv (with its newline): t, η, η_d, e, v_r, v_f, v̂_f, τ_MD, τ̂_MD, τ_cmd,
-/// τ_applied, u1…un (n = n_thrusters), saturated_mask and, with `sliding`, the controller's sliding variable
-/// s_1…s_6. Every angular quantity is in degrees (angles deg, rates deg/s, accelerations deg/s², the suffix _deg,
-/// _deg_s, _deg_s2 on the name); the rest SI (docs/outputs.md). io::TrajectoryCsv and StreamingCsvLog both use it.
-void AppendCsvHeader(std::string* out, int n_thrusters, bool sliding = false);
+/// τ_applied, u1…un (n = n_thrusters), saturated_mask, then with `quaternion` (the run's AttitudeKind::kQuaternion)
+/// q_w, q_x, q_y, q_z, then with `sliding` the controller's sliding variable s_1…s_6. Every angular quantity is in
+/// degrees (angles deg, rates deg/s, accelerations deg/s², the suffix _deg, _deg_s, _deg_s2 on the name); the rest
+/// SI (docs/outputs.md). io::TrajectoryCsv and StreamingCsvLog both use it.
+void AppendCsvHeader(std::string* out, int n_thrusters, bool quaternion = false, bool sliding = false);
 /// One row of trajectory.csv (with its newline), in the columns of AppendCsvHeader, numbers as {:.10g}; `sliding`
 /// (or nullptr for no such columns) the sliding variable's six values (rotational ones converted to degrees).
-void AppendCsvRow(const LogRow& row, std::string* out, const Vector6* sliding = nullptr);
+void AppendCsvRow(const LogRow& row, std::string* out, bool quaternion = false, const Vector6* sliding = nullptr);
 
 namespace detail {
 
