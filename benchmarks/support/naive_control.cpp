@@ -118,8 +118,8 @@ VectorXd Model::F(const VectorXd& nu, const VectorXd& eta) const {
   c.block(3, 0, 3, 3) = -Skew(a);
   c.block(3, 3, 3, 3) = -Skew(b);
   // D(ν) = D_L + diag(d_N,i |ν_i|)   [Paper, Sec. 5.1]
-  const MatrixXd d = (VectorXd(p_.linear_damping) +
-                      VectorXd(p_.quadratic_damping).cwiseProduct(nu.cwiseAbs())).asDiagonal();
+  MatrixXd d = MatrixXd(p_.linear_damping);
+  d.diagonal() += VectorXd(p_.quadratic_damping).cwiseProduct(nu.cwiseAbs());
   // g(η) = −[f_g + f_b; r_G × f_g + r_B × f_b], f_g = Rᵀ[0, 0, W], f_b = −Rᵀ[0, 0, B]   [Fossen 2011, Eq. (4.6)]
   VectorXd ez = VectorXd::Zero(3);
   ez(2) = 1.0;

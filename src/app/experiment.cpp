@@ -34,20 +34,52 @@ void Experiment::Validate() const {
   metrics.Validate();
   controller_kind->validate(gains);
   observer_kind->validate(gains);
+  vehicle.vehicle.params.Validate();
+  if (plant_vehicle) plant_vehicle->vehicle.params.Validate();
+  plant_perturbation.Validate();
+}
+
+model::VehicleParams Experiment::PlantParams() const {
+  const model::VehicleParams& base = plant_vehicle ? plant_vehicle->vehicle.params : vehicle.vehicle.params;
+  return plant_perturbation.any() ? plant_perturbation.Apply(base) : base;
+}
+
+io::ResolvedVehicle ResolveNominalVehicle(const scenario::Scenario& s, const std::string& vehicle_flag) {
+  if (!vehicle_flag.empty()) return io::ResolveVehicle(vehicle_flag, "--vehicle");
+  if (!s.nominal_vehicle.empty()) return io::ResolveVehicle(s.nominal_vehicle, "nominal_vehicle");
+  if (!s.vehicle.empty()) return io::ResolveVehicle(s.vehicle, "vehicle");
+  return io::ResolveVehicle(std::string(registry::kDefaultVehicle), "vehicle");
+}
+
+void ResolveVehicles(Experiment& ex, const std::string& vehicle_flag, const std::string& plant_vehicle_flag) {
+  const scenario::Scenario& s = ex.scenario;
+  ex.vehicle = ResolveNominalVehicle(s, vehicle_flag);
+  ex.plant_vehicle.reset();
+  if (!plant_vehicle_flag.empty()) {
+    ex.plant_vehicle = io::ResolveVehicle(plant_vehicle_flag, "--plant-vehicle");
+  } else if (!s.plant_vehicle.empty()) {
+    ex.plant_vehicle = io::ResolveVehicle(s.plant_vehicle, "plant_vehicle");
+  }
+  ex.plant_perturbation = s.plant_perturbation;
+  (void)ex.PlantParams();  // a perturbation that makes the plant invalid is found here, before any work
 }
 
 ExperimentResult RunExperiment(const Experiment& ex) {
   ex.Validate();
-  const registry::VehicleEntry& platform = *registry::FindVehicle(registry::kDefaultVehicle);
-  const model::Vehicle vehicle(platform.params());
-  const model::ThrusterLayout layout = platform.layout();
+  const model::Vehicle nominal(ex.vehicle.vehicle.params);
+  const model::Vehicle plant(ex.PlantParams());
+  const model::ThrusterLayout& layout = ex.vehicle.vehicle.layout;
   ExperimentResult result;
-  result.run = registry::RunClosedLoop(ex.controller, ex.observer, ex.gains, ex.scenario, vehicle, layout, ex.options);
+  result.run = ex.mismatch() ? registry::RunClosedLoop(ex.controller, ex.observer, ex.gains, ex.scenario, nominal,
+                                                       plant, layout, ex.options)
+                             : registry::RunClosedLoop(ex.controller, ex.observer, ex.gains, ex.scenario, nominal,
+                                                       layout, ex.options);
   const auto& log = result.run.log;
   if (!log.empty()) {
     result.metrics.tracking = metrics::ComputeTracking(log, ex.metrics);
     result.metrics.thrust = metrics::ComputeThrust(log, ex.scenario.dt);
-    if (ex.observer != "none") result.metrics.observer = metrics::ComputeObserver(log, vehicle.mass_matrix());
+    // The plant's M, as the loop's logged τ_MD and the online sink's RunInfo.
+    if (ex.observer != "none") result.metrics.observer = metrics::ComputeObserver(log, plant.mass_matrix());
   }
   return result;
 }
@@ -57,18 +89,22 @@ namespace {
 /// Runs ex with the online metrics and, when given, a second sink; result.run.log stays empty.
 ExperimentResult RunOnline(const Experiment& ex, std::optional<sim::SinkRef> also) {
   ex.Validate();
-  const registry::VehicleEntry& platform = *registry::FindVehicle(registry::kDefaultVehicle);
-  const model::Vehicle vehicle(platform.params());
-  const model::ThrusterLayout layout = platform.layout();
+  const model::Vehicle nominal(ex.vehicle.vehicle.params);
+  const model::Vehicle plant(ex.PlantParams());
+  const model::ThrusterLayout& layout = ex.vehicle.vehicle.layout;
   metrics::OnlineMetricsSink online(ex.metrics, ex.observer != "none", ex.options.log_every);
   ExperimentResult result;
+  const auto run = [&](sim::SinkRef sink) {
+    return ex.mismatch() ? registry::RunClosedLoop(ex.controller, ex.observer, ex.gains, ex.scenario, nominal, plant,
+                                                   layout, ex.options, sink)
+                         : registry::RunClosedLoop(ex.controller, ex.observer, ex.gains, ex.scenario, nominal,
+                                                   layout, ex.options, sink);
+  };
   if (also) {
     sim::TeeSink<metrics::OnlineMetricsSink, sim::SinkRef> tee(online, *also);
-    result.run = registry::RunClosedLoop(ex.controller, ex.observer, ex.gains, ex.scenario, vehicle, layout,
-                                         ex.options, sim::SinkRef(tee));
+    result.run = run(sim::SinkRef(tee));
   } else {
-    result.run = registry::RunClosedLoop(ex.controller, ex.observer, ex.gains, ex.scenario, vehicle, layout,
-                                         ex.options, sim::SinkRef(online));
+    result.run = run(sim::SinkRef(online));
   }
   if (online.samples() > 0) result.metrics = online.metrics();
   return result;
@@ -150,6 +186,13 @@ io::RunDescription Describe(const Experiment& ex) {
   used.observer_given = true;
   desc.gains_yaml = io::GainsToYaml(used);
   desc.readings = ReadingsSummary(ex);
+  desc.vehicle = ex.vehicle;
+  if (ex.mismatch()) {
+    io::ResolvedVehicle plant = ex.plant_vehicle ? *ex.plant_vehicle : ex.vehicle;
+    plant.vehicle.params = ex.PlantParams();
+    desc.plant_vehicle = plant;
+    desc.plant_perturbation = ex.plant_perturbation;
+  }
   return desc;
 }
 

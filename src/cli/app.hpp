@@ -22,11 +22,18 @@ struct SimulateArgs {
   std::string observer_substeps;
   std::string csv_every;
   std::string out;
+  std::string vehicle;        // empty: the scenario's, else paper
+  std::string plant_vehicle;  // empty: the scenario's, else the nominal vehicle
 };
 
 [[nodiscard]] const char* VersionString();
 int RunSimulateCommand(const SimulateArgs& args, std::ostream& out, std::ostream& err);
 int RunScenariosCommand(std::ostream& out);
+/// `uuvsmc vehicles`: the built-in vehicles, one line each (name, thrusters, mass, description).
+int RunVehiclesCommand(std::ostream& out);
+/// `uuvsmc show vehicle NAME`: the built-in vehicle (or vehicle file) NAME as a complete, loadable YAML file.
+/// @throws InputError for a KIND other than vehicle or an unknown NAME.
+int RunShowCommand(const std::string& kind, const std::string& name, std::ostream& out);
 int RunReproduceCommand(const std::string& out_dir, bool quick, std::ostream& out, std::ostream& err);
 
 }  // namespace uuvsmc::cli

@@ -15,6 +15,8 @@
 #include "uuvsmc/io/gains_yaml.hpp"
 #include "uuvsmc/io/output.hpp"
 #include "uuvsmc/io/scenario_yaml.hpp"
+#include "uuvsmc/io/vehicle_yaml.hpp"
+#include "uuvsmc/model/thruster_bridge.hpp"
 #include "uuvsmc/registry/registry.hpp"
 #include "uuvsmc/scenario/limits.hpp"
 #include "uuvsmc/scenario/scenario.hpp"
@@ -89,6 +91,7 @@ app::Experiment BuildExperiment(const SimulateArgs& args) {
                                        limits::kObserverSubstepsMin, limits::kObserverSubstepsMax,
                                        limits::kObserverSubstepsAllowed));
   }
+  app::ResolveVehicles(ex, args.vehicle, args.plant_vehicle);
   ex.Validate();
   // The shared run-length limits (sim::CheckRunLength), naming what the user wrote: the flag when one was given.
   (void)sim::CheckRunLength(ex.scenario.t_end, ex.scenario.dt, ex.scenario.observer_substeps,
@@ -136,6 +139,21 @@ int RunScenariosCommand(std::ostream& out) {
     out << fmt::format("{:<22} {} [controller {}, observer {}, t_end {} s, dt {} s]\n", s.name, s.description,
                        s.default_controller, s.default_observer, s.t_end, s.dt);
   }
+  return 0;
+}
+
+int RunVehiclesCommand(std::ostream& out) {
+  for (const registry::VehicleEntry& v : registry::Vehicles()) {
+    const model::VehicleParams params = v.params();
+    out << fmt::format("{:<16} {:>2} thrusters  {:>8} kg  {}\n", v.name, model::LayoutSize(v.layout()), params.mass,
+                       v.description);
+  }
+  return 0;
+}
+
+int RunShowCommand(const std::string& kind, const std::string& name, std::ostream& out) {
+  if (kind != "vehicle") throw InputError("KIND", kind, "vehicle");
+  out << io::VehicleToYaml(io::ResolveVehicle(name, "NAME").vehicle);
   return 0;
 }
 

@@ -8,6 +8,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/parse.hpp"
+#include "uuvsmc/app/experiment.hpp"
 #include "uuvsmc/core/status.hpp"
 #include "uuvsmc/io/gains_yaml.hpp"
 #include "uuvsmc/io/output.hpp"
@@ -60,6 +61,11 @@ int RunTuneCommand(const TuneArgs& args, std::ostream& out, std::ostream& err) {
         throw InputError("--scenario", args.scenario, e.allowed());  // the flag the user wrote
       }
     }
+  }
+  {
+    const io::ResolvedVehicle vehicle = app::ResolveNominalVehicle(o.scenario, args.vehicle);
+    o.vehicle = vehicle.vehicle.params;
+    o.layout = vehicle.vehicle.layout;
   }
   if (!args.margin.empty()) {
     o.margins = tune::Margins::All(ParseDouble("--margin", args.margin, 1e-12, 0.5, "a margin in [1e-12, 0.5]"));

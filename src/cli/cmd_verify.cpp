@@ -7,13 +7,15 @@
 #include "uuvsmc/control/gains.hpp"
 #include "uuvsmc/core/status.hpp"
 #include "uuvsmc/io/gains_yaml.hpp"
+#include "uuvsmc/io/vehicle_yaml.hpp"
 #include "uuvsmc/io/verify_report.hpp"
 #include "uuvsmc/observer/gains.hpp"
 #include "uuvsmc/verify/verify.hpp"
 
 namespace uuvsmc::cli {
 
-int RunVerifyCommand(const std::string& gains_path_or_empty, bool json, std::ostream& out, std::ostream& err) {
+int RunVerifyCommand(const std::string& gains_path_or_empty, const std::string& vehicle_or_empty, bool json,
+                     std::ostream& out, std::ostream& err) {
   control::FstsmcGains controller;
   observer::EshsmoGains observer;
   std::string source = "the paper's gains (Sec. 5.2–5.3; docs/equations.md §5.2, §6.1)";
@@ -32,6 +34,11 @@ int RunVerifyCommand(const std::string& gains_path_or_empty, bool json, std::ost
     observer = file.eshsmo;
     if (measured_state) options.scope = verify::VerifyScope::kController;
     source = "gains from " + gains_path_or_empty;
+  }
+  if (!vehicle_or_empty.empty()) {
+    // The vehicle is resolved (and validated) here; the checks' vehicle-derived assumptions are verify's.
+    const io::ResolvedVehicle vehicle = io::ResolveVehicle(vehicle_or_empty, "--vehicle");
+    source += "; vehicle " + vehicle.vehicle.name + " (" + vehicle.source + ")";
   }
   const verify::VerifyReport report = verify::RunVerification(controller, observer, options);
   out << (json ? io::VerifyReportJson(report, options, gains_path_or_empty)

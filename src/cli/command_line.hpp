@@ -29,6 +29,9 @@ inline std::string IntegratorChoices() {
   return out;
 }
 
+/// "paper | bluerov2-heavy": the vehicle registry.
+inline std::string VehicleChoices() { return registry::Names(registry::Vehicles(), " | "); }
+
 /// The subcommand named by argv[1], or nullptr.
 inline const CLI::App* FindSubcommand(const CLI::App& app, int argc, const char* const* argv) {
   if (argc < 2) return nullptr;
@@ -67,8 +70,9 @@ inline void RequireGivenValues(const CLI::App& sub) {
     for (const std::string& value : opt->results()) {
       if (value.empty()) {
         throw InputError(opt->get_name(), "(empty)",
-                         opt->nonpositional() ? "a value; leave the option out for its default"
-                                              : "a built-in scenario name or a YAML file");
+                         opt->nonpositional()                ? "a value; leave the option out for its default"
+                         : opt->get_name() == "SCENARIO" ? "a built-in scenario name or a YAML file"
+                                                         : "a value");
       }
       io::RequireUtf8(opt->get_name(), value);
     }
@@ -102,8 +106,16 @@ class CommandLine {
     simulate_->add_option("--csv-every", sim_.csv_every,
                           "write every Nth control sample to trajectory.csv (default 10)");
     simulate_->add_option("--out", sim_.out, "output directory for trajectory.csv and metrics.json");
+    simulate_->add_option("--vehicle", sim_.vehicle,
+                          VehicleChoices() + " or a vehicle YAML file (default: the scenario's, else paper)");
+    simulate_->add_option("--plant-vehicle", sim_.plant_vehicle,
+                          "the plant's vehicle when it differs from --vehicle (model mismatch): a name or a file");
 
     scenarios_ = app_.add_subcommand("scenarios", "List the built-in scenarios");
+    vehicles_ = app_.add_subcommand("vehicles", "List the built-in vehicles");
+    show_ = app_.add_subcommand("show", "Print a built-in item as a complete, loadable YAML file");
+    show_->add_option("KIND", show_kind_, "vehicle")->required();
+    show_->add_option("NAME", show_name_, VehicleChoices() + " (or a vehicle YAML file)")->required();
 
     reproduce_ =
         app_.add_subcommand("reproduce", "Run the paper's scenarios and print Tables 2 and 3, paper beside ours");
@@ -113,6 +125,7 @@ class CommandLine {
     verify_ = app_.add_subcommand("verify", "Check every stability condition of the paper for given gains");
     verify_->add_option("--gains", verify_gains_, "gains YAML file (default: the paper's gains)");
     verify_->add_flag("--json", verify_json_, "machine-readable output");
+    verify_->add_option("--vehicle", verify_vehicle_, VehicleChoices() + " or a vehicle YAML file (default paper)");
 
     tune_ = app_.add_subcommand("tune", "Synthesise FSTSMC gains that satisfy Theorem 2's conditions (Ipopt)");
     tune_->add_option("--objective", tune_args_.objective, "bound | tracking (default tracking)");
@@ -125,6 +138,8 @@ class CommandLine {
     tune_->add_option("--thrust-fraction", tune_args_.thrust_fraction,
                       "tracking: largest (smooth) fraction of samples with a saturated thruster (default: the paper "
                       "gains')");
+    tune_->add_option("--vehicle", tune_args_.vehicle,
+                      VehicleChoices() + " or a vehicle YAML file (default: the scenario's, else paper)");
     tune_->add_flag("--free-m", tune_args_.free_m, "let m vary (m >= 2 + margin); default m fixed at 3");
     tune_->add_flag("--quiet", tune_args_.quiet, "no per-iteration progress");
     tune_->add_option("--ipopt-print-level", tune_args_.ipopt_print_level,
@@ -144,7 +159,7 @@ class CommandLine {
       bool known = false;
       for (const CLI::App* sub : app_.get_subcommands({})) known = known || sub->get_name() == word;
       if (!known) {
-        err << "uuvsmc: " << OneLine("COMMAND = " + word + ": one of simulate, scenarios, reproduce, verify, tune")
+        err << "uuvsmc: " << OneLine("COMMAND = " + word + ": one of simulate, scenarios, vehicles, show, reproduce, verify, tune")
             << "\n";
         return kExitBadInput;
       }
@@ -182,8 +197,10 @@ class CommandLine {
     try {
       if (*simulate_) return RunSimulateCommand(sim_, out, err);
       if (*scenarios_) return RunScenariosCommand(out);
+      if (*vehicles_) return RunVehiclesCommand(out);
+      if (*show_) return RunShowCommand(show_kind_, show_name_, out);
       if (*reproduce_) return RunReproduceCommand(reproduce_out_, reproduce_quick_, out, err);
-      if (*verify_) return RunVerifyCommand(verify_gains_, verify_json_, out, err);
+      if (*verify_) return RunVerifyCommand(verify_gains_, verify_vehicle_, verify_json_, out, err);
       if (*tune_) return RunTuneCommand(tune_args_, out, err);
     } catch (...) {
       return ExitCodeFor(std::current_exception(), err);
@@ -205,6 +222,11 @@ class CommandLine {
                 "claims"};
   CLI::App* simulate_{nullptr};
   CLI::App* scenarios_{nullptr};
+  CLI::App* vehicles_{nullptr};
+  CLI::App* show_{nullptr};
+  std::string show_kind_;
+  std::string show_name_;
+  std::string verify_vehicle_;
   CLI::App* reproduce_{nullptr};
   CLI::App* verify_{nullptr};
   CLI::App* tune_{nullptr};

@@ -15,7 +15,10 @@ namespace uuvsmc::cli {
 /// @returns 0 when every required check in scope holds, 1 otherwise.
 /// @throws InputError for an unreadable or invalid gains file, or one whose controller is not fstsmc or whose
 ///         observer is neither eshsmo nor none (the CLI maps it to exit code 2).
-int RunVerifyCommand(const std::string& gains_path_or_empty, bool json, std::ostream& out, std::ostream& err);
+/// `vehicle_or_empty`: `--vehicle NAME|FILE`, resolved (an unknown name or a bad file is InputError) and named in
+/// the report.
+int RunVerifyCommand(const std::string& gains_path_or_empty, const std::string& vehicle_or_empty, bool json,
+                     std::ostream& out, std::ostream& err);
 
 /// Raw option text of `uuvsmc tune`; every value is validated in RunTuneCommand.
 struct TuneArgs {
@@ -27,6 +30,7 @@ struct TuneArgs {
   std::string threads;   // empty: 2
   std::string ipopt_print_level;  // empty: 0
   std::string thrust_fraction;    // empty: the paper gains' smooth saturated fraction
+  std::string vehicle;  // empty: the scenario's, else paper
   bool free_m{false};
   bool quiet{false};
 };

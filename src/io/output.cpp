@@ -15,6 +15,7 @@
 #include "uuvsmc/core/math.hpp"
 #include "uuvsmc/core/errors.hpp"
 #include "uuvsmc/core/status.hpp"
+#include "uuvsmc/model/thruster_bridge.hpp"
 #include "uuvsmc/sim/log_sinks.hpp"
 
 namespace uuvsmc::io {
@@ -23,6 +24,46 @@ namespace {
 using nlohmann::json;
 
 json ToJson(const Vector6& v) { return json(std::vector<double>(v.data(), v.data() + 6)); }
+
+/// A matrix as its list of rows.
+template <typename Derived>
+json RowsJson(const Eigen::MatrixBase<Derived>& a) {
+  json rows = json::array();
+  for (Eigen::Index r = 0; r < a.rows(); ++r) {
+    std::vector<double> row(static_cast<std::size_t>(a.cols()));
+    for (Eigen::Index c = 0; c < a.cols(); ++c) row[static_cast<std::size_t>(c)] = a(r, c);
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+/// A resolved vehicle in full (the keys of docs/vehicles.md; matrices as rows), with its source.
+json VehicleJson(const ResolvedVehicle& r) {
+  const model::VehicleParams& p = r.vehicle.params;
+  json thrusters = json::array();
+  for (int i = 0; i < model::LayoutSize(r.vehicle.layout); ++i) {
+    const model::ThrusterSpec t = model::SpecOf(r.vehicle.layout, i);
+    thrusters.push_back({{"position", RowsJson(t.position.transpose())[0]},
+                         {"direction", RowsJson(t.direction.transpose())[0]},
+                         {"min", t.min_thrust},
+                         {"max", t.max_thrust},
+                         {"weight", t.weight}});
+  }
+  return {{"name", r.vehicle.name},
+          {"source", r.source},
+          {"description", r.vehicle.description},
+          {"mass", p.mass},
+          {"inertia", RowsJson(p.inertia_cg)},
+          {"r_g", RowsJson(p.r_g.transpose())[0]},
+          {"r_b", RowsJson(p.r_b.transpose())[0]},
+          {"g", p.gravity},
+          {"weight", p.weight},
+          {"buoyancy", p.buoyancy},
+          {"added_mass", RowsJson(p.added_mass)},
+          {"linear_damping", RowsJson(p.linear_damping)},
+          {"quadratic_damping", ToJson(p.quadratic_damping)},
+          {"thrusters", thrusters}};
+}
 json ToJson(const Vector8& v) { return json(std::vector<double>(v.data(), v.data() + 8)); }
 json ToJson(const metrics::Array6& a) {
   json out = json::array();
@@ -451,6 +492,16 @@ std::string MetricsJson(const RunDescription& run, const metrics::RunMetrics& m,
                    {"seed", run.seed},
                    {"gains_yaml", run.gains_yaml},
                    {"readings", run.readings}};
+  if (run.vehicle) j["vehicle"] = VehicleJson(*run.vehicle);
+  if (run.plant_vehicle) {
+    j["plant_vehicle"] = VehicleJson(*run.plant_vehicle);
+    const model::VehiclePerturbation& r = run.plant_perturbation;
+    j["plant_vehicle"]["perturbation"] = {{"mass", r.mass},
+                                          {"inertia", r.inertia},
+                                          {"added_mass", r.added_mass},
+                                          {"linear_damping", r.linear_damping},
+                                          {"quadratic_damping", r.quadratic_damping}};
+  }
   j["build"] = {{"version", build_info::kVersion},
                 {"git", build_info::kGitDescribe},
                 {"build_type", build_info::kBuildType},

@@ -122,7 +122,7 @@ scenario::Scenario ParseScenarioYamlLines(const std::string& text, const std::st
   detail::RejectDuplicateKeys(root, "", Describe);
   RejectUnknownKeys(root, "", {"base", "name", "description", "angle_unit", "reference", "current", "disturbance",
                                "noise_sigma", "eta0", "v_r0", "t_end", "dt", "observer_substeps", "controller",
-                               "observer"});
+                               "observer", "vehicle", "nominal_vehicle", "plant_vehicle", "plant_perturbation"});
   scenario::Scenario s;
   if (root["base"]) {
     const std::string base = ReadString(root["base"], "base");
@@ -195,6 +195,26 @@ scenario::Scenario ParseScenarioYamlLines(const std::string& text, const std::st
     s.default_controller = ReadKindName(root["controller"], "controller", registry::Controllers());
   }
   if (root["observer"]) s.default_observer = ReadKindName(root["observer"], "observer", registry::Observers());
+  // The vehicles (docs/vehicles.md "In a scenario"): names or files, resolved when the run is set up.
+  if (root["vehicle"]) s.vehicle = ReadString(root["vehicle"], "vehicle");
+  if (root["nominal_vehicle"]) s.nominal_vehicle = ReadString(root["nominal_vehicle"], "nominal_vehicle");
+  if (root["plant_vehicle"]) s.plant_vehicle = ReadString(root["plant_vehicle"], "plant_vehicle");
+  if (const YAML::Node pert = root["plant_perturbation"]) {
+    if (!pert.IsMap()) throw InputError("plant_perturbation", Describe(pert), "a mapping of relative changes");
+    RejectUnknownKeys(pert, "plant_perturbation",
+                      {"mass", "inertia", "added_mass", "linear_damping", "quadratic_damping"});
+    model::VehiclePerturbation& r = s.plant_perturbation;
+    if (pert["mass"]) r.mass = ReadDouble(pert["mass"], "plant_perturbation.mass");
+    if (pert["inertia"]) r.inertia = ReadDouble(pert["inertia"], "plant_perturbation.inertia");
+    if (pert["added_mass"]) r.added_mass = ReadDouble(pert["added_mass"], "plant_perturbation.added_mass");
+    if (pert["linear_damping"]) {
+      r.linear_damping = ReadDouble(pert["linear_damping"], "plant_perturbation.linear_damping");
+    }
+    if (pert["quadratic_damping"]) {
+      r.quadratic_damping = ReadDouble(pert["quadratic_damping"], "plant_perturbation.quadratic_damping");
+    }
+    r.Validate();
+  }
   s.Validate();
   return s;
 }
@@ -212,7 +232,15 @@ scenario::Scenario ParseScenarioYaml(const std::string& text, const std::string&
 }
 
 scenario::Scenario LoadScenarioYaml(const std::filesystem::path& path, const std::string& field) {
-  return ParseScenarioYaml(ReadInputFile(path, field, "YAML scenario file"), EscapeBytes(path.string()));
+  scenario::Scenario s =
+      ParseScenarioYaml(ReadInputFile(path, field, "YAML scenario file"), EscapeBytes(path.string()));
+  // A vehicle file named by the scenario is relative to the scenario file's folder (a built-in name stays).
+  for (std::string* v : {&s.vehicle, &s.nominal_vehicle, &s.plant_vehicle}) {
+    const std::filesystem::path file(*v);
+    if (v->empty() || registry::FindVehicle(*v) != nullptr || !file.is_relative()) continue;
+    *v = (path.parent_path() / file).string();
+  }
+  return s;
 }
 
 }  // namespace uuvsmc::io

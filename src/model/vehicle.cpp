@@ -23,6 +23,10 @@ Vector3 DownInBody(const Vector6& eta) noexcept {
 
 Vehicle::Vehicle(const VehicleParams& params) : params_(params) {
   params_.Validate();
+  // The diagonal fast path of FWithDown: (d_L,i + d_N,i |ν_i|) ν_i per DOF, the paper's arithmetic bit for bit.
+  linear_damping_diagonal_ = params_.linear_damping.diagonal();
+  linear_damping_is_diagonal_ =
+      params_.linear_damping == Matrix6(linear_damping_diagonal_.asDiagonal());
   const double m = params_.mass;
   const Matrix3 s = Skew(params_.r_g);
   const Matrix3 inertia_g = 0.5 * (params_.inertia_cg + params_.inertia_cg.transpose());
@@ -66,7 +70,9 @@ Vector6 Vehicle::CoriolisTimesVelocity(const Vector6& nu) const noexcept {
 
 Matrix6 Vehicle::Damping(const Vector6& nu) const noexcept {
   // D(ν) = D_L + diag(d_N,i |ν_i|)   [Paper, Sec. 5.1], positive signs (docs/equations.md §3.1)
-  return (params_.linear_damping + params_.quadratic_damping.cwiseProduct(nu.cwiseAbs())).asDiagonal();
+  Matrix6 d = params_.linear_damping;
+  d.diagonal() += params_.quadratic_damping.cwiseProduct(nu.cwiseAbs());
+  return d;
 }
 
 Vector6 Vehicle::Restoring(const Vector6& eta) const noexcept { return RestoringFromDown(DownInBody(eta)); }
@@ -85,8 +91,14 @@ Vector6 Vehicle::F(const Vector6& nu, const Vector6& eta) const noexcept { retur
 
 Vector6 Vehicle::FWithDown(const Vector6& nu, const Vector3& down_in_body) const noexcept {
   // f(ν, η) = C(ν)ν + D(ν)ν + g(η)   [Paper, Eq. (9)]
-  const Vector6 d = params_.linear_damping + params_.quadratic_damping.cwiseProduct(nu.cwiseAbs());
-  return CoriolisTimesVelocity(nu) + d.cwiseProduct(nu) + RestoringFromDown(down_in_body);
+  if (linear_damping_is_diagonal_) {
+    const Vector6 d = linear_damping_diagonal_ + params_.quadratic_damping.cwiseProduct(nu.cwiseAbs());
+    return CoriolisTimesVelocity(nu) + d.cwiseProduct(nu) + RestoringFromDown(down_in_body);
+  }
+  Vector6 damping;
+  damping.noalias() = params_.linear_damping * nu;
+  damping += params_.quadratic_damping.cwiseProduct(nu.cwiseAbs()).cwiseProduct(nu);
+  return CoriolisTimesVelocity(nu) + damping + RestoringFromDown(down_in_body);
 }
 
 Vector6 Vehicle::Acceleration(const Vector6& nu, const Vector6& eta, const Vector6& tau) const noexcept {

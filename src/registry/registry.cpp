@@ -7,6 +7,7 @@
 
 #include "builtin.hpp"
 #include "uuvsmc/core/status.hpp"
+#include "uuvsmc/model/bluerov2_heavy.hpp"
 #include "uuvsmc/sim/closed_loop.hpp"
 
 namespace uuvsmc::registry {
@@ -35,6 +36,9 @@ constexpr std::array kIntegrators{
 constexpr std::array kVehicles{
     VehicleEntry{"paper", "the paper's 6-DOF, 8-thruster UUV [Paper, Table 1]", &model::VehicleParams::Paper,
                  &model::ThrusterLayout::Paper},
+    VehicleEntry{"bluerov2-heavy",
+                 "BlueROV2 Heavy, 8 T200 thrusters at 16 V (von Benzon et al. 2022; Wu 2018; docs/vehicles.md)",
+                 &model::VehicleParams::BlueRov2Heavy, &model::BlueRov2HeavyThrusters},
 };
 
 constexpr std::array kPaths{
@@ -133,6 +137,24 @@ sim::RunResult RunClosedLoop(std::string_view controller, std::string_view obser
                              const model::ThrusterLayout& layout, const sim::SimOptions& options, sim::SinkRef sink) {
   return Dispatch(controller, observer, gains, vehicle, [&](auto& ctrl, auto& obs) {
     return sim::RunClosedLoop(scenario, vehicle, layout, ctrl, obs, options, sink);
+  });
+}
+
+sim::RunResult RunClosedLoop(std::string_view controller, std::string_view observer, const GainSet& gains,
+                             const scenario::Scenario& scenario, const model::Vehicle& nominal,
+                             const model::Vehicle& plant, const model::ThrusterLayout& layout,
+                             const sim::SimOptions& options) {
+  return Dispatch(controller, observer, gains, nominal, [&](auto& ctrl, auto& obs) {
+    return sim::RunClosedLoop(scenario, plant, layout, ctrl, obs, options);
+  });
+}
+
+sim::RunResult RunClosedLoop(std::string_view controller, std::string_view observer, const GainSet& gains,
+                             const scenario::Scenario& scenario, const model::Vehicle& nominal,
+                             const model::Vehicle& plant, const model::ThrusterLayout& layout,
+                             const sim::SimOptions& options, sim::SinkRef sink) {
+  return Dispatch(controller, observer, gains, nominal, [&](auto& ctrl, auto& obs) {
+    return sim::RunClosedLoop(scenario, plant, layout, ctrl, obs, options, sink);
   });
 }
 

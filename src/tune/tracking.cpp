@@ -69,11 +69,9 @@ static_assert(sim::LogSink<TrackingTermsSink>);
 
 }  // namespace
 
-TrackingEvaluator::TrackingEvaluator(scenario::Scenario scenario, TrackingWeights weights)
-    : scenario_(std::move(scenario)),
-      weights_(weights),
-      vehicle_(registry::FindVehicle(registry::kDefaultVehicle)->params()),
-      layout_(registry::FindVehicle(registry::kDefaultVehicle)->layout()) {
+TrackingEvaluator::TrackingEvaluator(scenario::Scenario scenario, TrackingWeights weights,
+                                     const model::VehicleParams& vehicle, model::ThrusterLayout layout)
+    : scenario_(std::move(scenario)), weights_(weights), vehicle_(vehicle), layout_(std::move(layout)) {
   scenario_.Validate();
   (void)sim::CheckRunLength(scenario_.t_end, scenario_.dt, scenario_.observer_substeps, "scenario.t_end",
                             "scenario.observer_substeps");
@@ -104,7 +102,8 @@ std::optional<TrackingTerms> TrackingEvaluator::Simulate(const control::FstsmcGa
 
 std::optional<TrackingTerms> SimulateTracking(const scenario::Scenario& s, const control::FstsmcGains& gains,
                                               const TrackingWeights& w) {
-  TrackingEvaluator evaluator(s, w);
+  const registry::VehicleEntry& paper = *registry::FindVehicle(registry::kDefaultVehicle);
+  TrackingEvaluator evaluator(s, w, paper.params(), paper.layout());
   return evaluator.Simulate(gains);
 }
 

@@ -20,9 +20,11 @@ inline constexpr int kTrackingLogStride = 5;
 
 class TrackingEvaluator {
  public:
-  /// @throws InputError from scenario.Validate(), or naming "observer" when the scenario's default observer is not
+  /// Simulates `vehicle` (plant and nominal model) with `layout`.
+  /// @throws InputError from scenario.Validate() or the vehicle's, or naming "observer" when the scenario's default observer is not
   ///         a registered kind.
-  TrackingEvaluator(scenario::Scenario scenario, TrackingWeights weights);
+  TrackingEvaluator(scenario::Scenario scenario, TrackingWeights weights, const model::VehicleParams& vehicle,
+                    model::ThrusterLayout layout);
   /// One run of FSTSMC with `gains` and the scenario's default observer (paper's observer gains), through the
   /// registry's dispatch (registry::RunClosedLoop); nullopt when the gains are invalid or the run fails.
   /// Thread-safe: the members are only read.

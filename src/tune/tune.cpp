@@ -184,7 +184,7 @@ SolveSettings Settings(const TuneOptions& o, Objective objective, bool projectio
 /// gains once: the terms every tracking objective value is normalised by.
 /// @throws InputError when the reference gains' run fails (there is nothing to normalise by).
 TrackingTerms AttachTracking(const TuneOptions& o, std::optional<TrackingEvaluator>* tracking, ProblemSetup* s) {
-  tracking->emplace(o.scenario, o.weights);
+  tracking->emplace(o.scenario, o.weights, o.vehicle, o.layout);
   s->tracking = &**tracking;
   const std::optional<TrackingTerms> ref = (*tracking)->Simulate(o.reference);
   if (!ref) throw InputError("reference", "gains", "reference gains whose tracking run succeeds");

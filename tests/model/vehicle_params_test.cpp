@@ -60,8 +60,9 @@ BOOST_AUTO_TEST_CASE(paper_values) {
   added << 3261.35, 4664.31, 7471.75, 1664.00, 4118.17, 3708.41;
   BOOST_TEST((p.added_mass == Matrix6(added.asDiagonal())));
   // Positive signs (docs/equations.md §3.1 [C]).
-  BOOST_TEST((p.linear_damping.array() > 0.0).all());
-  BOOST_TEST(p.linear_damping[3] == 9810.0);
+  BOOST_TEST((p.linear_damping.diagonal().array() > 0.0).all());
+  BOOST_TEST(p.linear_damping(3, 3) == 9810.0);
+  BOOST_TEST((p.linear_damping - Matrix6(p.linear_damping.diagonal().asDiagonal())).cwiseAbs().maxCoeff() == 0.0);
   BOOST_TEST(p.quadratic_damping[5] == 2085.52);
 }
 
@@ -86,8 +87,8 @@ BOOST_AUTO_TEST_CASE(each_invalid_field_is_named) {
   ExpectRejected([](VehicleParams& p) { p.added_mass(0, 3) = 100.0; }, "vehicle.added_mass");  // asymmetric
   ExpectRejected([](VehicleParams& p) { p.added_mass(4, 4) = -4118.17; }, "vehicle.added_mass");
   ExpectRejected([](VehicleParams& p) { p.added_mass(2, 5) = kNan; }, "vehicle.added_mass");
-  ExpectRejected([](VehicleParams& p) { p.linear_damping[2] = -1.0; }, "vehicle.linear_damping");
-  ExpectRejected([](VehicleParams& p) { p.linear_damping[0] = kNan; }, "vehicle.linear_damping");
+  ExpectRejected([](VehicleParams& p) { p.linear_damping(2, 2) = -1.0; }, "vehicle.linear_damping");
+  ExpectRejected([](VehicleParams& p) { p.linear_damping(0, 0) = kNan; }, "vehicle.linear_damping");
   ExpectRejected([](VehicleParams& p) { p.quadratic_damping[5] = -0.1; }, "vehicle.quadratic_damping");
   ExpectRejected([](VehicleParams& p) { p.quadratic_damping[1] = kInf; }, "vehicle.quadratic_damping");
 }

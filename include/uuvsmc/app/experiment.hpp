@@ -5,10 +5,12 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "uuvsmc/io/output.hpp"
+#include "uuvsmc/io/vehicle_yaml.hpp"
 #include "uuvsmc/metrics/metrics.hpp"
 #include "uuvsmc/model/thrusters.hpp"
 #include "uuvsmc/model/vehicle.hpp"
@@ -25,17 +27,41 @@ struct Experiment {
   registry::GainSet gains;           ///< the paper's gains unless a file was given
   sim::SimOptions options;
   metrics::MetricsOptions metrics;
-  /// @throws InputError for an unknown controller/observer name or invalid scenario, gains or options.
+  /// The nominal vehicle: the controller's and observer's model, and its thruster layout is the allocation's
+  /// (default: the built-in `paper`).
+  io::ResolvedVehicle vehicle;
+  /// The plant's vehicle when it is not the nominal one (model mismatch, docs/vehicles.md); its thrusters are not
+  /// used (allocation and τ_applied = B u are the nominal layout's).
+  std::optional<io::ResolvedVehicle> plant_vehicle;
+  /// Applied to the plant's parameters (plant_vehicle, else the nominal vehicle's).
+  model::VehiclePerturbation plant_perturbation;
+
+  /// The parameters the plant integrates: plant_vehicle's (else the nominal's) with plant_perturbation applied.
+  [[nodiscard]] model::VehicleParams PlantParams() const;
+  /// Whether the plant differs from the nominal model (a plant vehicle or a perturbation is given).
+  [[nodiscard]] bool mismatch() const noexcept { return plant_vehicle.has_value() || plant_perturbation.any(); }
+  /// @throws InputError for an unknown controller/observer name or invalid scenario, gains, options or vehicles.
   void Validate() const;
 };
+
+/// Sets ex.vehicle, ex.plant_vehicle and ex.plant_perturbation from the scenario's vehicle keys and the command
+/// line (docs/vehicles.md "In a scenario"): nominal = `vehicle_flag`, else scenario.nominal_vehicle, else
+/// scenario.vehicle, else `paper`; plant = `plant_vehicle_flag`, else scenario.plant_vehicle, else the nominal one
+/// (no plant_vehicle); the perturbation is the scenario's. Empty flags are not given.
+/// @throws InputError naming the flag or the scenario key for an unknown name or an unreadable, invalid file.
+void ResolveVehicles(Experiment& ex, const std::string& vehicle_flag, const std::string& plant_vehicle_flag);
+
+/// The nominal vehicle alone, by the rule of ResolveVehicles (what `tune` simulates).
+[[nodiscard]] io::ResolvedVehicle ResolveNominalVehicle(const scenario::Scenario& scenario,
+                                                        const std::string& vehicle_flag);
 
 struct ExperimentResult {
   sim::RunResult run;
   metrics::RunMetrics metrics;
 };
 
-/// Runs the experiment with the paper's vehicle and thruster layout (registry::Vehicles() entry "paper"), through
-/// the registry's closed-loop dispatch (registry::RunClosedLoop).
+/// Runs the experiment with its vehicles (the paper's by default: registry::Vehicles() entry "paper"), through the
+/// registry's closed-loop dispatch (registry::RunClosedLoop; the two-vehicle form when ex.mismatch()).
 /// @throws InputError from Validate(); numerical failures are reported in run.status, never thrown.
 [[nodiscard]] ExperimentResult RunExperiment(const Experiment& experiment);
 

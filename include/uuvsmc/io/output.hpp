@@ -6,10 +6,12 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "uuvsmc/core/errors.hpp"
+#include "uuvsmc/io/vehicle_yaml.hpp"
 #include "uuvsmc/metrics/metrics.hpp"
 #include "uuvsmc/sim/run_types.hpp"
 
@@ -111,6 +113,13 @@ struct RunDescription {
   std::uint64_t seed{0};
   std::string gains_yaml;    ///< the gains used, as YAML text
   std::string readings;      ///< the paper readings used (one line each)
+  /// The nominal vehicle (the controller's and observer's model; also the plant's when plant_vehicle is empty),
+  /// recorded in full as metrics.json "vehicle"; absent: no record.
+  std::optional<ResolvedVehicle> vehicle;
+  /// The plant's vehicle when it differs (model mismatch), as integrated (any perturbation applied), recorded as
+  /// "plant_vehicle" with the perturbation's ratios.
+  std::optional<ResolvedVehicle> plant_vehicle;
+  model::VehiclePerturbation plant_perturbation;
 };
 
 /// metrics.json in the documented schema (docs/architecture.md), plus "status", "build", "settings",

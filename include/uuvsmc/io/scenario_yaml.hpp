@@ -3,7 +3,10 @@
 /// from), name, description, angle_unit (deg | rad, default deg: applies to the angles of eta0, v_r0's rates,
 /// reference.center and noise_sigma), reference {kind: helix | setpoint, center[6], radius, omega, descent_rate},
 /// current and disturbance {offset[6], amplitude[6], frequency[6], phase[6], phase2[6] (rad), product},
-/// noise_sigma[12], eta0[6], v_r0[6], t_end, dt, observer_substeps, controller, observer.
+/// noise_sigma[12], eta0[6], v_r0[6], t_end, dt, observer_substeps, controller, observer, vehicle, nominal_vehicle,
+/// plant_vehicle (each a built-in vehicle name or a vehicle YAML file; LoadScenarioYaml joins a relative path to the
+/// scenario file's folder) and plant_perturbation {mass, inertia, added_mass, linear_damping, quadratic_damping}
+/// (relative changes r > −1; docs/vehicles.md).
 /// Unknown keys, wrong lengths and non-numbers throw InputError naming the key path; so do a key given twice (at
 /// any depth), a key that is not a plain name, a second YAML document, a string that is not UTF-8, a controller or
 /// observer that is not registered, and a value outside the limits of scenario/limits.hpp (dt in [1e-6, 1] s as for

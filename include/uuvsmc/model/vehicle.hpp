@@ -27,7 +27,7 @@ class Vehicle {
   [[nodiscard]] Matrix6 Coriolis(const Vector6& nu) const noexcept;
   /// C(ν)ν without forming the matrix.
   [[nodiscard]] Vector6 CoriolisTimesVelocity(const Vector6& nu) const noexcept;
-  /// D(ν) = D_L + diag(d_N,i |ν_i|) [Paper, Sec. 5.1].
+  /// D(ν) = D_L + diag(d_N,i |ν_i|) [Paper, Sec. 5.1]; D_L may be a full dissipative matrix (D_L + D_Lᵀ ⪰ 0).
   [[nodiscard]] Matrix6 Damping(const Vector6& nu) const noexcept;
   /// g(η) for general W, B, r_G, r_B [Fossen 2011, Eq. (4.6)].
   [[nodiscard]] Vector6 Restoring(const Vector6& eta) const noexcept;
@@ -61,6 +61,8 @@ class Vehicle {
   Matrix6 m_rb_;
   Matrix6 m_;
   Matrix6 m_inv_;
+  Vector6 linear_damping_diagonal_;
+  bool linear_damping_is_diagonal_{true};
 };
 
 }  // namespace uuvsmc::model

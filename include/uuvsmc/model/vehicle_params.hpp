@@ -17,15 +17,40 @@ struct VehicleParams {
   double weight{0.0};                       ///< W = m g, N
   double buoyancy{0.0};                     ///< buoyancy force (Fossen's B), N
   Matrix6 added_mass{Matrix6::Zero()};      ///< M_A, symmetric positive semi-definite, kg and kg·m
-  Vector6 linear_damping{Vector6::Zero()};  ///< diagonal of D_L, ≥ 0 (N·s/m, N·m·s/rad)
+  Matrix6 linear_damping{Matrix6::Zero()};  ///< D_L, dissipative: D_L + D_Lᵀ ⪰ 0 (N·s/m, N·m·s/rad)
   Vector6 quadratic_damping{Vector6::Zero()};  ///< diagonal d_N of D_N(ν) = diag(d_N,i |ν_i|), ≥ 0
+  double gravity{9.81};  ///< g, m/s²: only the default of W = m g when a vehicle file gives no weight
 
   /// Throws InputError naming the first invalid field: mass, weight, buoyancy must be positive and finite, I_g
-  /// symmetric positive definite, M_A symmetric positive semi-definite, damping coefficients ≥ 0, all finite.
+  /// symmetric positive definite, M_A symmetric positive semi-definite, D_L dissipative (D_L + D_Lᵀ ⪰ 0, so every
+  /// diagonal entry ≥ 0), d_N ≥ 0, g positive, all finite.
   void Validate() const;
 
   /// The paper's platform [Paper, Sec. 5.1]; W = B = m g with g = 9.81 m/s² (docs/equations.md §3.2, item 11).
   [[nodiscard]] static VehicleParams Paper();
+
+  /// The BlueROV2 in its Heavy configuration, from von Benzon et al. 2022, Table A1 (docs/vehicles.md
+  /// "bluerov2-heavy" lists each number's source and the readings taken).
+  [[nodiscard]] static VehicleParams BlueRov2Heavy();
+};
+
+/// A relative perturbation of named fields (docs/vehicles.md "Model mismatch"): Apply(p) scales each field of p by
+/// (1 + r), r > −1: mass (the inertial mass only; W and B unchanged), inertia_cg, added_mass, linear_damping and
+/// quadratic_damping (whole matrices and vectors).
+struct VehiclePerturbation {
+  double mass{0.0};
+  double inertia{0.0};
+  double added_mass{0.0};
+  double linear_damping{0.0};
+  double quadratic_damping{0.0};
+
+  [[nodiscard]] bool any() const noexcept {
+    return mass != 0.0 || inertia != 0.0 || added_mass != 0.0 || linear_damping != 0.0 || quadratic_damping != 0.0;
+  }
+  /// @throws InputError ("plant_perturbation.<field>", value, "a finite number > -1") for a ratio out of range.
+  void Validate() const;
+  /// p with each field scaled by (1 + r); validates this perturbation and the result.
+  [[nodiscard]] VehicleParams Apply(const VehicleParams& p) const;
 };
 
 }  // namespace uuvsmc::model

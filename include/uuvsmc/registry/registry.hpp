@@ -75,7 +75,7 @@ template <class Entry>
   return out;
 }
 
-/// The vehicle every built-in experiment runs: the paper's platform [Paper, Table 1].
+/// The vehicle every built-in experiment runs unless told otherwise: the paper's platform [Paper, Table 1].
 inline constexpr std::string_view kDefaultVehicle = "paper";
 
 /// Runs the closed loop (sim::RunClosedLoop) with the controller kind `controller` and the observer kind
@@ -91,5 +91,18 @@ inline constexpr std::string_view kDefaultVehicle = "paper";
                                            const GainSet& gains, const scenario::Scenario& scenario,
                                            const model::Vehicle& vehicle, const model::ThrusterLayout& layout,
                                            const sim::SimOptions& options, sim::SinkRef sink);
+
+/// Model mismatch (docs/vehicles.md "Model mismatch"): the controller and the observer are built from `nominal`,
+/// the plant integrates `plant` (its M also gives the logged τ_MD = M⁻¹τ_E and the sink's RunInfo). The thruster
+/// layout is the one allocation and τ_applied = B u use. With plant = nominal these are the runs above, bit for bit.
+[[nodiscard]] sim::RunResult RunClosedLoop(std::string_view controller, std::string_view observer,
+                                           const GainSet& gains, const scenario::Scenario& scenario,
+                                           const model::Vehicle& nominal, const model::Vehicle& plant,
+                                           const model::ThrusterLayout& layout, const sim::SimOptions& options);
+[[nodiscard]] sim::RunResult RunClosedLoop(std::string_view controller, std::string_view observer,
+                                           const GainSet& gains, const scenario::Scenario& scenario,
+                                           const model::Vehicle& nominal, const model::Vehicle& plant,
+                                           const model::ThrusterLayout& layout, const sim::SimOptions& options,
+                                           sim::SinkRef sink);
 
 }  // namespace uuvsmc::registry

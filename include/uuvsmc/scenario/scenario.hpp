@@ -9,6 +9,7 @@
 
 #include "uuvsmc/core/signals.hpp"
 #include "uuvsmc/core/types.hpp"
+#include "uuvsmc/model/vehicle_params.hpp"
 
 namespace uuvsmc::scenario {
 
@@ -63,6 +64,14 @@ struct Scenario {
   int observer_substeps{1};                ///< observer steps per control period (docs/equations.md §5.2)
   std::string default_controller{"pid"};
   std::string default_observer{"none"};
+  /// The vehicles the scenario names (docs/vehicles.md "In a scenario"), each a built-in name or a YAML file path
+  /// (a relative path already joined to the scenario file's folder); empty: not named. `vehicle` is the plant and
+  /// the nominal model at once; `nominal_vehicle` / `plant_vehicle` set one of them; the CLI flags override.
+  std::string vehicle;
+  std::string nominal_vehicle;
+  std::string plant_vehicle;
+  /// The plant = the plant vehicle with these fields scaled by (1 + r) (model::VehiclePerturbation).
+  model::VehiclePerturbation plant_perturbation;
 
   /// @throws InputError naming the field (e.g. "scenario.t_end") for a non-finite, out-of-range value.
   void Validate() const;

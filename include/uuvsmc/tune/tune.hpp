@@ -32,6 +32,8 @@
 
 #include "uuvsmc/control/gains.hpp"
 #include "uuvsmc/core/types.hpp"
+#include "uuvsmc/model/thrusters.hpp"
+#include "uuvsmc/model/vehicle_params.hpp"
 #include "uuvsmc/scenario/scenario.hpp"
 #include "uuvsmc/verify/verify.hpp"
 
@@ -107,6 +109,10 @@ struct TrackingTerms {
 struct TuneOptions {
   Objective objective{Objective::kTracking};
   scenario::Scenario scenario;  ///< default: paper-s1 (set by the constructor)
+  /// The vehicle the tracking objective simulates (plant and nominal model) and its thruster layout; default the
+  /// paper's (`uuvsmc tune --vehicle`).
+  model::VehicleParams vehicle{model::VehicleParams::Paper()};
+  model::ThrusterLayout layout{model::ThrusterLayout::Paper()};
   Margins margins;
   GainBounds bounds;
   bool free_m{false};
