@@ -38,6 +38,8 @@ Vehicle::Vehicle(const VehicleParams& params) : params_(params) {
   m_rb_.bottomRightCorner<3, 3>() = inertia_g - m * s * s;
   // M = M_RB + M_A   [Paper, Eq. (8)]; M_A symmetrised so that M is exactly symmetric.
   m_ = m_rb_ + 0.5 * (params_.added_mass + params_.added_mass.transpose());
+  // −m S(r_G)² is symmetric only to round-off; M is made exactly symmetric (a no-op for a diagonal M, the paper's).
+  m_ = (0.5 * (m_ + m_.transpose())).eval();
   // M is positive definite: M_RB ≻ 0 (its Schur complement is I_g ≻ 0) and M_A ⪰ 0, both checked by Validate().
   m_inv_ = m_.llt().solve(Matrix6::Identity());
 }
