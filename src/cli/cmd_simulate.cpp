@@ -16,7 +16,6 @@
 #include "uuvsmc/io/output.hpp"
 #include "uuvsmc/io/scenario_yaml.hpp"
 #include "uuvsmc/io/vehicle_yaml.hpp"
-#include "uuvsmc/model/thruster_bridge.hpp"
 #include "uuvsmc/registry/registry.hpp"
 #include "uuvsmc/scenario/limits.hpp"
 #include "uuvsmc/scenario/scenario.hpp"
@@ -145,7 +144,7 @@ int RunScenariosCommand(std::ostream& out) {
 int RunVehiclesCommand(std::ostream& out) {
   for (const registry::VehicleEntry& v : registry::Vehicles()) {
     const model::VehicleParams params = v.params();
-    out << fmt::format("{:<16} {:>2} thrusters  {:>8} kg  {}\n", v.name, model::LayoutSize(v.layout()), params.mass,
+    out << fmt::format("{:<16} {:>2} thrusters  {:>8} kg  {}\n", v.name, v.layout().size(), params.mass,
                        v.description);
   }
   return 0;

@@ -15,7 +15,6 @@
 #include "uuvsmc/core/math.hpp"
 #include "uuvsmc/core/errors.hpp"
 #include "uuvsmc/core/status.hpp"
-#include "uuvsmc/model/thruster_bridge.hpp"
 #include "uuvsmc/sim/log_sinks.hpp"
 
 namespace uuvsmc::io {
@@ -41,8 +40,7 @@ json RowsJson(const Eigen::MatrixBase<Derived>& a) {
 json VehicleJson(const ResolvedVehicle& r) {
   const model::VehicleParams& p = r.vehicle.params;
   json thrusters = json::array();
-  for (int i = 0; i < model::LayoutSize(r.vehicle.layout); ++i) {
-    const model::ThrusterSpec t = model::SpecOf(r.vehicle.layout, i);
+  for (const model::Thruster& t : r.vehicle.layout.thrusters()) {
     thrusters.push_back({{"position", RowsJson(t.position.transpose())[0]},
                          {"direction", RowsJson(t.direction.transpose())[0]},
                          {"min", t.min_thrust},
@@ -64,7 +62,7 @@ json VehicleJson(const ResolvedVehicle& r) {
           {"quadratic_damping", ToJson(p.quadratic_damping)},
           {"thrusters", thrusters}};
 }
-json ToJson(const Vector8& v) { return json(std::vector<double>(v.data(), v.data() + 8)); }
+json ToJson(const ThrusterVector& v) { return json(std::vector<double>(v.data(), v.data() + v.size())); }
 json ToJson(const metrics::Array6& a) {
   json out = json::array();
   for (const auto& x : a) out.push_back(x ? json(*x) : json(nullptr));
@@ -441,7 +439,8 @@ void OutputSet::Commit() {
 std::string TrajectoryCsv(const std::vector<sim::LogRow>& log, int every) {
   std::string out;
   out.reserve(log.size() / static_cast<std::size_t>(std::max(every, 1)) * 1200 + 4096);
-  sim::AppendCsvHeader(&out);  // the formatter is the sim's, shared with sim::StreamingCsvLog
+  // The formatter is the sim's, shared with sim::StreamingCsvLog; one column u_i per thruster of the rows.
+  sim::AppendCsvHeader(&out, log.empty() ? 0 : static_cast<int>(log.front().u.size()));
   const std::size_t step = static_cast<std::size_t>(std::max(every, 1));
   for (std::size_t k = 0; k < log.size(); ++k) {
     if (k % step != 0 && k + 1 != log.size()) continue;

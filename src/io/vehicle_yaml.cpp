@@ -11,7 +11,6 @@
 #include "uuvsmc/core/format.hpp"
 #include "uuvsmc/core/status.hpp"
 #include "uuvsmc/io/read_file.hpp"
-#include "uuvsmc/model/thruster_bridge.hpp"
 #include "uuvsmc/registry/registry.hpp"
 #include "yaml_input.hpp"
 
@@ -105,13 +104,13 @@ void ValidateParams(const model::VehicleParams& p) {
   }
 }
 
-model::ThrusterSpec ReadThruster(const YAML::Node& node, const std::string& path) {
+model::Thruster ReadThruster(const YAML::Node& node, const std::string& path) {
   if (!node.IsMap()) throw InputError(path, Describe(node), "a mapping {position, direction, min, max, weight}");
   RejectUnknownKeys(node, path, {"position", "direction", "min", "max", "weight"});
   for (const char* key : {"position", "direction", "min", "max"}) {
     if (!node[key]) throw InputError(path + "." + key, "(missing)", "a value (docs/vehicles.md)");
   }
-  model::ThrusterSpec t;
+  model::Thruster t;
   t.position = ReadVector<3>(node["position"], path + ".position");
   Vector3 d = ReadVector<3>(node["direction"], path + ".direction");
   const double norm = d.norm();
@@ -140,12 +139,12 @@ model::ThrusterLayout ReadThrusters(const YAML::Node& node) {
   if (node.size() > static_cast<std::size_t>(kMaxThrusters)) {
     throw InputError(path, Describe(node), "at most " + std::to_string(kMaxThrusters) + " thrusters");
   }
-  std::vector<model::ThrusterSpec> thrusters;
+  std::vector<model::Thruster> thrusters;
   for (std::size_t i = 0; i < node.size(); ++i) {
     thrusters.push_back(ReadThruster(node[i], path + "[" + std::to_string(i) + "]"));
   }
   try {
-    return model::MakeLayout(thrusters);
+    return model::ThrusterLayout(std::move(thrusters));
   } catch (const InputError& e) {
     // The layout names "thrusters[i].min" or "thrusters" (a DOF it cannot move); here it lives under vehicle.
     throw InputError("vehicle." + e.field(), e.value(), e.allowed());
@@ -274,8 +273,7 @@ std::string VehicleToYaml(const VehicleFile& v) {
   out += "  linear_damping: " + MatrixText(p.linear_damping) + "   # D_L, positive (N s/m, N m s/rad)\n";
   out += "  quadratic_damping: " + List(p.quadratic_damping) + "   # d_N, positive (N s^2/m^2, N m s^2/rad^2)\n";
   out += "  thrusters:   # position m in B, unit direction of positive thrust, min/max N, allocation weight\n";
-  for (int i = 0; i < model::LayoutSize(v.layout); ++i) {
-    const model::ThrusterSpec t = model::SpecOf(v.layout, i);
+  for (const model::Thruster& t : v.layout.thrusters()) {
     out += "    - { position: " + List(t.position) + ", direction: " + List(t.direction) +
            ", min: " + FormatValue(t.min_thrust) + ", max: " + FormatValue(t.max_thrust) +
            ", weight: " + FormatValue(t.weight) + " }\n";

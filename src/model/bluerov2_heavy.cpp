@@ -1,7 +1,5 @@
 #include "uuvsmc/model/bluerov2_heavy.hpp"
 
-#include "uuvsmc/model/thruster_bridge.hpp"
-
 #include <cmath>
 #include <vector>
 
@@ -19,7 +17,7 @@ ThrusterLayout BlueRov2HeavyThrusters() {
   // turned by 0, 5.05, 1.91, π and 0, 4.15, 1.01, π rad, i.e. mirrored into the four corners; the exact mirror
   // images are used here). Directions: the port's e1234 = [1, −1, 0]/√2 turned by 0, π/2, 3π/2, π (one port turns
   // the third by 3π/4, which would point it sideways: not used), and −e_z (thrust up) for the vertical thrusters.
-  const std::vector<ThrusterSpec> thrusters{
+  const std::vector<Thruster> thrusters{
       {Vector3(0.156, 0.111, 0.085), Vector3(h, -h, 0.0), kReverse, kForward, 1.0},     // T1 front starboard
       {Vector3(0.156, -0.111, 0.085), Vector3(h, h, 0.0), kReverse, kForward, 1.0},     // T2 front port
       {Vector3(-0.156, 0.111, 0.085), Vector3(-h, -h, 0.0), kReverse, kForward, 1.0},   // T3 rear starboard
@@ -29,7 +27,7 @@ ThrusterLayout BlueRov2HeavyThrusters() {
       {Vector3(-0.12, 0.218, 0.0), Vector3(0.0, 0.0, -1.0), kReverse, kForward, 1.0},   // T7 vertical
       {Vector3(-0.12, -0.218, 0.0), Vector3(0.0, 0.0, -1.0), kReverse, kForward, 1.0},  // T8 vertical
   };
-  return MakeLayout(thrusters);
+  return ThrusterLayout(thrusters);
 }
 
 }  // namespace uuvsmc::model
