@@ -32,7 +32,7 @@ BOOST_AUTO_TEST_CASE(name_lists_are_the_cli_lists) {
   BOOST_TEST(reg::Names(reg::Controllers(), ", ") == "fstsmc, stismc, pid");
   BOOST_TEST(reg::Names(reg::Observers(), ", ") == "eshsmo, ffteso, none");
   BOOST_TEST(reg::Names(reg::Integrators(), " | ") == "cvode | arkode | rk4");
-  BOOST_TEST(reg::Names(reg::Vehicles(), ", ") == "paper");
+  BOOST_TEST(reg::Names(reg::Vehicles(), ", ") == "paper, bluerov2-heavy");
   BOOST_TEST(reg::Names(reg::Paths(), " or ") == "helix or setpoint");
   BOOST_TEST(reg::FindController("pid") == &reg::Controllers()[2]);
   BOOST_TEST(reg::FindController("PID") == nullptr);
@@ -115,6 +115,45 @@ BOOST_AUTO_TEST_CASE(dispatch_equals_a_direct_run_of_the_same_types) {
     BOOST_TEST(std::string(e.what()).find("one of fstsmc, stismc, pid") != std::string::npos);
   }
   BOOST_CHECK_THROW((void)reg::RunClosedLoop("fstsmc", "kalman", g, s, vehicle, layout, o), uuvsmc::InputError);
+}
+
+BOOST_AUTO_TEST_CASE(mismatch_dispatch_builds_the_controller_from_the_nominal_vehicle) {
+  // Nominal = plant: the two-vehicle run is the one-vehicle run bit for bit. Nominal ≠ plant: it is the direct run
+  // of a PID and an FFTESO built from the nominal vehicle on a plant of the other, bit for bit again.
+  uuvsmc::scenario::Scenario s = uuvsmc::scenario::FindBuiltinScenario("paper-s2");
+  s.t_end = 0.2;
+  uuvsmc::sim::SimOptions o;
+  o.integrator = uuvsmc::sim::IntegratorKind::kRk4;
+  const uuvsmc::model::Vehicle nominal(uuvsmc::model::VehicleParams::Paper());
+  uuvsmc::model::VehiclePerturbation r;
+  r.added_mass = 0.2;
+  r.linear_damping = -0.1;
+  const uuvsmc::model::Vehicle plant(r.Apply(uuvsmc::model::VehicleParams::Paper()));
+  const uuvsmc::model::ThrusterLayout layout = uuvsmc::model::ThrusterLayout::Paper();
+  const reg::GainSet g;
+  const uuvsmc::sim::RunResult same = reg::RunClosedLoop("pid", "ffteso", g, s, nominal, nominal, layout, o);
+  const uuvsmc::sim::RunResult one = reg::RunClosedLoop("pid", "ffteso", g, s, nominal, layout, o);
+  const uuvsmc::sim::RunResult mismatch = reg::RunClosedLoop("pid", "ffteso", g, s, nominal, plant, layout, o);
+  uuvsmc::control::Pid c(nominal, g.pid);
+  uuvsmc::observer::Ffteso obs(nominal, g.ffteso);
+  const uuvsmc::sim::RunResult direct = uuvsmc::sim::RunClosedLoop(s, plant, layout, c, obs, o);
+  BOOST_TEST_REQUIRE(mismatch.status.ok());
+  BOOST_TEST_REQUIRE(same.log.size() == one.log.size());
+  BOOST_TEST_REQUIRE(mismatch.log.size() == direct.log.size());
+  bool differs = false;
+  for (std::size_t i = 0; i < one.log.size(); ++i) {
+    BOOST_TEST_REQUIRE((same.log[i].eta == one.log[i].eta));
+    BOOST_TEST_REQUIRE((mismatch.log[i].eta == direct.log[i].eta));
+    BOOST_TEST_REQUIRE((mismatch.log[i].tau_md == direct.log[i].tau_md));
+    differs = differs || mismatch.log[i].eta != one.log[i].eta;
+  }
+  BOOST_TEST(differs);
+  // The logged τ_MD = M⁻¹τ_E is the plant's.
+  const std::size_t last = mismatch.log.size() - 1;
+  BOOST_TEST(((plant.mass_matrix() * mismatch.log[last].tau_md -
+               uuvsmc::Vector6(s.disturbance.Evaluate(mismatch.log[last].t)))
+                  .cwiseAbs()
+                  .maxCoeff() <= 1e-9 * (1.0 + s.disturbance.Evaluate(mismatch.log[last].t).cwiseAbs().maxCoeff())));
 }
 
 BOOST_AUTO_TEST_SUITE_END()
