@@ -24,11 +24,15 @@ struct SimulateArgs {
   std::string csv_every;
   std::string out;
   bool log_sliding{false};  // --log-sliding: trajectory.csv gets the controller's sliding variable s_1…s_6
+  std::string vehicle;        // empty: the scenario's, else paper
+  std::string plant_vehicle;  // empty: the scenario's, else the nominal vehicle
 };
 
 [[nodiscard]] const char* VersionString();
 int RunSimulateCommand(const SimulateArgs& args, std::ostream& out, std::ostream& err);
 int RunScenariosCommand(std::ostream& out);
+/// `uuvsmc vehicles`: the built-in vehicles, one line each (name, thrusters, mass, description).
+int RunVehiclesCommand(std::ostream& out);
 int RunReproduceCommand(const std::string& out_dir, bool quick, std::ostream& out, std::ostream& err);
 
 }  // namespace uuvsmc::cli

@@ -5,6 +5,7 @@
 #include "uuvsmc/core/status.hpp"
 #include "uuvsmc/io/gains_yaml.hpp"
 #include "uuvsmc/io/scenario_yaml.hpp"
+#include "uuvsmc/io/vehicle_yaml.hpp"
 #include "uuvsmc/registry/registry.hpp"
 #include "uuvsmc/scenario/scenario.hpp"
 
@@ -47,7 +48,18 @@ int RunShowCommand(const ShowArgs& args, std::ostream& out) {
     out << io::GainsToYaml(gains);
     return 0;
   }
-  throw InputError("KIND", args.kind, "scenario or gains");
+  if (args.kind == "vehicle") {
+    if (!args.controller.empty() || !args.observer.empty()) {
+      throw InputError(!args.controller.empty() ? "--controller" : "--observer",
+                       !args.controller.empty() ? args.controller : args.observer, "an option of show gains only");
+    }
+    if (args.name.empty()) {
+      throw InputError("NAME", "(missing)", "a built-in vehicle name (see uuvsmc vehicles) or a vehicle YAML file");
+    }
+    out << io::VehicleToYaml(io::ResolveVehicle(args.name, "NAME").vehicle);
+    return 0;
+  }
+  throw InputError("KIND", args.kind, "scenario, gains or vehicle");
 }
 
 }  // namespace uuvsmc::cli

@@ -24,6 +24,45 @@ namespace {
 using nlohmann::json;
 
 json ToJson(const Vector6& v) { return json(std::vector<double>(v.data(), v.data() + 6)); }
+
+/// A matrix as its list of rows.
+template <typename Derived>
+json RowsJson(const Eigen::MatrixBase<Derived>& a) {
+  json rows = json::array();
+  for (Eigen::Index r = 0; r < a.rows(); ++r) {
+    std::vector<double> row(static_cast<std::size_t>(a.cols()));
+    for (Eigen::Index c = 0; c < a.cols(); ++c) row[static_cast<std::size_t>(c)] = a(r, c);
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+/// A resolved vehicle in full (the keys of docs/vehicles.md; matrices as rows), with its source.
+json VehicleJson(const ResolvedVehicle& r) {
+  const model::VehicleParams& p = r.vehicle.params;
+  json thrusters = json::array();
+  for (const model::Thruster& t : r.vehicle.layout.thrusters()) {
+    thrusters.push_back({{"position", RowsJson(t.position.transpose())[0]},
+                         {"direction", RowsJson(t.direction.transpose())[0]},
+                         {"min", t.min_thrust},
+                         {"max", t.max_thrust},
+                         {"weight", t.weight}});
+  }
+  return {{"name", r.vehicle.name},
+          {"source", r.source},
+          {"description", r.vehicle.description},
+          {"mass", p.mass},
+          {"inertia", RowsJson(p.inertia_cg)},
+          {"r_g", RowsJson(p.r_g.transpose())[0]},
+          {"r_b", RowsJson(p.r_b.transpose())[0]},
+          {"g", p.gravity},
+          {"weight", p.weight},
+          {"buoyancy", p.buoyancy},
+          {"added_mass", RowsJson(p.added_mass)},
+          {"linear_damping", RowsJson(p.linear_damping)},
+          {"quadratic_damping", ToJson(p.quadratic_damping)},
+          {"thrusters", thrusters}};
+}
 json ToJson(const ThrusterVector& v) { return json(std::vector<double>(v.data(), v.data() + v.size())); }
 json ToJson(const Vector12& v) { return json(std::vector<double>(v.data(), v.data() + 12)); }
 json ToJson(const metrics::Array6& a) {
@@ -491,7 +530,7 @@ json ExperimentObject(const RunDescription& run) {
                      "one of " + registry::Names(registry::Observers(), ", "));
   }
   return {{"scenario", ScenarioJson(run.resolved_scenario)},
-          {"vehicle", {{"name", run.vehicle}}},
+          {"vehicle", {{"name", run.vehicle ? run.vehicle->vehicle.name : std::string("paper")}}},
           {"gains", {{"controller", GainsSectionJson(*controller, run.gains)},
                      {"observer", GainsSectionJson(*observer, run.gains)}}},
           {"integrator", OptionsJson(run.options)}};
@@ -545,6 +584,16 @@ std::string MetricsJson(const RunDescription& run, const metrics::RunMetrics& m,
                    {"gains_yaml", run.gains_yaml},
                    {"readings", run.readings}};
   j["experiment"] = ExperimentObject(run);
+  if (run.vehicle) j["vehicle"] = VehicleJson(*run.vehicle);
+  if (run.plant_vehicle) {
+    j["plant_vehicle"] = VehicleJson(*run.plant_vehicle);
+    const model::VehiclePerturbation& r = run.plant_perturbation;
+    j["plant_vehicle"]["perturbation"] = {{"mass", r.mass},
+                                          {"inertia", r.inertia},
+                                          {"added_mass", r.added_mass},
+                                          {"linear_damping", r.linear_damping},
+                                          {"quadratic_damping", r.quadratic_damping}};
+  }
   j["build"] = {{"version", build_info::kVersion},
                 {"git", build_info::kGitDescribe},
                 {"build_type", build_info::kBuildType},

@@ -6,10 +6,12 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "uuvsmc/core/errors.hpp"
+#include "uuvsmc/io/vehicle_yaml.hpp"
 #include "uuvsmc/metrics/metrics.hpp"
 #include "uuvsmc/registry/gain_set.hpp"
 #include "uuvsmc/scenario/scenario.hpp"
@@ -118,9 +120,15 @@ struct RunDescription {
   std::string readings;      ///< the paper readings used (one line each)
   /// The resolved experiment, recorded in full in metrics.json's "experiment" member (ExperimentJson).
   scenario::Scenario resolved_scenario;  ///< every field as run (after --dt, --t-end, … were applied)
-  std::string vehicle{"paper"};          ///< the vehicle's name (registry::Vehicles())
   registry::GainSet gains;               ///< controller_type / observer_type are the kinds that ran
   sim::SimOptions options;               ///< the integrator settings
+  /// The nominal vehicle (the controller's and observer's model; also the plant's when plant_vehicle is empty),
+  /// recorded in full as metrics.json "vehicle" (and by name in "experiment"); absent: no record.
+  std::optional<ResolvedVehicle> vehicle;
+  /// The plant's vehicle when it differs (model mismatch), as integrated (any perturbation applied), recorded as
+  /// "plant_vehicle" with the perturbation's ratios.
+  std::optional<ResolvedVehicle> plant_vehicle;
+  model::VehiclePerturbation plant_perturbation;
 };
 
 /// The "experiment" member of metrics.json: {"scenario": every field of the resolved scenario as values (SI,
