@@ -10,6 +10,7 @@
 #include <stdexcept>
 #include <system_error>
 #include <nlohmann/json.hpp>
+#include <yaml-cpp/yaml.h>
 
 #include "uuvsmc/build_info.hpp"
 #include "uuvsmc/core/math.hpp"
@@ -458,20 +459,34 @@ json SignalJson(const scenario::Signal6& s) {
           {"phase", ToJson(s.phase)},         {"phase2", ToJson(s.phase2)},       {"product", s.product}};
 }
 
-json ScenarioJson(const scenario::Scenario& s) {
-  std::string kind;
-  for (const registry::PathEntry& p : registry::Paths()) {
-    if (p.kind == s.reference.kind) kind = std::string(p.name);
+/// A YAML node as JSON: mappings and sequences as such, a scalar as a number when it reads as one (the paths write
+/// numbers in shortest round-trip form), else as a string.
+json YamlToJson(const YAML::Node& node) {
+  if (node.IsMap()) {
+    json out = json::object();
+    for (const auto& kv : node) out[kv.first.as<std::string>()] = YamlToJson(kv.second);
+    return out;
   }
+  if (node.IsSequence()) {
+    json out = json::array();
+    for (const auto& item : node) out.push_back(YamlToJson(item));
+    return out;
+  }
+  if (node.IsScalar()) {
+    const std::string text = node.Scalar();
+    double value = 0.0;
+    if (YAML::convert<double>::decode(node, value) && text != "true" && text != "false") return value;
+    return text;
+  }
+  return nullptr;
+}
+
+json ScenarioJson(const scenario::Scenario& s) {
   return {{"name", s.name},
           {"description", s.description},
           {"units", "SI; angles and angular rates in rad and rad/s; frequencies and omega in rad/s"},
-          {"reference",
-           {{"kind", kind},
-            {"center", ToJson(s.reference.center)},
-            {"radius", s.reference.radius},
-            {"omega", s.reference.omega},
-            {"descent_rate", s.reference.descent_rate}}},
+          // The path's own parameters (scenario::ReferencePath::ToYaml, angles in rad), as JSON.
+          {"reference", s.reference ? YamlToJson(YAML::Load(s.reference->ToYaml())) : json(nullptr)},
           {"current", SignalJson(s.current)},
           {"disturbance", SignalJson(s.disturbance)},
           {"noise_sigma", ToJson(s.noise_sigma)},

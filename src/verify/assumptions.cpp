@@ -36,7 +36,7 @@ double DeriveLipschitz(const model::Vehicle& vehicle) noexcept {
   const Matrix6& m = vehicle.mass_matrix();
   double best = 0.0;
   for (int i = 0; i < kDof; ++i) {
-    best = std::max(best, BlockNorm(g[i] / m(i, i), vehicle.params().linear_damping[i] / m(i, i)));
+    best = std::max(best, BlockNorm(g[i] / m(i, i), vehicle.params().linear_damping(i, i) / m(i, i)));
   }
   return best;
 }

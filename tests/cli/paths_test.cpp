@@ -113,7 +113,7 @@ BOOST_AUTO_TEST_CASE(show_scenario_loads_back_to_byte_identical_runs) {
   BOOST_TEST(none.err.rfind("uuvsmc: SCENARIO = paper-s9: one of paper-s1", 0) == 0, none.err);
   const auto kind = RunCli("show vehicles x", d);
   BOOST_TEST(kind.exit_code == 2);
-  BOOST_TEST(kind.err == "uuvsmc: KIND = vehicles: scenario or gains\n");
+  BOOST_TEST(kind.err == "uuvsmc: KIND = vehicles: scenario, gains or vehicle\n");
 }
 
 BOOST_AUTO_TEST_CASE(show_gains_loads_back_to_the_default_gains) {

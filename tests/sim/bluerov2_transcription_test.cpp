@@ -131,11 +131,9 @@ BOOST_AUTO_TEST_CASE(closed_loop_agrees_with_the_library) {
 
   scenario::Scenario sc;
   sc.name = "bluerov2-transcription";
-  sc.reference.kind = scenario::Trajectory::Kind::kHelix;
-  sc.reference.center << 0.5, 0.0, 1.0, 0.0, 0.0, 0.0;
-  sc.reference.radius = 1.0;
-  sc.reference.omega = 0.2;
-  sc.reference.descent_rate = 0.05;
+  Vector6 center;
+  center << 0.5, 0.0, 1.0, 0.0, 0.0, 0.0;
+  sc.reference = std::make_shared<const scenario::HelixPath>(center, 1.0, 0.2, 0.05);
   sc.eta0 << 0.2, -0.3, 0.5, 0.15, -0.1, 0.4;
   sc.v_r0 << 0.3, -0.2, 0.1, 0.2, -0.1, 0.3;
   sc.t_end = 10.0;
@@ -171,7 +169,7 @@ BOOST_AUTO_TEST_CASE(closed_loop_agrees_with_the_library) {
     in.t = t;
     in.eta = x.head<6>();
     in.v_r = x.tail<6>();
-    in.ref = sc.reference.Evaluate(t);
+    in.ref = sc.reference->Evaluate(t);
     if (k == 0) pid.Reset(in);
     Vector6 tau;
     BOOST_REQUIRE(pid.Compute(in, sc.dt, &tau) == StepStatus::kOk);

@@ -330,8 +330,9 @@ BOOST_AUTO_TEST_CASE(every_angular_column_is_in_degrees_and_named_so) {
   row.v_f << 0.1, 0.0, 0.0, kPi / 4.0, 0.0, 0.0;
   row.tau_md << 0.0, 0.0, 0.0, 0.0, kPi, 0.0;
   row.tau_command << 10.0, 0.0, 0.0, 5.0, 0.0, 0.0;
+  row.u = uuvsmc::ThrusterVector::Zero(8);
   std::string text;
-  AppendCsvHeader(&text);
+  AppendCsvHeader(&text, 8);
   AppendCsvRow(row, &text);
   const std::vector<std::string> lines = Lines(text);
   BOOST_TEST_REQUIRE(lines.size() == 2u);

@@ -187,8 +187,9 @@ BOOST_AUTO_TEST_CASE(p_and_pd_runs_command_the_hand_computed_first_wrench) {
   const model::VehicleParams vp = model::VehicleParams::Paper();
   scenario::Scenario s;
   s.name = "pid-first-step";
-  s.reference.kind = scenario::Trajectory::Kind::kSetpoint;
-  s.reference.center << 1.0, 0.0, 0.5, 0.0, 0.0, 0.0;
+  Vector6 center;
+  center << 1.0, 0.0, 0.5, 0.0, 0.0, 0.0;
+  s.reference = std::make_shared<const scenario::SetpointPath>(center);
   s.v_r0 << 0.2, 0.0, 0.0, 0.0, 0.0, 0.0;
   s.dt = 0.01;
   s.t_end = 0.02;
@@ -212,7 +213,7 @@ BOOST_AUTO_TEST_CASE(p_and_pd_runs_command_the_hand_computed_first_wrench) {
     expected.head<3>() = vp.mass * a1;
     expected.tail<3>() = vp.mass * vp.r_g.cross(a1);
     expected += vp.added_mass * a;
-    expected[0] += (vp.linear_damping[0] + vp.quadratic_damping[0] * u) * u;
+    expected[0] += (vp.linear_damping(0, 0) + vp.quadratic_damping[0] * u) * u;
     expected[3] += -(vp.r_g[1] * vp.weight - vp.r_b[1] * vp.buoyancy);
     expected[4] += vp.r_g[0] * vp.weight - vp.r_b[0] * vp.buoyancy;
     const Vector6 tau = r.log[0].tau_command;

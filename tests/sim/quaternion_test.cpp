@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <vector>
 #include <numbers>
 #include <sstream>
 #include <string>
@@ -205,7 +206,13 @@ BOOST_AUTO_TEST_CASE(open_loop_pitch_passes_ninety_degrees_only_with_the_quatern
   // exactly; the restoring moment is at most B·0.493 m ≈ 20 kN·m): the vehicle pitches over. With Euler angles the
   // run stops with kEulerSingularity where θ reaches 90°; with the quaternion it runs on, the pitch angle of q,
   // 2 atan2(q_y, q_w), passes 90°, and |q| = 1 to 1e-12. Before the singularity both runs agree.
-  const model::ThrusterLayout layout(model::ThrusterLayout::Paper().thrusters(), 1e6);
+  const model::ThrusterLayout paper_layout = model::ThrusterLayout::Paper();
+  std::vector<model::Thruster> strong(paper_layout.thrusters().begin(), paper_layout.thrusters().end());
+  for (model::Thruster& t : strong) {
+    t.min_thrust = -1e6;
+    t.max_thrust = 1e6;
+  }
+  const model::ThrusterLayout layout(strong);
   scenario::Scenario s = scenario::FindBuiltinScenario("paper-s1");
   s.current = scenario::Signal6{};
   s.disturbance = scenario::Signal6{};
