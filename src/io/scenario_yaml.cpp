@@ -487,6 +487,16 @@ std::string ScenarioToYaml(const scenario::Scenario& s) {
   out += "observer_substeps: " + std::to_string(s.observer_substeps) + "\n";
   out += "controller: " + s.default_controller + "\n";
   out += "observer: " + s.default_observer + "\n";
+  // The vehicles it names (docs/vehicles.md "In a scenario"), only where it names one.
+  if (!s.vehicle.empty()) out += "vehicle: " + Quoted(s.vehicle) + "\n";
+  if (!s.nominal_vehicle.empty()) out += "nominal_vehicle: " + Quoted(s.nominal_vehicle) + "\n";
+  if (!s.plant_vehicle.empty()) out += "plant_vehicle: " + Quoted(s.plant_vehicle) + "\n";
+  const model::VehiclePerturbation& r = s.plant_perturbation;
+  if (r.any()) {
+    out += "plant_perturbation: {mass: " + RoundTrip(r.mass) + ", inertia: " + RoundTrip(r.inertia) +
+           ", added_mass: " + RoundTrip(r.added_mass) + ", linear_damping: " + RoundTrip(r.linear_damping) +
+           ", quadratic_damping: " + RoundTrip(r.quadratic_damping) + "}\n";
+  }
   return out;
 }
 

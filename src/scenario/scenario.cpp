@@ -203,12 +203,69 @@ Scenario DemoLawnmower() {
   return s;
 }
 
+// The BlueROV2 Heavy (registry vehicle "bluerov2-heavy", docs/vehicles.md), a 0.46 m × 0.58 m vehicle whose T200
+// thrusters give about 1 m/s at most: paths of a few metres flown at 0.2–0.25 m/s, 0.3 m initial offsets, no
+// current, no disturbance, FSTSMC without an observer. Gains for it: examples/bluerov2-heavy/gains.yaml (tuned).
+Scenario BlueRovHelix() {
+  Scenario s;
+  s.name = "bluerov2-helix";
+  s.description = "BlueROV2 Heavy: helix of radius 2 m at 0.2 m/s, descending 0.02 m/s (the paper's helix scaled)";
+  Vector6 center;
+  center << 0.0, 0.0, 1.0, 0.0, 0.0, 0.0;
+  s.reference = std::make_shared<const HelixPath>(center, 2.0, 0.1, 0.02);
+  s.eta0 << 0.3, 2.3, 0.7, 0.0, 0.0, DegToRad(10.0);
+  s.t_end = 120.0;
+  s.vehicle = "bluerov2-heavy";
+  s.default_controller = "fstsmc";
+  s.default_observer = "none";
+  return s;
+}
+
+Scenario BlueRovLawnmower() {
+  Scenario s;
+  s.name = "bluerov2-lawnmower";
+  s.description = "BlueROV2 Heavy survey: 4 rows of 6 m, 1.5 m apart, at 2 m depth, 0.25 m/s, turns of radius 0.75 m";
+  LawnmowerPath::Params p;
+  p.row_length = 6.0;
+  p.spacing = 1.5;
+  p.rows = 4;
+  p.depth = 2.0;
+  p.speed = 0.25;
+  p.turn_radius = 0.75;
+  s.reference = std::make_shared<const LawnmowerPath>(p);
+  s.eta0 << -0.3, -0.3, 1.7, 0.0, 0.0, 0.0;
+  s.t_end = 130.0;
+  s.vehicle = "bluerov2-heavy";
+  s.default_controller = "fstsmc";
+  s.default_observer = "none";
+  return s;
+}
+
+Scenario BlueRovWaypoints() {
+  Scenario s;
+  s.name = "bluerov2-waypoints";
+  s.description = "BlueROV2 Heavy mission: a 4 m square with a 0.5 m depth change at 0.2 m/s, yaw along the path";
+  WaypointsPath::Params p;
+  const double w[5][3] = {{0.0, 0.0, 1.0}, {4.0, 0.0, 1.0}, {4.0, 4.0, 1.5}, {0.0, 4.0, 1.5}, {0.0, 0.0, 1.0}};
+  for (const auto& q : w) p.waypoints.push_back((Vector6() << q[0], q[1], q[2], 0.0, 0.0, 0.0).finished());
+  p.speed = 0.2;
+  p.heading_from_path = true;
+  s.reference = std::make_shared<const WaypointsPath>(p);
+  s.eta0 << -0.3, 0.3, 0.7, 0.0, 0.0, 0.0;
+  s.t_end = 90.0;
+  s.vehicle = "bluerov2-heavy";
+  s.default_controller = "fstsmc";
+  s.default_observer = "none";
+  return s;
+}
+
 }  // namespace
 
 const std::vector<Scenario>& BuiltinScenarios() {
   static const std::vector<Scenario> kScenarios = {PaperS1(), PaperS1Noise(), PaperS2(), PoolHeadingDepth(),
                                                    PoolStationKeeping(), DemoLine(), DemoWaypoints(),
-                                                   DemoLawnmower()};
+                                                   DemoLawnmower(),  BlueRovHelix(),  BlueRovLawnmower(),
+                                                   BlueRovWaypoints()};
   return kScenarios;
 }
 

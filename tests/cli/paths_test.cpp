@@ -91,7 +91,8 @@ BOOST_AUTO_TEST_CASE(show_scenario_loads_back_to_byte_identical_runs) {
   BOOST_TEST_REQUIRE(list.exit_code == 0);
   int shown = 0;
   for (const char* name : {"paper-s1", "paper-s1-noise", "paper-s2", "pool-heading-depth", "pool-station-keeping",
-                           "demo-line", "demo-waypoints", "demo-lawnmower"}) {
+                           "demo-line", "demo-waypoints", "demo-lawnmower", "bluerov2-helix", "bluerov2-lawnmower",
+                           "bluerov2-waypoints"}) {
     BOOST_TEST(list.out.find(name) != std::string::npos);
     const auto show = RunCli(std::string("show scenario ") + name, d);
     BOOST_TEST_REQUIRE(show.exit_code == 0, name);
@@ -107,7 +108,7 @@ BOOST_AUTO_TEST_CASE(show_scenario_loads_back_to_byte_identical_runs) {
                name);
     ++shown;
   }
-  BOOST_TEST(shown == 8);
+  BOOST_TEST(shown == 11);
   const auto none = RunCli("show scenario paper-s9", d);
   BOOST_TEST(none.exit_code == 2);
   BOOST_TEST(none.err.rfind("uuvsmc: SCENARIO = paper-s9: one of paper-s1", 0) == 0, none.err);

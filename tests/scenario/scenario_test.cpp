@@ -64,7 +64,8 @@ BOOST_AUTO_TEST_CASE(paper_s2_current_and_disturbance_match_the_printed_formulas
 
 BOOST_AUTO_TEST_CASE(all_builtins_validate_and_names_are_unique) {
   const auto& all = uuvsmc::scenario::BuiltinScenarios();
-  BOOST_TEST(all.size() == 8u);  // the paper's five and demo-line, demo-waypoints, demo-lawnmower
+  // the paper's five, demo-line, demo-waypoints, demo-lawnmower and the three BlueROV2 scenarios
+  BOOST_TEST(all.size() == 11u);
   for (std::size_t i = 0; i < all.size(); ++i) {
     BOOST_CHECK_NO_THROW(all[i].Validate());
     for (std::size_t j = i + 1; j < all.size(); ++j) BOOST_TEST(all[i].name != all[j].name);
@@ -170,7 +171,8 @@ BOOST_AUTO_TEST_CASE(yaml_keys_once_one_document_plain_names_utf8) {
              "s.yaml = text with bytes that are not UTF-8: YAML text in UTF-8");
   BOOST_TEST(ScenarioError("name: a\nbase: paper-s9\n") ==
              "base = paper-s9: a built-in scenario: one of paper-s1, paper-s1-noise, paper-s2, pool-heading-depth, "
-             "pool-station-keeping, demo-line, demo-waypoints, demo-lawnmower");
+             "pool-station-keeping, demo-line, demo-waypoints, demo-lawnmower, bluerov2-helix, bluerov2-lawnmower, "
+             "bluerov2-waypoints");
   BOOST_TEST(ScenarioError("name: a\nobserver: kalman\n") == "observer = kalman: one of eshsmo, ffteso, none");
 }
 
