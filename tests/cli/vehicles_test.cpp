@@ -221,4 +221,24 @@ BOOST_AUTO_TEST_CASE(each_bad_vehicle_is_exit_2_with_one_line_naming_the_field) 
              "(.yaml, .yml)\n");
 }
 
+
+BOOST_AUTO_TEST_CASE(the_committed_bluerov2_gains_meet_theorem_2_on_that_vehicle_and_fly_its_missions) {
+  // examples/bluerov2-heavy/gains.yaml (made by `tune --scenario bluerov2-helix`, its header says how): verify in
+  // controller scope on the BlueROV2 re-checks every Theorem 2 condition with interval certificates (exit 0), and
+  // on each BlueROV2 scenario the gains complete the run without saturating a thruster (the numbers of
+  // docs/vehicles.md "Gains").
+  ScratchDir dir("cli_vehicles_bluerov2_gains");
+  const std::string gains = std::string(UUVSMC_SOURCE_DIR) + "/examples/bluerov2-heavy/gains.yaml";
+  const CliResult v = RunCli("verify --vehicle bluerov2-heavy --gains " + gains, dir.path());
+  BOOST_TEST(v.exit_code == 0, v.err);
+  for (const char* name : {"bluerov2-helix", "bluerov2-lawnmower", "bluerov2-waypoints"}) {
+    const CliResult r = RunCli(std::string("simulate ") + name + " --gains " + gains + " --t-end 30", dir.path());
+    BOOST_TEST_REQUIRE(r.exit_code == 0, name << r.err);
+    const nlohmann::json j = nlohmann::json::parse(r.out);
+    BOOST_TEST(j["vehicle"]["name"] == "bluerov2-heavy");
+    BOOST_TEST(j["status"]["code"] == "ok");
+    BOOST_TEST(j["thrust"]["saturation_fraction"].get<double>() == 0.0, name);
+  }
+}
+
 BOOST_AUTO_TEST_SUITE_END()
