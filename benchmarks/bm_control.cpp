@@ -17,6 +17,7 @@
 #include "support/fixtures.hpp"
 #include "support/naive_control.hpp"
 #include "uuvsmc/core/math.hpp"
+#include "uuvsmc/model/bluerov2_heavy.hpp"
 #include "uuvsmc/model/vehicle_params.hpp"
 
 namespace uuvsmc::bench {
@@ -211,6 +212,36 @@ BENCHMARK_DEFINE_F(ControlFixture, BM_ControlStep)(benchmark::State& state) {
   }
 }
 BENCHMARK_REGISTER_F(ControlFixture, BM_ControlStep);
+
+/// The same period on the BlueROV2 Heavy (registry vehicle "bluerov2-heavy": 8 thrusters with asymmetric limits;
+/// docs/vehicles.md), over the same samples: its cost beside the paper vehicle's. The samples are the paper vehicle's
+/// states, so the saturation pattern differs; the arithmetic per period is what is timed.
+BENCHMARK_DEFINE_F(ControlFixture, BM_ControlStepBlueRov2)(benchmark::State& state) {
+  const std::vector<Sample>& samples = *samples_;
+  static const model::Vehicle vehicle(model::VehicleParams::BlueRov2Heavy());
+  static const model::ThrusterLayout layout = model::BlueRov2HeavyThrusters();
+  LibraryControlPeriod period(vehicle, layout);
+  period.Reset(samples[0]);
+  std::size_t k = 1;
+  bool ok = true;
+  const std::int64_t allocations_before = HeapAllocationCount();
+  for (auto _ : state) {
+    const StepStatus status = period.Step(samples[k]);
+    benchmark::DoNotOptimize(status);
+    benchmark::DoNotOptimize(period.allocation());
+    ok = ok && status == StepStatus::kOk;
+    if (++k == samples.size()) {
+      k = 1;
+      period.Reset(samples[0]);
+    }
+  }
+  SetAllocationCounter(state, HeapAllocationCount() - allocations_before);
+  if (!ok) {
+    ReportFailure("BM_ControlStepBlueRov2: a control period failed");
+    state.SkipWithError("a control period failed");
+  }
+}
+BENCHMARK_REGISTER_F(ControlFixture, BM_ControlStepBlueRov2);
 
 BENCHMARK_DEFINE_F(ControlFixture, BM_ControlStepNaive)(benchmark::State& state) {
   const std::vector<NaiveSample>& samples = shared_->naive_samples;
