@@ -187,39 +187,10 @@ class ControlFixture : public benchmark::Fixture {
   const SharedData* shared_{nullptr};
 };
 
-BENCHMARK_DEFINE_F(ControlFixture, BM_ControlStep)(benchmark::State& state) {
-  const std::vector<Sample>& samples = *samples_;
-  LibraryControlPeriod period(PaperVehicle(), PaperLayout());
-  period.Reset(samples[0]);
-  std::size_t k = 1;
-  bool ok = true;
-  const std::int64_t allocations_before = HeapAllocationCount();
-  for (auto _ : state) {
-    const StepStatus status = period.Step(samples[k]);
-    benchmark::DoNotOptimize(status);
-    benchmark::DoNotOptimize(period.allocation());
-    ok = ok && status == StepStatus::kOk;
-    if (++k == samples.size()) {  // back to the first sample: reset, 1 in 4095 iterations
-      k = 1;
-      period.Reset(samples[0]);
-    }
-  }
-  SetAllocationCounter(state, HeapAllocationCount() - allocations_before);
-  state.counters["naive_max_rel_diff"] = shared_->max_relative_difference;
-  if (!ok) {
-    ReportFailure("BM_ControlStep: a control period failed");
-    state.SkipWithError("a control period failed");
-  }
-}
-BENCHMARK_REGISTER_F(ControlFixture, BM_ControlStep);
-
-/// The same period on the BlueROV2 Heavy (registry vehicle "bluerov2-heavy": 8 thrusters with asymmetric limits;
-/// docs/vehicles.md), over the same samples: its cost beside the paper vehicle's. The samples are the paper vehicle's
-/// states, so the saturation pattern differs; the arithmetic per period is what is timed.
-BENCHMARK_DEFINE_F(ControlFixture, BM_ControlStepBlueRov2)(benchmark::State& state) {
-  const std::vector<Sample>& samples = *samples_;
-  static const model::Vehicle vehicle(model::VehicleParams::BlueRov2Heavy());
-  static const model::ThrusterLayout layout = model::BlueRov2HeavyThrusters();
+/// The library's control period on `vehicle` and `layout` over the samples (cycled; reset at the first, 1 in 4095
+/// iterations); returns false when a period failed.
+bool TimeControlPeriods(benchmark::State& state, const std::vector<Sample>& samples, const model::Vehicle& vehicle,
+                        const model::ThrusterLayout& layout) {
   LibraryControlPeriod period(vehicle, layout);
   period.Reset(samples[0]);
   std::size_t k = 1;
@@ -236,7 +207,26 @@ BENCHMARK_DEFINE_F(ControlFixture, BM_ControlStepBlueRov2)(benchmark::State& sta
     }
   }
   SetAllocationCounter(state, HeapAllocationCount() - allocations_before);
+  return ok;
+}
+
+BENCHMARK_DEFINE_F(ControlFixture, BM_ControlStep)(benchmark::State& state) {
+  const bool ok = TimeControlPeriods(state, *samples_, PaperVehicle(), PaperLayout());
+  state.counters["naive_max_rel_diff"] = shared_->max_relative_difference;
   if (!ok) {
+    ReportFailure("BM_ControlStep: a control period failed");
+    state.SkipWithError("a control period failed");
+  }
+}
+BENCHMARK_REGISTER_F(ControlFixture, BM_ControlStep);
+
+/// The same period on the BlueROV2 Heavy (registry vehicle "bluerov2-heavy": 8 thrusters with asymmetric limits;
+/// docs/vehicles.md), over the same samples: its cost beside the paper vehicle's. The samples are the paper vehicle's
+/// states, so the saturation pattern differs; the arithmetic per period is what is timed.
+BENCHMARK_DEFINE_F(ControlFixture, BM_ControlStepBlueRov2)(benchmark::State& state) {
+  static const model::Vehicle vehicle(model::VehicleParams::BlueRov2Heavy());
+  static const model::ThrusterLayout layout = model::BlueRov2HeavyThrusters();
+  if (!TimeControlPeriods(state, *samples_, vehicle, layout)) {
     ReportFailure("BM_ControlStepBlueRov2: a control period failed");
     state.SkipWithError("a control period failed");
   }
