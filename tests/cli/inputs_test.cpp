@@ -20,11 +20,7 @@ using uuvsmc::test::CountEntries;
 using uuvsmc::test::ReadAll;
 using uuvsmc::test::RunCli;
 using uuvsmc::test::ScratchDir;
-
-void Write(const std::filesystem::path& p, const std::string& text) {
-  std::ofstream f(p, std::ios::binary);
-  f << text;
-}
+using uuvsmc::test::Write;
 
 using uuvsmc::test::Snapshot;
 

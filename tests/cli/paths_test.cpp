@@ -15,11 +15,7 @@ using uuvsmc::test::CountLines;
 using uuvsmc::test::ReadAll;
 using uuvsmc::test::RunCli;
 using uuvsmc::test::ScratchDir;
-
-void Write(const std::filesystem::path& p, const std::string& text) {
-  std::ofstream f(p, std::ios::binary);
-  f << text;
-}
+using uuvsmc::test::Write;
 
 /// metrics.json without its wall-clock line (the one field that differs between two identical runs).
 std::string WithoutWallTime(const std::string& json) {

@@ -16,10 +16,10 @@ using uuvsmc::test::CountEntries;
 using uuvsmc::test::ReadAll;
 using uuvsmc::test::RunCli;
 using uuvsmc::test::ScratchDir;
+using uuvsmc::test::Write;
 
 using uuvsmc::test::CountLines;
 
-void Write(const std::filesystem::path& p, const std::string& text) { std::ofstream(p) << text; }
 
 }  // namespace
 

@@ -19,11 +19,8 @@ using uuvsmc::test::CountLines;
 using uuvsmc::test::ReadAll;
 using uuvsmc::test::RunCli;
 using uuvsmc::test::ScratchDir;
+using uuvsmc::test::Write;
 
-void Write(const std::filesystem::path& p, const std::string& text) {
-  std::ofstream f(p, std::ios::binary);
-  f << text;
-}
 
 /// metrics.json without what differs between two runs of the same numbers: the wall time and the vehicle's source.
 nlohmann::json Comparable(const std::string& text) {

@@ -26,6 +26,12 @@ inline std::string ReadAll(const std::filesystem::path& p) {
   return s.str();
 }
 
+/// Writes `text` to `p` as it is (binary), replacing the file.
+inline void Write(const std::filesystem::path& p, const std::string& text) {
+  std::ofstream f(p, std::ios::binary);
+  f << text;
+}
+
 /// Runs `uuvsmc ARGS` (ARGS is shell text) with the working directory `cwd`.
 inline CliResult RunCli(const std::string& args, const std::filesystem::path& cwd) {
   const std::filesystem::path out_file = cwd / ".cli_stdout";

@@ -14,15 +14,12 @@ namespace {
 using nlohmann::json;
 using uuvsmc::test::RunCli;
 using uuvsmc::test::ScratchDir;
+using uuvsmc::test::Write;
 
 constexpr const char* kGoodController =
     "controller: { type: fstsmc, m: 3, C: [1,1,1,1,1,1], K1: [1,1,1,1,1,1], K2: [1,1,1,1,1,1],\n"
     "              K3: [1,1,1,1,1,1], K4: [10,10,10,10,10,10] }\n";
 
-void Write(const std::filesystem::path& p, const std::string& text) {
-  std::ofstream f(p);
-  f << text;
-}
 
 bool HasPrefix(const json& checks, const std::string& prefix) {
   for (const json& c : checks) {
