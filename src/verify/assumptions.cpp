@@ -43,12 +43,23 @@ double DeriveLipschitz(const model::Vehicle& vehicle) noexcept {
 
 double DeriveXdot2Bound(const model::Vehicle& vehicle, const scenario::Scenario& scenario) noexcept {
   const Matrix6& m = vehicle.mass_matrix();
-  double sum = 0.0;
+  Vector6 current;
+  Vector6 disturbance;  // |τ̇_D,j| ≤ |A_j ω_j|
   for (int i = 0; i < kDof; ++i) {
-    const double current = std::fabs(scenario.current.amplitude[i] * scenario.current.frequency[i]);
-    const double disturbance = std::fabs(scenario.disturbance.amplitude[i] * scenario.disturbance.frequency[i]) / m(i, i);
-    sum += current * current + disturbance * disturbance;
+    current[i] = std::fabs(scenario.current.amplitude[i] * scenario.current.frequency[i]);
+    disturbance[i] = std::fabs(scenario.disturbance.amplitude[i] * scenario.disturbance.frequency[i]);
   }
+  // |(M⁻¹τ̇_D)_i| ≤ Σ_j |(M⁻¹)_ij| |τ̇_D,j|. A diagonal M (the paper's vehicle) divides by M_ii, exactly as
+  // before; otherwise the elementwise |M⁻¹| times the bound vector (sharper than ‖M⁻¹‖₂ times its norm).
+  const bool diagonal = (m - Matrix6(m.diagonal().asDiagonal())).cwiseAbs().maxCoeff() == 0.0;
+  Vector6 inertial;
+  if (diagonal) {
+    for (int i = 0; i < kDof; ++i) inertial[i] = disturbance[i] / m(i, i);
+  } else {
+    inertial = vehicle.mass_matrix_inverse().cwiseAbs() * disturbance;
+  }
+  double sum = 0.0;
+  for (int i = 0; i < kDof; ++i) sum += current[i] * current[i] + inertial[i] * inertial[i];
   return std::sqrt(sum);
 }
 

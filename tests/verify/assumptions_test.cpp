@@ -87,6 +87,45 @@ BOOST_AUTO_TEST_CASE(paper_s2_gives_the_documented_xdot2_bound) {
   BOOST_TEST(DeriveXdot2Bound(v, scenario::FindBuiltinScenario("paper-s1")) == 0.0);
 }
 
+BOOST_AUTO_TEST_CASE(a_coupled_mass_matrix_bounds_the_inverse_elementwise) {
+  // The paper's vehicle with a surge–sway added-mass coupling c: M's (x, y) block is [a c; c b], its inverse
+  // [b −c; −c a]/(ab − c²), and |(M⁻¹τ̇_D)_i| ≤ Σ_j |(M⁻¹)_ij|·50 (|τ̇_D,j| ≤ 1000·0.05 in paper-s2).
+  model::VehicleParams p = model::VehicleParams::Paper();
+  constexpr double kC = 2000.0;
+  p.added_mass(0, 1) = kC;
+  p.added_mass(1, 0) = kC;
+  const model::Vehicle v(p);
+  const double a = 4187.5 + 3261.35;
+  const double b = 4187.5 + 4664.31;
+  const double det = a * b - kC * kC;
+  const double x = (b + kC) * 50.0 / det;  // |b|/det·50 + |−c|/det·50
+  const double y = (kC + a) * 50.0 / det;
+  const double m_rest[4] = {4187.5 + 7471.75, 2038.0 + 1664.00, 3587.0 + 4118.17, 3587.0 + 3708.41};
+  double sum = 2.0 * 0.015 * 0.015 + x * x + y * y;
+  for (const double m : m_rest) sum += (50.0 / m) * (50.0 / m);
+  const double hand = std::sqrt(sum);
+  const double derived = DeriveXdot2Bound(v, scenario::FindBuiltinScenario("paper-s2"));
+  BOOST_TEST(derived == hand, boost::test_tools::tolerance(1e-12));
+  // Dividing by M_ii alone would understate the x and y terms (50/a < x): the coupled bound is larger.
+  const double diagonal_only = DeriveXdot2Bound(model::Vehicle(model::VehicleParams::Paper()),
+                                                scenario::FindBuiltinScenario("paper-s2"));
+  BOOST_TEST(derived > diagonal_only);
+}
+
+BOOST_AUTO_TEST_CASE(the_papers_diagonal_mass_matrix_keeps_the_division_by_m_ii_bit_for_bit) {
+  const model::Vehicle v(model::VehicleParams::Paper());
+  const scenario::Scenario& s2 = scenario::FindBuiltinScenario("paper-s2");
+  // The formula before coupled mass matrices were handled, term by term in the same order.
+  double sum = 0.0;
+  for (int i = 0; i < 6; ++i) {
+    const double current = std::fabs(s2.current.amplitude[i] * s2.current.frequency[i]);
+    const double disturbance = std::fabs(s2.disturbance.amplitude[i] * s2.disturbance.frequency[i]) /
+                               v.mass_matrix()(i, i);
+    sum += current * current + disturbance * disturbance;
+  }
+  BOOST_TEST(DeriveXdot2Bound(v, s2) == std::sqrt(sum));
+}
+
 BOOST_AUTO_TEST_CASE(derive_assumptions_fills_both_and_says_where_each_constant_came_from) {
   const model::Vehicle v(model::VehicleParams::Paper());
   const DerivedAssumptions d = DeriveAssumptions(v, scenario::FindBuiltinScenario("paper-s2"));

@@ -29,9 +29,10 @@ struct DerivedAssumptions {
 /// [0 1; −G_ii/M_ii, −D_ii/M_ii] of (η_i, v_i) at x₁ = 0 (M = M_RB + M_A, D the linear damping), 1/s.
 [[nodiscard]] double DeriveLipschitz(const model::Vehicle& vehicle) noexcept;
 
-/// M_D ≥ ‖ẋ₂‖ of eq. (23): ‖[v̇_f; τ̇_MD]‖ with |v̇_f,i| ≤ |A_i ω_i| of the current and |τ̇_MD,i| ≤ |A_i ω_i|/M_ii of the
-/// disturbance (a Signal6 term A sin(ωt + p), or A sin(ωt + p) sin(ωt + q) whose derivative is A ω sin(2ωt + p + q)),
-/// as docs/verification.md states it; 1/s·(m/s, m/s²).
+/// M_D ≥ ‖ẋ₂‖ of eq. (23): ‖[v̇_f; τ̇_MD]‖ with |v̇_f,i| ≤ |A_i ω_i| of the current and, for the disturbance
+/// (a Signal6 term A sin(ωt + p), or A sin(ωt + p) sin(ωt + q) whose derivative is A ω sin(2ωt + p + q)),
+/// |τ̇_MD,i| ≤ Σ_j |(M⁻¹)_ij| |A_j ω_j|: |A_i ω_i|/M_ii for a diagonal M (computed so, bit for bit), the elementwise
+/// |M⁻¹| times the bound vector otherwise; as docs/verification.md states it; 1/s·(m/s, m/s²).
 [[nodiscard]] double DeriveXdot2Bound(const model::Vehicle& vehicle, const scenario::Scenario& scenario) noexcept;
 
 /// Both, with the provenance lines. The paper's vehicle and paper-s2 give L_k = 6.09459… and M_D = 0.028581…, the
