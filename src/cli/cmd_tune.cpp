@@ -14,8 +14,10 @@
 #include "uuvsmc/io/output.hpp"
 #include "uuvsmc/io/scenario_yaml.hpp"
 #include "uuvsmc/io/tune_report.hpp"
+#include "uuvsmc/model/vehicle.hpp"
 #include "uuvsmc/scenario/scenario.hpp"
 #include "uuvsmc/tune/tune.hpp"
+#include "uuvsmc/verify/assumptions.hpp"
 
 namespace uuvsmc::cli {
 
@@ -62,11 +64,13 @@ int RunTuneCommand(const TuneArgs& args, std::ostream& out, std::ostream& err) {
       }
     }
   }
-  {
-    const io::ResolvedVehicle vehicle = app::ResolveNominalVehicle(o.scenario, args.vehicle);
-    o.vehicle = vehicle.vehicle.params;
-    o.layout = vehicle.vehicle.layout;
-  }
+  // The vehicle's constants of the bounds (L_k, M_D; docs/verification.md "Vehicle-derived assumptions") are the
+  // constraints' and the final verify's assumptions, as `verify --vehicle` derives them.
+  const io::ResolvedVehicle vehicle = app::ResolveNominalVehicle(o.scenario, args.vehicle);
+  o.vehicle = vehicle.vehicle.params;
+  o.layout = vehicle.vehicle.layout;
+  const verify::DerivedAssumptions derived = verify::DeriveAssumptions(model::Vehicle(o.vehicle), o.scenario);
+  o.verify.assumptions = derived.assumptions;
   if (!args.margin.empty()) {
     o.margins = tune::Margins::All(ParseDouble("--margin", args.margin, 1e-12, 0.5, "a margin in [1e-12, 0.5]"));
   }
@@ -90,6 +94,7 @@ int RunTuneCommand(const TuneArgs& args, std::ostream& out, std::ostream& err) {
   io::CheckOutputTarget(out_path, io::OutputKind::kFile, "--out");
 
   out << io::TuneHeaderText(o);
+  out << io::TuneAssumptionsText(vehicle.vehicle.name, vehicle.source, o, derived.provenance);
   const tune::ProgressCallback progress = [&](const tune::IterationInfo& i) {
     if (args.quiet) return;
     out << io::TuneProgressLine(i);

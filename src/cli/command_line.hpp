@@ -139,6 +139,9 @@ class CommandLine {
     verify_->add_option("--gains", verify_gains_, "gains YAML file (default: the paper's gains)");
     verify_->add_flag("--json", verify_json_, "machine-readable output");
     verify_->add_option("--vehicle", verify_vehicle_, VehicleChoices() + " or a vehicle YAML file (default paper)");
+    verify_->add_option("--scenario", verify_scenario_,
+                        "scenario (built-in name or YAML file) whose disturbance and current give M_D (default "
+                        "paper-s2)");
 
     tune_ = app_.add_subcommand("tune", "Synthesise FSTSMC gains that satisfy Theorem 2's conditions (Ipopt)");
     tune_->add_option("--objective", tune_args_.objective, "bound | tracking (default tracking)");
@@ -213,7 +216,7 @@ class CommandLine {
       if (*vehicles_) return RunVehiclesCommand(out);
       if (*show_) return RunShowCommand(show_args_, out);
       if (*reproduce_) return RunReproduceCommand(reproduce_out_, reproduce_quick_, out, err);
-      if (*verify_) return RunVerifyCommand(verify_gains_, verify_vehicle_, verify_json_, out, err);
+      if (*verify_) return RunVerifyCommand(verify_gains_, verify_vehicle_, verify_scenario_, verify_json_, out, err);
       if (*tune_) return RunTuneCommand(tune_args_, out, err);
     } catch (...) {
       return ExitCodeFor(std::current_exception(), err);
@@ -238,6 +241,7 @@ class CommandLine {
   CLI::App* vehicles_{nullptr};
   CLI::App* show_{nullptr};
   std::string verify_vehicle_;
+  std::string verify_scenario_{"paper-s2"};
   CLI::App* reproduce_{nullptr};
   CLI::App* verify_{nullptr};
   CLI::App* tune_{nullptr};

@@ -7,7 +7,7 @@
 
 namespace uuvsmc::cli {
 
-/// `uuvsmc verify [--gains FILE] [--json]`: every hypothesis of the paper's proofs for the gains in FILE (the
+/// `uuvsmc verify [--gains FILE] [--vehicle V] [--scenario S] [--json]`: every hypothesis of the paper's proofs for the gains in FILE (the
 /// paper's gains when gains_path_or_empty is empty), as a table or, with json, as
 ///   { "all_hold": bool, "scope": "full" | "controller", "checks": [ { "id", "dof", "equation", "required", "holds", "value", "margin",
 ///     "certified", "certificate", "note" } ], "bounds": [ … ], … }
@@ -15,10 +15,12 @@ namespace uuvsmc::cli {
 /// @returns 0 when every required check in scope holds, 1 otherwise.
 /// @throws InputError for an unreadable or invalid gains file, or one whose controller is not fstsmc or whose
 ///         observer is neither eshsmo nor none (the CLI maps it to exit code 2).
-/// `vehicle_or_empty`: `--vehicle NAME|FILE`, resolved (an unknown name or a bad file is InputError) and named in
-/// the report.
-int RunVerifyCommand(const std::string& gains_path_or_empty, const std::string& vehicle_or_empty, bool json,
-                     std::ostream& out, std::ostream& err);
+/// `vehicle_or_empty`: `--vehicle NAME|FILE` (empty: the scenario's vehicle, else paper), resolved (an unknown name
+/// or a bad file is InputError); `scenario_name_or_file`: `--scenario` (default paper-s2). L_k and M_D come from
+/// verify::DeriveAssumptions(vehicle, scenario); the report names the vehicle, its source and the scenario and
+/// prints every constant with its provenance line.
+int RunVerifyCommand(const std::string& gains_path_or_empty, const std::string& vehicle_or_empty,
+                     const std::string& scenario_name_or_file, bool json, std::ostream& out, std::ostream& err);
 
 /// Raw option text of `uuvsmc tune`; every value is validated in RunTuneCommand.
 struct TuneArgs {

@@ -39,6 +39,14 @@ std::string TuneHeaderText(const tune::TuneOptions& o) {
                      o.scenario.name, G(o.margins.eigen), o.free_m ? "free" : "fixed at " + G(o.start.m));
 }
 
+std::string TuneAssumptionsText(const std::string& vehicle, const std::string& vehicle_source,
+                                const tune::TuneOptions& o, const std::vector<std::string>& provenance) {
+  std::string out = fmt::format("vehicle: {} ({}); scenario: {}; assumptions derived from them:\n", vehicle,
+                                vehicle_source, o.scenario.name);
+  for (const std::string& line : provenance) out += "  " + line + "\n";
+  return out;
+}
+
 std::string TuneProgressLine(const tune::IterationInfo& i) {
   return fmt::format("  {:<10} iter {:>3}  objective {:>14.8g}  constraint violation {:>9.3g}  evaluations {}\n",
                      i.projection ? "projection" : "solve", i.iteration, i.objective, i.constraint_violation,

@@ -82,7 +82,7 @@ ordered_json AssumptionsJson(const verify::BoundAssumptions& a) {
 }  // namespace
 
 std::string VerifyReportJson(const verify::VerifyReport& report, const verify::VerifyOptions& options,
-                             const std::string& gains) {
+                             const std::string& gains, const VerifyContext& context) {
   const bool full = report.scope == verify::VerifyScope::kFull;
   ordered_json j{{"all_hold", report.all_hold},
                  {"scope", verify::ToString(report.scope)},
@@ -92,16 +92,26 @@ std::string VerifyReportJson(const verify::VerifyReport& report, const verify::V
                  {"checks", ChecksJson(report.checks)},
                  {"bounds", BoundsJson(report.bounds)},
                  {"assumptions", AssumptionsJson(options.assumptions)}};
+  if (!context.vehicle.empty()) {
+    j["vehicle"] = ordered_json{{"name", context.vehicle}, {"source", context.vehicle_source}};
+    j["scenario"] = context.scenario;
+    j["assumption_provenance"] = context.provenance;
+  }
   return j.dump(2) + "\n";
 }
 
 std::string VerifyReportText(const verify::VerifyReport& r, const verify::VerifyOptions& o,
-                             const std::string& source) {
+                             const std::string& source, const VerifyContext& context) {
   std::string out;
   const verify::BoundAssumptions& a = o.assumptions;
   out += "uuvsmc verify: " + source + "\n";
   if (r.scope == verify::VerifyScope::kController) {
     out += "scope: controller (Theorem 2) — the gains file has no observer; Theorem 1 not evaluated\n";
+  }
+  if (!context.vehicle.empty()) {
+    out += "vehicle: " + context.vehicle + " (" + context.vehicle_source + "); scenario: " + context.scenario +
+           "; assumptions derived from them:\n";
+    for (const std::string& line : context.provenance) out += "  " + line + "\n";
   }
   out += fmt::format(
       "assumptions: Λ = blockdiag({} I, {} I), L_k = {}, M_D = {}, W = {} s, assumed ē = {}, Y = {}, κ = {}·b\n\n",

@@ -277,7 +277,8 @@ TuneResult Tune(const TuneOptions& options, const ProgressCallback& progress) {
   result.constraints = ReportConstraints(x_final, options.margins, options.verify.assumptions);
 
   // 3. Trust, then verify: the returned point against verify's own checks, with its interval certificate.
-  verify::VerifyOptions vo;  // the defaults of `uuvsmc verify`
+  verify::VerifyOptions vo;  // `uuvsmc verify`'s, with the assumptions the constraints used
+  vo.assumptions = options.verify.assumptions;
   vo.scope = verify::VerifyScope::kController;
   result.verification = verify::RunVerification(result.gains, observer::EshsmoGains{}, vo);
   result.verified = result.verification.all_hold;

@@ -74,7 +74,8 @@ DerivedAssumptions DeriveAssumptions(const model::Vehicle& vehicle, const scenar
       fmt::format("lipschitz = {}: largest spectral norm over DOF of [0 1; -G_ii/M_ii, -D_ii/M_ii] of the vehicle "
                   "(G = restoring stiffness at eta = 0, M = M_RB + M_A, D = linear damping)",
                   a.lipschitz),
-      fmt::format("xdot2_bound = {}: ||[|A w| of the current; |A w| / M_ii of the disturbance]|| of scenario {}",
+      fmt::format("xdot2_bound = {}: ||[|A w| of the current; |M^-1| |A w| of the disturbance]|| of scenario {} "
+                  "(|A w| / M_ii for a diagonal M)",
                   a.xdot2_bound, scenario.name),
       fmt::format("sgn_integral_bound = {} s: default", a.sgn_integral_bound),
       fmt::format("e2_bound_assumed = {}: default", a.e2_bound_assumed),

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "uuvsmc/tune/tune.hpp"
 
@@ -13,6 +14,12 @@ namespace uuvsmc::io {
 
 /// "uuvsmc tune: objective …, scenario …, margin …, m …", with a final newline.
 [[nodiscard]] std::string TuneHeaderText(const tune::TuneOptions& options);
+
+/// "vehicle: NAME (SOURCE); scenario S; assumptions derived from them:" and one indented line per provenance line
+/// of verify::DeriveAssumptions (the constants the constraints and the final verify use), with a final newline.
+[[nodiscard]] std::string TuneAssumptionsText(const std::string& vehicle, const std::string& vehicle_source,
+                                              const tune::TuneOptions& options,
+                                              const std::vector<std::string>& provenance);
 
 /// One progress line of an Ipopt iteration (projection or solve), with a final newline.
 [[nodiscard]] std::string TuneProgressLine(const tune::IterationInfo& info);
