@@ -143,8 +143,26 @@ std::string ReadingsSummary(const Experiment& ex) {
   out += "eta(0) angles read as degrees (docs/equations.md §8.1, register 12)\n";
   out += fmt::format("T_end = {} s, control period dt = {} s, observer sub-steps = {} (register 13)\n",
                      ex.scenario.t_end, ex.scenario.dt, ex.scenario.observer_substeps);
-  out += "M_A, D_L, D_N positive in Eq. (8); W = B = m g (register 10, 11)\n";
-  out += "thruster matrix B rebuilt from Table 1, positive angle toward starboard (register 14)\n";
+  // The paper's readings of its vehicle (registers 10, 11, 14) only for the built-in paper vehicle; any other
+  // vehicle's facts come from the vehicle that ran.
+  const io::ResolvedVehicle& nominal = ex.vehicle;
+  if (nominal.vehicle.name == "paper" && nominal.source == "built-in") {
+    out += "M_A, D_L, D_N positive in Eq. (8); W = B = m g (register 10, 11)\n";
+    out += "thruster matrix B rebuilt from Table 1, positive angle toward starboard (register 14)\n";
+  } else {
+    const model::VehicleParams& p = nominal.vehicle.params;
+    out += fmt::format("vehicle {} ({}): W = {} N, B = {} N (m g = {} N); M_A, D_L, D_N positive in Eq. (8) as the "
+                       "vehicle gives them\n",
+                       nominal.vehicle.name, nominal.source, p.weight, p.buoyancy, p.mass * p.gravity);
+    out += fmt::format("thruster matrix B of vehicle {}: {} thrusters (docs/vehicles.md)\n", nominal.vehicle.name,
+                       nominal.vehicle.layout.size());
+  }
+  if (ex.mismatch()) {
+    const model::VehicleParams plant = ex.PlantParams();
+    out += fmt::format("plant: vehicle {}{}: W = {} N, B = {} N (model mismatch, docs/vehicles.md)\n",
+                       ex.plant_vehicle ? ex.plant_vehicle->vehicle.name : nominal.vehicle.name,
+                       ex.plant_perturbation.any() ? " perturbed" : "", plant.weight, plant.buoyancy);
+  }
   out += "observer input: applied (saturated) wrench B sat(B+ tau) (register 18)\n";
   out += fmt::format("metrics: RMSE over the whole run; convergence band {} (alt {}) of |e(0)|; steady state = mean "
                      "over the last {} of the run (register 15)\n",
