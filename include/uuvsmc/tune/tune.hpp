@@ -139,7 +139,9 @@ struct TuneOptions {
   double tol{1e-8};             ///< Ipopt tol (kTracking uses max(tol, 1e-5): its gradient is accurate to ~1e-6)
   double constr_viol_tol{1e-10};
   int ipopt_print_level{0};     ///< Ipopt's own console output (0: none; 5: its iteration log)
-  verify::VerifyOptions verify;  ///< assumptions (Y, κ fraction) for b₃, c₃, d₃; initial states are the scenario's
+  /// assumptions (Y, κ fraction) for b₃, c₃, d₃, and of the final re-check; initial states are the scenario's.
+  /// `uuvsmc tune` sets them from verify::DeriveAssumptions(vehicle, scenario).
+  verify::VerifyOptions verify;
   TuneOptions();
   /// @throws InputError for a margin ≤ 0 or ≥ 1, bounds with lower > upper or ≤ 0, a start outside the bounds'
   ///         domain (non-positive gains), max_iter < 0, fd_step ∉ (0, 0.1], an invalid scenario, or invalid
@@ -184,7 +186,7 @@ struct TuneResult {
   ConstraintReport constraints;    ///< at the returned point
   std::vector<IterationInfo> history;
   /// The returned point re-checked by verify::RunVerification in controller scope (interval certificate
-  /// included), with the default VerifyOptions of `uuvsmc verify`.
+  /// included), with the assumptions of TuneOptions::verify.
   verify::VerifyReport verification;
   bool verified{false};            ///< verification.all_hold
 };

@@ -15,7 +15,7 @@
 namespace uuvsmc::verify {
 
 /// BoundAssumptions with L_k and M_D derived, the other constants at their defaults, and one provenance line per
-/// constant ("lipschitz = 6.09459: …"), in the order of BoundAssumptions' fields.
+/// constant ("lipschitz = 6.094565615624448: …"), in the order of BoundAssumptions' fields.
 struct DerivedAssumptions {
   BoundAssumptions assumptions;
   std::vector<std::string> provenance;
@@ -35,9 +35,9 @@ struct DerivedAssumptions {
 /// |M⁻¹| times the bound vector otherwise; as docs/verification.md states it; 1/s·(m/s, m/s²).
 [[nodiscard]] double DeriveXdot2Bound(const model::Vehicle& vehicle, const scenario::Scenario& scenario) noexcept;
 
-/// Both, with the provenance lines. The paper's vehicle and paper-s2 give L_k = 6.09459… and M_D = 0.028581…, the
-/// defaults of BoundAssumptions rounded; `verify` keeps the rounded defaults for the paper so its report does not
-/// move.
+/// Both, with the provenance lines. The paper's vehicle and paper-s2 give L_k = 6.094566… and M_D = 0.028581…, the
+/// defaults of BoundAssumptions rounded; `uuvsmc verify` and `tune` use the derived values for every vehicle, the
+/// paper's included (its verdicts are those of the defaults: docs/verification.md "Vehicle-derived assumptions").
 [[nodiscard]] DerivedAssumptions DeriveAssumptions(const model::Vehicle& vehicle, const scenario::Scenario& scenario);
 
 }  // namespace uuvsmc::verify
