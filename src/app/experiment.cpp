@@ -138,15 +138,33 @@ ExperimentResult RunExperimentToDirectory(const Experiment& ex, const std::files
   return result;
 }
 
+namespace {
+
+/// Whether the vehicle has the paper's parameters and thruster layout, value for value (the facts the paper's
+/// readings state: W = B = m g, the B matrix of Table 1).
+bool IsPapersVehicle(const io::VehicleFile& v) {
+  const model::VehicleParams p = model::VehicleParams::Paper();
+  const model::VehicleParams& q = v.params;
+  const model::ThrusterLayout layout = model::ThrusterLayout::Paper();
+  return q.mass == p.mass && q.inertia_cg == p.inertia_cg && q.r_g == p.r_g && q.r_b == p.r_b &&
+         q.weight == p.weight && q.buoyancy == p.buoyancy && q.added_mass == p.added_mass &&
+         q.linear_damping == p.linear_damping && q.quadratic_damping == p.quadratic_damping &&
+         v.layout.size() == layout.size() && v.layout.configuration() == layout.configuration() &&
+         v.layout.min_thrust() == layout.min_thrust() && v.layout.max_thrust() == layout.max_thrust();
+}
+
+}  // namespace
+
 std::string ReadingsSummary(const Experiment& ex) {
   std::string out;
   out += "eta(0) angles read as degrees (docs/equations.md §8.1, register 12)\n";
   out += fmt::format("T_end = {} s, control period dt = {} s, observer sub-steps = {} (register 13)\n",
                      ex.scenario.t_end, ex.scenario.dt, ex.scenario.observer_substeps);
-  // The paper's readings of its vehicle (registers 10, 11, 14) only for the built-in paper vehicle; any other
-  // vehicle's facts come from the vehicle that ran.
+  // The paper's readings of its vehicle (registers 10, 11, 14) only for the paper's vehicle (the built-in, or a
+  // file with its numbers: `show vehicle paper` loaded back reads the same); any other vehicle's facts come from
+  // the vehicle that ran.
   const io::ResolvedVehicle& nominal = ex.vehicle;
-  if (nominal.vehicle.name == "paper" && nominal.source == "built-in") {
+  if (IsPapersVehicle(nominal.vehicle)) {
     out += "M_A, D_L, D_N positive in Eq. (8); W = B = m g (register 10, 11)\n";
     out += "thruster matrix B rebuilt from Table 1, positive angle toward starboard (register 14)\n";
   } else {

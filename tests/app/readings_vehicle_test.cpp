@@ -69,4 +69,17 @@ BOOST_AUTO_TEST_CASE(a_mismatched_plant_is_read_with_its_own_weight_and_buoyancy
   BOOST_TEST(uuvsmc::app::ReadingsSummary(same).find("plant:") == std::string::npos);
 }
 
+BOOST_AUTO_TEST_CASE(the_papers_claims_follow_the_vehicles_numbers_not_its_name) {
+  uuvsmc::app::Experiment ex;
+  ex.scenario = uuvsmc::scenario::FindBuiltinScenario("paper-s1");
+  BOOST_TEST(uuvsmc::app::ReadingsSummary(ex).find("W = B = m g") != std::string::npos);
+  // Still named "paper", but 1 % more buoyant: W = B no longer holds and the readings say what the vehicle has.
+  ex.vehicle.vehicle.params.buoyancy = 1.01 * ex.vehicle.vehicle.params.weight;
+  const std::string readings = uuvsmc::app::ReadingsSummary(ex);
+  BOOST_TEST(readings.find("W = B = m g") == std::string::npos, readings);
+  const double w = 4187.5 * 9.81;  // m g of Sec. 5.1
+  BOOST_TEST(std::fabs(NumberAfter(readings, "W = ") - w) <= 1e-12 * w);
+  BOOST_TEST(std::fabs(NumberAfter(readings, "B = ") - 1.01 * w) <= 1e-12 * w);
+}
+
 BOOST_AUTO_TEST_SUITE_END()

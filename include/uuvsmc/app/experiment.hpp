@@ -81,8 +81,9 @@ struct ExperimentResult {
                                                         bool log_sliding = false);
 
 /// The paper readings an experiment relies on, one line each (printed in every report). The vehicle lines are the
-/// paper's registers 10, 11 and 14 only for the built-in `paper` vehicle; for any other, its name, source, W, B
-/// and thruster count, and under model mismatch the plant's W and B.
+/// paper's registers 10, 11 and 14 only for the paper's vehicle (parameters and layout equal to the built-in
+/// `paper`'s, from whatever source); for any other, its name, source, W, B and thruster count, and under model
+/// mismatch the plant's W and B.
 [[nodiscard]] std::string ReadingsSummary(const Experiment& experiment);
 
 /// What a report records of the experiment: identity, integrator settings, gains (YAML) and readings.
