@@ -482,19 +482,22 @@ json YamlToJson(const YAML::Node& node) {
 }
 
 json ScenarioJson(const scenario::Scenario& s) {
-  return {{"name", s.name},
-          {"description", s.description},
-          {"units", "SI; angles and angular rates in rad and rad/s; frequencies and omega in rad/s"},
-          // The path's own parameters (scenario::ReferencePath::ToYaml, angles in rad), as JSON.
-          {"reference", s.reference ? YamlToJson(YAML::Load(s.reference->ToYaml())) : json(nullptr)},
-          {"current", SignalJson(s.current)},
-          {"disturbance", SignalJson(s.disturbance)},
-          {"noise_sigma", ToJson(s.noise_sigma)},
-          {"eta0", ToJson(s.eta0)},
-          {"v_r0", ToJson(s.v_r0)},
-          {"t_end", s.t_end},
-          {"dt", s.dt},
-          {"observer_substeps", s.observer_substeps}};
+  json out = {{"name", s.name},
+              {"description", s.description},
+              {"units", "SI; angles and angular rates in rad and rad/s; frequencies and omega in rad/s"},
+              // The path's own parameters (scenario::ReferencePath::ToYaml, angles in rad), as JSON.
+              {"reference", s.reference ? YamlToJson(YAML::Load(s.reference->ToYaml())) : json(nullptr)},
+              {"current", SignalJson(s.current)},
+              {"disturbance", SignalJson(s.disturbance)},
+              {"noise_sigma", ToJson(s.noise_sigma)},
+              {"eta0", ToJson(s.eta0)},
+              {"v_r0", ToJson(s.v_r0)},
+              {"t_end", s.t_end},
+              {"dt", s.dt},
+              {"observer_substeps", s.observer_substeps}};
+  // An open-loop run records its schedule (signals::Schedule::ToYaml: the values, or the table's file).
+  if (s.open_loop) out["open_loop"] = YamlToJson(YAML::Load(s.open_loop->ToYaml()));
+  return out;
 }
 
 /// {"type": kind, key: value, …} over the registry's field table of `kind`.

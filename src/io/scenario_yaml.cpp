@@ -193,6 +193,134 @@ scenario::PathPtr ReadTable(const std::filesystem::path& file, const std::string
                                                      degrees ? "deg" : "rad", "reference");
 }
 
+/// The rows of an open-loop table file (a header `t,NAME,…` of k + 1 cells, then rows t,v1,…,vk), read by
+/// io::ReadInputFile; `field` names the key (open_loop.wrench.table or open_loop.thrusters.table).
+void ReadScheduleTable(const std::filesystem::path& file, const std::string& written, const std::string& field,
+                       signals::Schedule* out) {
+  const std::string text = ReadInputFile(file, field, "CSV table file (t,v1,...,vk)");
+  std::size_t pos = 0;
+  int line_no = 0;
+  int columns = 0;  // k + 1, from the header
+  while (pos < text.size()) {
+    std::size_t end = text.find('\n', pos);
+    if (end == std::string::npos) end = text.size();
+    std::string line = text.substr(pos, end - pos);
+    pos = end + 1;
+    ++line_no;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    std::string compact;
+    for (const char c : line) {
+      if (c != ' ' && c != '\t') compact += c;
+    }
+    if (compact.empty()) continue;
+    std::vector<std::string> cells;
+    for (std::size_t start = 0;;) {
+      const std::size_t comma = compact.find(',', start);
+      cells.push_back(compact.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+      if (comma == std::string::npos) break;
+      start = comma + 1;
+    }
+    const std::string at = field + " line " + std::to_string(line_no);
+    if (columns == 0) {
+      if (cells.size() < 2 || cells.front() != "t" || cells.size() > static_cast<std::size_t>(kMaxThrusters) + 1) {
+        throw InputError(at, EscapeBytes(line),
+                         "a header t,v1,...,vk with 1 to " + std::to_string(kMaxThrusters) + " value columns");
+      }
+      columns = static_cast<int>(cells.size());
+      continue;
+    }
+    if (cells.size() != static_cast<std::size_t>(columns)) {
+      throw InputError(at, EscapeBytes(line), std::to_string(columns) + " comma-separated numbers, as the header");
+    }
+    double values[kMaxThrusters + 1];
+    for (int k = 0; k < columns; ++k) {
+      const std::string& cell = cells[static_cast<std::size_t>(k)];
+      char* stop = nullptr;
+      values[k] = std::strtod(cell.c_str(), &stop);
+      if (cell.empty() || stop != cell.c_str() + cell.size() || !std::isfinite(values[k])) {
+        throw InputError(at, EscapeBytes(line), std::to_string(columns) + " finite numbers");
+      }
+    }
+    if (!out->times.empty() && !(values[0] > out->times.back())) {
+      throw InputError(at, "t = " + FormatValue(values[0]),
+                       "a time greater than the previous row's (" + FormatValue(out->times.back()) + " s)");
+    }
+    ThrusterVector v(columns - 1);
+    for (int k = 1; k < columns; ++k) v[k - 1] = values[k];
+    out->times.push_back(values[0]);
+    out->values.push_back(v);
+  }
+  if (columns == 0) throw InputError(field, written, "a CSV table with a header t,v1,...,vk");
+  if (out->values.empty()) throw InputError(field, written + " (0 rows)", "a table of at least 1 row");
+}
+
+/// A list of 1 … kMaxThrusters numbers.
+ThrusterVector ReadValues(const YAML::Node& node, const std::string& field) {
+  if (!node.IsSequence() || node.size() < 1 || node.size() > static_cast<std::size_t>(kMaxThrusters)) {
+    throw InputError(field, Describe(node), "a list of 1 to " + std::to_string(kMaxThrusters) + " numbers");
+  }
+  ThrusterVector v(static_cast<Eigen::Index>(node.size()));
+  for (std::size_t i = 0; i < node.size(); ++i) {
+    v[static_cast<Eigen::Index>(i)] = ReadDouble(node[i], field + "[" + std::to_string(i) + "]");
+  }
+  return v;
+}
+
+/// The `open_loop` mapping (docs/scenarios.md "Open-loop runs"): exactly one of wrench / thrusters, each exactly
+/// one of constant / steps / table.
+std::shared_ptr<const signals::Schedule> ReadOpenLoop(const YAML::Node& node, const std::filesystem::path& base_dir) {
+  using signals::Schedule;
+  if (!node.IsMap()) throw InputError("open_loop", Describe(node), "a mapping with wrench or thrusters");
+  RejectUnknownKeys(node, "open_loop", {"wrench", "thrusters"});
+  if (static_cast<bool>(node["wrench"]) == static_cast<bool>(node["thrusters"])) {
+    throw InputError("open_loop", node["wrench"] ? "both wrench and thrusters" : "neither wrench nor thrusters",
+                     "exactly one of wrench (6 values, N and N m) or thrusters (one value per thruster, N)");
+  }
+  auto schedule = std::make_shared<Schedule>();
+  const bool wrench = static_cast<bool>(node["wrench"]);
+  schedule->target = wrench ? Schedule::Target::kWrench : Schedule::Target::kThrusters;
+  const std::string path = wrench ? "open_loop.wrench" : "open_loop.thrusters";
+  const YAML::Node spec = wrench ? node["wrench"] : node["thrusters"];
+  if (!spec.IsMap()) throw InputError(path, Describe(spec), "a mapping with constant, steps or table");
+  RejectUnknownKeys(spec, path, {"constant", "steps", "table"});
+  const int forms = static_cast<int>(static_cast<bool>(spec["constant"])) +
+                    static_cast<int>(static_cast<bool>(spec["steps"])) +
+                    static_cast<int>(static_cast<bool>(spec["table"]));
+  if (forms != 1) {
+    throw InputError(path, forms == 0 ? "(no schedule)" : "several schedules", "exactly one of constant, steps, table");
+  }
+  if (const YAML::Node c = spec["constant"]) {
+    schedule->form = Schedule::Form::kConstant;
+    schedule->field = path + ".constant";
+    schedule->times.push_back(0.0);
+    schedule->values.push_back(ReadValues(c, schedule->field));
+  } else if (const YAML::Node steps = spec["steps"]) {
+    schedule->form = Schedule::Form::kSteps;
+    schedule->field = path + ".steps";
+    if (!steps.IsSequence() || steps.size() == 0) {
+      throw InputError(schedule->field, Describe(steps), "a list of {t, value} steps, the first at t = 0");
+    }
+    for (std::size_t i = 0; i < steps.size(); ++i) {
+      const std::string at = schedule->field + "[" + std::to_string(i) + "]";
+      const YAML::Node step = steps[i];
+      if (!step.IsMap()) throw InputError(at, Describe(step), "a mapping {t: s, value: [...]}");
+      RejectUnknownKeys(step, at, {"t", "value"});
+      schedule->times.push_back(ReadDouble(Required(step["t"], at + ".t", "a time, s"), at + ".t"));
+      schedule->values.push_back(ReadValues(Required(step["value"], at + ".value", "a list of numbers"), at + ".value"));
+    }
+  } else {
+    schedule->form = Schedule::Form::kTable;
+    schedule->field = path + ".table";
+    const std::string written = ReadString(spec["table"], schedule->field);
+    const std::filesystem::path file = std::filesystem::path(written).is_relative() ? base_dir / written
+                                                                                    : std::filesystem::path(written);
+    ReadScheduleTable(file, EscapeBytes(written), schedule->field, schedule.get());
+    schedule->table_file = file.string();
+  }
+  schedule->Validate();
+  return schedule;
+}
+
 /// The `reference` mapping: one kind (registry::Paths()) and its keys. Without `kind` the base's kind is kept,
 /// and a helix or set-point takes the keys it leaves out from the base's path.
 scenario::PathPtr ReadReference(const YAML::Node& ref, const scenario::PathPtr& base, bool degrees,
@@ -341,7 +469,8 @@ scenario::Scenario ParseScenarioYamlLines(const std::string& text, const std::st
   detail::RejectDuplicateKeys(root, "", Describe);
   RejectUnknownKeys(root, "", {"base", "name", "description", "angle_unit", "reference", "current", "disturbance",
                                "noise_sigma", "eta0", "v_r0", "t_end", "dt", "observer_substeps", "controller",
-                               "observer", "vehicle", "nominal_vehicle", "plant_vehicle", "plant_perturbation"});
+                               "observer", "vehicle", "nominal_vehicle", "plant_vehicle", "plant_perturbation",
+                               "open_loop"});
   scenario::Scenario s;
   if (root["base"]) {
     const std::string base = ReadString(root["base"], "base");
@@ -398,6 +527,12 @@ scenario::Scenario ParseScenarioYamlLines(const std::string& text, const std::st
       throw InputError("observer_substeps", FormatValue(n), scenario::limits::kObserverSubstepsAllowed);
     }
     s.observer_substeps = static_cast<int>(n);
+  }
+  // An open-loop scenario plays its schedule with no observer, unless the file (or the CLI) names them.
+  if (const YAML::Node open_loop = root["open_loop"]) {
+    s.open_loop = ReadOpenLoop(open_loop, base_dir);
+    s.default_controller = "open_loop";
+    s.default_observer = "none";
   }
   if (root["controller"]) {
     s.default_controller = ReadKindName(root["controller"], "controller", registry::Controllers());
@@ -487,6 +622,7 @@ std::string ScenarioToYaml(const scenario::Scenario& s) {
   out += "observer_substeps: " + std::to_string(s.observer_substeps) + "\n";
   out += "controller: " + s.default_controller + "\n";
   out += "observer: " + s.default_observer + "\n";
+  if (s.open_loop) out += "open_loop: " + s.open_loop->ToYaml() + "\n";
   return out;
 }
 

@@ -10,6 +10,7 @@
 
 #include "uuvsmc/control/fstsmc.hpp"
 #include "uuvsmc/control/gains.hpp"
+#include "uuvsmc/control/open_loop.hpp"
 #include "uuvsmc/control/pid.hpp"
 #include "uuvsmc/control/stismc.hpp"
 #include "uuvsmc/model/vehicle.hpp"
@@ -102,6 +103,19 @@ struct Registration<control::Pid> {
   }
 };
 
+template <>
+struct Registration<control::OpenLoop> {
+  static constexpr std::string_view kName = "open_loop";
+  static constexpr std::string_view kDescription =
+      "open loop: plays back the scenario's open_loop schedule of wrenches or thruster commands (docs/scenarios.md)";
+  static constexpr std::array<GainField, 0> kFields{};
+  static void Validate(const GainSet& /*g*/) {}  // the schedule is checked when the controller is built
+  template <class Variant>
+  static void Emplace(Variant& v, const model::Vehicle& /*vehicle*/, const GainSet& g) {
+    v.template emplace<control::OpenLoop>(g.open_loop);
+  }
+};
+
 // ------------------------------------------------------------------------------------------------- observers
 
 template <>
@@ -157,7 +171,7 @@ struct Registration<observer::NoObserver> {
 // ------------------------------------------------------------------------------------------------- the kind lists
 
 /// The registered controllers and observers, in the order the CLI lists them.
-using Controllers = KindList<control::Fstsmc, control::Stismc, control::Pid>;
+using Controllers = KindList<control::Fstsmc, control::Stismc, control::Pid, control::OpenLoop>;
 using Observers = KindList<observer::Eshsmo, observer::Ffteso, observer::NoObserver>;
 
 }  // namespace uuvsmc::registry::builtin

@@ -106,13 +106,21 @@ namespace {
 // controller and observer and returns the result.
 template <class Run>
 sim::RunResult Dispatch(std::string_view controller, std::string_view observer, const GainSet& gains,
-                        const model::Vehicle& vehicle, const Run& run) {
+                        const scenario::Scenario& scenario, const model::Vehicle& vehicle, const Run& run) {
+  // The open_loop controller plays the scenario's schedule unless the gains carry their own.
+  GainSet with_schedule;
+  const GainSet* g = &gains;
+  if (controller == Registration<control::OpenLoop>::kName && !gains.open_loop && scenario.open_loop) {
+    with_schedule = gains;
+    with_schedule.open_loop = scenario.open_loop;
+    g = &with_schedule;
+  }
   typename VariantOf<builtin::Controllers>::type c;
-  if (!EmplaceByName(c, controller, vehicle, gains)) {
+  if (!EmplaceByName(c, controller, vehicle, *g)) {
     throw InputError("--controller", std::string(controller), "one of " + Names(Controllers(), ", "));
   }
   typename VariantOf<builtin::Observers>::type o;
-  if (!EmplaceByName(o, observer, vehicle, gains)) {
+  if (!EmplaceByName(o, observer, vehicle, *g)) {
     throw InputError("--observer", std::string(observer), "one of " + Names(Observers(), ", "));
   }
   return std::visit(
@@ -133,7 +141,7 @@ sim::RunResult Dispatch(std::string_view controller, std::string_view observer, 
 sim::RunResult RunClosedLoop(std::string_view controller, std::string_view observer, const GainSet& gains,
                              const scenario::Scenario& scenario, const model::Vehicle& vehicle,
                              const model::ThrusterLayout& layout, const sim::SimOptions& options) {
-  return Dispatch(controller, observer, gains, vehicle, [&](auto& ctrl, auto& obs) {
+  return Dispatch(controller, observer, gains, scenario, vehicle, [&](auto& ctrl, auto& obs) {
     return sim::RunClosedLoop(scenario, vehicle, layout, ctrl, obs, options);
   });
 }
@@ -141,7 +149,7 @@ sim::RunResult RunClosedLoop(std::string_view controller, std::string_view obser
 sim::RunResult RunClosedLoop(std::string_view controller, std::string_view observer, const GainSet& gains,
                              const scenario::Scenario& scenario, const model::Vehicle& vehicle,
                              const model::ThrusterLayout& layout, const sim::SimOptions& options, sim::SinkRef sink) {
-  return Dispatch(controller, observer, gains, vehicle, [&](auto& ctrl, auto& obs) {
+  return Dispatch(controller, observer, gains, scenario, vehicle, [&](auto& ctrl, auto& obs) {
     return sim::RunClosedLoop(scenario, vehicle, layout, ctrl, obs, options, sink);
   });
 }
@@ -150,7 +158,7 @@ sim::RunResult RunClosedLoop(std::string_view controller, std::string_view obser
                              const scenario::Scenario& scenario, const model::Vehicle& nominal,
                              const model::Vehicle& plant, const model::ThrusterLayout& layout,
                              const sim::SimOptions& options) {
-  return Dispatch(controller, observer, gains, nominal, [&](auto& ctrl, auto& obs) {
+  return Dispatch(controller, observer, gains, scenario, nominal, [&](auto& ctrl, auto& obs) {
     return sim::RunClosedLoop(scenario, plant, layout, ctrl, obs, options);
   });
 }
@@ -159,7 +167,7 @@ sim::RunResult RunClosedLoop(std::string_view controller, std::string_view obser
                              const scenario::Scenario& scenario, const model::Vehicle& nominal,
                              const model::Vehicle& plant, const model::ThrusterLayout& layout,
                              const sim::SimOptions& options, sim::SinkRef sink) {
-  return Dispatch(controller, observer, gains, nominal, [&](auto& ctrl, auto& obs) {
+  return Dispatch(controller, observer, gains, scenario, nominal, [&](auto& ctrl, auto& obs) {
     return sim::RunClosedLoop(scenario, plant, layout, ctrl, obs, options, sink);
   });
 }

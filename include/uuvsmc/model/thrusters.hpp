@@ -69,6 +69,11 @@ struct Allocation {
 
 /// u = sat(B_W⁺ τ) per thruster [docs/equations.md §4.4]. noexcept, allocation-free.
 [[nodiscard]] Allocation Allocate(const ThrusterLayout& layout, const Vector6& tau_command) noexcept;
+/// A direct thruster command (an open-loop schedule, control/open_loop.hpp): u = sat(u_command) per thruster,
+/// τ_applied = B u, u_command as given (its size must be the layout's). noexcept, allocation-free.
+[[nodiscard]] Allocation Saturate(const ThrusterLayout& layout, const ThrusterVector& u_command) noexcept;
+/// B u (u of the layout's size), the wrench of a thruster command. noexcept, allocation-free.
+[[nodiscard]] Vector6 Wrench(const ThrusterLayout& layout, const ThrusterVector& u) noexcept;
 
 /// Σ u_i², summed in the order Eigen sums a fixed-size n-vector (so the paper's 8 thrusters give the bits of the
 /// former fixed-size Vector8). noexcept, allocation-free.

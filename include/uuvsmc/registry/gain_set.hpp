@@ -3,9 +3,11 @@
 /// every built-in kind, with a record of which sections a gains file gave. io/gains_yaml.hpp reads and writes it.
 #pragma once
 
+#include <memory>
 #include <string>
 
 #include "uuvsmc/control/gains.hpp"
+#include "uuvsmc/core/schedule.hpp"
 #include "uuvsmc/observer/gains.hpp"
 
 namespace uuvsmc::registry {
@@ -18,13 +20,16 @@ namespace uuvsmc::registry {
 /// its own observer), one with only `observer_given` has no controller section, and one with neither flag (a set
 /// built in code) has both sections.
 struct GainSet {
-  std::string controller_type{"fstsmc"};  ///< a controller kind: fstsmc | stismc | pid
+  std::string controller_type{"fstsmc"};  ///< a controller kind: fstsmc | stismc | pid | open_loop
   control::FstsmcGains fstsmc;
   control::StismcGains stismc;
   control::PidGains pid;
   std::string observer_type{"eshsmo"};  ///< an observer kind: eshsmo | ffteso | none
   observer::EshsmoGains eshsmo;
   observer::FftesoGains ffteso;
+  /// The schedule the open_loop controller plays back (no gains file holds one: registry::RunClosedLoop takes the
+  /// scenario's `open_loop` when this is empty).
+  std::shared_ptr<const signals::Schedule> open_loop;
   bool controller_given{false};  ///< the file had a `controller` section
   bool observer_given{false};    ///< the file had an `observer` section
 

@@ -3,9 +3,11 @@
 /// initial state and the horizon of one closed-loop run [Paper, Sec. 5], readings in docs/equations.md §8.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "uuvsmc/core/schedule.hpp"
 #include "uuvsmc/core/signals.hpp"
 #include "uuvsmc/core/types.hpp"
 #include "uuvsmc/scenario/path.hpp"
@@ -52,6 +54,9 @@ struct Scenario {
   std::string plant_vehicle;
   /// The plant = the plant vehicle with these fields scaled by (1 + r) (model::VehiclePerturbation).
   model::VehiclePerturbation plant_perturbation;
+  /// An open-loop schedule of wrenches or thruster commands (docs/scenarios.md "Open-loop runs"), played back by
+  /// the open_loop controller instead of a feedback law; empty: a closed-loop scenario.
+  std::shared_ptr<const signals::Schedule> open_loop;
 
   /// @throws InputError naming the field (e.g. "scenario.t_end") for a non-finite, out-of-range value or no
   /// reference path (the path validated its own parameters when it was built).

@@ -13,6 +13,7 @@
 #include <string>
 
 #include "uuvsmc/control/controller.hpp"
+#include "uuvsmc/control/open_loop.hpp"
 #include "uuvsmc/core/math.hpp"
 #include "uuvsmc/core/status.hpp"
 #include "uuvsmc/core/types.hpp"
@@ -141,7 +142,12 @@ void RunLoop(const scenario::Scenario& scenario, const model::Vehicle& vehicle, 
       result->status = NonFiniteValue("controller output tau_cmd", t, x);
       return;
     }
-    const model::Allocation alloc = model::Allocate(layout, tau_command);  // [Paper, Eq. (10)], docs/equations.md §4.4
+    // A direct thruster command (an open-loop thruster schedule) is clipped and applied; τ_cmd is then B u_command.
+    const ThrusterVector* u_direct = control::ThrusterCommand(controller);
+    if (u_direct != nullptr) tau_command = model::Wrench(layout, *u_direct);
+    // Otherwise τ_cmd is allocated: [Paper, Eq. (10)], docs/equations.md §4.4.
+    const model::Allocation alloc =
+        u_direct != nullptr ? model::Saturate(layout, *u_direct) : model::Allocate(layout, tau_command);
     if (!alloc.u.allFinite() || !alloc.tau_applied.allFinite()) {
       result->status = NonFiniteValue("thrust allocation", t, x);
       return;
@@ -222,6 +228,7 @@ RunResult RunClosedLoop(const scenario::Scenario& scenario, const model::Vehicle
                         Sink& sink) {
   scenario.Validate();
   options.Validate();
+  if constexpr (control::ChecksThrusterCount<C>) controller.CheckThrusterCount(layout.size());
   (void)CheckRunLength(scenario.t_end, scenario.dt, scenario.observer_substeps, "scenario.t_end",
                        "scenario.observer_substeps");
   const auto start = std::chrono::steady_clock::now();
