@@ -7,11 +7,14 @@
 #include <boost/test/unit_test.hpp>
 
 #include <cmath>
+#include <memory>
 #include <ostream>
 #include <streambuf>
 
 #include "uuvsmc/app/experiment.hpp"
 #include "uuvsmc/control/fstsmc.hpp"
+#include "uuvsmc/control/open_loop.hpp"
+#include "uuvsmc/core/schedule.hpp"
 #include "uuvsmc/control/pid.hpp"
 #include "uuvsmc/metrics/online.hpp"
 #include "uuvsmc/model/thrusters.hpp"
@@ -91,6 +94,53 @@ BOOST_AUTO_TEST_CASE(the_other_path_kinds_do_not_allocate_per_sample) {
     const long short_run = count(0.1);
     BOOST_TEST(count(1.0) == short_run, name);
     BOOST_TEST(short_run > 0);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(the_open_loop_controller_does_not_allocate_per_sample) {
+  // control::OpenLoop with a wrench step schedule (allocated) and a thruster table (clipped, B u): a run of 1000
+  // samples makes exactly as many heap allocations as one of 100 (RK4, both attitude coordinates).
+  const model::Vehicle vehicle(model::VehicleParams::Paper());
+  const model::ThrusterLayout layout = model::ThrusterLayout::Paper();
+  auto wrench = std::make_shared<signals::Schedule>();
+  wrench->form = signals::Schedule::Form::kSteps;
+  wrench->field = "open_loop.wrench.steps";
+  for (int i = 0; i < 4; ++i) {
+    wrench->times.push_back(0.25 * i);
+    ThrusterVector v = ThrusterVector::Zero(6);
+    v[i] = 100.0 * (i + 1);
+    wrench->values.push_back(v);
+  }
+  auto thrusters = std::make_shared<signals::Schedule>();
+  thrusters->target = signals::Schedule::Target::kThrusters;
+  thrusters->form = signals::Schedule::Form::kTable;
+  thrusters->field = "open_loop.thrusters.table";
+  for (int i = 0; i < 5; ++i) {
+    thrusters->times.push_back(0.2 * i);
+    thrusters->values.push_back(ThrusterVector::Constant(8, 1000.0 * i));  // saturates from row 4 on
+  }
+  for (const auto& schedule : {std::shared_ptr<const signals::Schedule>(wrench),
+                               std::shared_ptr<const signals::Schedule>(thrusters)}) {
+    for (const AttitudeKind attitude : {AttitudeKind::kEuler, AttitudeKind::kQuaternion}) {
+      auto count = [&](double t_end) {
+        scenario::Scenario s;
+        s.name = "open-loop";
+        s.t_end = t_end;
+        SimOptions o;
+        o.integrator = IntegratorKind::kRk4;
+        o.attitude = attitude;
+        control::OpenLoop open_loop(schedule);
+        observer::NoObserver obs;
+        const long before = uuvsmc::test::AllocationCount();
+        const RunResult r = RunClosedLoop(s, vehicle, layout, open_loop, obs, o);
+        const long after = uuvsmc::test::AllocationCount();
+        BOOST_TEST_REQUIRE(r.status.ok(), r.status.message);
+        return after - before;
+      };
+      const long short_run = count(0.1);
+      BOOST_TEST(count(1.0) == short_run, schedule->field);
+      BOOST_TEST(short_run > 0);
+    }
   }
 }
 
