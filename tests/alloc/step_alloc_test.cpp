@@ -7,10 +7,12 @@
 #include <cmath>
 #include <cstdlib>
 
+#include <memory>
 #include <random>
 #include <vector>
 
 #include "uuvsmc/control/fstsmc.hpp"
+#include "uuvsmc/control/open_loop.hpp"
 #include "uuvsmc/control/stismc.hpp"
 #include "random_layouts.hpp"
 #include "uuvsmc/model/thrusters.hpp"
@@ -114,6 +116,34 @@ BOOST_AUTO_TEST_CASE(controllers_do_not_allocate) {
     uuvsmc::control::Stismc stismc(vehicle, gains);
     BOOST_TEST(ControllerAllocations(stismc) == 0);
   }
+}
+
+BOOST_AUTO_TEST_CASE(open_loop_compute_does_not_allocate) {
+  // control::OpenLoop::Compute over 10 000 samples (10 s) of a wrench table and of an 8-thruster step schedule,
+  // plus model::Saturate of each thruster command: the moving index and the inline ThrusterVector need no heap.
+  auto table = std::make_shared<uuvsmc::signals::Schedule>();
+  table->form = uuvsmc::signals::Schedule::Form::kTable;
+  table->field = "open_loop.wrench.table";
+  auto steps = std::make_shared<uuvsmc::signals::Schedule>();
+  steps->target = uuvsmc::signals::Schedule::Target::kThrusters;
+  steps->form = uuvsmc::signals::Schedule::Form::kSteps;
+  steps->field = "open_loop.thrusters.steps";
+  for (int i = 0; i < 20; ++i) {
+    table->times.push_back(0.5 * i);
+    table->values.push_back(uuvsmc::ThrusterVector::Constant(6, 10.0 * i));
+    steps->times.push_back(0.5 * i);
+    steps->values.push_back(uuvsmc::ThrusterVector::Constant(8, 500.0 * i - 4000.0));
+  }
+  uuvsmc::control::OpenLoop wrench(table);
+  BOOST_TEST(ControllerAllocations(wrench) == 0);
+  uuvsmc::control::OpenLoop thrusters(steps);
+  BOOST_TEST(ControllerAllocations(thrusters) == 0);
+  const uuvsmc::model::ThrusterLayout layout = uuvsmc::model::ThrusterLayout::Paper();
+  const long before = uuvsmc::test::AllocationCount();
+  double sum = 0.0;
+  for (const uuvsmc::ThrusterVector& u : steps->values) sum += uuvsmc::model::Saturate(layout, u).tau_applied[2];
+  BOOST_TEST(uuvsmc::test::AllocationCount() - before == 0);
+  BOOST_TEST(std::isfinite(sum));
 }
 
 BOOST_AUTO_TEST_CASE(observers_do_not_allocate) {

@@ -176,7 +176,7 @@ BOOST_AUTO_TEST_CASE(duplicate_keys_extra_documents_and_non_scalars_name_the_fie
            "YAML document, no second ---)"});
   f.Check({"simulate key_list.yaml --out o", "uuvsmc: (top level) = a list of 2 (a key): keys must be plain names"});
   f.Check({"simulate value_list.yaml --out o", "uuvsmc: name = a list of 2: a string"});
-  f.Check({"simulate controller.yaml --out o", "uuvsmc: controller = lqr: one of fstsmc, stismc, pid"});
+  f.Check({"simulate controller.yaml --out o", "uuvsmc: controller = lqr: one of fstsmc, stismc, pid, open_loop"});
 }
 
 BOOST_AUTO_TEST_CASE(limits_are_those_of_the_cli_and_the_pitch_is_compared_as_written) {

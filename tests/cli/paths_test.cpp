@@ -131,7 +131,7 @@ BOOST_AUTO_TEST_CASE(show_gains_loads_back_to_the_default_gains) {
   }
   const auto bad = RunCli("show gains --controller lqr", d);
   BOOST_TEST(bad.exit_code == 2);
-  BOOST_TEST(bad.err == "uuvsmc: --controller = lqr: one of fstsmc, stismc, pid\n");
+  BOOST_TEST(bad.err == "uuvsmc: --controller = lqr: one of fstsmc, stismc, pid, open_loop\n");
 }
 
 BOOST_AUTO_TEST_CASE(demo_lawnmower_runs_end_to_end_with_fstsmc_and_pid) {

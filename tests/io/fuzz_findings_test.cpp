@@ -49,7 +49,7 @@ BOOST_AUTO_TEST_CASE(messages_with_the_users_line_breaks_are_one_line) {
     (void)uuvsmc::io::ParseGainsYaml("controller: {type: \"a\\nb\"}\n");
     BOOST_ERROR("no InputError");
   } catch (const uuvsmc::InputError& e) {
-    BOOST_TEST(std::string(e.what()) == "controller.type = 'a b': one of fstsmc, stismc, pid");
+    BOOST_TEST(std::string(e.what()) == "controller.type = 'a b': one of fstsmc, stismc, pid, open_loop");
   }
   BOOST_TEST(ScenarioErrorOf("name: x\nt_end: \"1\\n2\"\n") == "t_end = 1 2: a number");
   BOOST_TEST(ScenarioErrorOf("name: x\nangle_unit: \"g\\rrad\"\n") == "angle_unit = g rad: deg or rad");
@@ -63,7 +63,7 @@ BOOST_AUTO_TEST_CASE(messages_with_the_users_nul_bytes_are_whole) {
     (void)uuvsmc::io::ParseGainsYaml("controller: {type: \"a\\0b\"}\n");
     BOOST_ERROR("no InputError");
   } catch (const uuvsmc::InputError& e) {
-    BOOST_TEST(std::string(e.what()) == "controller.type = 'a b': one of fstsmc, stismc, pid");
+    BOOST_TEST(std::string(e.what()) == "controller.type = 'a b': one of fstsmc, stismc, pid, open_loop");
     BOOST_TEST(e.value() == "'a b'");
   }
 }

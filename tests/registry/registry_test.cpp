@@ -29,7 +29,7 @@ const reg::GainField& FieldOf(const reg::GainsKind& kind, std::string_view key) 
 BOOST_AUTO_TEST_SUITE(registry)
 
 BOOST_AUTO_TEST_CASE(name_lists_are_the_cli_lists) {
-  BOOST_TEST(reg::Names(reg::Controllers(), ", ") == "fstsmc, stismc, pid");
+  BOOST_TEST(reg::Names(reg::Controllers(), ", ") == "fstsmc, stismc, pid, open_loop");
   BOOST_TEST(reg::Names(reg::Observers(), ", ") == "eshsmo, ffteso, none");
   BOOST_TEST(reg::Names(reg::Integrators(), " | ") == "cvode | arkode | rk4");
   BOOST_TEST(reg::Names(reg::Vehicles(), ", ") == "paper, bluerov2-heavy");
@@ -114,7 +114,7 @@ BOOST_AUTO_TEST_CASE(dispatch_equals_a_direct_run_of_the_same_types) {
     BOOST_FAIL("no InputError for an unknown controller");
   } catch (const uuvsmc::InputError& e) {
     BOOST_TEST(std::string(e.what()).find("--controller") != std::string::npos);
-    BOOST_TEST(std::string(e.what()).find("one of fstsmc, stismc, pid") != std::string::npos);
+    BOOST_TEST(std::string(e.what()).find("one of fstsmc, stismc, pid, open_loop") != std::string::npos);
   }
   BOOST_CHECK_THROW((void)reg::RunClosedLoop("fstsmc", "kalman", g, s, vehicle, layout, o), uuvsmc::InputError);
 }
