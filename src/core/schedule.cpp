@@ -61,13 +61,12 @@ void Schedule::Validate() const {
     }
     if (!values[i].allFinite()) throw InputError(value_field, "a non-finite value", "finite values");
     const double ti = times[i];
-    if (!std::isfinite(ti)) throw InputError(form == Form::kSteps ? at + ".t" : at, "a non-finite time", "finite times");
-    if (i == 0 && !table && ti != 0.0) {
-      throw InputError(form == Form::kSteps ? at + ".t" : at, FormatValue(ti), "the first step at t = 0");
-    }
+    const std::string time_field = form == Form::kSteps ? at + ".t" : at;
+    if (!std::isfinite(ti)) throw InputError(time_field, "a non-finite time", "finite times");
+    if (i == 0 && !table && ti != 0.0) throw InputError(time_field, FormatValue(ti), "the first step at t = 0");
     if (i > 0 && !(ti > times[i - 1])) {
-      throw InputError(form == Form::kSteps ? at + ".t" : at + " row " + std::to_string(i + 1),
-                       FormatValue(ti), "times strictly increasing (the previous is " + FormatValue(times[i - 1]) + ")");
+      throw InputError(form == Form::kSteps ? time_field : at + " row " + std::to_string(i + 1), FormatValue(ti),
+                       "times strictly increasing (the previous is " + FormatValue(times[i - 1]) + ")");
     }
   }
 }

@@ -306,7 +306,8 @@ std::shared_ptr<const signals::Schedule> ReadOpenLoop(const YAML::Node& node, co
       if (!step.IsMap()) throw InputError(at, Describe(step), "a mapping {t: s, value: [...]}");
       RejectUnknownKeys(step, at, {"t", "value"});
       schedule->times.push_back(ReadDouble(Required(step["t"], at + ".t", "a time, s"), at + ".t"));
-      schedule->values.push_back(ReadValues(Required(step["value"], at + ".value", "a list of numbers"), at + ".value"));
+      const std::string value_field = at + ".value";
+      schedule->values.push_back(ReadValues(Required(step["value"], value_field, "a list of numbers"), value_field));
     }
   } else {
     schedule->form = Schedule::Form::kTable;
