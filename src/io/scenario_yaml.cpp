@@ -22,23 +22,9 @@
 namespace uuvsmc::io {
 namespace {
 
-std::string Describe(const YAML::Node& node) {
-  if (node.IsScalar()) return node.Scalar();
-  if (node.IsSequence()) return "a list of " + std::to_string(node.size());
-  if (node.IsMap()) return "a mapping";
-  return "null";
-}
+std::string Describe(const YAML::Node& node) { return detail::DescribeShape(node); }
 
-void RejectUnknownKeys(const YAML::Node& map, const std::string& path, const std::set<std::string>& allowed) {
-  for (const auto& kv : map) {
-    const std::string key = detail::KeyText(kv.first, path, Describe);
-    if (!allowed.contains(key)) {
-      std::string list;
-      for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-      throw InputError(path.empty() ? key : path + "." + key, "(unknown key)", "one of " + list);
-    }
-  }
-}
+using detail::RejectUnknownKeys;
 
 double ReadDouble(const YAML::Node& node, const std::string& field) {
   if (!node.IsScalar()) throw InputError(field, Describe(node), "a number");

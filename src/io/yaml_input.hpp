@@ -75,6 +75,28 @@ inline std::string KeyText(const YAML::Node& key, const std::string& path,
   return key.Scalar();
 }
 
+/// A node in a few words for a message: a scalar as written, "a list of N", "a mapping" or "null" (the scenario and
+/// vehicle files' convention).
+inline std::string DescribeShape(const YAML::Node& node) {
+  if (node.IsScalar()) return node.Scalar();
+  if (node.IsSequence()) return "a list of " + std::to_string(node.size());
+  if (node.IsMap()) return "a mapping";
+  return "null";
+}
+
+/// @throws InputError (path.key, "(unknown key)", "one of …") for a key of `map` not in `allowed` (path "" names the
+/// top level: the key alone), or KeyText's error for a key that is not a plain name.
+inline void RejectUnknownKeys(const YAML::Node& map, const std::string& path, const std::set<std::string>& allowed) {
+  for (const auto& kv : map) {
+    const std::string key = KeyText(kv.first, path, DescribeShape);
+    if (!allowed.contains(key)) {
+      std::string list;
+      for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+      throw InputError(path.empty() ? key : path + "." + key, "(unknown key)", "one of " + list);
+    }
+  }
+}
+
 /// Walks `node` (its mappings and lists, at every depth) and throws InputError (path.key, the value, "each key at
 /// most once") for the second occurrence of a key in one mapping, or KeyText's error for a non-scalar key.
 /// `path` is the node's own name ("" for the top level); list entries are named path[i].
