@@ -26,16 +26,7 @@ std::string Describe(const YAML::Node& node) { return detail::DescribeShape(node
 
 using detail::RejectUnknownKeys;
 
-double ReadDouble(const YAML::Node& node, const std::string& field) {
-  if (!node.IsScalar()) throw InputError(field, Describe(node), "a number");
-  try {
-    const double v = node.as<double>();
-    if (!std::isfinite(v)) throw InputError(field, node.Scalar(), "a finite number");
-    return v;
-  } catch (const YAML::Exception&) {
-    throw InputError(field, node.Scalar(), "a number");
-  }
-}
+using detail::ReadDouble;
 
 template <int N>
 Eigen::Matrix<double, N, 1> ReadVector(const YAML::Node& node, const std::string& field) {
@@ -47,11 +38,7 @@ Eigen::Matrix<double, N, 1> ReadVector(const YAML::Node& node, const std::string
   return v;
 }
 
-std::string ReadString(const YAML::Node& node, const std::string& field) {
-  if (!node.IsScalar()) throw InputError(field, Describe(node), "a string");
-  RequireUtf8(field, node.Scalar());
-  return node.Scalar();
-}
+using detail::ReadString;
 
 /// The pitch entry [4] of an angle vector, checked in the unit it is written in (scenario/limits.hpp): degrees
 /// against 89 exactly, radians against DegToRad(89); before the conversion, so 89 deg is never let through by a

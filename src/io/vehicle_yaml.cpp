@@ -25,22 +25,9 @@ std::string Describe(const YAML::Node& node) { return detail::DescribeShape(node
 
 using detail::RejectUnknownKeys;
 
-double ReadDouble(const YAML::Node& node, const std::string& field) {
-  if (!node.IsScalar()) throw InputError(field, Describe(node), "a number");
-  try {
-    const double v = node.as<double>();
-    if (!std::isfinite(v)) throw InputError(field, node.Scalar(), "a finite number");
-    return v;
-  } catch (const YAML::Exception&) {
-    throw InputError(field, node.Scalar(), "a number");
-  }
-}
+using detail::ReadDouble;
 
-std::string ReadString(const YAML::Node& node, const std::string& field) {
-  if (!node.IsScalar()) throw InputError(field, Describe(node), "a string");
-  RequireUtf8(field, node.Scalar());
-  return node.Scalar();
-}
+using detail::ReadString;
 
 template <int N>
 Eigen::Matrix<double, N, 1> ReadVector(const YAML::Node& node, const std::string& field) {

@@ -5,6 +5,7 @@
 #include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
+#include <cmath>
 #include <functional>
 #include <set>
 #include <sstream>
@@ -95,6 +96,25 @@ inline void RejectUnknownKeys(const YAML::Node& map, const std::string& path, co
       throw InputError(path.empty() ? key : path + "." + key, "(unknown key)", "one of " + list);
     }
   }
+}
+
+/// A finite number. @throws InputError (field, the value, "a number" / "a finite number").
+inline double ReadDouble(const YAML::Node& node, const std::string& field) {
+  if (!node.IsScalar()) throw InputError(field, DescribeShape(node), "a number");
+  try {
+    const double v = node.as<double>();
+    if (!std::isfinite(v)) throw InputError(field, node.Scalar(), "a finite number");
+    return v;
+  } catch (const YAML::Exception&) {
+    throw InputError(field, node.Scalar(), "a number");
+  }
+}
+
+/// A scalar as text. @throws InputError (field, the node, "a string") for a list, a mapping or null.
+inline std::string ReadString(const YAML::Node& node, const std::string& field) {
+  if (!node.IsScalar()) throw InputError(field, DescribeShape(node), "a string");
+  RequireUtf8(field, node.Scalar());
+  return node.Scalar();
 }
 
 /// Walks `node` (its mappings and lists, at every depth) and throws InputError (path.key, the value, "each key at
