@@ -103,14 +103,19 @@ YAML::Node Required(const YAML::Node& node, const std::string& field, const std:
   return node;
 }
 
-/// A table file (t, x, y, z, phi, theta, psi with a header), read by io::ReadInputFile; angles in `degrees` or rad.
-scenario::PathPtr ReadTable(const std::filesystem::path& file, const std::string& written, bool degrees) {
-  const std::string text = ReadInputFile(file, "reference.file", "CSV table file (t,x,y,z,phi,theta,psi)");
-  std::vector<double> times;
-  std::vector<Vector6> rows;
+/// One non-blank line of a CSV file: its 1-based number, its text (for messages) and its cells, blanks and tabs
+/// removed.
+struct CsvLine {
+  int number{0};
+  std::string text;
+  std::vector<std::string> cells;
+};
+
+/// The non-blank lines of CSV text (LF or CRLF), split at commas.
+std::vector<CsvLine> SplitCsv(const std::string& text) {
+  std::vector<CsvLine> lines;
   std::size_t pos = 0;
   int line_no = 0;
-  bool header = false;
   while (pos < text.size()) {
     std::size_t end = text.find('\n', pos);
     if (end == std::string::npos) end = text.size();
@@ -123,37 +128,63 @@ scenario::PathPtr ReadTable(const std::filesystem::path& file, const std::string
       if (c != ' ' && c != '\t') compact += c;
     }
     if (compact.empty()) continue;
-    const std::string field = "reference.file line " + std::to_string(line_no);
+    CsvLine out{line_no, std::move(line), {}};
+    for (std::size_t start = 0;;) {
+      const std::size_t comma = compact.find(',', start);
+      out.cells.push_back(compact.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+      if (comma == std::string::npos) break;
+      start = comma + 1;
+    }
+    lines.push_back(std::move(out));
+  }
+  return lines;
+}
+
+/// The cells of a CSV row as finite numbers. @throws InputError (at, the line, allowed) for an empty, non-numeric
+/// or non-finite cell.
+void ParseFiniteCells(const CsvLine& line, const std::string& at, const std::string& allowed, double* values) {
+  for (std::size_t k = 0; k < line.cells.size(); ++k) {
+    const std::string& cell = line.cells[k];
+    char* stop = nullptr;
+    values[k] = std::strtod(cell.c_str(), &stop);
+    if (cell.empty() || stop != cell.c_str() + cell.size() || !std::isfinite(values[k])) {
+      throw InputError(at, EscapeBytes(line.text), allowed);
+    }
+  }
+}
+
+/// @throws InputError (at, "t = …", …) unless t is greater than the previous row's time.
+void RequireIncreasingTime(const std::vector<double>& times, double t, const std::string& at) {
+  if (!times.empty() && !(t > times.back())) {
+    throw InputError(at, "t = " + FormatValue(t),
+                     "a time greater than the previous row's (" + FormatValue(times.back()) + " s)");
+  }
+}
+
+/// A table file (t, x, y, z, phi, theta, psi with a header), read by io::ReadInputFile; angles in `degrees` or rad.
+scenario::PathPtr ReadTable(const std::filesystem::path& file, const std::string& written, bool degrees) {
+  const std::string text = ReadInputFile(file, "reference.file", "CSV table file (t,x,y,z,phi,theta,psi)");
+  static const std::vector<std::string> kHeader{"t", "x", "y", "z", "phi", "theta", "psi"};
+  std::vector<double> times;
+  std::vector<Vector6> rows;
+  bool header = false;
+  for (const CsvLine& line : SplitCsv(text)) {
+    const std::string field = "reference.file line " + std::to_string(line.number);
     if (!header) {
-      if (compact != "t,x,y,z,phi,theta,psi") {
-        throw InputError(field, EscapeBytes(line), "the header t,x,y,z,phi,theta,psi");
-      }
+      if (line.cells != kHeader) throw InputError(field, EscapeBytes(line.text), "the header t,x,y,z,phi,theta,psi");
       header = true;
       continue;
     }
-    double values[7];
-    std::size_t start = 0;
-    for (int k = 0; k < 7; ++k) {
-      const std::size_t comma = compact.find(',', start);
-      if ((k < 6) == (comma == std::string::npos)) {
-        throw InputError(field, EscapeBytes(line), "7 comma-separated numbers t,x,y,z,phi,theta,psi");
-      }
-      const std::string cell = compact.substr(start, k < 6 ? comma - start : std::string::npos);
-      start = comma + 1;
-      char* stop = nullptr;
-      values[k] = std::strtod(cell.c_str(), &stop);
-      if (cell.empty() || stop != cell.c_str() + cell.size() || !std::isfinite(values[k])) {
-        throw InputError(field, EscapeBytes(line), "7 finite numbers t,x,y,z,phi,theta,psi");
-      }
+    if (line.cells.size() != kHeader.size()) {
+      throw InputError(field, EscapeBytes(line.text), "7 comma-separated numbers t,x,y,z,phi,theta,psi");
     }
+    double values[7];
+    ParseFiniteCells(line, field, "7 finite numbers t,x,y,z,phi,theta,psi", values);
     Vector6 pose;
     for (int k = 0; k < 6; ++k) pose[k] = values[k + 1];
     RequirePitch(pose, degrees, field);
     if (degrees) pose.tail<3>() *= DegToRad(1.0);
-    if (!times.empty() && !(values[0] > times.back())) {
-      throw InputError(field, "t = " + FormatValue(values[0]),
-                       "a time greater than the previous row's (" + FormatValue(times.back()) + " s)");
-    }
+    RequireIncreasingTime(times, values[0], field);
     times.push_back(values[0]);
     rows.push_back(pose);
   }
@@ -171,53 +202,25 @@ scenario::PathPtr ReadTable(const std::filesystem::path& file, const std::string
 void ReadScheduleTable(const std::filesystem::path& file, const std::string& written, const std::string& field,
                        signals::Schedule* out) {
   const std::string text = ReadInputFile(file, field, "CSV table file (t,v1,...,vk)");
-  std::size_t pos = 0;
-  int line_no = 0;
   int columns = 0;  // k + 1, from the header
-  while (pos < text.size()) {
-    std::size_t end = text.find('\n', pos);
-    if (end == std::string::npos) end = text.size();
-    std::string line = text.substr(pos, end - pos);
-    pos = end + 1;
-    ++line_no;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    std::string compact;
-    for (const char c : line) {
-      if (c != ' ' && c != '\t') compact += c;
-    }
-    if (compact.empty()) continue;
-    std::vector<std::string> cells;
-    for (std::size_t start = 0;;) {
-      const std::size_t comma = compact.find(',', start);
-      cells.push_back(compact.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
-      if (comma == std::string::npos) break;
-      start = comma + 1;
-    }
-    const std::string at = field + " line " + std::to_string(line_no);
+  for (const CsvLine& line : SplitCsv(text)) {
+    const std::string at = field + " line " + std::to_string(line.number);
+    const std::vector<std::string>& cells = line.cells;
     if (columns == 0) {
       if (cells.size() < 2 || cells.front() != "t" || cells.size() > static_cast<std::size_t>(kMaxThrusters) + 1) {
-        throw InputError(at, EscapeBytes(line),
+        throw InputError(at, EscapeBytes(line.text),
                          "a header t,v1,...,vk with 1 to " + std::to_string(kMaxThrusters) + " value columns");
       }
       columns = static_cast<int>(cells.size());
       continue;
     }
     if (cells.size() != static_cast<std::size_t>(columns)) {
-      throw InputError(at, EscapeBytes(line), std::to_string(columns) + " comma-separated numbers, as the header");
+      throw InputError(at, EscapeBytes(line.text),
+                       std::to_string(columns) + " comma-separated numbers, as the header");
     }
     double values[kMaxThrusters + 1];
-    for (int k = 0; k < columns; ++k) {
-      const std::string& cell = cells[static_cast<std::size_t>(k)];
-      char* stop = nullptr;
-      values[k] = std::strtod(cell.c_str(), &stop);
-      if (cell.empty() || stop != cell.c_str() + cell.size() || !std::isfinite(values[k])) {
-        throw InputError(at, EscapeBytes(line), std::to_string(columns) + " finite numbers");
-      }
-    }
-    if (!out->times.empty() && !(values[0] > out->times.back())) {
-      throw InputError(at, "t = " + FormatValue(values[0]),
-                       "a time greater than the previous row's (" + FormatValue(out->times.back()) + " s)");
-    }
+    ParseFiniteCells(line, at, std::to_string(columns) + " finite numbers", values);
+    RequireIncreasingTime(out->times, values[0], at);
     ThrusterVector v(columns - 1);
     for (int k = 1; k < columns; ++k) v[k - 1] = values[k];
     out->times.push_back(values[0]);
