@@ -23,6 +23,7 @@ packages=(
   libbenchmark-dev           # Google Benchmark
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libfmt-dev
   libginac-dev               # symbolic proof checks (proofs/)
+  libgmp-dev                 # exact rational verdicts of verify (GMP via Boost.Multiprecision)
   ccache                     # compiler cache: rebuilds of unchanged sources (CI's second build, other clones)
   clang-14 libclang-rt-14-dev  # libFuzzer + sanitizers for the fuzz targets (fuzz/, build-fuzz)
 )
