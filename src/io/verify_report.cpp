@@ -33,6 +33,7 @@ ordered_json ChecksJson(const std::vector<verify::Check>& checks) {
                                {"dof", Dof(c.dof)},
                                {"equation", c.equation},
                                {"required", c.required},
+                               {"kind", verify::ToString(c.kind)},
                                {"holds", c.holds},
                                {"value", Number(c.value)},
                                {"margin", Number(c.margin)},
@@ -117,12 +118,12 @@ std::string VerifyReportText(const verify::VerifyReport& r, const verify::Verify
       "assumptions: Λ = blockdiag({} I, {} I), L_k = {}, M_D = {}, W = {} s, assumed ē = {}, Y = {}, κ = {}·b\n\n",
       G(a.weights.lambda1), G(a.weights.lambda2), G(a.lipschitz), G(a.xdot2_bound), G(a.sgn_integral_bound),
       G(a.e2_bound_assumed), G(a.gamma_dot_bound), G(a.kappa_fraction));
-  out += fmt::format("{:<34} {:<5} {:<14} {:<4} {:<5} {:>13} {:>13}  {}\n", "check", "dof", "equation", "req",
-                     "holds", "value", "margin", "certificate");
+  out += fmt::format("{:<34} {:<5} {:<14} {:<4} {:<9} {:<5} {:>13} {:>13}  {}\n", "check", "dof", "equation", "req",
+                     "kind", "holds", "value", "margin", "certificate");
   for (const verify::Check& c : r.checks) {
-    out += fmt::format("{:<34} {:<5} {:<14} {:<4} {:<5} {:>13} {:>13}  {}\n", c.id, DofText(c.dof), c.equation,
-                       c.required ? "yes" : "no", c.holds ? "yes" : "NO", G(c.value), G(c.margin),
-                       verify::ToString(c.certificate));
+    out += fmt::format("{:<34} {:<5} {:<14} {:<4} {:<9} {:<5} {:>13} {:>13}  {}\n", c.id, DofText(c.dof), c.equation,
+                       c.required ? "yes" : "no", verify::ToString(c.kind), c.holds ? "yes" : "NO", G(c.value),
+                       G(c.margin), verify::ToString(c.certificate));
     if (!c.holds || !c.certified()) out += "    " + c.note + "\n";
   }
   out += "\nconvergence-time bounds (corrected lemmas)\n";
@@ -144,11 +145,18 @@ std::string VerifyReportText(const verify::VerifyReport& r, const verify::Verify
     out += fmt::format("{:<14} {:<5} {:<20} {:<6} {:>12} {:>14}  {}\n", b.id, DofText(b.dof), b.lemma, b.equation,
                        b.bound.defined() ? G(*b.bound.value) : "not defined", G(b.printed), tail);
   }
-  int required = 0;
-  for (const verify::Check& c : r.checks) required += c.required ? 1 : 0;
+  int required = 0, conditions = 0;
+  for (const verify::Check& c : r.checks) {
+    required += c.required ? 1 : 0;
+    conditions += c.required && c.kind == verify::CheckKind::kCondition ? 1 : 0;
+  }
+  // The required checks that cannot fail for admissible gains (identities, always) are counted apart, so that the
+  // count of conditions says how many can fail (docs/verification.md "Checks that cannot fail").
+  int failing_conditions = 0;
   const std::vector<const verify::Check*> failing = verify::FailingRequiredChecks(r.checks);
   std::string failing_ids;
   for (const verify::Check* c : failing) {
+    failing_conditions += c->kind == verify::CheckKind::kCondition ? 1 : 0;
     const std::string name = c->dof ? c->id + "[" + kDofNames[*c->dof] + "]" : c->id;
     failing_ids += (failing_ids.empty() ? "" : ", ") + name;
   }
@@ -161,6 +169,9 @@ std::string VerifyReportText(const verify::VerifyReport& r, const verify::Verify
     out += fmt::format("Theorem 1 (ESHSMO) required checks: {}; Theorem 2 (FSTSMC) required checks: {}\n",
                        r.theorem1_hold ? "all hold" : "NOT all hold", r.theorem2_hold ? "all hold" : "NOT all hold");
   }
+  out += fmt::format("of the {} required checks, {} cannot fail for admissible gains (kind identity or always); "
+                     "{} of the {} conditions do not hold\n",
+                     required, required - conditions, failing_conditions, conditions);
   if (r.all_hold) {
     out += fmt::format("all {} required checks hold\n", required);
   } else {

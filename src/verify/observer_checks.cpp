@@ -1,5 +1,6 @@
-// The observer's checks of docs/verification.md (Theorem 1, Lemmas 1–3: observer.*, lemma2.*). Each verdict is
-// computed in floating point and, independently, re-evaluated from the gains in outward-rounded interval arithmetic.
+// The observer's checks of docs/verification.md (Theorem 1, Lemmas 1–3: observer.*, lemma2.*). Verdicts on
+// quantities rational in the gains are decided exactly (exact_checks.hpp); b₀, c₀ and c₁ (square roots of λ(P)) by
+// the outward-rounded interval enclosure, false where it cannot settle them.
 #include <fmt/format.h>
 
 #include <Eigen/Eigenvalues>
@@ -21,6 +22,7 @@ void ObserverChecks(const observer::EshsmoGains& og, const VerifyOptions& opt, s
   const LyapunovWeights& w = as.weights;
   const double tol = opt.identity_rel_tolerance;
   const ObserverConstants k = ComputeObserverConstants(og, as, kObserverChannels);
+  const ExactObserver x = ExactObserverChecks(og, w, as.lipschitz, as.e2_bound_assumed, as.xdot2_bound);
 
   // Ā Hurwitz [Paper, Eq. (14), Lemma 1]
   {
@@ -33,18 +35,21 @@ void ObserverChecks(const observer::EshsmoGains& og, const VerifyOptions& opt, s
       const Eigen::Matrix<std::complex<double>, 2, 1> ch = Eigen::EigenSolver<Matrix2>(AbarChannel(og), false).eigenvalues();
       spectrum = fmt::format("{{{}{:+.6g}i, {}{:+.6g}i}}", G(ch[0].real()), ch[0].imag(), G(ch[1].real()), ch[1].imag());
     }
-    // Routh–Hurwitz of s² + l₁ s + l₂ (each channel; det(sI − Ā) = (s² + l₁s + l₂)¹²): l₁ > 0 and l₂ > 0.
-    const Tri routh = detail::And(Positive(Point(og.l1)), Positive(Point(og.l2)));
-    out->push_back(SignCheck("observer.hurwitz", std::nullopt, "(14)", true, max_re, -max_re, routh,
-                             "max Re λ(Ā) of the 24×24 Ā; each channel s² + l₁s + l₂ has roots " + spectrum +
-                                 " (12-fold); certified by Routh–Hurwitz (l₁ > 0, l₂ > 0) [Lemma 1]"));
+    // Routh–Hurwitz of s² + l₁ s + l₂ (each channel; det(sI − Ā) = (s² + l₁s + l₂)¹²): l₁ > 0 and l₂ > 0, exactly.
+    out->push_back(ExactCheck("observer.hurwitz", std::nullopt, "(14)", true, CheckKind::kAlways, max_re, -max_re,
+                              x.hurwitz, max_re < 0.0,
+                              "max Re λ(Ā) of the 24×24 Ā; each channel s² + l₁s + l₂ has roots " + spectrum +
+                                  " (12-fold); decided by Routh–Hurwitz (l₁ > 0, l₂ > 0) exactly [Lemma 1]"));
   }
   // Λ ≻ 0 [Paper, Lemma 1]
   {
     const double lmin = std::min(w.lambda1, w.lambda2);
-    out->push_back(SignCheck("observer.Lambda_pd", std::nullopt, "Lemma 1", true, lmin, lmin, Positive(Point(lmin)),
-                             "λ_min(Λ), Λ = blockdiag(" + G(w.lambda1) + " I₁₂, " + G(w.lambda2) +
-                                 " I₁₂) (an assumption: the paper gives no Λ)"));
+    // Λ is diagonal: D^(−½)ΛD^(−½) = I when Λ ≻ 0 (scaled margin 1); otherwise min λ / max |λ| (≤ 0).
+    const double scaled = lmin > 0.0 ? 1.0 : lmin / std::max(std::abs(w.lambda1), std::abs(w.lambda2));
+    out->push_back(ExactCheck("observer.Lambda_pd", std::nullopt, "Lemma 1", true, CheckKind::kAlways, lmin, scaled,
+                              x.lambda_pd, lmin > 0.0,
+                              "λ_min(Λ), Λ = blockdiag(" + G(w.lambda1) + " I₁₂, " + G(w.lambda2) +
+                                  " I₁₂) (an assumption: the paper gives no Λ)"));
   }
   // P of (15) against an independent Lyapunov solve [Paper, Eq. (15)]
   {
@@ -55,25 +60,23 @@ void ObserverChecks(const observer::EshsmoGains& og, const VerifyOptions& opt, s
     const double scale = pnum.cwiseAbs().maxCoeff();
     const double rel = (p15 - pnum).cwiseAbs().maxCoeff() / scale;
     const double residual = (abar.transpose() * p15 + p15 * abar + lam).cwiseAbs().maxCoeff() / lam.cwiseAbs().maxCoeff();
-    const double margin = std::isfinite(rel) ? tol - rel : kNaN;
-    const Tri iv = AllWithin(detail::IntervalLyapunovResidual(og, w), tol * std::max(w.lambda1, w.lambda2));
-    Check c = SignCheck("observer.P_lyapunov", std::nullopt, "(15)", true, rel, margin, iv,
-                        "max|P₍₁₅₎ − P_num| / max|P_num| with P_num from the Kronecker solve of ĀᵀP + PĀ = −Λ; "
-                        "residual of (15): max|ĀᵀP + PĀ + Λ| / max|Λ| = " + G(residual) +
-                            "; certified by the interval residual of the 2×2 channel block; tolerance " + G(tol));
-    c.holds = std::isfinite(rel) && rel <= tol;
-    c.certificate = std::isfinite(rel) ? Compare(c.holds, iv) : Certificate::kNotApplicable;
-    out->push_back(std::move(c));
+    out->push_back(ExactCheck("observer.P_lyapunov", std::nullopt, "(15)", true, CheckKind::kIdentity, rel,
+                              x.p_lyapunov.margin, x.p_lyapunov, std::isfinite(rel) && rel <= tol,
+                              "max|P₍₁₅₎ − P_num| / max|P_num| with P_num from the Kronecker solve of ĀᵀP + PĀ = −Λ "
+                              "(floating residual of (15): max|ĀᵀP + PĀ + Λ| / max|Λ| = " + G(residual) +
+                                  "); decided by the exact rational residual of (15) on the 2×2 channel block (0 or "
+                                  "not); margin −max|R|/max|Λ| of that residual"));
   }
   // P ≻ 0 [Paper, Eq. (15), Lemma 1]
   {
     const Matrix24 p15 = PClosedForm(og, w);
     const double pmin = Eigenvalues<24>(p15)[0];
-    const Tri iv = detail::PositiveDefinite(detail::IntervalPChannel(og, w));
-    out->push_back(SignCheck("observer.P_pd", std::nullopt, "(15)", true, pmin, pmin, iv,
-                             "λ_min of the 24×24 P of (15) (= P_ch ⊗ I₁₂, P_ch eigenvalues " +
-                                 Spectrum(Eigenvalues<2>(PChannel(og, w))) +
-                                 "); certified by Sylvester minors of P_ch in interval arithmetic"));
+    const Matrix2 pch = PChannel(og, w);
+    out->push_back(ExactCheck("observer.P_pd", std::nullopt, "(15)", true, CheckKind::kAlways, pmin,
+                              ScaledMargin<2>(pch), x.p_pd, pmin > 0.0,
+                              "λ_min of the 24×24 P of (15) (= P_ch ⊗ I₁₂, P_ch eigenvalues " +
+                                  Spectrum(Eigenvalues<2>(pch)) +
+                                  "); decided by exact LDLᵀ of P_ch; margin λ_min(D^(−½)P_chD^(−½))"));
   }
   const IntervalMatrix<2> pi = detail::IntervalPChannel(og, w);
   const std::array<Interval, 2> pe = detail::Eigenvalues2(pi);
@@ -109,14 +112,15 @@ void ObserverChecks(const observer::EshsmoGains& og, const VerifyOptions& opt, s
     out->push_back(SignCheck("observer.c0_pos", std::nullopt, "(26)", true, k.c0, k.c0, Positive(c0),
                              "c₀ = (2M_D‖P‖ + ‖B̄₁‖)/√λ_min(P), M_D = " + G(as.xdot2_bound) + ", ‖B̄₁‖ ≤ " + G(k.b1_norm) +
                                  " from |sgn| ≤ 1 and |∫sgn(e₁)| ≤ W = " + G(as.sgn_integral_bound) +
-                                 " s [Lemma 2: c > 0]"));
+                                 " s [Lemma 2: c > 0]",
+                             CheckKind::kAlways));
   }
   // b₁ > 0 feasible [Paper, Eq. (29)]
   {
-    const Tri iv = Positive(pi[0][0] * (Point(og.l1) - lk));
-    out->push_back(SignCheck("observer.b1_pos", std::nullopt, "(29)", true, k.b1, k.b1, iv,
-                             "b₁ = (2l₁λ_min(P₁₁) − 2‖P₁₁‖L_k)/λ_max(P₁₁) = 2(l₁ − L_k) with the best ε₁ (P₁₁ = p₁₁I); "
-                             "L_k = " + G(as.lipschitz) + " [Lemma 3: b > 0]"));
+    out->push_back(ExactCheck("observer.b1_pos", std::nullopt, "(29)", true, CheckKind::kCondition, k.b1,
+                              x.b1_pos.margin, x.b1_pos, k.b1 > 0.0,
+                              "b₁ = (2l₁λ_min(P₁₁) − 2‖P₁₁‖L_k)/λ_max(P₁₁) = 2(l₁ − L_k) with the best ε₁ (P₁₁ = p₁₁I); "
+                              "L_k = " + G(as.lipschitz) + "; decided exactly; margin (l₁ − L_k)/(l₁ + L_k) [Lemma 3: b > 0]"));
   }
   // c₁ > 0 with ē from Q₀ [Paper, Eq. (29)]
   if (std::isnan(k.e_bar)) {
@@ -133,58 +137,52 @@ void ObserverChecks(const observer::EshsmoGains& og, const VerifyOptions& opt, s
                                  " > ē, impossible for any gains: ē > √12 β₁λ_max(P)/λ_min(P) [Lemma 3: c > 0]"));
   }
   {
-    const Tri iv = Positive(Point(og.beta1) - Point(as.e2_bound_assumed));
-    out->push_back(SignCheck("observer.c1_pos_assumed_e2", std::nullopt, "(29)", false, k.c1_assumed, k.c1_assumed,
-                             iv,
-                             "c₁ with an assumed ē = " + G(as.e2_bound_assumed) +
-                                 " ≥ ‖e₂‖ (not established by the proof; the largest |e₂(0)| of scenario 2, "
-                                 "docs/equations.md §5.2): needs β₁ > ē"));
+    out->push_back(ExactCheck("observer.c1_pos_assumed_e2", std::nullopt, "(29)", false, CheckKind::kCondition,
+                              k.c1_assumed, x.c1_assumed.margin, x.c1_assumed, k.c1_assumed > 0.0,
+                              "c₁ with an assumed ē = " + G(as.e2_bound_assumed) +
+                                  " ≥ ‖e₂‖ (not established by the proof; the largest |e₂(0)| of scenario 2, "
+                                  "docs/equations.md §5.2): needs β₁ > ē, decided exactly; margin (β₁ − ē)/(β₁ + ē)"));
   }
   // P′₁, P′₂ [Paper, Eqs. (32)–(33)]
   {
     const Matrix2 p1 = P1Prime(k.mu1, k.mu2);
     const Vector2 ev = Eigenvalues<2>(p1);
-    out->push_back(SignCheck("observer.P1prime_pd", std::nullopt, "(32)", true, ev[0], ev[0],
-                             detail::PositiveDefinite(detail::IntervalP1Prime(og)),
-                             "λ_min(P′₁), μ₁ = β₂/β₁ = " + G(k.mu1) + ", μ₂ = β₃/β₁ = " + G(k.mu2) + "; eigenvalues " +
-                                 Spectrum(ev) + " (I₁₂ blocks, not I₆: docs/equations.md §7.3)"));
+    out->push_back(ExactCheck("observer.P1prime_pd", std::nullopt, "(32)", true, CheckKind::kAlways, ev[0],
+                              ScaledMargin<2>(p1), x.p1prime_pd, ev[0] > 0.0,
+                              "λ_min(P′₁), μ₁ = β₂/β₁ = " + G(k.mu1) + ", μ₂ = β₃/β₁ = " + G(k.mu2) + "; eigenvalues " +
+                                  Spectrum(ev) + " (I₁₂ blocks, not I₆: docs/equations.md §7.3); decided by exact LDLᵀ"));
   }
   {
     const Matrix2 p2 = P2Prime(k.mu1, k.mu2);
     const Vector2 ev = Eigenvalues<2>(p2);
-    out->push_back(SignCheck("observer.P2prime_pd", std::nullopt, "(33)", true, ev[0], ev[0],
-                             detail::PositiveDefinite(detail::IntervalP2Prime(og)),
-                             "λ_min(P′₂) as printed; eigenvalues " + Spectrum(ev) + "; det P′₂ = μ₁²μ₂"));
+    out->push_back(ExactCheck("observer.P2prime_pd", std::nullopt, "(33)", true, CheckKind::kAlways, ev[0],
+                              ScaledMargin<2>(p2), x.p2prime_pd, ev[0] > 0.0,
+                              "λ_min(P′₂) as printed; eigenvalues " + Spectrum(ev) +
+                                  "; det P′₂ = μ₁²μ₂; decided by exact LDLᵀ"));
   }
   {
     const Matrix2 a = APrime(k.mu1, k.mu2), p1 = P1Prime(k.mu1, k.mu2), p2 = P2Prime(k.mu1, k.mu2);
     const double scale = p2.cwiseAbs().maxCoeff();
     const double r = (a.transpose() * p1 + p1 * a + p2).cwiseAbs().maxCoeff() / scale;
-    const Tri iv = AllWithin(detail::IntervalP2PrimeResidual(og), tol * scale);
-    Check c = SignCheck("observer.P2prime_identity", std::nullopt, "(33)", true, r, tol - r, iv,
-                        "max|A′ᵀP′₁ + P′₁A′ + P′₂| / max|P′₂| for the printed P′₁, P′₂ and A′ of (31); tolerance " +
-                            G(tol));
-    c.holds = std::isfinite(r) && r <= tol;
-    c.certificate = std::isfinite(r) ? Compare(c.holds, iv) : Certificate::kNotApplicable;
-    out->push_back(std::move(c));
+    out->push_back(ExactCheck("observer.P2prime_identity", std::nullopt, "(33)", true, CheckKind::kIdentity, r,
+                              x.p2prime_identity.margin, x.p2prime_identity, std::isfinite(r) && r <= tol,
+                              "max|A′ᵀP′₁ + P′₁A′ + P′₂| / max|P′₂| in floating point for the printed P′₁, P′₂ and A′ "
+                              "of (31); decided by the exact rational residual (0 or not); margin −max|R|/max|P′₂| "
+                              "of that residual"));
   }
   {
     const RowVector2 printed = MPrimePrinted(k.mu1, k.mu2), derived = MPrimeDerived(k.mu1, k.mu2);
     const double diff = formulas::MPrimePrintedMinusDerived(k.mu1, k.mu2);  // = μ₂² − μ₁²
     const double scale = std::abs(derived[0]);
-    const Interval mu1 = formulas::Mu1(Point(og.beta1), Point(og.beta2));
-    const Interval mu2 = formulas::Mu2(Point(og.beta1), Point(og.beta3));
-    const Tri iv = detail::WithinTolerance(formulas::MPrimePrintedMinusDerived(mu1, mu2), tol * scale);
-    Check c = SignCheck("observer.Mprime_printed", std::nullopt, "(33)", false, diff, tol * scale - std::abs(diff), iv,
-                        "printed M′₁₁ = 2μ₂ + μ₂² = " + G(printed[0]) + " against the derived μ₁² + 2μ₂ = " +
-                            G(derived[0]) + " (equal only if μ₁ = μ₂); value = printed − derived");
-    c.holds = std::abs(diff) <= tol * scale;
-    c.certificate = Compare(c.holds, iv);
-    out->push_back(std::move(c));
+    out->push_back(ExactCheck("observer.Mprime_printed", std::nullopt, "(33)", false, CheckKind::kCondition, diff,
+                              x.mprime_printed.margin, x.mprime_printed, std::abs(diff) <= tol * scale,
+                              "printed M′₁₁ = 2μ₂ + μ₂² = " + G(printed[0]) + " against the derived μ₁² + 2μ₂ = " +
+                                  G(derived[0]) + " (equal only if μ₁ = μ₂); value = printed − derived; decided "
+                                  "exactly; margin −|printed − derived|/(|printed| + |derived|)"));
   }
   {
-    out->push_back(SignCheck("observer.c2_pos", std::nullopt, "(33)", false, k.c2, k.c2,
-                             Positive(Point(as.xdot2_bound)),
+    out->push_back(ExactCheck("observer.c2_pos", std::nullopt, "(33)", false, CheckKind::kCondition, k.c2, k.c2,
+                              x.c2_pos, k.c2 > 0.0,
                              "c₂ = M_D‖M′‖/√λ_min(P′₁) with the derived M′ (‖M′‖ = " + G(k.mprime_norm) +
                                  "); Lemma 2 asks c > 0, but c₂ = 0 (M_D = 0) only strengthens (33) to "
                                  "exponential convergence"));

@@ -1,6 +1,7 @@
 // Every check of VerifyGains against values worked out by hand for the paper's gains (docs/equations.md §5.2, §7), for
 // gain sets just inside and just outside each condition, the two counterexamples to the inequality printed after
-// (41), and a boundary case that interval arithmetic cannot settle.
+// (41), a boundary that interval arithmetic cannot settle and the exact verdicts do, and one (b₀, on intervals) that
+// stays undecided with holds = false.
 #include <boost/test/unit_test.hpp>
 
 #include <cmath>
@@ -11,6 +12,7 @@
 #include "uuvsmc/observer/gains.hpp"
 #include "uuvsmc/verify/verify.hpp"
 #include "verify_test_helpers.hpp"
+#include "verify/interval.hpp"
 
 namespace {
 
@@ -58,6 +60,21 @@ FstsmcGains Uniform(double m, double k1, double k2, double k3, double k4) {
 
 double MinEig3(const uuvsmc_verify_test::Sym3& a) { return SymmetricEigenvalues3(a)[0]; }
 
+/// The scale-free margin by hand: λ_min(D^(−½)AD^(−½)), D = diag(A), by the closed-form eigenvalues of the helper.
+double ScaledMinEig3(const uuvsmc_verify_test::Sym3& a) {
+  uuvsmc_verify_test::Sym3 s{};
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) s[i][j] = a[i][j] / std::sqrt(a[i][i] * a[j][j]);
+  }
+  return SymmetricEigenvalues3(s)[0];
+}
+
+/// The same for a symmetric 2×2 [a b; b d] with a, d > 0: 1 − |b|/√(ad).
+double ScaledMinEig2(double a, double b, double d) { return 1.0 - std::abs(b) / std::sqrt(a * d); }
+
+/// The relative margin (lhs − rhs)/(|lhs| + |rhs|) of an inequality lhs > rhs.
+double Relative(double lhs, double rhs) { return (lhs - rhs) / (std::abs(lhs) + std::abs(rhs)); }
+
 }  // namespace
 
 BOOST_AUTO_TEST_SUITE(verify_checks)
@@ -75,7 +92,11 @@ BOOST_AUTO_TEST_CASE(paper_gains_observer_checks_by_hand) {
   BOOST_TEST(Get(c, "observer.P_lyapunov").value < 1e-12);
   // P_ch = [0.1 −0.5; −0.5 5.1]: eigenvalues 2.6 ∓ √6.5.
   const double pmin = 2.6 - std::sqrt(6.5), pmax = 2.6 + std::sqrt(6.5);
-  BOOST_TEST(Close(Get(c, "observer.P_pd").margin, pmin));
+  BOOST_TEST(Close(Get(c, "observer.P_pd").value, pmin));
+  BOOST_TEST(Close(Get(c, "observer.P_pd").margin, ScaledMinEig2(0.1, -0.5, 5.1)));
+  // Identities hold exactly: margin 0 (−the exact relative residual).
+  BOOST_TEST(Get(c, "observer.P_lyapunov").margin == 0.0);
+  BOOST_TEST((Get(c, "observer.P_lyapunov").certificate == Certificate::kExact));
   // b₀ = (λ_min(Λ) − 2‖P‖L_k)/λ_max(P); as printed with ‖P‖_F = √(12 · 26.52) and √L_k.
   BOOST_TEST(!Get(c, "observer.b0_pos").holds);
   BOOST_TEST(Close(Get(c, "observer.b0_pos").margin, (1.0 - 2.0 * pmax * lk) / pmax));
@@ -84,16 +105,23 @@ BOOST_AUTO_TEST_CASE(paper_gains_observer_checks_by_hand) {
   // ‖B̄₁‖ with |p₁₂| = ½, p₂₂ = 5.1, W = 1: per channel (2·½·30, 2·½·2 + 2·5.1·30) = (30, 308).
   const double b1n = std::sqrt(12.0 * (30.0 * 30.0 + 308.0 * 308.0));
   BOOST_TEST(Close(Get(c, "observer.c0_pos").value, (2.0 * md * pmax + b1n) / std::sqrt(pmin)));
-  BOOST_TEST(Close(Get(c, "observer.b1_pos").margin, 2.0 * (10.0 - lk)));
+  BOOST_TEST(Close(Get(c, "observer.b1_pos").value, 2.0 * (10.0 - lk)));
+  BOOST_TEST(Close(Get(c, "observer.b1_pos").margin, Relative(10.0, lk)));
   const Check& c1 = Get(c, "observer.c1_pos");
   BOOST_TEST(!c1.holds);
   BOOST_TEST(std::isnan(c1.margin));
   BOOST_TEST((c1.certificate == Certificate::kNotApplicable));
-  BOOST_TEST(Close(Get(c, "observer.c1_pos_assumed_e2").margin, 2.0 * std::sqrt(0.1) * (2.0 - 0.26)));
+  BOOST_TEST(Close(Get(c, "observer.c1_pos_assumed_e2").value, 2.0 * std::sqrt(0.1) * (2.0 - 0.26)));
+  BOOST_TEST(Close(Get(c, "observer.c1_pos_assumed_e2").margin, Relative(2.0, 0.26)));
   // P′₁ = [55 −5; −5 1]: 28 ∓ √754; P′₂ = [1050 −100; −100 10]: 530 ∓ √280400.
-  BOOST_TEST(Close(Get(c, "observer.P1prime_pd").margin, 28.0 - std::sqrt(754.0), 1e-8));
-  BOOST_TEST(Close(Get(c, "observer.P2prime_pd").margin, 530.0 - std::sqrt(280400.0), 1e-7));
+  BOOST_TEST(Close(Get(c, "observer.P1prime_pd").value, 28.0 - std::sqrt(754.0), 1e-8));
+  BOOST_TEST(Close(Get(c, "observer.P2prime_pd").value, 530.0 - std::sqrt(280400.0), 1e-7));
+  BOOST_TEST(Close(Get(c, "observer.P1prime_pd").margin, ScaledMinEig2(55.0, -5.0, 1.0)));
+  BOOST_TEST(Close(Get(c, "observer.P2prime_pd").margin, ScaledMinEig2(1050.0, -100.0, 10.0)));
   BOOST_TEST(Get(c, "observer.P2prime_identity").holds);
+  BOOST_TEST(Get(c, "observer.P2prime_identity").margin == 0.0);
+  // Printed M′₁₁ = 35 against the derived 110: margin −75/145.
+  BOOST_TEST(Close(Get(c, "observer.Mprime_printed").margin, -75.0 / 145.0));
   BOOST_TEST(Get(c, "observer.Mprime_printed").value == 35.0 - 110.0);
   BOOST_TEST(!Get(c, "observer.Mprime_printed").holds);
   BOOST_TEST(Close(Get(c, "observer.c2_pos").value, md * std::hypot(110.0, 10.0) / std::sqrt(28.0 - std::sqrt(754.0)),
@@ -113,16 +141,22 @@ BOOST_AUTO_TEST_CASE(paper_gains_controller_checks_by_hand) {
     const double pi1_min = MinEig3(HandPi1(3.0, 0.5, k2, 1e-3, 1e-3));
     const double pi2_min = uuvsmc_verify_test::SmallestEigenvalueAccurate(HandPi2(3.0, 0.5, k2, 1e-3, 1e-3));
     BOOST_TEST(Get(c, "controller.gains_positive", dof).margin == 1e-3);
-    BOOST_TEST(Close(Get(c, "controller.Pi_pd", dof).margin, pi_e[0], 1e-7));
+    BOOST_TEST(Close(Get(c, "controller.Pi_pd", dof).value, pi_e[0], 1e-7));
     BOOST_TEST(Get(c, "controller.Pi_pd", dof).holds);
-    BOOST_TEST(Close(Get(c, "controller.Pi1_pd", dof).margin, pi1_min, 1e-7));
+    BOOST_TEST(Close(Get(c, "controller.Pi1_pd", dof).value, pi1_min, 1e-7));
     BOOST_TEST(!Get(c, "controller.Pi1_pd", dof).holds);
-    BOOST_TEST(Close(Get(c, "controller.Pi2_pd", dof).margin, pi2_min, 1e-6));
+    BOOST_TEST(Close(Get(c, "controller.Pi2_pd", dof).value, pi2_min, 1e-6));
     BOOST_TEST(Get(c, "controller.Pi2_pd", dof).holds);
-    // Condition 9·10⁻⁶ − K₂²(0.0135 + 6.25) and the printed −6.2635 + 9·10⁻⁶ K₂².
-    BOOST_TEST(Close(Get(c, "controller.gain_condition", dof).margin, 9e-6 - k2 * k2 * 6.2635));
+    // Scale-free margins: λ_min(D^(−½)AD^(−½)) by hand.
+    BOOST_TEST(Close(Get(c, "controller.Pi_pd", dof).margin, ScaledMinEig3(pi), 1e-7));
+    BOOST_TEST(Close(Get(c, "controller.Pi1_pd", dof).margin, ScaledMinEig3(HandPi1(3.0, 0.5, k2, 1e-3, 1e-3)), 1e-7));
+    BOOST_TEST(Close(Get(c, "controller.Pi2_pd", dof).margin, ScaledMinEig3(HandPi2(3.0, 0.5, k2, 1e-3, 1e-3)), 1e-7));
+    // Condition 9·10⁻⁶ − K₂²(0.0135 + 6.25) and the printed −6.2635 + 9·10⁻⁶ K₂²; margins relative.
+    BOOST_TEST(Close(Get(c, "controller.gain_condition", dof).value, 9e-6 - k2 * k2 * 6.2635));
+    BOOST_TEST(Close(Get(c, "controller.gain_condition", dof).margin, Relative(9e-6, k2 * k2 * 6.2635)));
     BOOST_TEST(!Get(c, "controller.gain_condition", dof).holds);
-    BOOST_TEST(Close(Get(c, "controller.paper_inequality", dof).margin, -6.2635 + 9e-6 * k2 * k2));
+    BOOST_TEST(Close(Get(c, "controller.paper_inequality", dof).value, -6.2635 + 9e-6 * k2 * k2));
+    BOOST_TEST(Close(Get(c, "controller.paper_inequality", dof).margin, Relative(9e-6 * k2 * k2, 6.2635)));
     BOOST_TEST(!Get(c, "controller.paper_inequality", dof).holds);
     // b₃ = λ_min(Π)^(1/4) λ_min(Π₁)/λ_max(Π) (m = 3), c₃ = λ_min(Π₂)/λ_max(Π), d₃ = Y‖ζ‖/√λ_min(Π).
     BOOST_TEST(Close(Get(c, "lemma4.b_pos", dof).margin, std::pow(pi_e[0], 0.25) * pi1_min / pi_e[2], 1e-6));
@@ -179,10 +213,13 @@ BOOST_AUTO_TEST_CASE(pi1_and_gain_condition_just_inside_and_outside) {
     const Check& pd = Get(c, "controller.Pi1_pd", 0);
     BOOST_TEST(cond.holds == (sign > 0));
     BOOST_TEST(pd.holds == (sign > 0));
-    BOOST_TEST(Close(cond.margin, 9e-3 * k4_star * sign * kNudge, 1e-6));
+    BOOST_TEST(Close(cond.value, 9e-3 * k4_star * sign * kNudge, 1e-6));
+    // lhs = 9·10⁻³ K₄*(1 ± ν), rhs = 9·10⁻³ K₄*: relative margin ±ν/(2 ± ν).
+    BOOST_TEST(Close(cond.margin, sign * kNudge / (2.0 + sign * kNudge), 1e-6));
     BOOST_TEST(cond.certified());
     BOOST_TEST(pd.certified());
-    BOOST_TEST(Close(pd.margin, MinEig3(HandPi1(3.0, 0.5, 0.01, 1e-3, k4_star * (1.0 + sign * kNudge))), 1e-5));
+    BOOST_TEST(Close(pd.value, MinEig3(HandPi1(3.0, 0.5, 0.01, 1e-3, k4_star * (1.0 + sign * kNudge))), 1e-5));
+    BOOST_TEST(Close(pd.margin, ScaledMinEig3(HandPi1(3.0, 0.5, 0.01, 1e-3, k4_star * (1.0 + sign * kNudge))), 1e-5));
     BOOST_TEST(Get(c, "lemma4.b_pos", 0).holds == (sign > 0));
   }
 }
@@ -232,13 +269,14 @@ BOOST_AUTO_TEST_CASE(other_conditions_just_inside_and_outside) {
       BOOST_TEST(b0.holds == inside);
       BOOST_TEST(b0.certified());
     }
-    // b₁ > 0 at L_k = l₁(1 ∓ ν): margin 2(l₁ − L_k) = ±2·10·ν.
+    // b₁ > 0 at L_k = l₁(1 ∓ ν): value 2(l₁ − L_k) = ±2·10·ν, margin (l₁ − L_k)/(l₁ + L_k) = ±ν/(2 ∓ ν).
     {
       VerifyOptions oo = o;
       oo.assumptions.lipschitz = 10.0 * (1.0 - sign * kNudge);
       const Check& b1 = Get(VerifyGains(FstsmcGains{}, EshsmoGains{}, oo), "observer.b1_pos");
       BOOST_TEST(b1.holds == inside);
-      BOOST_TEST(Close(b1.margin, sign * 20.0 * kNudge, 1e-6));
+      BOOST_TEST(Close(b1.value, sign * 20.0 * kNudge, 1e-6));
+      BOOST_TEST(Close(b1.margin, sign * kNudge / (2.0 - sign * kNudge), 1e-6));
       BOOST_TEST(b1.certified());
     }
     // c₁ with the assumed ē at β₁ = ē(1 ± ν).
@@ -272,7 +310,7 @@ BOOST_AUTO_TEST_CASE(other_conditions_just_inside_and_outside) {
                             "controller.Pi_pd", 1);
       BOOST_TEST(pi.holds == inside);
       BOOST_TEST(pi.certified());
-      BOOST_TEST(Close(pi.margin, MinEig3(HandPi(3.0, 0.5, 1.0, 1.0, -0.24 * (1.0 - sign * kNudge))), 1e-4));
+      BOOST_TEST(Close(pi.value, MinEig3(HandPi(3.0, 0.5, 1.0, 1.0, -0.24 * (1.0 - sign * kNudge))), 1e-4));
     }
     // Π₂ ≻ 0 ⇔ K₄ > 0 (det Π₂ = Π₂₁₁K₂²K₄) for positive K₁, K₂, K₃.
     {
@@ -330,28 +368,61 @@ BOOST_AUTO_TEST_CASE(theorem1_chain_cannot_hold_for_any_gains) {
   }
 }
 
-BOOST_AUTO_TEST_CASE(a_boundary_that_rounding_cannot_settle_is_reported_undecided) {
+BOOST_AUTO_TEST_CASE(a_boundary_that_rounding_cannot_settle_is_decided_exactly) {
   // m = 3, K₁ = ¾, K₂ = 1, K₃ = 25/16, K₄ = 5/2: m²K₃K₄ = 35.15625 = K₂²(13.5K₃ + 25K₁²) exactly, so the condition
-  // is exactly 0 and det Π₁ = 0 (Π₁ singular positive semidefinite).
+  // is exactly 0 and det Π₁ = 0 (Π₁ singular positive semidefinite). Interval arithmetic cannot settle this (its
+  // enclosure of 0 straddles 0); the exact verdicts can: not positive definite, and one ulp of K₄ above it, both hold.
   const FstsmcGains g = Uniform(3.0, 0.75, 1.0, 1.5625, 2.5);
   const VerifyReport r = RunVerification(g, EshsmoGains{}, Options());
   const Check& cond = Get(r.checks, "controller.gain_condition", 0);
   BOOST_TEST(cond.value == 0.0);
+  BOOST_TEST(cond.margin == 0.0);
   BOOST_TEST(!cond.holds);
-  BOOST_TEST((cond.certificate == Certificate::kUndecided));
+  BOOST_TEST((cond.certificate == Certificate::kExact));
   const Check& pd = Get(r.checks, "controller.Pi1_pd", 0);
   BOOST_TEST(std::abs(pd.value) < 1e-14);
-  BOOST_TEST((pd.certificate == Certificate::kUndecided));
+  BOOST_TEST(!pd.holds);
+  BOOST_TEST((pd.certificate == Certificate::kExact));
+  BOOST_TEST(!Get(r.checks, "lemma4.b_pos", 0).holds);
   BOOST_TEST(!r.theorem2_hold);
-  // One ulp above the boundary the interval still cannot settle it; well above, it can.
-  const Check& nudged = Get(VerifyGains(Uniform(3.0, 0.75, 1.0, 1.5625, std::nextafter(2.5, 3.0)), EshsmoGains{},
-                                        Options()),
-                            "controller.gain_condition", 0);
-  BOOST_TEST((nudged.certificate == Certificate::kUndecided));
-  const Check& clear = Get(VerifyGains(Uniform(3.0, 0.75, 1.0, 1.5625, 2.5 * (1.0 + 1e-9)), EshsmoGains{}, Options()),
-                           "controller.gain_condition", 0);
-  BOOST_TEST(clear.holds);
-  BOOST_TEST(clear.certified());
+  // The interval enclosures of the same quantities do not settle it (the reason the verdicts are exact).
+  BOOST_TEST((detail::Positive(detail::IntervalGainCondition(DofOf(g, 0))) == detail::Tri::kUnknown));
+  BOOST_TEST((detail::PositiveDefinite(detail::IntervalPi1(DofOf(g, 0))) == detail::Tri::kUnknown));
+  // One ulp above: lhs grows by m²K₃ ulp(5/2) > 0 while rhs is unchanged, so the condition holds exactly, and
+  // with it Π₁ ≻ 0 (det Π₁ = K₁³(m−1)/m³ × condition, the other minors positive).
+  const std::vector<Check> up =
+      VerifyGains(Uniform(3.0, 0.75, 1.0, 1.5625, std::nextafter(2.5, 3.0)), EshsmoGains{}, Options());
+  BOOST_TEST(Get(up, "controller.gain_condition", 0).holds);
+  BOOST_TEST(Get(up, "controller.Pi1_pd", 0).holds);
+  BOOST_TEST(Get(up, "lemma4.b_pos", 0).holds);
+  BOOST_TEST((Get(up, "controller.gain_condition", 0).certificate == Certificate::kExact));
+  // One ulp below: both fail exactly.
+  const std::vector<Check> down =
+      VerifyGains(Uniform(3.0, 0.75, 1.0, 1.5625, std::nextafter(2.5, 2.0)), EshsmoGains{}, Options());
+  BOOST_TEST(!Get(down, "controller.gain_condition", 0).holds);
+  BOOST_TEST(!Get(down, "controller.Pi1_pd", 0).holds);
+}
+
+BOOST_AUTO_TEST_CASE(an_enclosure_that_cannot_settle_gives_holds_false_and_undecided) {
+  // b₀ has λ_max(P) (a square root): it stays on intervals. l₁ = ¾, l₂ = 5/4, Λ = I make p₁₁ = p₂₂ = 3/2, so
+  // λ_max(P) = 3/2 + ½ = 2 and b₀ = (1 − 4L_k)/2: exactly 0 at L_k = ¼, and positive one ulp below, where the
+  // enclosure of √ cannot tell. holds is then false (never a floating-point guess) and the certificate undecided.
+  VerifyOptions o = Options();
+  EshsmoGains og;
+  og.l1 = 0.75;
+  og.l2 = 1.25;
+  for (const double lk : {0.25, std::nextafter(0.25, 0.0)}) {
+    o.assumptions.lipschitz = lk;
+    const Check b0 = Get(VerifyGains(FstsmcGains{}, og, o), "observer.b0_pos");
+    BOOST_TEST(!b0.holds);
+    BOOST_TEST((b0.certificate == Certificate::kUndecided));
+    BOOST_TEST(!b0.certified());
+    BOOST_TEST(b0.note.find("undecided") != std::string::npos);
+  }
+  o.assumptions.lipschitz = 0.25 * (1.0 - 1e-9);  // well inside: the enclosure settles it
+  const Check b0 = Get(VerifyGains(FstsmcGains{}, og, o), "observer.b0_pos");
+  BOOST_TEST(b0.holds);
+  BOOST_TEST((b0.certificate == Certificate::kAgreed));
 }
 
 BOOST_AUTO_TEST_CASE(theorem2_holds_for_gains_that_satisfy_the_corrected_condition) {

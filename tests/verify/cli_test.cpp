@@ -58,7 +58,13 @@ BOOST_AUTO_TEST_CASE(json_for_the_paper_gains) {
   const json* pi1 = FindCheck(checks, "controller.Pi1_pd", 0);
   BOOST_TEST_REQUIRE(pi1 != nullptr);
   const double lmin = uuvsmc_verify_test::SymmetricEigenvalues3(uuvsmc_verify_test::HandPi1(3.0, 0.5, 0.01, 1e-3, 1e-3))[0];
-  BOOST_TEST(std::abs(pi1->at("margin").get<double>() - lmin) < 1e-9);
+  BOOST_TEST(std::abs(pi1->at("value").get<double>() - lmin) < 1e-9);
+  // Its verdict is decided exactly (kind condition: Π₁ ≻ 0 can fail), its margin is scale-free (≤ 1), negative here.
+  BOOST_TEST(pi1->at("certificate") == "exact");
+  BOOST_TEST(pi1->at("kind") == "condition");
+  BOOST_TEST(pi1->at("margin").get<double>() < 0.0);
+  BOOST_TEST(FindCheck(checks, "controller.Pi_pd", 0)->at("kind") == "always");
+  BOOST_TEST(FindCheck(checks, "observer.P_lyapunov", nullptr)->at("kind") == "identity");
   BOOST_TEST(pi1->at("required") == true);
   BOOST_TEST(pi1->at("holds") == false);
   BOOST_TEST(pi1->at("certified") == true);
