@@ -142,4 +142,34 @@ BOOST_AUTO_TEST_CASE(every_register_entry_appears_in_the_audit_report_with_its_v
   for (const auto& [id, holds] : RegisterVerdicts()) BOOST_TEST(seen_ids.count(id) == 1, id);
 }
 
+BOOST_AUTO_TEST_CASE(the_checks_that_cannot_fail_are_the_ones_the_catalogue_lists) {
+  // docs/verification.md "Checks that cannot fail": one row per check with its kind; the library's kinds agree, in
+  // full scope, and every check not listed is a condition.
+  const std::string doc = ReadFile(fs::path(UUVSMC_SOURCE_DIR) / "docs" / "verification.md");
+  const std::size_t from = doc.find("### Checks that cannot fail");
+  BOOST_TEST_REQUIRE(from != std::string::npos);
+  const std::string section = doc.substr(from, doc.find("\n#", from + 1) - from);
+  const std::regex row(R"(\| `([a-z0-9]+\.[A-Za-z0-9_]+)` \| (identity|always) \|)");
+  std::map<std::string, std::string> listed;
+  for (auto it = std::sregex_iterator(section.begin(), section.end(), row); it != std::sregex_iterator(); ++it) {
+    listed[(*it)[1]] = (*it)[2];
+  }
+  BOOST_TEST_REQUIRE(listed.size() == 14u);
+  uuvsmc::verify::VerifyOptions o;
+  o.simulate_bounds = false;
+  const uuvsmc::verify::VerifyReport r = uuvsmc::verify::RunVerification(FstsmcGains{}, EshsmoGains{}, o);
+  int fixed = 0;
+  for (const uuvsmc::verify::Check& c : r.checks) {
+    const auto it = listed.find(c.id);
+    const std::string expected = it == listed.end() ? "condition" : it->second;
+    BOOST_TEST(uuvsmc::verify::ToString(c.kind) == expected, c.id);
+    if (it != listed.end()) {
+      BOOST_TEST(c.required, c.id);
+      BOOST_TEST(c.holds, c.id);  // and, for the paper's (admissible) gains, it holds
+      ++fixed;
+    }
+  }
+  BOOST_TEST(fixed == 34);  // 8 observer checks, 2 + 4 × 6 controller and Lemma 4 checks
+}
+
 BOOST_AUTO_TEST_SUITE_END()
