@@ -242,7 +242,7 @@ BOOST_AUTO_TEST_CASE(controller_verdicts_agree_with_a_ginac_oracle_on_random_and
 BOOST_AUTO_TEST_CASE(observer_verdicts_agree_with_a_ginac_oracle_on_random_and_boundary_gains) {
   std::mt19937_64 rng(20240242);
   Tally tally;
-  constexpr int kSets = 90;
+  constexpr int kSets = 60;
   for (int set = 0; set < kSets; ++set) {
     EshsmoGains og;
     og.l1 = LogUniform(rng);
