@@ -31,8 +31,9 @@ enum class VerifyScope {
 struct VerifyOptions {
   BoundAssumptions assumptions;
   InitialStates initial;
-  /// Relative tolerance on ‖P₍₁₅₎ − P_numerical‖_max / ‖P_numerical‖_max and on the identity residuals
-  /// (the Kronecker solve is backward stable; its error is a few 1e-16 × cond ≈ 1e-13 for the paper's gains).
+  /// Relative tolerance on ‖P₍₁₅₎ − P_numerical‖_max / ‖P_numerical‖_max and on the floating identity residuals
+  /// (the Kronecker solve is backward stable; its error is a few 1e-16 × cond ≈ 1e-13 for the paper's gains). The
+  /// identities' verdicts are their exact residuals; this only decides whether a note says the floating one differs.
   double identity_rel_tolerance{1e-9};
   /// Run the bound-against-simulation comparisons for the bounds that are defined.
   bool simulate_bounds{true};
