@@ -276,6 +276,50 @@ Array3<Scalar> Pi2(const ControllerGains<Scalar>& g) {
   return {{{a11, zero, zero}, {zero, a22, a23}, {zero, a23, g.k2}}};
 }
 
+/// The multipliers (a, b, c) of one split of V̇ (proofs/vdot_family.md): with r = |s|^(1/m) the monomials
+/// Ωξ₁ξ₂ = ξ₁², Ωξ₂² = ξ₁ξ₂ and Ωξ₂ξ₃ = ξ₁ξ₃ coincide, so every valid pair (Π₁, Π₂) is
+///   Π₁(a,b,c) = Π₁ + a S₁₂ + b S₂₂ + c S₂₃,   Π₂(a,b,c) = Π₂ − 2a S₁₁ − (b/2) S₁₂ − c S₁₃
+/// (S_ii = e_ie_iᵀ, S_ij = e_ie_jᵀ + e_je_iᵀ); (0, 0, 0) is the split of eq. (46).
+template <class Scalar>
+struct SplitMultipliers {
+  Scalar a, b, c;
+};
+
+/// Π₁(a,b,c) = Π₁ + a S₁₂ + b S₂₂ + c S₂₃ (proofs/vdot_family.md).
+template <class Scalar>
+Array3<Scalar> Pi1Family(const ControllerGains<Scalar>& g, const SplitMultipliers<Scalar>& x) {
+  Array3<Scalar> p = Pi1(g);
+  p[0][1] = p[0][1] + x.a;
+  p[1][0] = p[0][1];
+  p[1][1] = p[1][1] + x.b;
+  p[1][2] = p[1][2] + x.c;
+  p[2][1] = p[1][2];
+  return p;
+}
+
+/// Π₂(a,b,c) = Π₂ − 2a S₁₁ − (b/2) S₁₂ − c S₁₃ (proofs/vdot_family.md).
+template <class Scalar>
+Array3<Scalar> Pi2Family(const ControllerGains<Scalar>& g, const SplitMultipliers<Scalar>& x) {
+  using internal::K;
+  Array3<Scalar> p = Pi2(g);
+  p[0][0] = p[0][0] - K<Scalar>(2) * x.a;
+  p[0][1] = p[0][1] - K<Scalar>(1, 2) * x.b;
+  p[1][0] = p[0][1];
+  p[0][2] = p[0][2] - x.c;
+  p[2][0] = p[0][2];
+  return p;
+}
+
+/// The closed-form member of the family, a = (m−1)/m k₁²k₂, b = −2k₁k₂², c = k₁k₂, for which, with
+/// w = [k₁, k₂, −1] and D = diag(k₃, k₄, 0),
+///   Π₁(a,b,c) = k₁((m−1)/m wwᵀ + D),   Π₂(a,b,c) = k₂(wwᵀ + D),
+/// both positive definite for every k₁…k₄ > 0 and m > 1 (proofs/vdot_family.md).
+template <class Scalar>
+SplitMultipliers<Scalar> ClosedFormSplit(const ControllerGains<Scalar>& g) {
+  using internal::K;
+  return {(g.m - K<Scalar>(1)) / g.m * g.k1 * g.k1 * g.k2, -K<Scalar>(2) * g.k1 * g.k2 * g.k2, g.k1 * g.k2};
+}
+
 /// ζ = [−k₁, −k₂, 2]: the Γ̇ term of V̇ is Γ̇ ζξ [Paper, Eq. (46)].
 template <class Scalar>
 std::array<Scalar, 3> Zeta(const ControllerGains<Scalar>& g) {
