@@ -21,6 +21,7 @@
 #include "uuvsmc/verify/exact.hpp"
 #include "uuvsmc/verify/formulas.hpp"
 #include "uuvsmc/verify/reduced_sim.hpp"
+#include "split_optimizer.hpp"
 
 namespace uuvsmc::verify {
 
@@ -99,6 +100,13 @@ Rational ShortBelow(double x, int digits) {
   return shift >= 0 ? Rational(Rational(fl) / scale) : Rational(Rational(fl) * scale);
 }
 
+/// x rounded towards 0 to `digits` significant digits (0 for x = 0), as an exact rational.
+Rational ShortRational(double x, int digits) {
+  if (x == 0.0) return Rational(0);
+  const Rational r = ShortBelow(std::abs(x), digits);
+  return x > 0.0 ? r : Rational(-r);
+}
+
 /// The largest short rational t found with A − tB ≻ 0 exactly (B ≻ 0): the double estimate of
 /// λ_min(B⁻¹A), computed in the scaling D = diag(B)^(−½), backed off until the exact test passes.
 std::optional<Rational> CertifiedRate(const RArray3& a, const RArray3& b) {
@@ -142,36 +150,72 @@ struct DofCertificate {
   Matrix3 pi{Matrix3::Zero()};
 };
 
-DofCertificate CertifyDof(const DofGains& g, double y) {
+/// One split's exact rates, when both matrices are positive definite and the rates are found.
+struct SplitRates {
+  formulas::SplitMultipliers<Rational> abc;
+  RArray3 pi1, pi2;
+  Rational t1, t2;
+};
+
+std::optional<SplitRates> RatesOf(const RGains& rg, const RArray3& pi, const formulas::SplitMultipliers<Rational>& abc) {
+  SplitRates out{abc, formulas::Pi1Family(rg, abc), formulas::Pi2Family(rg, abc), Rational(0), Rational(0)};
+  if (!IsPd(out.pi1) || !IsPd(out.pi2)) return std::nullopt;
+  const std::optional<Rational> t1 = CertifiedRate(out.pi1, pi);
+  const std::optional<Rational> t2 = CertifiedRate(out.pi2, pi);
+  if (!t1 || !t2) return std::nullopt;
+  out.t1 = *t1;
+  out.t2 = *t2;
+  return out;
+}
+
+Rational MinRate(const SplitRates& r) { return r.t1 < r.t2 ? r.t1 : r.t2; }
+
+DofCertificate CertifyDof(const DofGains& g, double y, bool optimise) {
   DofCertificate out;
   const RGains rg{exact::FromDouble(g.m), exact::FromDouble(g.k1), exact::FromDouble(g.k2), exact::FromDouble(g.k3),
                   exact::FromDouble(g.k4)};
-  const formulas::SplitMultipliers<Rational> abc = formulas::ClosedFormSplit(rg);
-  const RArray3 pi = formulas::Pi(rg);                  // [Paper, Eq. (45)]
-  const RArray3 pi1 = formulas::Pi1Family(rg, abc);     // proofs/vdot_family.md
-  const RArray3 pi2 = formulas::Pi2Family(rg, abc);
+  const RArray3 pi = formulas::Pi(rg);  // [Paper, Eq. (45)]
   out.pi = ToMatrix(pi);
-  out.margin = std::min(ScaledMargin(pi1), ScaledMargin(pi2));
   if (!IsPd(pi)) {
     out.reason = "Pi of eq. (45) is not positive definite (exact LDLᵀ)";
     return out;
   }
-  if (!IsPd(pi1) || !IsPd(pi2)) {
-    out.reason = "the closed-form split Pi1(a,b,c), Pi2(a,b,c) is not positive definite (exact LDLᵀ)";
+  // The closed-form member (proofs/vdot_family.md), then the search for the largest common rate from it.
+  const formulas::SplitMultipliers<Rational> closed = formulas::ClosedFormSplit(rg);
+  std::optional<SplitRates> best = RatesOf(rg, pi, closed);
+  std::string which = "the closed-form split a = (m−1)/m k1²k2, b = −2k1k2², c = k1k2";
+  if (optimise) {
+    const std::array<double, 3> start = {exact::ToDouble(closed.a), exact::ToDouble(closed.b), exact::ToDouble(closed.c)};
+    const std::optional<std::array<double, 3>> opt = detail::MaximiseCommonRate(
+        ToMatrix(formulas::Pi1(rg)), ToMatrix(formulas::Pi2(rg)), out.pi, start);
+    if (opt) {
+      const formulas::SplitMultipliers<Rational> q{ShortRational((*opt)[0], 12), ShortRational((*opt)[1], 12),
+                                                   ShortRational((*opt)[2], 12)};
+      const std::optional<SplitRates> r = RatesOf(rg, pi, q);
+      if (r && (!best || MinRate(*r) > MinRate(*best))) {
+        best = r;
+        which = "the split of largest common rate (Ipopt over (a, b, c), rationalised to 12 digits)";
+      }
+    }
+  }
+  if (!best) {
+    const formulas::SplitMultipliers<Rational> c0 = closed;
+    const bool pd = IsPd(formulas::Pi1Family(rg, c0)) && IsPd(formulas::Pi2Family(rg, c0));
+    out.margin = std::min(ScaledMargin(formulas::Pi1Family(rg, c0)), ScaledMargin(formulas::Pi2Family(rg, c0)));
+    out.reason = pd ? "no positive rational rate t with Pi1(a,b,c) − t Pi ≻ 0 and Pi2(a,b,c) − t Pi ≻ 0 was found"
+                    : "the closed-form split Pi1(a,b,c), Pi2(a,b,c) is not positive definite (exact LDLᵀ)";
     return out;
   }
   const std::optional<Rational> ell = CertifiedRate(pi, IdentityR());
-  const std::optional<Rational> t1 = CertifiedRate(pi1, pi);
-  const std::optional<Rational> t2 = CertifiedRate(pi2, pi);
-  if (!ell || !t1 || !t2) {
-    out.reason = "no positive rational rate t with Pi1(a,b,c) − t Pi ≻ 0, Pi2(a,b,c) − t Pi ≻ 0 or Pi − l I ≻ 0 "
-                 "was found";
+  if (!ell) {
+    out.reason = "no positive rational l with Pi − l I ≻ 0 was found";
     return out;
   }
+  out.margin = std::min(ScaledMargin(best->pi1), ScaledMargin(best->pi2));
   out.proven = true;
   out.ell = exact::ToDouble(*ell);
-  out.t1 = exact::ToDouble(*t1);
-  out.t2 = exact::ToDouble(*t2);
+  out.t1 = exact::ToDouble(best->t1);
+  out.t2 = exact::ToDouble(best->t2);
   Certificate c;
   c.kind = "decomposition-lmi";
   c.numbers = {Number("k1", rg.k1),
@@ -180,22 +224,22 @@ DofCertificate CertifyDof(const DofGains& g, double y) {
                Number("k4", rg.k4),
                Number("m", rg.m),
                Number("C", exact::FromDouble(g.c)),
-               Number("a", abc.a),
-               Number("b", abc.b),
-               Number("c", abc.c),
-               Number("t1", *t1),
-               Number("t2", *t2),
+               Number("a", best->abc.a),
+               Number("b", best->abc.b),
+               Number("c", best->abc.c),
+               Number("t1", best->t1),
+               Number("t2", best->t2),
                Number("l", *ell),
                Number("Y", exact::FromDouble(y))};
   c.matrices = {ToExact("Pi", pi, "positive_definite"),
-                ToExact("Pi1abc", pi1, "positive_definite"),
-                ToExact("Pi2abc", pi2, "positive_definite"),
-                ToExact("Pi1abc_minus_t1Pi", Minus(pi1, *t1, pi), "positive_definite"),
-                ToExact("Pi2abc_minus_t2Pi", Minus(pi2, *t2, pi), "positive_definite"),
+                ToExact("Pi1abc", best->pi1, "positive_definite"),
+                ToExact("Pi2abc", best->pi2, "positive_definite"),
+                ToExact("Pi1abc_minus_t1Pi", Minus(best->pi1, best->t1, pi), "positive_definite"),
+                ToExact("Pi2abc_minus_t2Pi", Minus(best->pi2, best->t2, pi), "positive_definite"),
                 ToExact("Pi_minus_lI", Minus(pi, *ell, IdentityR()), "positive_definite")};
   out.certificate = std::move(c);
-  out.reason = "Pi, Pi1(a,b,c), Pi2(a,b,c) ≻ 0 for the closed-form split a = (m−1)/m k1²k2, b = −2k1k2², "
-               "c = k1k2, with rates t1 = " + G(out.t1) + ", t2 = " + G(out.t2) + " (exact LDLᵀ)";
+  out.reason = "Pi, Pi1(a,b,c), Pi2(a,b,c) ≻ 0 for " + which + ", with rates t1 = " + G(out.t1) +
+               ", t2 = " + G(out.t2) + " (exact LDLᵀ)";
   return out;
 }
 
@@ -504,7 +548,7 @@ TheoremReport CertifyTheorem2(const control::FstsmcGains& gains, const CertifyAs
     dec.reference = kReference;
     DofCertificate cert;
     if (positive && std::isfinite(g.m) && g.m > 1.0) {
-      cert = CertifyDof(g, y);
+      cert = CertifyDof(g, y, options.optimise_split);
       dec.margin = cert.margin;
       dec.reason = cert.reason;
       if (cert.proven && m_ok) {

@@ -137,6 +137,7 @@ BOOST_AUTO_TEST_CASE(paper_gains_are_proven_and_certificates_recheck_by_sylveste
   const uuvsmc::control::FstsmcGains gains;  // the paper's gains (docs/equations.md §6.1)
   v::Theorem2Options o;
   o.simulate = false;
+  o.optimise_split = false;  // the closed-form member, checked against its closed form below
   const v::TheoremReport r = v::CertifyTheorem2(gains, Assumptions(0.05, 5.0, 0.0), o);
   BOOST_TEST((r.verdict == v::Verdict::kProven));
   BOOST_TEST(CountVerdict(r, "theorem2.decomposition", v::Verdict::kProven) == 6);
@@ -219,6 +220,7 @@ BOOST_AUTO_TEST_CASE(random_positive_gains_over_six_decades_are_all_proven) {
   std::uniform_real_distribution<double> mu(2.05, 6.0);
   v::Theorem2Options o;
   o.simulate = false;
+  o.optimise_split = false;  // the claim under test: the closed-form member alone certifies every positive gain set
   for (int trial = 0; trial < 40; ++trial) {
     uuvsmc::control::FstsmcGains g;
     g.m = mu(rng);
@@ -260,7 +262,7 @@ BOOST_AUTO_TEST_CASE(t3_and_ultimate_bound_exceed_simulated_values) {
   o.falsification_runs = 4;
   o.max_steps = 20000;
   for (std::size_t k = 0; k < sets.size(); ++k) {
-    const v::TheoremReport r = v::CertifyTheorem2(sets[k], Assumptions(0.05, 0.5, 0.2), o);
+    const v::TheoremReport r = v::CertifyTheorem2(sets[k], Assumptions(0.01, 5.0, 2.0), o);
     BOOST_TEST((r.verdict == v::Verdict::kProven));
     for (int dof = 0; dof < 6; ++dof) {
       const v::CertifiedBound& t3 = BoundOf(r, "T3", dof);
@@ -273,6 +275,53 @@ BOOST_AUTO_TEST_CASE(t3_and_ultimate_bound_exceed_simulated_values) {
       BOOST_REQUIRE(us.simulated.has_value());
       BOOST_TEST(*us.simulated <= *us.value, "set " << k << " dof " << dof);
       BOOST_TEST(*us.simulated > 0.0);
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(optimised_split_rate_lies_between_the_closed_form_and_an_upper_bound) {
+  // The searched split's common rate min(t1, t2) is at least the closed-form member's, and at most the bound that
+  // the entries no multiplier touches impose: Π₂(a,b,c) has the fixed block rows/columns {2, 3} and Π₁(a,b,c) the
+  // fixed block {1, 3}, so (restriction to a coordinate subspace) t2 ≤ λ_min of that block of Π₂ relative to the
+  // same block of Π, and t1 likewise (2×2 generalized eigenvalues in closed form here).
+  std::vector<uuvsmc::control::FstsmcGains> sets(3);  // [0]: the paper's
+  sets[1].K1 = uuvsmc::Vector6::Constant(2.0);
+  sets[1].K2 = uuvsmc::Vector6::Constant(0.3);
+  sets[1].K3 = uuvsmc::Vector6::Constant(1.5);
+  sets[1].K4 = uuvsmc::Vector6::Constant(0.8);
+  sets[2].m = 4.5;
+  sets[2].K2 = uuvsmc::Vector6::Constant(3.0);
+  v::Theorem2Options closed, optimised;
+  closed.simulate = optimised.simulate = false;
+  closed.optimise_split = false;
+  for (std::size_t k = 0; k < sets.size(); ++k) {
+    const v::TheoremReport rc = v::CertifyTheorem2(sets[k], Assumptions(0.05, 1.0, 0.0), closed);
+    const v::TheoremReport ro = v::CertifyTheorem2(sets[k], Assumptions(0.05, 1.0, 0.0), optimised);
+    BOOST_TEST((ro.verdict == v::Verdict::kProven));
+    for (std::size_t c = 0; c < rc.conditions.size(); ++c) {
+      if (rc.conditions[c].id != "theorem2.decomposition") continue;
+      const v::Certificate& cc = *rc.conditions[c].certificate;
+      const v::Certificate& co = *ro.conditions[c].certificate;
+      const Rational tc = std::min(NumberNamed(cc, "t1"), NumberNamed(cc, "t2"));
+      const Rational to = std::min(NumberNamed(co, "t1"), NumberNamed(co, "t2"));
+      BOOST_TEST(to >= tc, "set " << k << " condition " << c);
+      for (const v::Certificate* cert : {&cc, &co}) {
+        const R3 pi = Parse3(MatrixNamed(*cert, "Pi")), p1 = Parse3(MatrixNamed(*cert, "Pi1abc"));
+        const R3 p2 = Parse3(MatrixNamed(*cert, "Pi2abc"));
+        // λ_min of the 2×2 pencil (A, B) on indices (i, j): the smaller root of det(A − λB) = 0.
+        auto pencil_min = [](const R3& a, const R3& b, int i, int j) {
+          const double a11 = v::exact::ToDouble(a[i][i]), a12 = v::exact::ToDouble(a[i][j]);
+          const double a22 = v::exact::ToDouble(a[j][j]);
+          const double b11 = v::exact::ToDouble(b[i][i]), b12 = v::exact::ToDouble(b[i][j]);
+          const double b22 = v::exact::ToDouble(b[j][j]);
+          const double qa = b11 * b22 - b12 * b12, qb = -(a11 * b22 + a22 * b11 - 2.0 * a12 * b12);
+          const double qc = a11 * a22 - a12 * a12;
+          return (-qb - std::sqrt(qb * qb - 4.0 * qa * qc)) / (2.0 * qa);
+        };
+        const double t1_max = pencil_min(p1, pi, 0, 2), t2_max = pencil_min(p2, pi, 1, 2);
+        BOOST_TEST(v::exact::ToDouble(NumberNamed(*cert, "t1")) <= t1_max * (1.0 + 1e-9));
+        BOOST_TEST(v::exact::ToDouble(NumberNamed(*cert, "t2")) <= t2_max * (1.0 + 1e-9));
+      }
     }
   }
 }

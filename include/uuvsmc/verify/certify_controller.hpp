@@ -25,6 +25,9 @@ struct Theorem2Options {
   /// Simulate the reduced loop (44) beside the certified bounds (the simulated counterparts, the sampled-loop
   /// bound and the falsification search). The verdicts of positive gain sets do not depend on it.
   bool simulate{true};
+  /// Search the family of splits for the largest common rate t (Π₁(a,b,c) ⪰ tΠ, Π₂(a,b,c) ⪰ tΠ; Ipopt from the
+  /// closed-form member, then rationalised and re-checked exactly). Off: the closed-form member alone.
+  bool optimise_split{true};
   /// s: the largest RK4 step of the continuous-time reduced loop (smaller where the gains need it).
   double reduced_dt{1e-3};
   /// s: the controller period Δt of the sampled reduced loop (the scenario's; ζ advanced at Δt as control::Fstsmc).
