@@ -423,8 +423,8 @@ double StableStep(const DofGains& g, double dt_max) {
 }
 
 /// Falsification of a DOF whose gains are not all positive: Γ̇ ≡ 0 from a few states (including, for K₄ < 0,
-/// beyond the spurious equilibria |s| = (k₃/−k₄)^(m/2) with ṡ = 0); a run whose |s| grows tenfold refutes
-/// convergence.
+/// beyond the spurious equilibria |s| = (k₃/−k₄)^(m/2) with ṡ = 0, and for K₁ < 0 close to s = 0); a run whose
+/// |s| grows tenfold refutes convergence.
 std::optional<Counterexample> FindDivergence(const DofGains& g, const Theorem2Options& o) {
   if (!(std::isfinite(g.k1) && std::isfinite(g.k2) && std::isfinite(g.k3) && std::isfinite(g.k4) &&
         std::isfinite(g.m) && g.m > 1.0)) {
@@ -432,6 +432,8 @@ std::optional<Counterexample> FindDivergence(const DofGains& g, const Theorem2Op
   }
   std::vector<double> s_starts = {1e-2, 1.0, 1e2};
   if (g.k4 < 0.0 && g.k3 > 0.0) s_starts.push_back(2.0 * std::pow(g.k3 / -g.k4, g.m / 2.0));
+  // K₁ < 0: near s = 0 the term −k₁⌈s⌋^((m−1)/m) pushes outwards and dominates k₂s for |s| < (|k₁|/k₂)^m.
+  if (g.k1 < 0.0 && g.k2 > 0.0) s_starts.push_back(1e-3 * std::pow(-g.k1 / g.k2, g.m));
   // A step that resolves the linear part; the runs start away from s = 0, where the fractional terms are smooth.
   const double h = 0.2 * StableStep(DofGains{g.m, std::abs(g.k1), std::abs(g.k2), std::abs(g.k3), std::abs(g.k4), g.c},
                                     1.0);

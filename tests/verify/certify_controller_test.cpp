@@ -214,6 +214,45 @@ BOOST_AUTO_TEST_CASE(negative_k4_is_refuted_and_the_counterexample_diverges) {
   BOOST_TEST(CountVerdict(r, "theorem2.decomposition", v::Verdict::kProven) == 5);
 }
 
+BOOST_AUTO_TEST_CASE(negative_k1_is_refuted_and_m_2_is_inconclusive) {
+  // K₁ < 0 in yaw: refuted, and the counterexample grows under an independent explicit-Euler re-simulation.
+  uuvsmc::control::FstsmcGains gains;
+  gains.K1[5] = -0.5;
+  v::Theorem2Options o;
+  o.simulate = false;
+  const v::TheoremReport r = v::CertifyTheorem2(gains, Assumptions(0.0, 1.0, 0.0), o);
+  BOOST_TEST((r.verdict == v::Verdict::kRefuted));
+  const v::Condition* refuted = nullptr;
+  for (const v::Condition& c : r.conditions) {
+    if (c.id == "theorem2.gains_positive" && c.dof == 5) refuted = &c;
+  }
+  BOOST_REQUIRE(refuted != nullptr);
+  BOOST_REQUIRE(refuted->counterexample.has_value());
+  const double m = gains.m, k1 = gains.K1[5], k2 = gains.K2[5], k3 = gains.K3[5], k4 = gains.K4[5];
+  double s = refuted->counterexample->state[0], z = refuted->counterexample->state[1];
+  const double s0 = s, h = 1e-4;
+  for (double t = 0.0; t < refuted->counterexample->time && std::abs(s) < 1e6; t += h) {
+    const double sd = -k1 * SgnPow(s, (m - 1.0) / m) - k2 * s + z;
+    const double zd = -k3 * SgnPow(s, (m - 2.0) / m) - k4 * s;
+    s += h * sd;
+    z += h * zd;
+  }
+  BOOST_TEST(std::abs(s) >= 10.0 * std::abs(s0));
+  // m = 2: Lemma 4's exponent is ½, the hypothesis fails; that is no counterexample, so inconclusive, not refuted.
+  uuvsmc::control::FstsmcGains g2;
+  g2.m = 2.0;
+  o.falsification_runs = 2;
+  o.max_steps = 2000;
+  o.simulate = true;
+  const v::TheoremReport r2 = v::CertifyTheorem2(g2, Assumptions(0.05, 1.0, 0.0), o);
+  BOOST_TEST((r2.verdict == v::Verdict::kInconclusive));
+  BOOST_TEST(CountVerdict(r2, "theorem2.m_gt_2", v::Verdict::kInconclusive) == 1);
+  BOOST_TEST(CountVerdict(r2, "theorem2.decomposition", v::Verdict::kInconclusive) == 6);
+  for (const v::Condition& c : r2.conditions) {
+    if (c.id == "theorem2.decomposition") BOOST_TEST(c.counterexample.has_value());  // the worst trajectory found
+  }
+}
+
 BOOST_AUTO_TEST_CASE(random_positive_gains_over_six_decades_are_all_proven) {
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> dec(-3.0, 3.0);
