@@ -7,7 +7,7 @@ if(NOT GINAC_FOUND)
                       "configure with -DUUVSMC_BUILD_PROOFS=OFF to build without the proof checks")
 endif()
 
-set(UUVSMC_PROOFS lyapunov_p vdot_decomposition det_pi1 observer_reduced time_bounds)
+set(UUVSMC_PROOFS lyapunov_p vdot_decomposition det_pi1 observer_reduced time_bounds observer_sliding)
 foreach(proof IN LISTS UUVSMC_PROOFS)
   add_executable(proof_${proof} ${proof}.cpp)
   target_compile_features(proof_${proof} PRIVATE cxx_std_20)

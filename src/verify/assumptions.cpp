@@ -1,6 +1,7 @@
 #include "uuvsmc/verify/assumptions.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <cmath>
@@ -41,7 +42,11 @@ double DeriveLipschitz(const model::Vehicle& vehicle) noexcept {
   return best;
 }
 
-double DeriveXdot2Bound(const model::Vehicle& vehicle, const scenario::Scenario& scenario) noexcept {
+namespace {
+
+/// The per-DOF rate bounds of the current and of M⁻¹τ̇_D (the computation DeriveXdot2Bound always did).
+void RateComponents(const model::Vehicle& vehicle, const scenario::Scenario& scenario, Vector6* current_out,
+                    Vector6* inertial_out) noexcept {
   const Matrix6& m = vehicle.mass_matrix();
   Vector6 current;
   Vector6 disturbance;  // |τ̇_D,j| ≤ |A_j ω_j|
@@ -58,9 +63,62 @@ double DeriveXdot2Bound(const model::Vehicle& vehicle, const scenario::Scenario&
   } else {
     inertial = vehicle.mass_matrix_inverse().cwiseAbs() * disturbance;
   }
+  *current_out = current;
+  *inertial_out = inertial;
+}
+
+}  // namespace
+
+double DeriveXdot2Bound(const model::Vehicle& vehicle, const scenario::Scenario& scenario) noexcept {
+  Vector6 current;
+  Vector6 inertial;
+  RateComponents(vehicle, scenario, &current, &inertial);
   double sum = 0.0;
   for (int i = 0; i < kDof; ++i) sum += current[i] * current[i] + inertial[i] * inertial[i];
   return std::sqrt(sum);
+}
+
+std::array<double, 12> DeriveXdot2ComponentBounds(const model::Vehicle& vehicle,
+                                                  const scenario::Scenario& scenario) noexcept {
+  Vector6 current;
+  Vector6 inertial;
+  RateComponents(vehicle, scenario, &current, &inertial);
+  std::array<double, 12> out{};
+  for (int i = 0; i < kDof; ++i) {
+    out[i] = current[i];
+    out[kDof + i] = inertial[i];
+  }
+  return out;
+}
+
+std::array<double, 12> DeriveE2Initial(const model::Vehicle& vehicle, const scenario::Scenario& scenario) noexcept {
+  const Vector6 v_f0 = scenario.current.Evaluate(0.0);
+  const Vector6 tau_md0 = vehicle.mass_matrix_inverse() * scenario.disturbance.Evaluate(0.0);
+  std::array<double, 12> out{};
+  for (int i = 0; i < kDof; ++i) {
+    out[i] = std::fabs(v_f0[i]);
+    out[kDof + i] = std::fabs(tau_md0[i]);
+  }
+  return out;
+}
+
+void DeriveObserverAssumptions(const model::Vehicle& vehicle, const scenario::Scenario& scenario,
+                               CertifyAssumptions* out) {
+  out->xdot2_bound = DeriveXdot2ComponentBounds(vehicle, scenario);
+  out->e2_initial = DeriveE2Initial(vehicle, scenario);
+  out->angular_rate_bound = kDefaultAngularRateBound;
+  out->provenance.push_back(fmt::format(
+      "xdot2_bound = [{}]: derived from scenario {}: |A w| of the current (channels 0-5) and |M^-1| |A w| of the "
+      "disturbance (channels 6-11)",
+      fmt::join(out->xdot2_bound, ", "), scenario.name));
+  out->provenance.push_back(fmt::format(
+      "e2_initial = [{}]: derived from scenario {}: |v_f(0)| and |M^-1 tau_D(0)| (the observer starts at "
+      "x2_hat(0) = 0)",
+      fmt::join(out->e2_initial, ", "), scenario.name));
+  out->provenance.push_back(fmt::format(
+      "angular_rate_bound = {} rad/s: assumed (||omega||_2 of the body rate; not derived: the reference's rates do "
+      "not bound the vehicle's)",
+      out->angular_rate_bound));
 }
 
 DerivedAssumptions DeriveAssumptions(const model::Vehicle& vehicle, const scenario::Scenario& scenario) {

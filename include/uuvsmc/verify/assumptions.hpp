@@ -4,6 +4,7 @@
 /// (docs/verification.md "Vehicle-derived assumptions").
 #pragma once
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -11,6 +12,7 @@
 #include "uuvsmc/model/vehicle.hpp"
 #include "uuvsmc/scenario/scenario.hpp"
 #include "uuvsmc/verify/bounds.hpp"
+#include "uuvsmc/verify/certify_assumptions.hpp"
 
 namespace uuvsmc::verify {
 
@@ -34,6 +36,29 @@ struct DerivedAssumptions {
 /// |τ̇_MD,i| ≤ Σ_j |(M⁻¹)_ij| |A_j ω_j|: |A_i ω_i|/M_ii for a diagonal M (computed so, bit for bit), the elementwise
 /// |M⁻¹| times the bound vector otherwise; as docs/verification.md states it; 1/s·(m/s, m/s²).
 [[nodiscard]] double DeriveXdot2Bound(const model::Vehicle& vehicle, const scenario::Scenario& scenario) noexcept;
+
+/// The per-channel rates δᵢ ≥ sup|ẋ₂,ᵢ| whose Euclidean norm DeriveXdot2Bound is (the same numbers, in the
+/// observer's channel order): channels 0…5 |A_i ω_i| of the current v_f, channels 6…11 the bound on |τ̇_MD,i| (the
+/// disturbance's |A_j ω_j| through M⁻¹ as in DeriveXdot2Bound). Certify mode's default
+/// CertifyAssumptions::xdot2_bound.
+[[nodiscard]] std::array<double, 12> DeriveXdot2ComponentBounds(const model::Vehicle& vehicle,
+                                                                const scenario::Scenario& scenario) noexcept;
+
+/// |e₂,ᵢ(0)| = |x₂,ᵢ(0)| with the observer's x̂₂(0) = 0 (docs/equations.md §5.2 [A]): |v_f,i(0)| of the current and
+/// |(M⁻¹τ_D(0))_i| of the disturbance, at t = 0 of the scenario (exact values, not bounds). Certify mode's default
+/// CertifyAssumptions::e2_initial.
+[[nodiscard]] std::array<double, 12> DeriveE2Initial(const model::Vehicle& vehicle,
+                                                     const scenario::Scenario& scenario) noexcept;
+
+/// rad/s; the default of CertifyAssumptions::angular_rate_bound, ‖ω‖₂ of the body angular velocity. An assumption
+/// (provenance "assumed"): nothing in the vehicle or the scenario bounds ω (the reference's rates bound ω_d, not the
+/// vehicle's ω); 1 rad/s is several times the rates of the built-in missions.
+inline constexpr double kDefaultAngularRateBound = 1.0;
+
+/// Sets xdot2_bound, e2_initial (derived above) and angular_rate_bound (the default) of *out and appends their
+/// provenance lines.
+void DeriveObserverAssumptions(const model::Vehicle& vehicle, const scenario::Scenario& scenario,
+                               CertifyAssumptions* out);
 
 /// Both, with the provenance lines. The paper's vehicle and paper-s2 give L_k = 6.094566… and M_D = 0.028581…, the
 /// defaults of BoundAssumptions rounded; `uuvsmc verify` and `tune` use the derived values for every vehicle, the
