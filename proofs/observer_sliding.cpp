@@ -170,6 +170,11 @@ int main() {
     // ġ changes sign at 2t* (real, repeated) and at 2t* + kπ/ω (complex).
     const double tv_quad = AbsQuadrature(gdot, t_end, 2.0 * t0, period);
     const double l1_d = ToDouble(l1_closed), tv_d = ToDouble(tv_closed);
+    // The split bound's pieces (§2): F(t*) = ∫₀^t* g against quadrature, and m = |g(2t*)| against sup over [t*, ∞)
+    // on a grid.
+    const double lobe_quad = Integrate(g, 0.0, t0, 1e-15);
+    double tail_grid = 0.0;
+    for (int k = 0; k <= 200000; ++k) tail_grid = std::max(tail_grid, std::fabs(g(t0 + (t_end - t0) * k / 200000.0)));
     ledger.ExpectClose(sm.name + ": ||g||_1 closed form vs quadrature", l1_d, l1_quad, 1e-9);
     ledger.ExpectClose(sm.name + ": ||g'||_1 closed form vs quadrature", tv_d, tv_quad, 1e-6);
     uuvsmc::observer::EshsmoGains gains;
@@ -177,6 +182,10 @@ int main() {
     gains.beta2 = sm.beta2;
     gains.beta3 = sm.beta3;
     const uuvsmc::verify::SlidingNorms n = uuvsmc::verify::ComputeSlidingNorms(gains);
+    ledger.ExpectClose(sm.name + ": F(t*) enclosure vs quadrature", 0.5 * (n.lobe_lo + n.lobe_hi), lobe_quad, 1e-10);
+    ledger.ExpectClose(sm.name + ": sup_{t>=t*}|g| enclosure vs grid (grid below it)", n.tail_hi >= tail_grid ? 1.0 : 0.0,
+                       1.0, 0.0);
+    ledger.ExpectClose(sm.name + ": sup_{t>=t*}|g| enclosure vs grid", 0.5 * (n.tail_lo + n.tail_hi), tail_grid, 1e-6);
     const numeric l1_n = ex_to<numeric>(evalf(l1_closed)), tv_n = ex_to<numeric>(evalf(tv_closed));
     const bool l1_in = n.enclosed && numeric(n.l1_lo) <= l1_n && l1_n <= numeric(n.l1_hi);
     const bool tv_in = n.enclosed && numeric(n.tv_lo) <= tv_n && tv_n <= numeric(n.tv_hi);

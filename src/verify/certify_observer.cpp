@@ -337,7 +337,11 @@ TheoremReport CertifyTheorem1(const observer::EshsmoGains& gains, const CertifyA
     c.channel = ch;
     c.dof = ch % kDof;
     c.reference = "proofs/observer_sliding.md §1-§3, [Paper, Eqs. (13), (31)]";
-    const std::array<double, 2> bound = PeakBoundEnclosure(e0, delta, sn);
+    // The simple sufficient bound e₀ + δ‖g‖₁, and where it fails the split one (never larger).
+    const std::array<double, 2> simple = PeakBoundEnclosure(e0, delta, sn);
+    const std::array<double, 2> split = SplitPeakBoundEnclosure(e0, delta, sn);
+    const bool use_split = !(simple[1] < beta1) && split[1] < beta1;
+    const std::array<double, 2> bound = use_split ? split : simple;
     const double ratio = bound[1] / beta1;
     if (ratio > worst_ratio) {
       worst_ratio = ratio;
@@ -347,11 +351,13 @@ TheoremReport CertifyTheorem1(const observer::EshsmoGains& gains, const CertifyA
     c.margin = sn.enclosed ? (beta1 - bound[1]) / beta1 : std::numeric_limits<double>::quiet_NaN();
     if (sn.enclosed && bound[1] < beta1) {
       c.verdict = Verdict::kProven;
-      c.reason = fmt::format("channel {}: e2_0 + delta ||g||_1 <= {} < beta1 = {} ({} roots, ||g||_1 in [{}, {}])",
-                             kChannelNames[ch], FormatValue(bound[1]), FormatValue(beta1),
-                             ToString(sn.root_case), FormatValue(sn.l1_lo), FormatValue(sn.l1_hi));
+      c.reason = fmt::format("channel {}: {} <= {} < beta1 = {} ({} roots, ||g||_1 in [{}, {}])", kChannelNames[ch],
+                             use_split ? "max(e2_0 + delta F(t*), e2_0 sup_{t>=t*}|g| + delta ||g||_1)"
+                                       : "e2_0 + delta ||g||_1",
+                             FormatValue(bound[1]), FormatValue(beta1), ToString(sn.root_case), FormatValue(sn.l1_lo),
+                             FormatValue(sn.l1_hi));
       Certificate cert;
-      cert.kind = "sliding-l1";
+      cert.kind = use_split ? "sliding-l1-split" : "sliding-l1";
       cert.numbers = {Exact("beta1", exact::FromDouble(gains.beta1)),
                       Exact("beta2", exact::FromDouble(gains.beta2)),
                       Exact("beta3", exact::FromDouble(gains.beta3)),
@@ -360,8 +366,12 @@ TheoremReport CertifyTheorem1(const observer::EshsmoGains& gains, const CertifyA
                       Exact("discriminant", ex.disc),
                       Exact("delta", exact::FromDouble(delta)),
                       Exact("e2_0", exact::FromDouble(e0)),
-                      Enclosure("g_l1", {sn.l1_lo, sn.l1_hi}),
-                      Enclosure("bound", bound)};
+                      Enclosure("g_l1", {sn.l1_lo, sn.l1_hi})};
+      if (use_split) {
+        cert.numbers.push_back(Enclosure("g_lobe", {sn.lobe_lo, sn.lobe_hi}));
+        cert.numbers.push_back(Enclosure("g_tail", {sn.tail_lo, sn.tail_hi}));
+      }
+      cert.numbers.push_back(Enclosure("bound", bound));
       c.certificate = cert;
     } else {
       // The sharp worst-case peak (floating point, for the search): the bang-bang input of its time attains it.
@@ -422,10 +432,11 @@ TheoremReport CertifyTheorem1(const observer::EshsmoGains& gains, const CertifyA
         c.reason = !sn.enclosed
                        ? fmt::format("channel {}: ||g||_1 could not be enclosed (roots too close to repeated)",
                                      kChannelNames[ch])
-                       : fmt::format("channel {}: e2_0 + delta ||g||_1 <= {} is not below beta1 = {}, and the "
+                       : fmt::format("channel {}: the bounds e2_0 + delta ||g||_1 <= {} and max(e2_0 + delta F(t*), "
+                                     "e2_0 sup_(t>=t*)|g| + delta ||g||_1) <= {} are not below beta1 = {}, and the "
                                      "worst-case peak {} was not confirmed above beta1 by simulation",
-                                     kChannelNames[ch], FormatValue(bound[1]), FormatValue(beta1),
-                                     FormatValue(peak.peak));
+                                     kChannelNames[ch], FormatValue(simple[1]), FormatValue(split[1]),
+                                     FormatValue(beta1), FormatValue(peak.peak));
       }
     }
     rep.conditions.push_back(c);
@@ -437,16 +448,16 @@ TheoremReport CertifyTheorem1(const observer::EshsmoGains& gains, const CertifyA
     ult.meaning = fmt::format("channel {}: limsup |e2| <= delta ||g||_1 while e1 = 0 slides (upper end of the "
                               "enclosure)",
                               kChannelNames[ch]);
-    if (sn.enclosed) ult.value = UltimateBoundEnclosure(delta, sn)[1];
+    if (sn.enclosed || delta == 0.0) ult.value = UltimateBoundEnclosure(delta, sn)[1];
     rep.bounds.push_back(ult);
     CertifiedBound pk;
     pk.id = "peak_e2";
     pk.dof = ch;
     pk.unit = ult.unit;
-    pk.meaning = fmt::format("channel {}: sup_t |e2| <= e2_0 + delta ||g||_1 (valid when the channel's sliding "
-                             "condition is proven)",
+    pk.meaning = fmt::format("channel {}: sup_t |e2| <= max(e2_0 + delta F(t*), e2_0 sup_(t>=t*)|g| + delta "
+                             "||g||_1) <= e2_0 + delta ||g||_1 (valid when the channel's sliding condition is proven)",
                              kChannelNames[ch]);
-    if (sn.enclosed) pk.value = bound[1];
+    if (sn.enclosed || delta == 0.0) pk.value = split[1];
     rep.bounds.push_back(pk);
   }
 
@@ -488,7 +499,7 @@ TheoremReport CertifyTheorem1(const observer::EshsmoGains& gains, const CertifyA
           "run sup|e2| = {} (certified peak {}), max|e1| = {} (continuous time: 0). Covered: this input and "
           "step only; the sampled observer is not proven (its e1 chatters at O(beta1 dt), its e2 at O(beta2 dt)){}",
           kChannelNames[ch], FormatValue(dt), FormatValue(tail_from), FormatValue(horizon), FormatValue(horizon),
-          FormatValue(run.max_e2), FormatValue(PeakBoundEnclosure(e0, delta, sn)[1]), FormatValue(run.max_e1),
+          FormatValue(run.max_e2), FormatValue(SplitPeakBoundEnclosure(e0, delta, sn)[1]), FormatValue(run.max_e1),
           run.completed ? "" : "; the run stopped early");
       rep.bounds.push_back(b);
     }

@@ -152,6 +152,8 @@ NormIntervals Norms(const observer::EshsmoGains& g) {
   Interval l1(0.0, kInf);
   Interval tv(0.0, kInf);
   Interval t_star(0.0, kInf);
+  Interval lobe(0.0, kInf);
+  Interval tail(0.0, kInf);
   double decay = 0.0;
   switch (r.root_case) {
     case RootCase::kRealDistinct: {
@@ -162,6 +164,8 @@ NormIntervals Norms(const observer::EshsmoGains& g) {
       t_star = Log(b / a) / root_d;
       l1 = 2.0 / b * Exp(-(a * t_star));
       tv = 1.0 + 2.0 * Exp(-(mu1 * t_star));
+      lobe = Exp(-(a * t_star)) / b;
+      tail = Exp(-(mu1 * t_star));
       decay = a.lower();
       break;
     }
@@ -170,6 +174,8 @@ NormIntervals Norms(const observer::EshsmoGains& g) {
       t_star = 1.0 / a;
       l1 = 2.0 / a * Exp(Interval(-1.0, -1.0));
       tv = 1.0 + 2.0 * Exp(Interval(-2.0, -2.0));
+      lobe = Exp(Interval(-1.0, -1.0)) / a;
+      tail = Exp(Interval(-2.0, -2.0));
       decay = a.lower();
       break;
     }
@@ -182,13 +188,15 @@ NormIntervals Norms(const observer::EshsmoGains& g) {
       if (!(rho.upper() < 1.0)) break;
       l1 = 2.0 / boost::numeric::sqrt(mu2) * Exp(-(sigma * t_star)) / (1.0 - rho);
       tv = 1.0 + 2.0 * Exp(-(2.0 * sigma * t_star)) / (1.0 - rho);
+      lobe = Exp(-(sigma * t_star)) / boost::numeric::sqrt(mu2);  // F(t*) = e^(−σt*) sin(ωt*)/ω, sin(ωt*) = ω/√μ₂
+      tail = Exp(-(2.0 * sigma * t_star));
       decay = sigma.lower();
       break;
     }
   }
   out.dot_peak = boost::numeric::sqrt(boost::numeric::square(mu1) + mu2);
   r.dot_peak_hi = out.dot_peak.upper();
-  r.enclosed = Finite(l1) && Finite(tv) && l1.lower() > 0.0 && decay > 0.0;
+  r.enclosed = Finite(l1) && Finite(tv) && Finite(lobe) && Finite(tail) && l1.lower() > 0.0 && decay > 0.0;
   if (r.enclosed) {
     out.l1 = l1;
     out.tv = tv;
@@ -196,6 +204,10 @@ NormIntervals Norms(const observer::EshsmoGains& g) {
     r.l1_hi = l1.upper();
     r.tv_lo = tv.lower();
     r.tv_hi = tv.upper();
+    r.lobe_lo = lobe.lower();
+    r.lobe_hi = lobe.upper();
+    r.tail_lo = tail.lower();
+    r.tail_hi = std::min(1.0, tail.upper());
     r.first_zero = 0.5 * (t_star.lower() + t_star.upper());
     r.decay_rate = decay;
   } else {
@@ -203,6 +215,8 @@ NormIntervals Norms(const observer::EshsmoGains& g) {
     r.l1_hi = kInf;
     r.tv_lo = 0.0;
     r.tv_hi = kInf;
+    r.lobe_hi = kInf;
+    r.tail_hi = 1.0;
   }
   return out;
 }
@@ -225,12 +239,24 @@ void ValidateAssumptions(const CertifyAssumptions& a) {
 SlidingNorms ComputeSlidingNorms(const observer::EshsmoGains& gains) { return Norms(gains).report; }
 
 std::array<double, 2> PeakBoundEnclosure(double e2_0, double delta, const SlidingNorms& norms) noexcept {
+  if (delta == 0.0) return {e2_0, e2_0};  // no input: the bound is e2_0 exactly
   if (!norms.enclosed) return {0.0, kInf};
   const Interval x = detail::Point(e2_0) + detail::Point(delta) * Interval(norms.l1_lo, norms.l1_hi);
   return {x.lower(), x.upper()};
 }
 
+std::array<double, 2> SplitPeakBoundEnclosure(double e2_0, double delta, const SlidingNorms& norms) noexcept {
+  if (delta == 0.0) return {e2_0, e2_0};
+  if (!norms.enclosed) return {0.0, kInf};
+  const Interval e0 = detail::Point(e2_0);
+  const Interval d = detail::Point(delta);
+  const Interval first = e0 + d * Interval(norms.lobe_lo, norms.lobe_hi);
+  const Interval second = e0 * Interval(norms.tail_lo, norms.tail_hi) + d * Interval(norms.l1_lo, norms.l1_hi);
+  return {std::max(first.lower(), second.lower()), std::max(first.upper(), second.upper())};
+}
+
 std::array<double, 2> UltimateBoundEnclosure(double delta, const SlidingNorms& norms) noexcept {
+  if (delta == 0.0) return {0.0, 0.0};
   if (!norms.enclosed) return {0.0, kInf};
   const Interval x = detail::Point(delta) * Interval(norms.l1_lo, norms.l1_hi);
   return {x.lower(), x.upper()};
@@ -270,8 +296,10 @@ Vector6 GammaDotBound(const observer::EshsmoGains& gains, const CertifyAssumptio
   for (int j = 0; j < 12; ++j) {
     const Interval e0 = detail::Point(assumptions.e2_initial[j]);
     const Interval delta = detail::Point(assumptions.xdot2_bound[j]);
-    e[j] = e0 + delta * norms.l1;
-    if (!(e[j].upper() < gains.beta1)) return out;  // sliding not established: no bound
+    const std::array<double, 2> peak =
+        SplitPeakBoundEnclosure(assumptions.e2_initial[j], assumptions.xdot2_bound[j], norms.report);
+    e[j] = Interval(peak[0], peak[1]);
+    if (!(peak[1] < gains.beta1)) return out;  // sliding not established: no bound
     d[j] = norms.dot_peak * e0 + delta * (1.0 + norms.tv);
   }
   const auto norm2 = [&](const std::array<Interval, 12>& v, int from, int count) {

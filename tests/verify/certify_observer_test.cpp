@@ -120,6 +120,30 @@ BOOST_AUTO_TEST_CASE(norms_of_g_match_quadrature_in_the_three_root_cases) {
   BOOST_TEST(ComputeSlidingNorms(kComplex).decay_rate == 0.5, boost::test_tools::tolerance(1e-15));
 }
 
+/// max |e₂| of (31) under u(t) from e₂(0), RK4 at step h (for the split-bound test).
+struct ReducedResultForSplit {
+  double max_abs{0.0};
+};
+
+template <class Input>
+ReducedResultForSplit RunReducedForSplit(double mu1, double mu2, double e2_0, const Input& u, double h, double t_end) {
+  ReducedResultForSplit out{std::fabs(e2_0)};
+  double e = e2_0, q = 0.0;
+  const long n = static_cast<long>(t_end / h);
+  for (long k = 0; k < n; ++k) {
+    const double t = static_cast<double>(k) * h;
+    const auto f = [&](double tt, double x, double y) { return -mu1 * x - mu2 * y + u(tt); };
+    const double k1 = f(t, e, q), l1 = e;
+    const double k2 = f(t + 0.5 * h, e + 0.5 * h * k1, q + 0.5 * h * l1), l2 = e + 0.5 * h * k1;
+    const double k3 = f(t + 0.5 * h, e + 0.5 * h * k2, q + 0.5 * h * l2), l3 = e + 0.5 * h * k2;
+    const double k4 = f(t + h, e + h * k3, q + h * l3), l4 = e + h * k3;
+    e += h / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4);
+    q += h / 6.0 * (l1 + 2 * l2 + 2 * l3 + l4);
+    out.max_abs = std::max(out.max_abs, std::fabs(e));
+  }
+  return out;
+}
+
 BOOST_AUTO_TEST_CASE(paper_gains_are_proven_on_paper_s2_with_the_hand_margin) {
   const model::Vehicle vehicle(model::VehicleParams::Paper());
   const scenario::Scenario& s2 = scenario::FindBuiltinScenario("paper-s2");
@@ -172,6 +196,48 @@ BOOST_AUTO_TEST_CASE(paper_gains_are_proven_on_paper_s2_with_the_hand_margin) {
   // Inverse margin: the largest scale on every δ, min over channels of (β₁ − e₂(0))/(δ‖g‖₁).
   BOOST_TEST(r.inverse_margins.size() == 1u);
   BOOST_TEST(*r.inverse_margins[0].limit > 100.0);
+}
+
+BOOST_AUTO_TEST_CASE(the_split_bound_proves_what_the_simple_one_cannot_and_the_gap_is_inconclusive) {
+  // Paper μ: F(t*) = ‖g‖₁/2 = 0.0890326177488008, sup_{t≥t*}|g| = e^(−μ₁t*) = 0.0396340351160204 (mpmath).
+  const SlidingNorms n = ComputeSlidingNorms(kPaper);
+  BOOST_TEST(n.lobe_lo <= 0.0890326177488008);
+  BOOST_TEST(n.lobe_hi >= 0.0890326177488008);
+  BOOST_TEST(n.tail_lo <= 0.0396340351160204);
+  BOOST_TEST(n.tail_hi >= 0.0396340351160204);
+  // Channel 0 with e₂(0) = 1.85, δ = 1 (β₁ = 2): simple 1.85 + 0.178 = 2.028 ≥ β₁; split max(1.85 + 0.089,
+  // 1.85·0.0396 + 0.178) = 1.939 < β₁ → proven with kind sliding-l1-split.
+  CertifyAssumptions a;
+  a.e2_initial[0] = 1.85;
+  a.xdot2_bound[0] = 1.0;
+  Theorem1Options o;
+  o.sampling_study = false;
+  const TheoremReport proven = CertifyTheorem1(kPaper, a, o);
+  BOOST_TEST(static_cast<int>(proven.verdict) == static_cast<int>(Verdict::kProven));
+  const Condition& c0 = proven.conditions[1];
+  BOOST_TEST(*c0.channel == 0);
+  BOOST_TEST(c0.certificate->kind == "sliding-l1-split");
+  BOOST_TEST(c0.margin == (2.0 - (1.85 + 0.0890326177488008)) / 2.0, boost::test_tools::tolerance(1e-12));
+  // Independently, this file's RK4 of (31) under bang-bang inputs for several T stays below the split bound.
+  const double mu1 = 10.0, mu2 = 5.0;
+  const double root = std::sqrt(80.0), lo = 0.5 * (mu1 - root), hi = 0.5 * (mu1 + root);
+  const auto g = [&](double t) { return (hi * std::exp(-hi * t) - lo * std::exp(-lo * t)) / (hi - lo); };
+  for (const double t_peak : {0.05, 0.2, 0.6, 2.0, 8.0}) {
+    const auto u = [&](double t) { return t < t_peak ? (g(t_peak - t) >= 0.0 ? 1.0 : -1.0) : 0.0; };
+    const double e0 = g(t_peak) >= 0.0 ? 1.85 : -1.85;
+    const ReducedResultForSplit r = RunReducedForSplit(mu1, mu2, e0, u, 1e-4, t_peak + 1.0);
+    BOOST_TEST(r.max_abs < 1.85 + 0.0890326177488008 + 1e-6);
+  }
+  // e₂(0) = 1.97: both bounds exceed β₁ (2.148, 2.059), but the worst-case peak is e₂(0) = 1.97 itself at t = 0
+  // (|g|e₀ + ∫|g| decreases at first, −μ₁e₀ + 1 < 0), so no counterexample exists: inconclusive, not refuted.
+  a.e2_initial[0] = 1.97;
+  const TheoremReport open = CertifyTheorem1(kPaper, a, o);
+  BOOST_TEST(static_cast<int>(open.verdict) == static_cast<int>(Verdict::kInconclusive));
+  const Condition& c1 = open.conditions[1];
+  BOOST_TEST(static_cast<int>(c1.verdict) == static_cast<int>(Verdict::kInconclusive));
+  BOOST_REQUIRE(c1.counterexample.has_value());
+  BOOST_TEST(!c1.counterexample->confirmed_by_simulation);
+  BOOST_TEST(c1.counterexample->value < 2.0);
 }
 
 /// This file's own replay of a bang-bang counterexample on observer::Eshsmo: x₂ of `channel` has the derivative

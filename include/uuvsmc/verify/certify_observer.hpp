@@ -68,7 +68,9 @@ inline constexpr double kMaxTheorem1Horizon = 60.0;
 /// Theorem 1 in certify mode. Conditions: "theorem1.hurwitz" (μ₁, μ₂ > 0, exact rationals) and, per channel
 /// (Condition::channel 0…11: x, y, z, φ, θ, ψ of η/v_f, then u, v, w, p, q, r of v_r/τ_MD),
 /// "theorem1.sliding_invariance" with a certificate of kind "sliding-l1" (numbers beta1, beta2, beta3, mu1, mu2,
-/// discriminant, delta, e2_0 exact; g_l1 and bound = e2_0 + delta·g_l1 as enclosures; margin (β₁ − bound)/β₁).
+/// discriminant, delta, e2_0 exact; g_l1 and bound = e2_0 + delta·g_l1 as enclosures; margin (β₁ − bound)/β₁) or,
+/// where that bound is not below β₁ but the split one is, "sliding-l1-split" (also g_lobe = F(t*) and
+/// g_tail = sup_{t≥t*}|g|; bound = max(e2_0 + delta·g_lobe, e2_0·g_tail + delta·g_l1)).
 /// Bounds (CertifiedBound::dof holds the channel 0…11): "ultimate_e2" δᵢ‖g‖₁ per channel, "peak_e2" the bound on
 /// sup_t|e₂ᵢ|, "decay_rate" (no channel), and, when sampling_study, "ultimate_e2_sampled" per sampling step for
 /// the channel with the largest bound, with the measured sup|e₂| of the discrete observer. Inverse margin

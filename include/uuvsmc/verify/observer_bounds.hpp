@@ -48,6 +48,10 @@ struct SlidingNorms {
   double l1_hi{0.0};
   double tv_lo{0.0};         ///< ‖ġ‖₁ (the total variation of g) ∈ [tv_lo, tv_hi]
   double tv_hi{0.0};
+  double lobe_lo{0.0};       ///< ∫₀^t* g = F(t*) (the first lobe; ∫₀ᵗ|g| ≤ it for t ≤ t*) ∈ [lobe_lo, lobe_hi]:
+  double lobe_hi{0.0};       ///< e^(−at*)/b, 1/(ae), e^(−σt*)/√μ₂
+  double tail_lo{0.0};       ///< sup_{t ≥ t*} |g(t)| ∈ [tail_lo, tail_hi]: |g| at its first extremum 2t*,
+  double tail_hi{0.0};       ///< e^(−μ₁t*), e^(−2), e^(−2σt*)
   double first_zero{0.0};    ///< t*, s (midpoint of its enclosure)
   double decay_rate{0.0};    ///< a lower bound on the slowest root's |Re| (a, a or σ), 1/s
   double dot_peak_hi{0.0};   ///< an upper bound on sup_t |ġ(t)|: √(μ₁² + μ₂) (proofs/observer_sliding.md §4)
@@ -60,6 +64,11 @@ struct SlidingNorms {
 /// [lo, hi] ⊇ e2_0 + δ‖g‖₁ (the sufficient peak bound of one channel) and ⊇ δ‖g‖₁ (its ultimate bound), outward
 /// rounded from the enclosure of ‖g‖₁; [0, +∞] when norms.enclosed is false.
 [[nodiscard]] std::array<double, 2> PeakBoundEnclosure(double e2_0, double delta, const SlidingNorms& norms) noexcept;
+/// [lo, hi] ⊇ max(e2_0 + δF(t*), e2_0 sup_{t≥t*}|g| + δ‖g‖₁), the split bound on sup_t(|g(t)|e2_0 + δ∫₀ᵗ|g|):
+/// the first term covers t ≤ t* (|g| ≤ 1, ∫₀ᵗ|g| ≤ F(t*)), the second t ≥ t* (proofs/observer_sliding.md §2). Never
+/// above PeakBoundEnclosure; [0, +∞] when norms.enclosed is false (e2_0 exactly when δ = 0).
+[[nodiscard]] std::array<double, 2> SplitPeakBoundEnclosure(double e2_0, double delta,
+                                                            const SlidingNorms& norms) noexcept;
 [[nodiscard]] std::array<double, 2> UltimateBoundEnclosure(double delta, const SlidingNorms& norms) noexcept;
 
 /// The smallest valid bound on ‖B̄₁‖ of (24) over `channels` identical channels, given only |sgn(e₁)| ≤ 1 and
@@ -80,12 +89,12 @@ struct GammaDotOptions {
 
 /// Y ≥ sup_t |Γ̇ᵢ(t)| per DOF under the observer, Γ = J e_τ + C_s e_v_f (docs/equations.md §6, e_v_f = channels
 /// 0…5 of e₂, e_τ = channels 6…11), Γ̇ = J̇e_τ + Jė_τ + C_sė_v_f, from the sliding-mode bounds of the reduced system:
-///   |e₂ⱼ| ≤ Eⱼ = e2_0ⱼ + δⱼ‖g‖₁,   |ė₂ⱼ| ≤ Dⱼ = √(μ₁² + μ₂) e2_0ⱼ + δⱼ(1 + ‖ġ‖₁)
+///   |e₂ⱼ| ≤ Eⱼ = SplitPeakBoundEnclosure (≤ e2_0ⱼ + δⱼ‖g‖₁),   |ė₂ⱼ| ≤ Dⱼ = √(μ₁² + μ₂) e2_0ⱼ + δⱼ(1 + ‖ġ‖₁)
 /// (the transfer from ẋ₂ to ė₂ is s²/(s² + μ₁s + μ₂) = 1 − (μ₁s + μ₂)/(s² + μ₁s + μ₂), whose impulse response is
 /// δ(t) + ġ(t)). Rows of J and J̇ are bounded with ‖ω‖₂ ≤ angular_rate_bound (ω the body angular rate, 2-norm),
 /// |θ| ≤ pitch_bound: |(Rv)ᵢ| ≤ ‖v‖₂, |(Ṙv)ᵢ| ≤ ‖ω‖‖v‖₂, and the T, Ṫ rows of proofs/observer_sliding.md §5.
-/// Valid only while sliding holds: a component is +∞ when some channel's sufficient condition of CertifyTheorem1
-/// fails (or the enclosure could not be computed). Upper ends of interval enclosures.
+/// Valid only while sliding holds: a component is +∞ when some channel's Eⱼ is not below β₁ (or the enclosure
+/// could not be computed). Upper ends of interval enclosures.
 /// @throws InputError as CertifyTheorem1 for the assumptions, or from options.Validate().
 [[nodiscard]] Vector6 GammaDotBound(const observer::EshsmoGains& gains, const CertifyAssumptions& assumptions,
                                     const Matrix6& c_s, const GammaDotOptions& options = {});
