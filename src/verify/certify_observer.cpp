@@ -63,37 +63,34 @@ double F(const FloatRoots& r, double t) noexcept {
   return t * std::exp(-r.a * t);
 }
 
-/// ∫₀ᵗ |g| from F at the zeros of g (one zero t0 for real roots; t0 + kπ/ω for complex ones).
+/// ∫₀ᵗ |g| from F at the zeros of g (one zero t0 for real roots; t0 + kπ/ω for complex ones, where
+/// F(t_k) = (−1)ᵏ e^(−σt_k)/√μ₂ and the completed lobes sum to a geometric series: O(1) for every t).
 double AbsIntegral(const FloatRoots& r, double t) noexcept {
   if (t <= r.t0) return std::fabs(F(r, t));
   if (!r.complex) return 2.0 * F(r, r.t0) - F(r, t);
   const double period = std::numbers::pi / r.omega;
-  double sum = std::fabs(F(r, r.t0));
-  double prev = r.t0;
-  for (double next = r.t0 + period; next <= t; next += period) {
-    sum += std::fabs(F(r, next) - F(r, prev));
-    prev = next;
-  }
-  return sum + std::fabs(F(r, t) - F(r, prev));
+  const double k = std::floor((t - r.t0) / period);  // completed lobes after t0
+  const double rho = std::exp(-r.sigma * period);
+  const double f0 = std::fabs(F(r, r.t0));           // e^(−σt0)/√μ₂
+  // Σ_{j=1..k} (|F(t_j)| + |F(t_{j−1})|) = f0 (1 + ρ) (1 − ρᵏ)/(1 − ρ).
+  const double lobes = f0 * (1.0 + rho) * (1.0 - std::pow(rho, k)) / (1.0 - rho);
+  const double last = r.t0 + k * period;
+  return f0 + lobes + std::fabs(F(r, t) - F(r, last));
 }
 
 /// sgn g(s), with sgn(0) = +1 (a zero of g has measure zero).
 double SgnG(const FloatRoots& r, double s) noexcept { return G(r, s) >= 0.0 ? 1.0 : -1.0; }
 
-/// ∫₀ˣ sgn g(s) ds, from the zeros of g.
+/// ∫₀ˣ sgn g(s) ds, from the zeros of g (the completed lobes after t0 alternate −, +, …: O(1)).
 double SgnGIntegral(const FloatRoots& r, double x) noexcept {
   if (x <= r.t0) return x;
   if (!r.complex) return 2.0 * r.t0 - x;
   const double period = std::numbers::pi / r.omega;
-  double sum = r.t0;
-  double sign = -1.0;
-  double prev = r.t0;
-  for (double next = r.t0 + period; next <= x; next += period) {
-    sum += sign * period;
-    sign = -sign;
-    prev = next;
-  }
-  return sum + sign * (x - prev);
+  const double k = std::floor((x - r.t0) / period);
+  const bool odd = std::fmod(k, 2.0) == 1.0;
+  const double completed = odd ? -period : 0.0;
+  const double sign = odd ? 1.0 : -1.0;  // the sign of g on the current lobe
+  return r.t0 + completed + sign * (x - r.t0 - k * period);
 }
 
 // ---------------------------------------------------------------------------------------------------------------
@@ -314,7 +311,8 @@ TheoremReport CertifyTheorem1(const observer::EshsmoGains& gains, const CertifyA
   hurwitz.reference = "proofs/observer_sliding.md §2, [Paper, Eq. (31)]";
   const bool hurwitz_ok = ex.mu1 > 0 && ex.mu2 > 0;
   hurwitz.verdict = hurwitz_ok ? Verdict::kProven : Verdict::kRefuted;
-  hurwitz.margin = std::min(1.0, std::min(exact::ToDouble(ex.mu1), exact::ToDouble(ex.mu2)));
+  // Positive gains give a Hurwitz polynomial for every value: no scale-free distance to the boundary exists.
+  hurwitz.margin = hurwitz_ok ? 1.0 : -1.0;
   hurwitz.reason = fmt::format("s^2 + mu1 s + mu2 with mu1 = beta2/beta1 = {}, mu2 = beta3/beta1 = {} (exact): {}",
                                FormatValue(mu1), FormatValue(mu2),
                                hurwitz_ok ? "both positive, Hurwitz" : "not Hurwitz");

@@ -54,7 +54,7 @@ FreeResponse IntegrateFree(double mu1, double mu2, double h, double t_end) {
   double e = 1.0;
   double q = 0.0;
   out.max_abs_dot = std::fabs(-mu1 * e - mu2 * q);
-  const long n = static_cast<long>(t_end / h);
+  const long n = std::lround(t_end / h);
   for (long k = 0; k < n; ++k) {
     const auto f = [&](double x, double y) { return -mu1 * x - mu2 * y; };
     const double k1 = f(e, q), l1 = e;
@@ -112,6 +112,14 @@ BOOST_AUTO_TEST_CASE(norms_of_g_match_quadrature_in_the_three_root_cases) {
       BOOST_TEST(f.max_abs_dot <= n.dot_peak_hi);       // sup |ġ| ≤ √(μ₁² + μ₂)
       // The floating-point closed forms of the search agree with the quadrature too.
       BOOST_TEST(std::fabs(ImpulseResponseAbsIntegral(mu1, mu2, 40.0 / n.decay_rate) - f.l1) <= 1e-6 * f.l1);
+    }
+  }
+  // ∫₀ᵗ|g| of the search (closed form over the lobes) at times inside lobes, complex and real roots.
+  for (const observer::EshsmoGains& g : {kComplex, kPaper, Gains(1.0, 0.2, 9.0)}) {
+    const double mu1 = g.beta2 / g.beta1, mu2 = g.beta3 / g.beta1;
+    for (const double t : {0.3, 1.3, 4.7, 9.1, 23.9}) {
+      const FreeResponse f = IntegrateFree(mu1, mu2, 1e-4, t);
+      BOOST_TEST(ImpulseResponseAbsIntegral(mu1, mu2, t) == f.l1, boost::test_tools::tolerance(2e-6));
     }
   }
   // The decay rates: a = 5 − √20, the repeated root 2, σ = 1/2.

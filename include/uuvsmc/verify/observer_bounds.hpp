@@ -91,7 +91,8 @@ struct GammaDotOptions {
 /// 0…5 of e₂, e_τ = channels 6…11), Γ̇ = J̇e_τ + Jė_τ + C_sė_v_f, from the sliding-mode bounds of the reduced system:
 ///   |e₂ⱼ| ≤ Eⱼ = SplitPeakBoundEnclosure (≤ e2_0ⱼ + δⱼ‖g‖₁),   |ė₂ⱼ| ≤ Dⱼ = √(μ₁² + μ₂) e2_0ⱼ + δⱼ(1 + ‖ġ‖₁)
 /// (the transfer from ẋ₂ to ė₂ is s²/(s² + μ₁s + μ₂) = 1 − (μ₁s + μ₂)/(s² + μ₁s + μ₂), whose impulse response is
-/// δ(t) + ġ(t)). Rows of J and J̇ are bounded with ‖ω‖₂ ≤ angular_rate_bound (ω the body angular rate, 2-norm),
+/// δ(t) + ġ(t)). Rows of J and J̇ are bounded with ‖ω‖₂ ≤ angular_rate_bound (ω = T(Θ)⁻¹Θ̇, the vehicle's body
+/// angular velocity, any angular current included; 2-norm),
 /// |θ| ≤ pitch_bound: |(Rv)ᵢ| ≤ ‖v‖₂, |(Ṙv)ᵢ| ≤ ‖ω‖‖v‖₂, and the T, Ṫ rows of proofs/observer_sliding.md §5.
 /// Valid only while sliding holds: a component is +∞ when some channel's Eⱼ is not below β₁ (or the enclosure
 /// could not be computed). Upper ends of interval enclosures.
