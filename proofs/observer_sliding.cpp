@@ -85,7 +85,8 @@ int main() {
     ex mu1, mu2, g, f;
   };
   const Form forms[] = {
-      {"real distinct", a + b, a * b, (b * exp(-b * t) - a * exp(-a * t)) / (b - a), (exp(-a * t) - exp(-b * t)) / (b - a)},
+      {"real distinct", a + b, a * b, (b * exp(-b * t) - a * exp(-a * t)) / (b - a),
+       (exp(-a * t) - exp(-b * t)) / (b - a)},
       {"repeated", 2 * a, a * a, (1 - a * t) * exp(-a * t), t * exp(-a * t)},
       {"complex", 2 * sigma, sigma * sigma + omega * omega,
        exp(-sigma * t) * (cos(omega * t) - sigma / omega * sin(omega * t)), exp(-sigma * t) * sin(omega * t) / omega},
@@ -103,7 +104,8 @@ int main() {
   ledger.ExpectZero("real: b e^(-b t*) = a e^(-a t*) at t* = ln(b/a)/(b-a)",
                     b / a - exp((b - a) * (log(b / a) / (b - a))));
   ledger.ExpectZero("repeated: g(1/a) = 0", forms[1].g.subs(t == 1 / a));
-  const ex g_at_zero = forms[2].g.subs(t == atan(omega / sigma) / omega).subs(lst{sigma == numeric(1, 2), omega == numeric(7, 3)});
+  const ex g_at_zero =
+      forms[2].g.subs(t == atan(omega / sigma) / omega).subs(lst{sigma == numeric(1, 2), omega == numeric(7, 3)});
   ledger.ExpectClose("complex: g(atan(omega/sigma)/omega) = 0 (sigma = 1/2, omega = 7/3, 40 digits)",
                      ToDouble(g_at_zero), 0.0, 1e-30);
   // Real: ‖g‖₁ = 2F(t*) = (2/b)e^(−at*) (using b e^(−bt*) = a e^(−at*)); repeated ‖g‖₁ = 2F(1/a) = 2/(ae).
@@ -183,8 +185,8 @@ int main() {
     gains.beta3 = sm.beta3;
     const uuvsmc::verify::SlidingNorms n = uuvsmc::verify::ComputeSlidingNorms(gains);
     ledger.ExpectClose(sm.name + ": F(t*) enclosure vs quadrature", 0.5 * (n.lobe_lo + n.lobe_hi), lobe_quad, 1e-10);
-    ledger.ExpectClose(sm.name + ": sup_{t>=t*}|g| enclosure vs grid (grid below it)", n.tail_hi >= tail_grid ? 1.0 : 0.0,
-                       1.0, 0.0);
+    ledger.ExpectClose(sm.name + ": sup_{t>=t*}|g| enclosure vs grid (grid below it)",
+                       n.tail_hi >= tail_grid ? 1.0 : 0.0, 1.0, 0.0);
     ledger.ExpectClose(sm.name + ": sup_{t>=t*}|g| enclosure vs grid", 0.5 * (n.tail_lo + n.tail_hi), tail_grid, 1e-6);
     const numeric l1_n = ex_to<numeric>(evalf(l1_closed)), tv_n = ex_to<numeric>(evalf(tv_closed));
     const bool l1_in = n.enclosed && numeric(n.l1_lo) <= l1_n && l1_n <= numeric(n.l1_hi);
@@ -202,7 +204,7 @@ int main() {
   const possymbol l1("l1"), l2("l2"), lam1("lambda1"), lam2("lambda2"), lk("L");
   const realsymbol e1("e1");
   const matrix p = uuvsmc_proofs::ToGinac(formulas::PChannel<ex>(l1, l2, lam1, lam2));
-  ledger.ExpectZero("p11 + p22 - lambda2 = l1^-1 (lambda1 + lambda2)/2 + lambda1/(2 l1 l2) + lambda2 (l1 - l2)^2/(2 l1 l2)",
+  ledger.ExpectZero("p11 + p22 - lambda2 = (lam1 + lam2)/(2 l1) + lam1/(2 l1 l2) + lam2 (l1 - l2)^2/(2 l1 l2)",
                     p(0, 0) + p(1, 1) - lam2 -
                         ((lam1 + lam2) / (2 * l1) + lam1 / (2 * l1 * l2) + lam2 * pow(l1 - l2, 2) / (2 * l1 * l2)));
   ledger.ExpectZero("|p12| = lambda2/2", p(0, 1) + lam2 / 2);
@@ -210,7 +212,8 @@ int main() {
                     2 * (p(0, 0) * e1 + p(0, 1) * e2) * lk * e1 - (2 * lk * p(0, 0) * e1 * e1 - lk * lam2 * e1 * e2));
   // The example: l₁ = 10, l₂ = 1, L = 6.0946, λ₂ = 1; the form [λ₁ − 2Lp₁₁, −L/2; −L/2, 1] ≻ 0 iff
   // λ₁ − 2Lp₁₁ > L²/4, i.e. λ₁(1 − L/10) > L²/4 + L/10: λ₁ > 25.3… .
-  const ex margin = (lam1 - 2 * lk * p(0, 0) - lk * lk / 4).subs(lst{l1 == 10, l2 == 1, lam2 == 1, lk == numeric(60946, 10000)});
+  const ex margin =
+      (lam1 - 2 * lk * p(0, 0) - lk * lk / 4).subs(lst{l1 == 10, l2 == 1, lam2 == 1, lk == numeric(60946, 10000)});
   const double threshold = ToDouble(lsolve(margin == 0, lam1));
   ledger.ExpectClose("threshold on lambda1 for the paper's l1, l2 and L_k = 6.0946", threshold, 25.3, 2e-3);
   return ledger.ExitCode();

@@ -187,7 +187,8 @@ ObserverRun SimulateObserver(const model::Vehicle& vehicle, const observer::Eshs
     const double t = static_cast<double>(k) * dt;
     Vector6 v_f, tau_md;
     x2_at(t, &v_f, &tau_md);
-    const double e1 = channel < kDof ? eta[channel] - obs.eta_hat()[channel] : v_r[channel - kDof] - obs.v_r_hat()[channel - kDof];
+    const double e1 = channel < kDof ? eta[channel] - obs.eta_hat()[channel]
+                                     : v_r[channel - kDof] - obs.v_r_hat()[channel - kDof];
     const double e2 = channel < kDof ? v_f[channel] - obs.v_f_hat()[channel]
                                      : tau_md[channel - kDof] - obs.tau_md_hat()[channel - kDof];
     out.max_e1 = std::max(out.max_e1, std::fabs(e1));

@@ -272,7 +272,8 @@ Replay ReplayOnEshsmo(const observer::EshsmoGains& gains, int channel, double e2
   Replay out;
   const long n = static_cast<long>(t_end / dt);
   for (long k = 0; k < n; ++k) {
-    const double e1 = channel < 6 ? eta[channel] - obs.eta_hat()[channel] : v_r[channel - 6] - obs.v_r_hat()[channel - 6];
+    const double e1 =
+        channel < 6 ? eta[channel] - obs.eta_hat()[channel] : v_r[channel - 6] - obs.v_r_hat()[channel - 6];
     const double e2 = x2 - (channel < 6 ? obs.v_f_hat()[channel] : obs.tau_md_hat()[channel - 6]);
     out.max_e1 = std::max(out.max_e1, std::fabs(e1));
     out.max_e2 = std::max(out.max_e2, std::fabs(e2));

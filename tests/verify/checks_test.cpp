@@ -302,7 +302,9 @@ BOOST_AUTO_TEST_CASE(other_conditions_just_inside_and_outside) {
 
 BOOST_AUTO_TEST_CASE(theorem1_chain_cannot_hold_for_any_gains) {
   // ē = (c₀/κ₀)/√λ_min(P) ≥ √12 β₁ λ_max(P)/λ_min(P) > β₁ (docs/paper_errors.md), so c₁ of (29) from Q₀ is negative
-  // whenever it is defined. Here L_k = 0 and W = 0 make b₀ > 0 and c₀ as small as possible.
+  // whenever it is defined. Here L_k = 0 and W = 0 make b₀ > 0 and c₀ as small as possible. This holds for the
+  // triangle-inequality bound on ‖B̄₁‖ the audit checks use; with the smallest valid bound c₁ > 0 is attainable
+  // (E6 restated, tests/verify/certify_observer_test.cpp).
   VerifyOptions o = Options();
   o.assumptions.lipschitz = 0.0;
   o.assumptions.sgn_integral_bound = 0.0;

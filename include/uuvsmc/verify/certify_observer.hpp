@@ -12,8 +12,8 @@
 /// and the bound is attained by the bang-bang input ẋ₂ = ±δ sgn(g(T − τ)). So |e₂ᵢ(0)| + δᵢ‖g‖₁ < β₁ for every
 /// channel proves e₁ ≡ 0 for all t ≥ 0 and the ultimate bound δᵢ‖g‖₁ on |e₂ᵢ|, approached exponentially; a
 /// channel whose worst-case peak sup_t(|g(t)||e₂ᵢ(0)| + δᵢ∫₀ᵗ|g|) exceeds β₁ is refuted by that input, simulated on
-/// the reduced system and on observer::Eshsmo (Counterexample::state = [e₁(0), e₂(0), q(0), T, δ]). The rigorous norms and GammaDotBound (Y under the observer) are in
-/// verify/observer_bounds.hpp, included here.
+/// the reduced system and on observer::Eshsmo (Counterexample::state = [e₁(0), e₂(0), q(0), T, δ]). The rigorous
+/// norms and GammaDotBound (Y under the observer) are in verify/observer_bounds.hpp, included here.
 #pragma once
 
 #include <array>
