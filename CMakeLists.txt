@@ -51,7 +51,7 @@ endif()
 
 # ---------------------------------------------------------------------------------------------------------------------
 # The library: one target, its sources grouped by area (src/<area>/ mirrors include/uuvsmc/<area>/).
-set(UUVSMC_AREAS core model scenario observer control sim metrics verify registry tune io app)
+set(UUVSMC_AREAS core model scenario observer control sim metrics verify registry tune io app campaign)
 set(UUVSMC_SOURCES)
 foreach(area IN LISTS UUVSMC_AREAS)
   file(GLOB area_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${area}/*.cpp)
