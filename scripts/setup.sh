@@ -24,6 +24,9 @@ packages=(
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libfmt-dev
   libginac-dev               # symbolic proof checks (proofs/)
   libgmp-dev                 # exact rational verdicts of verify (GMP via Boost.Multiprecision)
+  libsqlite3-dev             # the campaign store (SQLite)
+  librandom123-dev           # counter-based random numbers of campaigns (Random123, header-only)
+  libssl-dev                 # SHA-256 of campaign files (OpenSSL's libcrypto)
   ccache                     # compiler cache: rebuilds of unchanged sources (CI's second build, other clones)
   clang-14 libclang-rt-14-dev  # libFuzzer + sanitizers for the fuzz targets (fuzz/, build-fuzz)
 )

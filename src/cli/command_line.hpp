@@ -9,6 +9,7 @@
 #include <string>
 
 #include "cli/app.hpp"
+#include "cli/cmd_campaign.hpp"
 #include "cli/cmd_show.hpp"
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
@@ -160,6 +161,16 @@ class CommandLine {
     tune_->add_flag("--quiet", tune_args_.quiet, "no per-iteration progress");
     tune_->add_option("--ipopt-print-level", tune_args_.ipopt_print_level,
                       "Ipopt's own log level (default 0: none)");
+
+    campaign_ = app_.add_subcommand("campaign",
+                                    "Run a Monte Carlo campaign or sweep (docs/campaigns.md): campaign FILE | "
+                                    "campaign merge DIR... --out DIR");
+    campaign_->add_option("ARGS", campaign_args_.positional, "a campaign YAML file, or merge DIR... (shard directories)")
+        ->required();
+    campaign_->add_option("--out", campaign_args_.out, "campaign directory (default out/campaign-NAME)");
+    campaign_->add_option("--threads", campaign_args_.threads, "worker threads (default 1)");
+    campaign_->add_option("--shard", campaign_args_.shard, "I/N: run only the samples with index = I (mod N)");
+    campaign_->add_flag("--resume", campaign_args_.resume, "continue the store in --out (the same campaign file)");
   }
   CommandLine(const CommandLine&) = delete;
   CommandLine& operator=(const CommandLine&) = delete;
@@ -175,7 +186,7 @@ class CommandLine {
       bool known = false;
       for (const CLI::App* sub : app_.get_subcommands({})) known = known || sub->get_name() == word;
       if (!known) {
-        err << "uuvsmc: " << OneLine("COMMAND = " + word + ": one of simulate, scenarios, vehicles, show, reproduce, verify, tune")
+        err << "uuvsmc: " << OneLine("COMMAND = " + word + ": one of simulate, scenarios, vehicles, show, reproduce, verify, tune, campaign")
             << "\n";
         return kExitBadInput;
       }
@@ -218,6 +229,7 @@ class CommandLine {
       if (*reproduce_) return RunReproduceCommand(reproduce_out_, reproduce_quick_, out, err);
       if (*verify_) return RunVerifyCommand(verify_gains_, verify_vehicle_, verify_scenario_, verify_json_, out, err);
       if (*tune_) return RunTuneCommand(tune_args_, out, err);
+      if (*campaign_) return RunCampaignCommand(campaign_args_, out, err);
     } catch (...) {
       return ExitCodeFor(std::current_exception(), err);
     }
@@ -252,6 +264,8 @@ class CommandLine {
   bool verify_json_{false};
   TuneArgs tune_args_;
   ShowArgs show_args_;
+  CLI::App* campaign_{nullptr};
+  CampaignArgs campaign_args_;
 };
 
 }  // namespace uuvsmc::cli

@@ -1,0 +1,82 @@
+/// @file
+/// The campaign store (SQLite, docs/campaigns.md "Store"): a working database DIR/store.sqlite (WAL) that rows are
+/// streamed into as samples finish, committed at least every second, and the canonical result file
+/// DIR/results.sqlite rebuilt from it in index order.
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+struct sqlite3;
+struct sqlite3_stmt;
+
+namespace uuvsmc::campaign {
+
+/// One SQLite connection (RAII); every failure is an IoError naming `path`.
+class Database {
+ public:
+  Database(const std::filesystem::path& path, bool create);
+  ~Database();
+  Database(const Database&) = delete;
+  Database& operator=(const Database&) = delete;
+  void Exec(const std::string& sql);
+  [[nodiscard]] sqlite3* handle() const noexcept { return db_; }
+  [[nodiscard]] const std::filesystem::path& path() const noexcept { return path_; }
+  /// meta(key, value) of this database: every row.
+  [[nodiscard]] std::map<std::string, std::string> ReadMeta();
+  /// Every row of table `samples`, ordered by idx, as JSON arrays in column order.
+  [[nodiscard]] std::vector<nlohmann::json> ReadRows(std::size_t columns);
+  [[noreturn]] void Fail(const std::string& operation) const;
+
+ private:
+  sqlite3* db_{nullptr};
+  std::filesystem::path path_;
+};
+
+/// The SQL of the samples table: idx INTEGER PRIMARY KEY, then the columns (a name quoted) with their types.
+[[nodiscard]] std::string SamplesTableSql(const std::vector<std::string>& columns);
+
+/// The working store: rows are inserted as they come and committed every `commit_every` rows or once a second.
+class Store {
+ public:
+  /// Opens (or creates) DIR/store.sqlite. `meta` is written when the store is new; for an existing one the caller
+  /// compares its meta (ReadMeta) first.
+  Store(const std::filesystem::path& path, const std::vector<std::string>& columns,
+        const std::map<std::string, std::string>& meta);
+  ~Store();
+  Store(const Store&) = delete;
+  Store& operator=(const Store&) = delete;
+  [[nodiscard]] std::map<std::string, std::string> ReadMeta() { return db_.ReadMeta(); }
+  /// The idx of every stored row.
+  [[nodiscard]] std::vector<std::int64_t> Indices();
+  /// Inserts one row (a JSON array in column order); commits when due.
+  void Insert(const nlohmann::json& row);
+  /// Commits what is pending.
+  void Flush();
+  [[nodiscard]] std::vector<nlohmann::json> ReadRows() { return db_.ReadRows(columns_.size()); }
+
+ private:
+  Database db_;
+  std::vector<std::string> columns_;
+  sqlite3_stmt* insert_{nullptr};
+  int pending_{0};
+  std::chrono::steady_clock::time_point last_commit_;
+};
+
+/// Writes a fresh SQLite database at `path` (which must not exist) with table meta (`meta`, in key order) and
+/// table samples (`rows`, in the order given: index order), in one transaction, no journal: the same rows give the
+/// same bytes.
+void WriteResultDatabase(const std::filesystem::path& path, const std::vector<std::string>& columns,
+                         const std::map<std::string, std::string>& meta, const std::vector<nlohmann::json>& rows);
+
+/// The rows as CSV: a header of the column names, then one line per row; numbers in shortest round-trip form
+/// (integers as integers), null empty, text quoted when it holds a comma, a quote or a line break.
+[[nodiscard]] std::string ResultsCsv(const std::vector<std::string>& columns, const std::vector<nlohmann::json>& rows);
+
+}  // namespace uuvsmc::campaign
