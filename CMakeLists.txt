@@ -133,6 +133,12 @@ if(UUVSMC_BUILD_TESTS)
     endif()
   endforeach()
   add_subdirectory(tests/install)
+  # The example campaign at full size (minutes): label campaign-long, and verification-long so that every run that
+  # leaves the long checks out (scripts/test.sh, CI) leaves it out too.
+  add_test(NAME campaign_s1_robustness_long
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/campaign/long_campaign.sh $<TARGET_FILE:uuvsmc_cli>
+                   ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/campaign-long)
+  set_tests_properties(campaign_s1_robustness_long PROPERTIES LABELS "campaign-long;verification-long" TIMEOUT 3600)
 endif()
 
 if(UUVSMC_BUILD_VERIFICATION AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/verification/CMakeLists.txt)

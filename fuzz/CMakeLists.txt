@@ -1,9 +1,10 @@
 # libFuzzer targets (fuzz/README.md): configured only with -DUUVSMC_BUILD_FUZZERS=ON and clang, in a build folder
 # of their own (build-fuzz). The sources the targets exercise (the YAML parsers, the validation of gains and
-# scenarios, the experiment and `simulate` of the command line) are compiled once more, instrumented for libFuzzer's
-# coverage, ASan and UBSan; the rest of what they link (the areas up to registry: vehicle, controllers, observers,
-# the closed loop that the registry instantiates) is compiled plainly at -O0, for build time: it runs only as far as
-# the validation calls it. verify, tune and their reports are not needed.
+# scenarios, the experiment and `simulate` of the command line, the campaign file's parser) are compiled once more,
+# instrumented for libFuzzer's coverage, ASan and UBSan; the rest of what they link (the areas up to registry:
+# vehicle, controllers, observers, the closed loop that the registry instantiates; verify and campaign, which
+# `uuvsmc campaign` reaches) is compiled plainly at -O0, for build time: it runs only as far as the validation calls
+# it. tune and the reports are not needed.
 if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   message(FATAL_ERROR "UUVSMC_BUILD_FUZZERS needs clang: configure with -DCMAKE_CXX_COMPILER=clang++-14")
 endif()
@@ -13,11 +14,13 @@ set(UUVSMC_FUZZ_SANITIZERS -fsanitize=address,undefined -fno-sanitize-recover=un
 set(uuvsmc_fuzz_instrumented)
 foreach(file IN ITEMS io/read_file.cpp io/gains_yaml.cpp io/scenario_yaml.cpp io/vehicle_yaml.cpp core/schedule.cpp
                       control/gains.cpp control/gains_pid.cpp observer/gains.cpp scenario/scenario.cpp scenario/path.cpp
-                      app/experiment.cpp cli/cmd_simulate.cpp cli/cmd_show.cpp)
+                      app/experiment.cpp cli/cmd_simulate.cpp cli/cmd_show.cpp
+                      campaign/spec.cpp campaign/sample.cpp cli/cmd_campaign.cpp)
   list(APPEND uuvsmc_fuzz_instrumented ${PROJECT_SOURCE_DIR}/src/${file})
 endforeach()
 set(uuvsmc_fuzz_plain ${PROJECT_SOURCE_DIR}/src/io/output.cpp)
-foreach(area IN ITEMS core model scenario observer control sim metrics registry)
+# campaign (the command line reaches `uuvsmc campaign`) needs verify's bounds, SQLite, OpenSSL and Random123.
+foreach(area IN ITEMS core model scenario observer control sim metrics registry verify campaign)
   file(GLOB area_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/${area}/*.cpp)
   list(APPEND uuvsmc_fuzz_plain ${area_sources})
 endforeach()
@@ -30,8 +33,9 @@ foreach(lib IN ITEMS uuvsmc_fuzz_plain uuvsmc_fuzz_instrumented)
                                            ${PROJECT_SOURCE_DIR}/src)
   target_link_libraries(${lib} PUBLIC Eigen3::Eigen SUNDIALS::cvode_shared SUNDIALS::arkode_shared
                                       SUNDIALS::nvecserial_shared yaml-cpp nlohmann_json::nlohmann_json fmt::fmt
-                                      Boost::boost CLI11::CLI11
+                                      Boost::boost CLI11::CLI11 PkgConfig::GMP PkgConfig::SQLITE3 PkgConfig::LIBCRYPTO
                                PRIVATE uuvsmc_warnings)
+  target_include_directories(${lib} SYSTEM PRIVATE ${RANDOM123_INCLUDE_DIR})
 endforeach()
 target_compile_options(uuvsmc_fuzz_plain PRIVATE -O0 -g0)
 target_compile_options(uuvsmc_fuzz_instrumented PUBLIC ${UUVSMC_FUZZ_SANITIZERS} -fsanitize=fuzzer-no-link)

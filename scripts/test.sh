@@ -3,7 +3,7 @@
 #
 #   bash scripts/test.sh                  # unit, proofs, verification (short) in ./build
 #   LABELS=unit BUILD_DIR=build-asan bash scripts/test.sh
-#   UUVSMC_LONG=1 bash scripts/test.sh    # also the long verification runs (label verification-long)
+#   UUVSMC_LONG=1 bash scripts/test.sh    # also the long runs (labels verification-long, campaign-long)
 set -euo pipefail
 
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -14,6 +14,6 @@ args=(--test-dir "$build_dir" --output-on-failure -j "$jobs")
 if [[ -n "${LABELS:-}" ]]; then
   args+=(-L "$LABELS")
 elif [[ "${UUVSMC_LONG:-0}" != "1" ]]; then
-  args+=(-LE verification-long)
+  args+=(-LE 'verification-long|campaign-long')
 fi
 ctest "${args[@]}"
