@@ -48,7 +48,7 @@ target_link_libraries(uuvsmc_fuzz_plain INTERFACE uuvsmc_fuzz_instrumented)
 # timeout-*, leak-*.
 set(UUVSMC_FUZZ_SECONDS 20 CACHE STRING "seconds each fuzz target runs under ctest (label fuzz)")
 
-foreach(target gains scenario cli)
+foreach(target gains scenario cli campaign)
   add_executable(fuzz_${target} fuzz_${target}.cpp)
   target_link_libraries(fuzz_${target} PRIVATE uuvsmc_fuzz_instrumented uuvsmc_warnings)
   target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer ${UUVSMC_FUZZ_SANITIZERS})

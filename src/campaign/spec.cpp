@@ -131,7 +131,7 @@ Distribution ReadDistribution(const YAML::Node& node, const std::string& field, 
   Distribution d;
   if (path.kind == FieldKind::kNoiseSeed) {
     if (!node.IsScalar() || node.Scalar() != "per_sample") {
-      throw InputError(field, node.IsScalar() ? node.Scalar() : DescribeShape(node),
+      throw InputError(field, node.IsScalar() ? io::EscapeBytes(node.Scalar()) : DescribeShape(node),
                        "per_sample (a seed drawn per sample)");
     }
     d.kind = DistributionKind::kPerSample;
@@ -161,7 +161,7 @@ Distribution ReadDistribution(const YAML::Node& node, const std::string& field, 
     d.a = ReadDouble(value, f);
     if (!(d.a >= 0.0)) throw InputError(f, FormatValue(d.a), "a relative spread >= 0");
   } else {
-    throw InputError(field, kind, kDistributions);
+    throw InputError(field, io::EscapeBytes(kind), kDistributions);
   }
   return d;
 }
@@ -176,7 +176,9 @@ Grid ReadGrid(const YAML::Node& node, const std::string& field) {
     g.n = static_cast<int>(g.values.size());
     return g;
   }
-  if (kind != "grid" && kind != "log_grid" && kind != "latin_hypercube") throw InputError(field, kind, kGrids);
+  if (kind != "grid" && kind != "log_grid" && kind != "latin_hypercube") {
+    throw InputError(field, io::EscapeBytes(kind), kGrids);
+  }
   g.kind = kind == "grid" ? GridKind::kGrid : kind == "log_grid" ? GridKind::kLogGrid : GridKind::kLatinHypercube;
   const std::string allowed = "[a, b, n] with a < b and n an integer >= 1";
   if (!value.IsSequence() || value.size() != 3) throw InputError(f, DescribeShape(value), allowed);
@@ -245,7 +247,7 @@ std::int64_t CampaignSpec::points() const {
 
 FieldPath ParseFieldPath(const std::string& path, const std::string& field, const std::string& controller,
                          const std::string& observer) {
-  const auto unknown = [&] { return InputError(field, path, AllowedPaths(controller, observer)); };
+  const auto unknown = [&] { return InputError(field, io::EscapeBytes(path), AllowedPaths(controller, observer)); };
   std::string name;
   int index = -1;
   if (!SplitIndex(path, &name, &index)) throw unknown();
@@ -325,8 +327,10 @@ CampaignSpec ParseCampaignYaml(const std::string& text, const std::string& sourc
   CampaignSpec spec;
   spec.base_dir = base_dir;
   spec.name = ReadString(c["name"], "campaign.name");
-  if (spec.name.empty() || spec.name.size() > 200) {
-    throw InputError("campaign.name", spec.name.empty() ? "(empty)" : "(too long)", "a name of 1 to 200 characters");
+  if (spec.name.empty() || spec.name.size() > 200 || io::EscapeBytes(spec.name) != spec.name ||
+      spec.name.find('/') != std::string::npos) {
+    throw InputError("campaign.name", spec.name.empty() ? "(empty)" : io::EscapeBytes(spec.name.substr(0, 200)),
+                     "a name of 1 to 200 characters, without '/' or control characters");
   }
 
   const YAML::Node b = c["base"];
@@ -361,7 +365,7 @@ CampaignSpec ParseCampaignYaml(const std::string& text, const std::string& sourc
     if (!v.IsMap()) throw InputError("campaign.vary", DescribeShape(v), "a mapping FIELD: DISTRIBUTION");
     for (const auto& kv : v) {
       const std::string path = io::detail::KeyText(kv.first, "campaign.vary", DescribeShape);
-      const std::string field = "campaign.vary." + path;
+      const std::string field = "campaign.vary." + io::EscapeBytes(path);
       VaryEntry e;
       e.field = ParseFieldPath(path, "campaign.vary", ex.controller, ex.observer);
       e.distribution = ReadDistribution(kv.second, field, e.field);
@@ -374,11 +378,11 @@ CampaignSpec ParseCampaignYaml(const std::string& text, const std::string& sourc
     int lhs_n = 0;
     for (const auto& kv : s) {
       const std::string path = io::detail::KeyText(kv.first, "campaign.sweep", DescribeShape);
-      const std::string field = "campaign.sweep." + path;
+      const std::string field = "campaign.sweep." + io::EscapeBytes(path);
       SweepEntry e;
       e.field = ParseFieldPath(path, "campaign.sweep", ex.controller, ex.observer);
       if (e.field.kind == FieldKind::kNoiseSeed) {
-        throw InputError("campaign.sweep", path, "a field other than noise.seed (vary it with per_sample)");
+        throw InputError("campaign.sweep", io::EscapeBytes(path), "a field other than noise.seed (vary it with per_sample)");
       }
       if (fields.contains(path)) throw InputError(field, "(also in campaign.vary)", "a field in vary or in sweep, not both");
       e.grid = ReadGrid(kv.second, field);
@@ -415,7 +419,7 @@ CampaignSpec ParseCampaignYaml(const std::string& text, const std::string& sourc
       const std::string name = ReadString(r[i], field);
       bool known = false;
       for (const std::string& n : RecordNames()) known = known || n == name;
-      if (!known) throw InputError(field, name, "one of " + Join(RecordNames(), ", "));
+      if (!known) throw InputError(field, io::EscapeBytes(name), "one of " + Join(RecordNames(), ", "));
       for (const std::string& n : record) {
         if (n == name) throw InputError(field, name, "each record name at most once");
       }
