@@ -221,11 +221,10 @@ std::vector<double> SampleValues(const CampaignSpec& spec, const app::Experiment
 app::Experiment SampleExperiment(const CampaignSpec& spec, const app::Experiment& base,
                                  const std::vector<double>& values) {
   app::Experiment ex = base;
+  // A field is in vary or in sweep, never both (the parser refuses it), so the order does not matter.
   std::size_t j = 0;
-  // Sweep entries first, so that a vary entry on the same field (a relative distribution) scales the base.
-  for (const SweepEntry& e : spec.sweep) SetFieldValue(ex, e.field, values[spec.vary.size() + j++], base);
-  j = 0;
   for (const VaryEntry& e : spec.vary) SetFieldValue(ex, e.field, values[j++], base);
+  for (const SweepEntry& e : spec.sweep) SetFieldValue(ex, e.field, values[j++], base);
   ex.Validate();
   return ex;
 }
