@@ -24,10 +24,23 @@ namespace uuvsmc::campaign {
 
 namespace {
 
-using io::detail::DescribeShape;
 using io::detail::ReadDouble;
 using io::detail::ReadString;
-using io::detail::RejectUnknownKeys;
+
+/// A node in a few words (io::detail::DescribeShape), control characters escaped: a message stays one line.
+std::string Shape(const YAML::Node& node) { return io::EscapeBytes(io::detail::DescribeShape(node)); }
+
+/// io::detail::RejectUnknownKeys, after refusing a key with control characters (named escaped, on one line).
+void RejectUnknownKeys(const YAML::Node& map, const std::string& path, const std::set<std::string>& allowed) {
+  for (const auto& kv : map) {
+    if (!kv.first.IsScalar()) continue;  // named by io::detail::KeyText below
+    const std::string& key = kv.first.Scalar();
+    if (io::EscapeBytes(key) != key) {
+      throw InputError(path + "." + io::EscapeBytes(key), "(unknown key)", "keys are plain names");
+    }
+  }
+  io::detail::RejectUnknownKeys(map, path, allowed);
+}
 
 const std::vector<std::string> kPlantKeys{"mass", "inertia", "added_mass", "linear_damping", "quadratic_damping"};
 const std::vector<std::string> kSignalKeys{"offset", "amplitude", "frequency", "phase", "phase2"};
@@ -76,7 +89,7 @@ bool SplitIndex(const std::string& path, std::string* name, int* index) {
 
 std::int64_t ReadInteger(const YAML::Node& node, const std::string& field, std::int64_t lo, std::int64_t hi,
                          const std::string& allowed) {
-  if (!node.IsScalar()) throw InputError(field, DescribeShape(node), allowed);
+  if (!node.IsScalar()) throw InputError(field, Shape(node), allowed);
   try {
     const auto v = node.as<long long>();
     if (v < lo || v > hi) throw InputError(field, node.Scalar(), allowed);
@@ -88,7 +101,7 @@ std::int64_t ReadInteger(const YAML::Node& node, const std::string& field, std::
 
 std::uint64_t ReadUnsigned64(const YAML::Node& node, const std::string& field) {
   const std::string allowed = "an unsigned 64-bit integer";
-  if (!node.IsScalar()) throw InputError(field, DescribeShape(node), allowed);
+  if (!node.IsScalar()) throw InputError(field, Shape(node), allowed);
   const std::string& s = node.Scalar();
   if (s.empty() || s.size() > 20 || s.find_first_not_of("0123456789") != std::string::npos) {
     throw InputError(field, s, allowed);
@@ -106,15 +119,15 @@ std::uint64_t ReadUnsigned64(const YAML::Node& node, const std::string& field) {
 /// The one key of a distribution or grid mapping.
 std::pair<std::string, YAML::Node> OneKey(const YAML::Node& node, const std::string& field,
                                           const std::string& allowed) {
-  if (!node.IsMap() || node.size() != 1) throw InputError(field, DescribeShape(node), allowed);
+  if (!node.IsMap() || node.size() != 1) throw InputError(field, Shape(node), allowed);
   const auto it = node.begin();
-  return {io::detail::KeyText(it->first, field, DescribeShape), it->second};
+  return {io::detail::KeyText(it->first, field, Shape), it->second};
 }
 
 std::vector<double> ReadNumbers(const YAML::Node& node, const std::string& field, std::size_t n,
                                 const std::string& allowed) {
   if (!node.IsSequence() || (n != 0 && node.size() != n) || node.size() == 0) {
-    throw InputError(field, DescribeShape(node), allowed);
+    throw InputError(field, Shape(node), allowed);
   }
   std::vector<double> v;
   for (std::size_t i = 0; i < node.size(); ++i) v.push_back(ReadDouble(node[i], field + "[" + std::to_string(i) + "]"));
@@ -131,7 +144,7 @@ Distribution ReadDistribution(const YAML::Node& node, const std::string& field, 
   Distribution d;
   if (path.kind == FieldKind::kNoiseSeed) {
     if (!node.IsScalar() || node.Scalar() != "per_sample") {
-      throw InputError(field, node.IsScalar() ? io::EscapeBytes(node.Scalar()) : DescribeShape(node),
+      throw InputError(field, node.IsScalar() ? io::EscapeBytes(node.Scalar()) : Shape(node),
                        "per_sample (a seed drawn per sample)");
     }
     d.kind = DistributionKind::kPerSample;
@@ -149,7 +162,7 @@ Distribution ReadDistribution(const YAML::Node& node, const std::string& field, 
       throw InputError(f, fmt::format("[{}, {}]", FormatValue(d.a), FormatValue(d.b)), "[a, b] with 0 < a < b");
     }
   } else if (kind == "normal") {
-    if (!value.IsMap()) throw InputError(f, DescribeShape(value), "{mean: m, std: s} with s >= 0");
+    if (!value.IsMap()) throw InputError(f, Shape(value), "{mean: m, std: s} with s >= 0");
     RejectUnknownKeys(value, f, {"mean", "std"});
     if (!value["mean"] || !value["std"]) throw InputError(f, "(incomplete)", "{mean: m, std: s} with s >= 0");
     d.kind = DistributionKind::kNormal;
@@ -181,7 +194,7 @@ Grid ReadGrid(const YAML::Node& node, const std::string& field) {
   }
   g.kind = kind == "grid" ? GridKind::kGrid : kind == "log_grid" ? GridKind::kLogGrid : GridKind::kLatinHypercube;
   const std::string allowed = "[a, b, n] with a < b and n an integer >= 1";
-  if (!value.IsSequence() || value.size() != 3) throw InputError(f, DescribeShape(value), allowed);
+  if (!value.IsSequence() || value.size() != 3) throw InputError(f, Shape(value), allowed);
   g.a = ReadDouble(value[0], f + "[0]");
   g.b = ReadDouble(value[1], f + "[1]");
   g.n = static_cast<int>(ReadInteger(value[2], f + "[2]", 1, 1'000'000, "an integer n in [1, 1000000]"));
@@ -306,20 +319,21 @@ std::string Sha256Hex(const std::string& bytes) {
   return hex;
 }
 
-CampaignSpec ParseCampaignYaml(const std::string& text, const std::string& source,
-                               const std::filesystem::path& base_dir) {
+namespace {
+
+CampaignSpec ParseCampaign(const std::string& text, const std::string& source, const std::filesystem::path& base_dir) {
   const std::string doc_allowed = "a YAML mapping with one key, campaign";
   YAML::Node root;
   try {
     root = io::detail::LoadOneDocument(text, source, doc_allowed);
   } catch (const YAML::Exception& e) {
-    throw InputError(source, "line " + std::to_string(e.mark.line + 1), "valid YAML (" + e.msg + ")");
+    throw InputError(source, "line " + std::to_string(e.mark.line + 1), "valid YAML (" + io::EscapeBytes(e.msg) + ")");
   }
-  if (!root.IsMap()) throw InputError(source, DescribeShape(root), doc_allowed);
-  io::detail::RejectDuplicateKeys(root, "", DescribeShape);
+  if (!root.IsMap()) throw InputError(source, Shape(root), doc_allowed);
+  io::detail::RejectDuplicateKeys(root, "", Shape);
   RejectUnknownKeys(root, "", {"campaign"});
   const YAML::Node c = root["campaign"];
-  if (!c || !c.IsMap()) throw InputError("campaign", c ? DescribeShape(c) : "(missing)", "a mapping");
+  if (!c || !c.IsMap()) throw InputError("campaign", c ? Shape(c) : "(missing)", "a mapping");
   RejectUnknownKeys(c, "campaign", {"name", "base", "samples", "seed", "vary", "sweep", "record"});
   for (const char* required : {"name", "base", "samples", "seed"}) {
     if (!c[required]) throw InputError(std::string("campaign.") + required, "(missing)", "a value (docs/campaigns.md)");
@@ -334,7 +348,7 @@ CampaignSpec ParseCampaignYaml(const std::string& text, const std::string& sourc
   }
 
   const YAML::Node b = c["base"];
-  if (!b.IsMap()) throw InputError("campaign.base", DescribeShape(b), "a mapping");
+  if (!b.IsMap()) throw InputError("campaign.base", Shape(b), "a mapping");
   RejectUnknownKeys(b, "campaign.base", {"scenario", "vehicle", "plant_vehicle", "controller", "observer", "gains",
                                          "integrator", "attitude", "dt", "t_end", "noise_seed"});
   if (!b["scenario"]) throw InputError("campaign.base.scenario", "(missing)", "a built-in scenario name or a YAML file");
@@ -362,9 +376,9 @@ CampaignSpec ParseCampaignYaml(const std::string& text, const std::string& sourc
 
   std::set<std::string> fields;
   if (const YAML::Node v = c["vary"]) {
-    if (!v.IsMap()) throw InputError("campaign.vary", DescribeShape(v), "a mapping FIELD: DISTRIBUTION");
+    if (!v.IsMap()) throw InputError("campaign.vary", Shape(v), "a mapping FIELD: DISTRIBUTION");
     for (const auto& kv : v) {
-      const std::string path = io::detail::KeyText(kv.first, "campaign.vary", DescribeShape);
+      const std::string path = io::detail::KeyText(kv.first, "campaign.vary", Shape);
       const std::string field = "campaign.vary." + io::EscapeBytes(path);
       VaryEntry e;
       e.field = ParseFieldPath(path, "campaign.vary", ex.controller, ex.observer);
@@ -374,10 +388,10 @@ CampaignSpec ParseCampaignYaml(const std::string& text, const std::string& sourc
     }
   }
   if (const YAML::Node s = c["sweep"]) {
-    if (!s.IsMap()) throw InputError("campaign.sweep", DescribeShape(s), "a mapping FIELD: GRID");
+    if (!s.IsMap()) throw InputError("campaign.sweep", Shape(s), "a mapping FIELD: GRID");
     int lhs_n = 0;
     for (const auto& kv : s) {
-      const std::string path = io::detail::KeyText(kv.first, "campaign.sweep", DescribeShape);
+      const std::string path = io::detail::KeyText(kv.first, "campaign.sweep", Shape);
       const std::string field = "campaign.sweep." + io::EscapeBytes(path);
       SweepEntry e;
       e.field = ParseFieldPath(path, "campaign.sweep", ex.controller, ex.observer);
@@ -412,7 +426,7 @@ CampaignSpec ParseCampaignYaml(const std::string& text, const std::string& sourc
 
   std::vector<std::string> record{"status", "rmse", "convergence_time", "saturation_fraction", "chattering", "bound_ok"};
   if (const YAML::Node r = c["record"]) {
-    if (!r.IsSequence()) throw InputError("campaign.record", DescribeShape(r), "a list of " + Join(RecordNames(), ", "));
+    if (!r.IsSequence()) throw InputError("campaign.record", Shape(r), "a list of " + Join(RecordNames(), ", "));
     record.clear();
     for (std::size_t i = 0; i < r.size(); ++i) {
       const std::string field = "campaign.record[" + std::to_string(i) + "]";
@@ -483,6 +497,21 @@ CampaignSpec ParseCampaignYaml(const std::string& text, const std::string& sourc
   if (ex.plant_vehicle && ex.plant_vehicle->source != "built-in") add_file("plant_vehicle", ex.plant_vehicle->source);
   spec.hash = Sha256Hex(hashed);
   return spec;
+}
+
+}  // namespace
+
+CampaignSpec ParseCampaignYaml(const std::string& text, const std::string& source,
+                               const std::filesystem::path& base_dir) {
+  try {
+    return ParseCampaign(text, source, base_dir);
+  } catch (const InputError& e) {
+    // Every message on one line: a value the user wrote may hold control characters (escaped as \xHH).
+    const std::string field = io::EscapeBytes(e.field()), value = io::EscapeBytes(e.value()),
+                      allowed = io::EscapeBytes(e.allowed());
+    if (field == e.field() && value == e.value() && allowed == e.allowed()) throw;
+    throw InputError(field, value, allowed);
+  }
 }
 
 CampaignSpec LoadCampaignYaml(const std::filesystem::path& path, const std::string& field) {
