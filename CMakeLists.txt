@@ -31,6 +31,9 @@ find_package(SUNDIALS 6.4 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 pkg_check_modules(GMP REQUIRED IMPORTED_TARGET gmp)  # exact rational verdicts (verify/exact.hpp)
+pkg_check_modules(SQLITE3 REQUIRED IMPORTED_TARGET sqlite3)  # the campaign store (campaign/store.hpp)
+pkg_check_modules(LIBCRYPTO REQUIRED IMPORTED_TARGET libcrypto)  # SHA-256 of campaign files (OpenSSL EVP)
+find_path(RANDOM123_INCLUDE_DIR Random123/philox.h REQUIRED)  # counter-based RNG of campaigns (header-only)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(fmt REQUIRED)
@@ -51,7 +54,7 @@ endif()
 
 # ---------------------------------------------------------------------------------------------------------------------
 # The library: one target, its sources grouped by area (src/<area>/ mirrors include/uuvsmc/<area>/).
-set(UUVSMC_AREAS core model scenario observer control sim metrics verify registry tune io app)
+set(UUVSMC_AREAS core model scenario observer control sim metrics verify registry tune io app campaign)
 set(UUVSMC_SOURCES)
 foreach(area IN LISTS UUVSMC_AREAS)
   file(GLOB area_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${area}/*.cpp)
@@ -67,8 +70,9 @@ target_include_directories(uuvsmc PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURC
                                          $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(uuvsmc PUBLIC Eigen3::Eigen PkgConfig::GMP Boost::boost
                              PRIVATE SUNDIALS::cvode_shared SUNDIALS::arkode_shared SUNDIALS::nvecserial_shared
-                                     PkgConfig::IPOPT yaml-cpp nlohmann_json::nlohmann_json fmt::fmt Boost::boost
+                                     PkgConfig::IPOPT PkgConfig::SQLITE3 PkgConfig::LIBCRYPTO yaml-cpp nlohmann_json::nlohmann_json fmt::fmt Boost::boost
                                      $<BUILD_INTERFACE:uuvsmc_warnings>)
+target_include_directories(uuvsmc SYSTEM PRIVATE ${RANDOM123_INCLUDE_DIR})
 set_target_properties(uuvsmc PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 
 # Build information recorded in every report.
@@ -140,6 +144,12 @@ if(UUVSMC_BUILD_TESTS)
     endif()
   endforeach()
   add_subdirectory(tests/install)
+  # The example campaign at full size (minutes): label campaign-long, and verification-long so that every run that
+  # leaves the long checks out (scripts/test.sh, CI) leaves it out too.
+  add_test(NAME campaign_s1_robustness_long
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/campaign/long_campaign.sh $<TARGET_FILE:uuvsmc_cli>
+                   ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/campaign-long)
+  set_tests_properties(campaign_s1_robustness_long PROPERTIES LABELS "campaign-long;verification-long" TIMEOUT 3600)
 endif()
 
 if(UUVSMC_BUILD_VERIFICATION AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/verification/CMakeLists.txt)
