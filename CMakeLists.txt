@@ -37,6 +37,22 @@ find_package(fmt REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Boost 1.74 REQUIRED)  # header-only parts: Boost.Interval
 
+# MPI (optional): campaign::RunOnMpi across the ranks of an mpirun job (campaign/executor.hpp); AUTO builds it when
+# MPI is found (Debian's OpenMPI: libopenmpi-dev openmpi-bin), ON requires it, OFF leaves it out (RunOnMpi is then
+# RunOnThreads).
+set(UUVSMC_WITH_MPI AUTO CACHE STRING "Build the MPI campaign executor: AUTO (when MPI is found), ON or OFF")
+set_property(CACHE UUVSMC_WITH_MPI PROPERTY STRINGS AUTO ON OFF)
+set(UUVSMC_HAVE_MPI OFF)
+if(UUVSMC_WITH_MPI STREQUAL "ON")
+  find_package(MPI REQUIRED COMPONENTS CXX)
+  set(UUVSMC_HAVE_MPI ON)
+elseif(NOT UUVSMC_WITH_MPI STREQUAL "OFF")
+  find_package(MPI COMPONENTS CXX)
+  if(MPI_CXX_FOUND)
+    set(UUVSMC_HAVE_MPI ON)
+  endif()
+endif()
+
 add_library(uuvsmc_warnings INTERFACE)
 target_compile_options(uuvsmc_warnings INTERFACE -Wall -Wextra -Wpedantic -Wconversion -Wno-sign-conversion
                                                  -Wshadow -Wnon-virtual-dtor -Wold-style-cast)
@@ -65,11 +81,24 @@ target_compile_options(uuvsmc PRIVATE -fno-semantic-interposition)
 target_include_directories(uuvsmc PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                          $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
                                          $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+# MPI comes before Ipopt on the link line: Debian's Ipopt links the sequential MUMPS, whose stub libmpiseq defines
+# MPI_Init_thread, MPI_Comm_rank, … as well; the loader binds each symbol to the first library that defines it, in
+# the order of the NEEDED entries, so libmpi must precede libipopt (src/campaign/executor_mpi.cpp checks it).
+set(UUVSMC_MPI_LINK)
+if(UUVSMC_HAVE_MPI)
+  set(UUVSMC_MPI_LINK MPI::MPI_CXX)
+endif()
 target_link_libraries(uuvsmc PUBLIC Eigen3::Eigen PkgConfig::GMP Boost::boost
-                             PRIVATE SUNDIALS::cvode_shared SUNDIALS::arkode_shared SUNDIALS::nvecserial_shared
+                             PRIVATE ${UUVSMC_MPI_LINK}
+                                     SUNDIALS::cvode_shared SUNDIALS::arkode_shared SUNDIALS::nvecserial_shared
                                      PkgConfig::IPOPT yaml-cpp nlohmann_json::nlohmann_json fmt::fmt Boost::boost
                                      $<BUILD_INTERFACE:uuvsmc_warnings>)
 set_target_properties(uuvsmc PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+if(UUVSMC_HAVE_MPI)
+  # Only src/campaign/executor_mpi.cpp sees MPI (the C API; the deprecated C++ bindings are skipped).
+  set_source_files_properties(src/campaign/executor_mpi.cpp PROPERTIES
+                              COMPILE_DEFINITIONS "UUVSMC_HAVE_MPI=1;OMPI_SKIP_MPICXX=1;MPICH_SKIP_MPICXX=1")
+endif()
 
 # Build information recorded in every report.
 execute_process(COMMAND git describe --always --dirty WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
@@ -129,6 +158,9 @@ if(UUVSMC_BUILD_TESTS)
     endif()
   endforeach()
   add_subdirectory(tests/install)
+  if(UUVSMC_HAVE_MPI)
+    add_subdirectory(tests/mpi)  # programs run under mpirun by ctest (label mpi)
+  endif()
 endif()
 
 if(UUVSMC_BUILD_VERIFICATION AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/verification/CMakeLists.txt)

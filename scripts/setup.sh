@@ -24,6 +24,7 @@ packages=(
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libfmt-dev
   libginac-dev               # symbolic proof checks (proofs/)
   libgmp-dev                 # exact rational verdicts of verify (GMP via Boost.Multiprecision)
+  libopenmpi-dev openmpi-bin # MPI campaign executor (campaign::RunOnMpi; CMake option UUVSMC_WITH_MPI, AUTO)
   ccache                     # compiler cache: rebuilds of unchanged sources (CI's second build, other clones)
   clang-14 libclang-rt-14-dev  # libFuzzer + sanitizers for the fuzz targets (fuzz/, build-fuzz)
 )

@@ -17,9 +17,10 @@
 ///    samples already running finish and their outcomes still reach the sink, then the call returns normally;
 ///  - an exception thrown by a sample function stops the distribution of new samples; the samples already running
 ///    finish and the outcomes already computed reach the sink; then, after every worker thread has been joined,
-///    the first exception is rethrown to the caller (under MPI, an exception on a rank other than 0 is rethrown on
-///    that rank, and rank 0 throws a std::runtime_error naming the rank and the message). An exception thrown by
-///    the sink or the progress callback stops the workers the same way and is rethrown after they are joined.
+///    the first exception is rethrown to the caller. Under MPI an exception on a rank other than 0 is rethrown on
+///    that rank, and rank 0 throws a std::runtime_error "rank R: <message>" (its own samples' exception first, if
+///    one of them threw too). An exception thrown by the sink or the progress callback stops the workers the same
+///    way (the sink is not called again) and is rethrown after they are joined.
 #pragma once
 
 #include <atomic>
