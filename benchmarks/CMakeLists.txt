@@ -46,3 +46,9 @@ add_test(NAME benchmarks_dry_run
                  -DGUARD_PROBE=$<TARGET_FILE:uuvsmc_bench_guard_probe> -P
                  ${CMAKE_CURRENT_SOURCE_DIR}/dry_run.cmake)
 set_tests_properties(benchmarks_dry_run PROPERTIES LABELS unit TIMEOUT 600)
+
+# Campaign samples on the executors (campaign/executor.hpp): parallel efficiency on 2 threads, throughput of
+# paper-s1 samples, MPI ranks against threads (benchmarks/README.md "Campaign executors"; a timing program, run by
+# hand, not in the dry run: each mode takes seconds to minutes).
+add_executable(uuvsmc_bench_campaign campaign_throughput.cpp)
+target_link_libraries(uuvsmc_bench_campaign PRIVATE uuvsmc fmt::fmt uuvsmc_warnings)
