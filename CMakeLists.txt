@@ -87,9 +87,11 @@ target_include_directories(uuvsmc PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURC
 # MPI comes before Ipopt on the link line: Debian's Ipopt links the sequential MUMPS, whose stub libmpiseq defines
 # MPI_Init_thread, MPI_Comm_rank, … as well; the loader binds each symbol to the first library that defines it, in
 # the order of the NEEDED entries, so libmpi must precede libipopt (src/campaign/executor_mpi.cpp checks it).
+# The libraries only (not the target MPI::MPI_CXX): MPI's include directories and flags reach
+# src/campaign/executor_mpi.cpp alone (below), so the other sources compile exactly as in a build without MPI.
 set(UUVSMC_MPI_LINK)
 if(UUVSMC_HAVE_MPI)
-  set(UUVSMC_MPI_LINK MPI::MPI_CXX)
+  set(UUVSMC_MPI_LINK ${MPI_CXX_LIBRARIES})
 endif()
 target_link_libraries(uuvsmc PUBLIC Eigen3::Eigen PkgConfig::GMP Boost::boost
                              PRIVATE ${UUVSMC_MPI_LINK}
@@ -101,8 +103,13 @@ target_include_directories(uuvsmc SYSTEM PRIVATE ${RANDOM123_INCLUDE_DIR})
 set_target_properties(uuvsmc PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 if(UUVSMC_HAVE_MPI)
   # Only src/campaign/executor_mpi.cpp sees MPI (the C API; the deprecated C++ bindings are skipped).
+  set(uuvsmc_mpi_options ${MPI_CXX_COMPILE_OPTIONS})
+  foreach(dir IN LISTS MPI_CXX_INCLUDE_DIRS)
+    list(APPEND uuvsmc_mpi_options -isystem ${dir})  # a system header: its macros are not warned about
+  endforeach()
   set_source_files_properties(src/campaign/executor_mpi.cpp PROPERTIES
-                              COMPILE_DEFINITIONS "UUVSMC_HAVE_MPI=1;OMPI_SKIP_MPICXX=1;MPICH_SKIP_MPICXX=1")
+                              COMPILE_DEFINITIONS "UUVSMC_HAVE_MPI=1;OMPI_SKIP_MPICXX=1;MPICH_SKIP_MPICXX=1"
+                              COMPILE_OPTIONS "${uuvsmc_mpi_options}")
 endif()
 
 # Build information recorded in every report.

@@ -9,3 +9,10 @@ add_executable(mpi_executor mpi_executor.cpp)
 target_link_libraries(mpi_executor PRIVATE uuvsmc uuvsmc_warnings)
 add_test(NAME mpi_executor COMMAND ${UUVSMC_MPIRUN} $<TARGET_FILE:mpi_executor>)
 set_tests_properties(mpi_executor PROPERTIES LABELS mpi TIMEOUT 300)
+
+# The campaign under mpirun: its result files equal those of one plain 1-thread process, byte for byte.
+add_test(NAME campaign_mpi_hash
+         COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:uuvsmc_cli> "-DMPIRUN=${UUVSMC_MPIRUN}"
+                 -DCAMPAIGN=${CMAKE_CURRENT_SOURCE_DIR}/campaign_smoke.yaml
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/campaign_hash -P ${CMAKE_CURRENT_SOURCE_DIR}/campaign_hash.cmake)
+set_tests_properties(campaign_mpi_hash PROPERTIES LABELS mpi TIMEOUT 600)
