@@ -13,6 +13,8 @@
 // checked: the same sample gives the same row on every thread count (a difference exits with status 1).
 #include <fmt/format.h>
 
+#include <sys/resource.h>
+
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
@@ -30,6 +32,16 @@ namespace {
 
 using uuvsmc::campaign::ExecutorOptions;
 using uuvsmc::campaign::SampleOutcome;
+
+/// CPU time of the whole process (every thread), user + system, s.
+double ProcessCpuSeconds() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  const auto seconds = [](const timeval& t) {
+    return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec);
+  };
+  return seconds(usage.ru_utime) + seconds(usage.ru_stime);
+}
 
 double LoadAverage() {
   double load[1] = {0.0};
@@ -58,6 +70,7 @@ std::string Sample(const uuvsmc::app::Experiment& base, std::int64_t index) {
 
 struct Timed {
   double seconds{0.0};
+  double cpu_seconds{0.0};  // of this process (under MPI: this rank's)
   std::map<std::int64_t, std::string> rows;
   bool rank0{true};
 };
@@ -67,6 +80,7 @@ Timed Run(const std::vector<std::int64_t>& indices, int threads, bool mpi) {
   ExecutorOptions options;
   options.threads = threads;
   Timed timed;
+  const double cpu_start = ProcessCpuSeconds();
   const auto start = std::chrono::steady_clock::now();
   auto sample = [&base](std::int64_t index) { return Sample(base, index); };
   auto sink = [&timed](const SampleOutcome& o) { timed.rows.emplace(o.index, o.row); };
@@ -76,6 +90,7 @@ Timed Run(const std::vector<std::int64_t>& indices, int threads, bool mpi) {
     uuvsmc::campaign::RunOnThreads(indices, sample, sink, options);
   }
   timed.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  timed.cpu_seconds = ProcessCpuSeconds() - cpu_start;
   return timed;
 }
 
@@ -114,9 +129,12 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "efficiency: the rows of 1 and 2 threads differ\n");
         return 1;
       }
-      std::printf("efficiency: %zu samples: T1 = %.3f s, T2 = %.3f s, T1/(2*T2) = %.3f (load %.2f before, %.2f after)\n",
-                  indices.size(), one.seconds, two.seconds, one.seconds / (2.0 * two.seconds), load_before,
-                  LoadAverage());
+      const double n = static_cast<double>(indices.size());
+      std::printf("efficiency: %zu samples: T1 = %.3f s, T2 = %.3f s, T1/(2*T2) = %.3f; CPU per sample %.1f ms "
+                  "(1 thread), %.1f ms (2 threads), ratio %.3f (load %.2f before, %.2f after)\n",
+                  indices.size(), one.seconds, two.seconds, one.seconds / (2.0 * two.seconds),
+                  1e3 * one.cpu_seconds / n, 1e3 * two.cpu_seconds / n, one.cpu_seconds / two.cpu_seconds,
+                  load_before, LoadAverage());
       return 0;
     }
     if ((mode == "threads" || mode == "mpi") && argc == 4) {
@@ -129,11 +147,12 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "%s: %zu rows of %zu samples\n", mode.c_str(), timed.rows.size(), indices.size());
         return 1;
       }
-      std::printf("%s: %zu samples, %d thread(s)%s: %.3f s, %.2f samples/s (load %.2f before, %.2f after)\n",
-                  mode.c_str(), indices.size(), threads,
-                  mode == "mpi" ? fmt::format(" per rank, MPI active: {}", uuvsmc::campaign::MpiActive()).c_str()
-                                : "",
-                  timed.seconds, static_cast<double>(indices.size()) / timed.seconds, load_before, LoadAverage());
+      const std::string where =
+          mode == "mpi" ? fmt::format(" per rank, MPI active: {}", uuvsmc::campaign::MpiActive()) : std::string();
+      std::printf("%s: %zu samples, %d thread(s)%s: %.3f s, %.2f samples/s, rank 0's CPU %.3f s (load %.2f before, "
+                  "%.2f after)\n",
+                  mode.c_str(), indices.size(), threads, where.c_str(), timed.seconds,
+                  static_cast<double>(indices.size()) / timed.seconds, timed.cpu_seconds, load_before, LoadAverage());
       return 0;
     }
     if (mode == "parts" && argc == 2) {
