@@ -14,5 +14,6 @@ set_tests_properties(mpi_executor PROPERTIES LABELS mpi TIMEOUT 300)
 add_test(NAME campaign_mpi_hash
          COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:uuvsmc_cli> "-DMPIRUN=${UUVSMC_MPIRUN}"
                  -DCAMPAIGN=${CMAKE_CURRENT_SOURCE_DIR}/campaign_smoke.yaml
-                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/campaign_hash -P ${CMAKE_CURRENT_SOURCE_DIR}/campaign_hash.cmake)
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/campaign_hash
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/campaign_hash.cmake)
 set_tests_properties(campaign_mpi_hash PROPERTIES LABELS mpi TIMEOUT 600)
