@@ -40,6 +40,22 @@ find_package(fmt REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Boost 1.74 REQUIRED)  # header-only parts: Boost.Interval
 
+# MPI (optional): campaign::RunOnMpi across the ranks of an mpirun job (campaign/executor.hpp); AUTO builds it when
+# MPI is found (Debian's OpenMPI: libopenmpi-dev openmpi-bin), ON requires it, OFF leaves it out (RunOnMpi is then
+# RunOnThreads).
+set(UUVSMC_WITH_MPI AUTO CACHE STRING "Build the MPI campaign executor: AUTO (when MPI is found), ON or OFF")
+set_property(CACHE UUVSMC_WITH_MPI PROPERTY STRINGS AUTO ON OFF)
+set(UUVSMC_HAVE_MPI OFF)
+if(UUVSMC_WITH_MPI STREQUAL "ON")
+  find_package(MPI REQUIRED COMPONENTS CXX)
+  set(UUVSMC_HAVE_MPI ON)
+elseif(NOT UUVSMC_WITH_MPI STREQUAL "OFF")
+  find_package(MPI COMPONENTS CXX)
+  if(MPI_CXX_FOUND)
+    set(UUVSMC_HAVE_MPI ON)
+  endif()
+endif()
+
 add_library(uuvsmc_warnings INTERFACE)
 target_compile_options(uuvsmc_warnings INTERFACE -Wall -Wextra -Wpedantic -Wconversion -Wno-sign-conversion
                                                  -Wshadow -Wnon-virtual-dtor -Wold-style-cast)
@@ -68,12 +84,33 @@ target_compile_options(uuvsmc PRIVATE -fno-semantic-interposition)
 target_include_directories(uuvsmc PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                          $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
                                          $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+# MPI comes before Ipopt on the link line: Debian's Ipopt links the sequential MUMPS, whose stub libmpiseq defines
+# MPI_Init_thread, MPI_Comm_rank, … as well; the loader binds each symbol to the first library that defines it, in
+# the order of the NEEDED entries, so libmpi must precede libipopt (src/campaign/executor_mpi.cpp checks it).
+# The libraries only (not the target MPI::MPI_CXX): MPI's include directories and flags reach
+# src/campaign/executor_mpi.cpp alone (below), so the other sources compile exactly as in a build without MPI.
+set(UUVSMC_MPI_LINK)
+if(UUVSMC_HAVE_MPI)
+  set(UUVSMC_MPI_LINK ${MPI_CXX_LIBRARIES})
+endif()
 target_link_libraries(uuvsmc PUBLIC Eigen3::Eigen PkgConfig::GMP Boost::boost
-                             PRIVATE SUNDIALS::cvode_shared SUNDIALS::arkode_shared SUNDIALS::nvecserial_shared
-                                     PkgConfig::IPOPT PkgConfig::SQLITE3 PkgConfig::LIBCRYPTO yaml-cpp nlohmann_json::nlohmann_json fmt::fmt Boost::boost
+                             PRIVATE ${UUVSMC_MPI_LINK}
+                                     SUNDIALS::cvode_shared SUNDIALS::arkode_shared SUNDIALS::nvecserial_shared
+                                     PkgConfig::IPOPT PkgConfig::SQLITE3 PkgConfig::LIBCRYPTO yaml-cpp
+                                     nlohmann_json::nlohmann_json fmt::fmt Boost::boost
                                      $<BUILD_INTERFACE:uuvsmc_warnings>)
 target_include_directories(uuvsmc SYSTEM PRIVATE ${RANDOM123_INCLUDE_DIR})
 set_target_properties(uuvsmc PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+if(UUVSMC_HAVE_MPI)
+  # Only src/campaign/executor_mpi.cpp sees MPI (the C API; the deprecated C++ bindings are skipped).
+  set(uuvsmc_mpi_options ${MPI_CXX_COMPILE_OPTIONS})
+  foreach(dir IN LISTS MPI_CXX_INCLUDE_DIRS)
+    list(APPEND uuvsmc_mpi_options -isystem ${dir})  # a system header: its macros are not warned about
+  endforeach()
+  set_source_files_properties(src/campaign/executor_mpi.cpp PROPERTIES
+                              COMPILE_DEFINITIONS "UUVSMC_HAVE_MPI=1;OMPI_SKIP_MPICXX=1;MPICH_SKIP_MPICXX=1"
+                              COMPILE_OPTIONS "${uuvsmc_mpi_options}")
+endif()
 
 # Build information recorded in every report.
 execute_process(COMMAND git describe --always --dirty WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
@@ -150,6 +187,9 @@ if(UUVSMC_BUILD_TESTS)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/campaign/long_campaign.sh $<TARGET_FILE:uuvsmc_cli>
                    ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/campaign-long)
   set_tests_properties(campaign_s1_robustness_long PROPERTIES LABELS "campaign-long;verification-long" TIMEOUT 3600)
+  if(UUVSMC_HAVE_MPI)
+    add_subdirectory(tests/mpi)  # programs run under mpirun by ctest (label mpi)
+  endif()
 endif()
 
 if(UUVSMC_BUILD_VERIFICATION AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/verification/CMakeLists.txt)

@@ -27,6 +27,7 @@ packages=(
   libsqlite3-dev             # the campaign store (SQLite)
   librandom123-dev           # counter-based random numbers of campaigns (Random123, header-only)
   libssl-dev                 # SHA-256 of campaign files (OpenSSL's libcrypto)
+  libopenmpi-dev openmpi-bin # MPI campaign executor (campaign::RunOnMpi; CMake option UUVSMC_WITH_MPI, AUTO)
   ccache                     # compiler cache: rebuilds of unchanged sources (CI's second build, other clones)
   clang-14 libclang-rt-14-dev  # libFuzzer + sanitizers for the fuzz targets (fuzz/, build-fuzz)
 )
