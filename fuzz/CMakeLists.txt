@@ -11,7 +11,8 @@ endif()
 set(UUVSMC_FUZZ_SANITIZERS -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
 
 set(uuvsmc_fuzz_instrumented)
-foreach(file IN ITEMS io/read_file.cpp io/gains_yaml.cpp io/scenario_yaml.cpp io/vehicle_yaml.cpp core/schedule.cpp
+foreach(file IN ITEMS io/read_file.cpp io/gains_yaml.cpp io/scenario_yaml.cpp io/vehicle_yaml.cpp io/assumptions_yaml.cpp
+                      core/schedule.cpp
                       control/gains.cpp control/gains_pid.cpp observer/gains.cpp scenario/scenario.cpp scenario/path.cpp
                       app/experiment.cpp cli/cmd_simulate.cpp cli/cmd_show.cpp)
   list(APPEND uuvsmc_fuzz_instrumented ${PROJECT_SOURCE_DIR}/src/${file})

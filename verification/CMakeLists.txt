@@ -15,3 +15,11 @@ foreach(program generate_answers sensitivity)
   target_compile_definitions(uuvsmc_${program} PRIVATE UUVSMC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   target_link_libraries(uuvsmc_${program} PRIVATE uuvsmc nlohmann_json::nlohmann_json fmt::fmt uuvsmc_warnings)
 endforeach()
+
+# The standalone certificate checker (docs/certify.md "Certificates and the checker"): nlohmann-json and GMP's C++
+# interface only — no library code — so it re-checks what `uuvsmc verify --certificate` writes independently.
+pkg_check_modules(GMPXX REQUIRED IMPORTED_TARGET gmpxx)
+add_executable(uuvsmc_check_certificate check_certificate.cpp)
+set_target_properties(uuvsmc_check_certificate PROPERTIES OUTPUT_NAME uuvsmc-check-certificate)
+target_link_libraries(uuvsmc_check_certificate PRIVATE nlohmann_json::nlohmann_json PkgConfig::GMPXX uuvsmc_warnings)
+install(TARGETS uuvsmc_check_certificate RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -15,6 +15,7 @@
 #include "uuvsmc/registry/fields.hpp"
 #include "uuvsmc/io/read_file.hpp"
 #include "uuvsmc/registry/registry.hpp"
+#include "assumptions_node.hpp"
 #include "yaml_input.hpp"
 
 namespace uuvsmc::io {
@@ -194,8 +195,12 @@ GainsFile ParseGainsYamlLines(const std::string& text) {
     } else if (key == "observer") {
       out.observer_type = ParseSection(entry.second, "observer", registry::Observers(), &out).name;
       out.observer_given = true;
+    } else if (key == "assumptions") {
+      // certify mode's assumptions (io/assumptions_yaml.hpp): validated here, read by `verify`.
+      (void)detail::ReadAssumptionsNode(entry.second, "assumptions", "gains");
     } else {
-      throw InputError(key, Describe(entry.second), "unknown key; allowed at the top level: controller, observer");
+      throw InputError(key, Describe(entry.second),
+                       "unknown key; allowed at the top level: controller, observer, assumptions");
     }
   }
   return out;

@@ -17,6 +17,7 @@
 #include "uuvsmc/io/read_file.hpp"
 #include "uuvsmc/registry/registry.hpp"
 #include "uuvsmc/scenario/limits.hpp"
+#include "assumptions_node.hpp"
 #include "yaml_input.hpp"
 
 namespace uuvsmc::io {
@@ -447,7 +448,9 @@ scenario::Scenario ParseScenarioYamlLines(const std::string& text, const std::st
   RejectUnknownKeys(root, "", {"base", "name", "description", "angle_unit", "reference", "current", "disturbance",
                                "noise_sigma", "eta0", "v_r0", "t_end", "dt", "observer_substeps", "controller",
                                "observer", "vehicle", "nominal_vehicle", "plant_vehicle", "plant_perturbation",
-                               "open_loop"});
+                               "open_loop", "assumptions"});
+  // certify mode's assumptions (io/assumptions_yaml.hpp): validated here, read by `verify`.
+  if (root["assumptions"]) (void)detail::ReadAssumptionsNode(root["assumptions"], "assumptions", source);
   scenario::Scenario s;
   if (root["base"]) {
     const std::string base = ReadString(root["base"], "base");

@@ -43,7 +43,8 @@ BOOST_AUTO_TEST_CASE(messages_with_the_users_line_breaks_are_one_line) {
     (void)uuvsmc::io::ParseGainsYaml("a:\n  b: 1\n  c: 2\n");
     BOOST_ERROR("no InputError");
   } catch (const uuvsmc::InputError& e) {
-    BOOST_TEST(std::string(e.what()) == "a = b: 1 c: 2: unknown key; allowed at the top level: controller, observer");
+    BOOST_TEST(std::string(e.what()) ==
+               "a = b: 1 c: 2: unknown key; allowed at the top level: controller, observer, assumptions");
   }
   try {
     (void)uuvsmc::io::ParseGainsYaml("controller: {type: \"a\\nb\"}\n");
@@ -58,7 +59,7 @@ BOOST_AUTO_TEST_CASE(messages_with_the_users_line_breaks_are_one_line) {
 // fuzz_scenario: a key with a NUL byte (YAML's "\0" escape) cut the message short: "uuvsmc: " and nothing else.
 BOOST_AUTO_TEST_CASE(messages_with_the_users_nul_bytes_are_whole) {
   const std::string scenario = ScenarioErrorOf("\"a\\0b\": 1\n");
-  BOOST_TEST(scenario.rfind("a b = (unknown key): one of angle_unit, base, ", 0) == 0, scenario);
+  BOOST_TEST(scenario.rfind("a b = (unknown key): one of angle_unit, assumptions, base, ", 0) == 0, scenario);
   try {
     (void)uuvsmc::io::ParseGainsYaml("controller: {type: \"a\\0b\"}\n");
     BOOST_ERROR("no InputError");
