@@ -23,3 +23,7 @@ add_executable(uuvsmc_check_certificate check_certificate.cpp)
 set_target_properties(uuvsmc_check_certificate PROPERTIES OUTPUT_NAME uuvsmc-check-certificate)
 target_link_libraries(uuvsmc_check_certificate PRIVATE nlohmann_json::nlohmann_json PkgConfig::GMPXX uuvsmc_warnings)
 install(TARGETS uuvsmc_check_certificate RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# The checker accepts correct certificates and rejects tampered ones (hand-built certificates).
+uuvsmc_add_boost_test(verify_certificates SOURCES certificate_test.cpp LABELS verification)
+target_compile_definitions(verify_certificates PRIVATE UUVSMC_CHECKER_PATH="$<TARGET_FILE:uuvsmc_check_certificate>")
+add_dependencies(verify_certificates uuvsmc_check_certificate uuvsmc_cli)

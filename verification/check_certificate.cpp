@@ -6,7 +6,7 @@
 //    Π₁(a,b,c) = Π₁ + a S₁₂ + b S₂₂ + c S₂₃, Π₂(a,b,c) = Π₂ − 2a S₁₁ − (b/2) S₁₂ − c S₁₃ (proofs/vdot_family.md),
 //    and Π₁(a,b,c) − t₁Π, Π₂(a,b,c) − t₂Π, from the gains of the file; each must equal the stored matrix exactly;
 //  - "sliding-l1" (Theorem 1, per observer channel): μ₁ = β₂/β₁, μ₂ = β₃/β₁ exactly, and ‖g‖₁ of the impulse
-//    response g of s/(s² + μ₁s + μ₂) by its own method — Taylor steps of the state (g, ġ) in 256-bit GMP floats,
+//    response g of s/(s² + μ₁s + μ₂) by its own method — Taylor steps of the state (g, ġ) in 192-bit GMP floats,
 //    |g| integrated exactly per step, with an explicit bound on the truncation, the propagated error and the tail
 //    (the tail and the propagation by the quadratic Lyapunov function AᵀP + PA = −I solved in rationals) — against
 //    the certificate's enclosure and the sliding condition e₂(0)·sup|g| + δ‖g‖₁ < β₁.
@@ -61,13 +61,14 @@ mpq_class ParseRational(const json& j, const std::string& what) {
   if (!digits(i, end_num) || (slash != std::string::npos && !digits(slash + 1, s.size()))) {
     throw Unreadable(what + " = \"" + s + "\" is not a rational p/q");
   }
-  mpq_class q(s, 10);
-  if (slash != std::string::npos && q.get_den() == 0) throw Unreadable(what + " has a zero denominator");
-  const mpq_class canonical = q;
+  const mpz_class num(s.substr(0, end_num), 10);
+  const mpz_class den = slash == std::string::npos ? mpz_class(1) : mpz_class(s.substr(slash + 1), 10);
+  if (den == 0) throw Unreadable(what + " has a zero denominator");
+  mpz_class common;
+  mpz_gcd(common.get_mpz_t(), num.get_mpz_t(), den.get_mpz_t());
+  if (common != 1 && num != 0) throw Unreadable(what + " = \"" + s + "\" is not in lowest terms");
+  mpq_class q(num, den);
   q.canonicalize();
-  if (q != canonical || (slash != std::string::npos && mpz_class(s.substr(slash + 1)) != q.get_den())) {
-    throw Unreadable(what + " = \"" + s + "\" is not in lowest terms");
-  }
   return q;
 }
 
@@ -84,6 +85,13 @@ std::vector<mpq_class> RationalList(const json& j, std::size_t n, const std::str
 }
 
 std::string Str(const mpq_class& q) { return q.get_str(); }
+
+/// A double in 17 significant digits.
+std::string Full(double x) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof(buffer), "%.17g", x);
+  return buffer;
+}
 
 // ----------------------------------------------------------------------------------------- positive definiteness
 
@@ -247,12 +255,15 @@ Cert ReadCert(const json& j, const std::string& theorem) {
   return c;
 }
 
-/// Every number: lo ≤ exact ≤ hi (the enclosure holds its exact value), or lo ≤ hi without one.
+/// Every number: lo ≤ hi; with an exact value, its doubles lo and hi are within one ulp of it (they are the double
+/// nearest to it: verify/certify.hpp ExactNumber).
 void CheckNumbers(const Cert& c) {
   for (const auto& [name, n] : c.numbers) {
     if (n.lo > n.hi) throw Invalid(c.where + ": number " + name + " has lo > hi");
-    if (n.exact && (*n.exact < n.lo || *n.exact > n.hi)) {
-      throw Invalid(c.where + ": number " + name + " = " + Str(*n.exact) + " lies outside its enclosure [lo, hi]");
+    if (!n.exact) continue;
+    const double lo = n.lo.get_d(), hi = n.hi.get_d();  // exact: they were doubles
+    if (*n.exact < mpq_class(std::nextafter(lo, -HUGE_VAL)) || *n.exact > mpq_class(std::nextafter(hi, HUGE_VAL))) {
+      throw Invalid(c.where + ": number " + name + " = " + Str(*n.exact) + " is not within one ulp of its [lo, hi]");
     }
   }
 }
@@ -408,8 +419,8 @@ struct L1Result {
 };
 
 L1Result ImpulseResponseL1(const mpq_class& mu1, const mpq_class& mu2, const mpq_class& e0, const mpq_class& delta) {
-  constexpr unsigned kBits = 256;
-  constexpr int kTerms = 40;
+  constexpr unsigned kBits = 192;
+  constexpr int kTerms = 30;
   using F = mpf_class;
   const F f_mu1(mu1, kBits), f_mu2(mu2, kBits), f_e0(e0, kBits), f_delta(delta, kBits);
   // A = [0 1; −μ₂ −μ₁]; the Lyapunov matrix AᵀP + PA = −I solved exactly:
@@ -420,7 +431,7 @@ L1Result ImpulseResponseL1(const mpq_class& mu1, const mpq_class& mu2, const mpq
   // Eigenvalues of P (2×2 closed form), rounded outward by using a slightly smaller/larger value.
   const F tr(p11 + p22, kBits), det(p11 * p22 - p12 * p12, kBits);
   F disc = sqrt(tr * tr / 4 - det);
-  const F widen(F(1e-60, kBits));
+  const F widen(F(1e-50, kBits));
   const F lam_min = (tr / 2 - disc) * (1 - widen);
   const F lam_max = (tr / 2 + disc) * (1 + widen);
   // ‖x(t)‖₂ ≤ K‖x(s)‖₂ for t ≥ s, and the decay rate σ of V = xᵀPx: V̇ = −‖x‖² ≤ −V/λ_max.
@@ -434,10 +445,10 @@ L1Result ImpulseResponseL1(const mpq_class& mu1, const mpq_class& mu2, const mpq
   for (int k = 1; k <= kTerms; ++k) rho = rho / (4 * k);
   F g(1, kBits), gd = -f_mu1;  // the computed state x̃ = (g, ġ)
   F integral(0, kBits), err(0, kBits), state_err(0, kBits), sup(0, kBits);
-  const F rounding(1e-70, kBits);
+  const F rounding(1e-50, kBits);  // 192-bit arithmetic: ~1e-57 relative per operation
   L1Result out;
   constexpr long kMaxSteps = 2000000;
-  constexpr int kSamples = 32;
+  constexpr int kSamples = 8;
   for (long step = 0; step < kMaxSteps; ++step) {
     // Taylor coefficients of g on [t, t+h]: g⁽ᵏ⁺²⁾ = −μ₁g⁽ᵏ⁺¹⁾ − μ₂g⁽ᵏ⁾.
     std::vector<F> d(kTerms + 1, F(0, kBits));
@@ -450,12 +461,12 @@ L1Result ImpulseResponseL1(const mpq_class& mu1, const mpq_class& mu2, const mpq
       if (k > 0) fact *= k;
       coef[static_cast<std::size_t>(k)] = d[static_cast<std::size_t>(k)] / fact;
     }
-    const auto p = [&](const F& tau) {
+    const auto p = [&](const F& tau) -> F {
       F v(0, kBits);
       for (int k = kTerms; k >= 0; --k) v = v * tau + coef[static_cast<std::size_t>(k)];
       return v;
     };
-    const auto prim = [&](const F& tau) {  // ∫₀^τ p
+    const auto prim = [&](const F& tau) -> F {  // ∫₀^τ p (an mpf_class, not an expression of its locals)
       F v(0, kBits);
       for (int k = kTerms; k >= 0; --k) v = v * tau + coef[static_cast<std::size_t>(k)] / (k + 1);
       return v * tau;
@@ -497,7 +508,7 @@ L1Result ImpulseResponseL1(const mpq_class& mu1, const mpq_class& mu2, const mpq
     const F x_upper = sqrt(g * g + gd * gd) + state_err;
     const F tail = 2 * lam_max * sqrt(lam_max / lam_min) * x_upper;
     out.sup_hi = std::max(out.sup_hi, (sup_step_bound).get_d());
-    if (tail < integral * F(1e-40, kBits)) {
+    if (tail < integral * F(1e-24, kBits)) {
       const F lo_bound = integral - err;
       const F hi_bound = integral + err + tail;
       // A bound on the sup beyond T: e₀|g| ≤ e₀ K x_upper and δ∫|g| ≤ δ hi_bound.
@@ -531,12 +542,12 @@ void CheckSlidingL1(const Cert& c, const Gains& g, const Assumptions& a) {
   const auto it = c.numbers.find("g_l1");
   if (it == c.numbers.end()) throw Invalid(c.where + ": number g_l1 is missing");
   if (it->second.hi < mpq_class(r.l1_lo) || it->second.lo > mpq_class(r.l1_hi)) {
-    throw Invalid(c.where + ": the enclosure of g_l1 is disjoint from the checker's [" + std::to_string(r.l1_lo) +
-                  ", " + std::to_string(r.l1_hi) + "]");
+    throw Invalid(c.where + ": the enclosure of g_l1 is disjoint from the checker's [" + Full(r.l1_lo) + ", " +
+                  Full(r.l1_hi) + "]");
   }
   if (!(mpq_class(r.sup_hi) < g.beta1)) {
     throw Invalid(c.where + ": the sliding condition sup(e2_0 |g| + delta int|g|) < beta1 is not settled by the "
-                            "checker's bound " + std::to_string(r.sup_hi));
+                            "checker's bound " + Full(r.sup_hi));
   }
 }
 
