@@ -4,7 +4,8 @@
 // formulas:
 //  - "decomposition-lmi" (Theorem 2, per DOF): Π, Π₁, Π₂ of docs/equations.md §7.4 and the family
 //    Π₁(a,b,c) = Π₁ + a S₁₂ + b S₂₂ + c S₂₃, Π₂(a,b,c) = Π₂ − 2a S₁₁ − (b/2) S₁₂ − c S₁₃ (proofs/vdot_family.md),
-//    and Π₁(a,b,c) − t₁Π, Π₂(a,b,c) − t₂Π, from the gains of the file; each must equal the stored matrix exactly;
+//    and Π₁(a,b,c) − t₁Π, Π₂(a,b,c) − t₂Π, Π − ℓI, from the gains of the file; each must equal the stored matrix
+//    exactly;
 //  - "sliding-l1" (Theorem 1, per observer channel): μ₁ = β₂/β₁, μ₂ = β₃/β₁ exactly, and ‖g‖₁ of the impulse
 //    response g of s/(s² + μ₁s + μ₂) by its own method — Taylor steps of the state (g, ġ) in 192-bit GMP floats,
 //    |g| integrated exactly per step, with an explicit bound on the truncation, the propagated error and the tail
@@ -404,6 +405,14 @@ void CheckDecomposition(const Cert& c, const Gains& g) {
   RequireMatrix(c, "Pi2abc", p2abc);
   RequireMatrix(c, "Pi1abc_minus_t1Pi", shifted1);
   RequireMatrix(c, "Pi2abc_minus_t2Pi", shifted2);
+  // The lower bound ℓ on λ_min(Π) of the time bound, when the certificate gives one: Π − ℓI ≻ 0.
+  if (c.numbers.count("l") != 0) {
+    const mpq_class l = ExactNumber(c, "l");
+    if (l <= 0) throw Invalid(c.where + ": l must be > 0");
+    Matrix shifted = pi;
+    for (std::size_t r = 0; r < 3; ++r) shifted[r][r] -= l;
+    RequireMatrix(c, "Pi_minus_lI", shifted);
+  }
   if (c.matrices.at("Pi").second != "positive_definite") throw Invalid(c.where + ": Pi must claim positive_definite");
 }
 
@@ -535,6 +544,9 @@ void CheckSlidingL1(const Cert& c, const Gains& g, const Assumptions& a) {
   RequireEqual(c, "mu1", mu1, "beta2/beta1 of the gains");
   RequireEqual(c, "mu2", mu2, "beta3/beta1 of the gains");
   RequireEqual(c, "beta1", g.beta1, "the gains' beta1");
+  if (c.numbers.count("beta2") != 0) RequireEqual(c, "beta2", g.beta2, "the gains' beta2");
+  if (c.numbers.count("beta3") != 0) RequireEqual(c, "beta3", g.beta3, "the gains' beta3");
+  if (c.numbers.count("discriminant") != 0) RequireEqual(c, "discriminant", mu1 * mu1 - 4 * mu2, "mu1^2 - 4 mu2");
   RequireEqual(c, "delta", a.xdot2_bound[ch], "the assumptions' xdot2_bound[" + std::to_string(ch) + "]");
   RequireEqual(c, "e2_0", a.e2_initial[ch], "the assumptions' e2_initial[" + std::to_string(ch) + "]");
   const L1Result r = ImpulseResponseL1(mu1, mu2, a.e2_initial[ch], a.xdot2_bound[ch]);

@@ -135,13 +135,24 @@ class CommandLine {
     reproduce_->add_option("--out", reproduce_out_, "output directory (default out/reproduce)");
     reproduce_->add_flag("--quick", reproduce_quick_, "shorter horizons (smoke run; not comparable to the paper)");
 
-    verify_ = app_.add_subcommand("verify", "Check every stability condition of the paper for given gains");
-    verify_->add_option("--gains", verify_gains_, "gains YAML file (default: the paper's gains)");
-    verify_->add_flag("--json", verify_json_, "machine-readable output");
-    verify_->add_option("--vehicle", verify_vehicle_, VehicleChoices() + " or a vehicle YAML file (default paper)");
-    verify_->add_option("--scenario", verify_scenario_,
-                        "scenario (built-in name or YAML file) whose disturbance and current give M_D (default "
-                        "paper-s2)");
+    verify_ = app_.add_subcommand("verify",
+                                  "Certify the stability theorems for given gains (or audit the paper's proof)");
+    verify_->add_option("--mode", verify_args_.mode,
+                        "certify (default): proven/refuted/inconclusive per theorem | audit: the paper's proof as "
+                        "printed, claim by claim");
+    verify_->add_option("--gains", verify_args_.gains, "gains YAML file (default: the paper's gains)");
+    verify_->add_flag("--json", verify_args_.json, "machine-readable output");
+    verify_->add_option("--vehicle", verify_args_.vehicle,
+                        VehicleChoices() + " or a vehicle YAML file (default paper)");
+    verify_->add_option("--scenario", verify_args_.scenario,
+                        "scenario (built-in name or YAML file) whose disturbance and current give the derived "
+                        "assumptions (default paper-s2)");
+    verify_->add_option("--assume", verify_args_.assume,
+                        "certify: YAML file of assumptions (docs/certify.md), over the gains and scenario files' "
+                        "assumptions: sections and the derived defaults");
+    verify_->add_option("--certificate", verify_args_.certificate,
+                        "certify: write every proven condition's certificate to this JSON file "
+                        "(uuvsmc-check-certificate re-checks it)");
 
     tune_ = app_.add_subcommand("tune", "Synthesise FSTSMC gains that satisfy Theorem 2's conditions (Ipopt)");
     tune_->add_option("--objective", tune_args_.objective, "bound | tracking (default tracking)");
@@ -216,7 +227,7 @@ class CommandLine {
       if (*vehicles_) return RunVehiclesCommand(out);
       if (*show_) return RunShowCommand(show_args_, out);
       if (*reproduce_) return RunReproduceCommand(reproduce_out_, reproduce_quick_, out, err);
-      if (*verify_) return RunVerifyCommand(verify_gains_, verify_vehicle_, verify_scenario_, verify_json_, out, err);
+      if (*verify_) return RunVerifyCommand(verify_args_, out, err);
       if (*tune_) return RunTuneCommand(tune_args_, out, err);
     } catch (...) {
       return ExitCodeFor(std::current_exception(), err);
@@ -228,7 +239,7 @@ class CommandLine {
   [[nodiscard]] bool verify() const { return verify_->parsed(); }
   [[nodiscard]] bool tune() const { return tune_->parsed(); }
   [[nodiscard]] const SimulateArgs& simulate_args() const { return sim_; }
-  [[nodiscard]] const std::string& verify_gains() const { return verify_gains_; }
+  [[nodiscard]] const std::string& verify_gains() const { return verify_args_.gains; }
   [[nodiscard]] const TuneArgs& tune_args() const { return tune_args_; }
 
  private:
@@ -240,16 +251,13 @@ class CommandLine {
   CLI::App* scenarios_{nullptr};
   CLI::App* vehicles_{nullptr};
   CLI::App* show_{nullptr};
-  std::string verify_vehicle_;
-  std::string verify_scenario_{"paper-s2"};
   CLI::App* reproduce_{nullptr};
   CLI::App* verify_{nullptr};
   CLI::App* tune_{nullptr};
   SimulateArgs sim_;
   std::string reproduce_out_;
   bool reproduce_quick_{false};
-  std::string verify_gains_;
-  bool verify_json_{false};
+  VerifyArgs verify_args_;
   TuneArgs tune_args_;
   ShowArgs show_args_;
 };

@@ -7,20 +7,41 @@
 
 namespace uuvsmc::cli {
 
-/// `uuvsmc verify [--gains FILE] [--vehicle V] [--scenario S] [--json]`: every hypothesis of the paper's proofs for the gains in FILE (the
-/// paper's gains when gains_path_or_empty is empty), as a table or, with json, as
-///   { "all_hold": bool, "scope": "full" | "controller", "checks": [ { "id", "dof", "equation", "required", "holds", "value", "margin",
-///     "certified", "certificate", "note" } ], "bounds": [ … ], … }
-/// on `out`. A file with no observer section or observer `none` is checked in controller scope (Theorem 2 only).
-/// @returns 0 when every required check in scope holds, 1 otherwise.
-/// @throws InputError for an unreadable or invalid gains file, or one whose controller is not fstsmc or whose
-///         observer is neither eshsmo nor none (the CLI maps it to exit code 2).
-/// `vehicle_or_empty`: `--vehicle NAME|FILE` (empty: the scenario's vehicle, else paper), resolved (an unknown name
-/// or a bad file is InputError); `scenario_name_or_file`: `--scenario` (default paper-s2). L_k and M_D come from
-/// verify::DeriveAssumptions(vehicle, scenario); the report names the vehicle, its source and the scenario and
-/// prints every constant with its provenance line.
-int RunVerifyCommand(const std::string& gains_path_or_empty, const std::string& vehicle_or_empty,
-                     const std::string& scenario_name_or_file, bool json, std::ostream& out, std::ostream& err);
+/// Raw option text of `uuvsmc verify`; every value is validated in RunVerifyCommand.
+struct VerifyArgs {
+  std::string gains;                 // empty: the paper's gains
+  std::string vehicle;               // empty: the scenario's, else paper
+  std::string scenario{"paper-s2"};  // built-in name or YAML file
+  bool json{false};
+  std::string mode;         // empty: certify
+  std::string assume;       // --assume FILE (certify mode)
+  std::string certificate;  // --certificate FILE.json (certify mode)
+};
+
+/// `uuvsmc verify [--mode certify|audit] [--gains FILE] [--vehicle V] [--scenario S] [--assume FILE]
+/// [--certificate FILE.json] [--json]`.
+///
+/// audit (docs/verification.md): every hypothesis of the paper's proofs for the gains, as a table or, with json,
+///   { "all_hold": bool, "scope": "full" | "controller", "checks": [ … ], "bounds": [ … ], … };
+/// exit 0 when every required check in scope holds, 1 otherwise. L_k and M_D come from
+/// verify::DeriveAssumptions(vehicle, scenario), printed with their provenance.
+///
+/// certify (the default; docs/certify.md): Theorem 1 (with an observer) and Theorem 2, each proven / refuted /
+/// inconclusive with its conditions, bounds and inverse margins (io/certify_report.hpp); the assumptions from
+/// --assume > the gains file's `assumptions:` > the scenario file's > derived from the vehicle and scenario, each
+/// printed with its provenance; exit 0 proven, 1 refuted, 3 inconclusive. `--certificate FILE.json` writes every
+/// proven condition's certificate atomically (checked before any work: a missing directory is bad input).
+///
+/// A gains file with no observer section, or observer `none`, describes a loop with measured state: Theorem 2
+/// only (audit: controller scope).
+/// @throws InputError (exit code 2) for a bad mode, an unreadable or invalid gains or assumptions file, a
+///         controller that is not fstsmc or an observer that is neither eshsmo nor none, --assume or
+///         --certificate in audit mode, an output target of the wrong kind; IoError (exit code 4) when the
+///         certificate cannot be written.
+int RunVerifyCommand(const VerifyArgs& args, std::ostream& out, std::ostream& err);
+
+/// The certify mode of RunVerifyCommand (cmd_certify.cpp), after the mode is checked.
+int RunCertifyMode(const VerifyArgs& args, std::ostream& out);
 
 /// Raw option text of `uuvsmc tune`; every value is validated in RunTuneCommand.
 struct TuneArgs {

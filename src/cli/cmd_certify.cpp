@@ -1,0 +1,123 @@
+// `uuvsmc verify --mode certify` (the default; docs/certify.md): the assumptions from their sources with provenance,
+// verify::RunCertify, the report and the certificate file.
+#include <array>
+#include <cmath>
+#include <optional>
+#include <ostream>
+#include <string>
+
+#include "commands.hpp"
+#include "uuvsmc/app/experiment.hpp"
+#include "uuvsmc/core/format.hpp"
+#include "uuvsmc/io/assumptions_yaml.hpp"
+#include "uuvsmc/io/certify_report.hpp"
+#include "uuvsmc/io/output.hpp"
+#include "uuvsmc/io/vehicle_yaml.hpp"
+#include "uuvsmc/model/kinematics.hpp"
+#include "uuvsmc/model/vehicle.hpp"
+#include "uuvsmc/verify/assumptions.hpp"
+#include "uuvsmc/verify/certify_run.hpp"
+#include "verify_inputs.hpp"
+
+namespace uuvsmc::cli {
+
+namespace {
+
+using verify_inputs::GainsInput;
+using verify_inputs::IsYamlFile;
+using verify_inputs::LoadGains;
+using verify_inputs::LoadScenarioArgument;
+
+std::string VectorText(const Vector6& v) {
+  std::string out = "[";
+  for (int i = 0; i < kDof; ++i) out += (i ? ", " : "") + FormatValue(v[i]);
+  return out + "]";
+}
+
+/// The derived defaults of every assumption (docs/certify.md "Assumptions"), one provenance line each.
+verify::CertifyAssumptions DeriveDefaults(const model::Vehicle& vehicle, const std::string& vehicle_name,
+                                          const scenario::Scenario& scenario, const control::FstsmcGains& gains,
+                                          std::array<std::string, 10>* provenance) {
+  verify::CertifyAssumptions a;
+  const std::string from = "derived from vehicle " + vehicle_name + " and scenario " + scenario.name;
+  const verify::DerivedAssumptions derived = verify::DeriveAssumptions(vehicle, scenario);
+  // δᵢ: every component of ẋ₂ is bounded by the norm bound M_D of eq. (23).
+  a.xdot2_bound.fill(derived.assumptions.xdot2_bound);
+  (*provenance)[0] = io::AssumptionValueText(a, 0) + ": " + from + " (M_D ≥ ‖ẋ₂‖ of eq. (23) bounds every channel)";
+  // e₂(0): the paper's initial estimation error (verify::InitialStates, x̂₂(0) = 0 at the paper-s2 state).
+  const verify::InitialStates initial;
+  for (int i = 0; i < 12; ++i) a.e2_initial[static_cast<std::size_t>(i)] = std::abs(initial.observer_e2[i]);
+  (*provenance)[1] = io::AssumptionValueText(a, 1) + ": the initial estimation error of paper-s2 (x̂₂(0) = 0)";
+  a.angular_rate_bound = 1.0;
+  (*provenance)[2] = io::AssumptionValueText(a, 2) + ": assumed (nothing in the vehicle or scenario bounds ω)";
+  a.lipschitz = derived.assumptions.lipschitz;
+  (*provenance)[3] = io::AssumptionValueText(a, 3) + ": " + from + " (reported; certify mode's theorems do not use it)";
+  a.lambda1 = derived.assumptions.weights.lambda1;
+  a.lambda2 = derived.assumptions.weights.lambda2;
+  (*provenance)[4] = io::AssumptionValueText(a, 4) + ": default (Lemma 1's weights; reported, not used)";
+  a.sgn_integral_bound = derived.assumptions.sgn_integral_bound;
+  (*provenance)[5] = io::AssumptionValueText(a, 5) + ": default (reported, not used)";
+  (*provenance)[6] = io::AssumptionValueText(a, 6);
+  // s(0) of the controller at t = 0: J(η₀)v_r0 − η̇_d(0) + C(η₀ − η_d(0)) (v̂_f(0) = 0); z(0) = 0.
+  const signals::Reference ref = scenario.reference->Evaluate(0.0);
+  Matrix6 j = Matrix6::Identity();
+  if (model::Jacobian(scenario.eta0, &j) != StepStatus::kOk) {
+    throw InputError("eta0", VectorText(scenario.eta0), "an initial attitude away from theta = +-90 deg");
+  }
+  a.s0_bound = (j * scenario.v_r0 - ref.eta_d_dot + gains.C.cwiseProduct(scenario.eta0 - ref.eta_d)).cwiseAbs();
+  (*provenance)[7] = io::AssumptionValueText(a, 7) + ": |s(0)| of scenario " + scenario.name +
+                     "'s initial state (s = J v_r - eta_d_dot + C e, v_f_hat(0) = 0)";
+  a.z0_bound = Vector6::Zero();
+  (*provenance)[8] = io::AssumptionValueText(a, 8) + ": the controller's integral state starts at 0";
+  (*provenance)[9] = io::AssumptionValueText(a, 9) + ": default";
+  return a;
+}
+
+}  // namespace
+
+int RunCertifyMode(const VerifyArgs& args, std::ostream& out) {
+  const GainsInput g = LoadGains(args.gains);
+  const scenario::Scenario scenario = LoadScenarioArgument(args.scenario);
+  const io::ResolvedVehicle vehicle = app::ResolveNominalVehicle(scenario, args.vehicle);
+  std::array<std::string, 10> provenance;
+  verify::CertifyAssumptions a =
+      DeriveDefaults(model::Vehicle(vehicle.vehicle.params), vehicle.vehicle.name, scenario, g.controller, &provenance);
+  // Precedence: --assume > gains file > scenario file > derived (applied from the lowest up).
+  if (IsYamlFile(args.scenario)) {
+    if (const auto section = io::LoadAssumptionsSection(args.scenario, "--scenario")) {
+      io::ApplyAssumptions(*section, "the assumptions: section of scenario file " + args.scenario, &a, &provenance);
+    }
+  }
+  if (!args.gains.empty()) {
+    if (const auto section = io::LoadAssumptionsSection(args.gains, "--gains")) {
+      io::ApplyAssumptions(*section, "the assumptions: section of gains file " + args.gains, &a, &provenance);
+    }
+  }
+  if (!args.assume.empty()) {
+    io::ApplyAssumptions(io::LoadAssumptionsYaml(args.assume, "--assume"), "--assume " + args.assume, &a, &provenance);
+  }
+  a.provenance.assign(provenance.begin(), provenance.end());
+  // The certificate's target is checked before any work (a missing directory or a directory in its place is bad
+  // input; nothing is written then).
+  if (!args.certificate.empty()) {
+    io::CheckOutputTarget(args.certificate, io::OutputKind::kFile, "--certificate");
+  }
+  verify::CertifyOptions options;
+  options.theorem2.sample_dt = scenario.dt;
+  const std::optional<observer::EshsmoGains> observer =
+      g.measured_state ? std::nullopt : std::optional<observer::EshsmoGains>(g.observer);
+  const verify::CertifyRun run = verify::RunCertify(g.controller, observer, a, options);
+  const io::CertifyContext context{args.gains.empty() ? std::string("paper") : args.gains, vehicle.vehicle.name,
+                                   vehicle.source, scenario.name};
+  if (!args.certificate.empty()) {
+    io::OutputSet outputs(args.certificate, io::OutputKind::kFile);
+    outputs.Add({}, io::CertificateJson(run.theorems, g.controller, observer, run.assumptions, context));
+    outputs.Commit();
+  }
+  out << (args.json ? io::CertifyReportJson(run.theorems, run.assumptions, context)
+                    : io::CertifyReportText(run.theorems, run.assumptions, context));
+  if (!args.certificate.empty() && !args.json) out << "certificate written to " << args.certificate << "\n";
+  return verify::ExitCode(run.verdict);
+}
+
+}  // namespace uuvsmc::cli
