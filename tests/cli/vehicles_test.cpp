@@ -226,7 +226,7 @@ BOOST_AUTO_TEST_CASE(the_committed_bluerov2_gains_meet_theorem_2_on_that_vehicle
   // docs/vehicles.md "Gains").
   ScratchDir dir("cli_vehicles_bluerov2_gains");
   const std::string gains = std::string(UUVSMC_SOURCE_DIR) + "/examples/bluerov2-heavy/gains.yaml";
-  const CliResult v = RunCli("verify --vehicle bluerov2-heavy --gains " + gains, dir.path());
+  const CliResult v = RunCli("verify --mode audit --vehicle bluerov2-heavy --gains " + gains, dir.path());
   BOOST_TEST(v.exit_code == 0, v.err);
   for (const char* name : {"bluerov2-helix", "bluerov2-lawnmower", "bluerov2-waypoints"}) {
     const CliResult r = RunCli(std::string("simulate ") + name + " --gains " + gains + " --t-end 30", dir.path());

@@ -61,13 +61,13 @@ BOOST_AUTO_TEST_CASE(bound_run_writes_a_file_verify_passes) {
   const uuvsmc::io::GainsFile file = uuvsmc::io::LoadGainsYaml((dir.path() / "g.yaml").string());
   BOOST_TEST(file.controller_given);
   BOOST_TEST(!file.observer_given);  // controller-only: simulate keeps the scenario's observer
-  const auto v = RunCli("verify --gains g.yaml --json", dir.path());
+  const auto v = RunCli("verify --mode audit --gains g.yaml --json", dir.path());
   BOOST_TEST(v.exit_code == 0, v.out);
   const nlohmann::json j = nlohmann::json::parse(v.out);
   BOOST_TEST(j.at("scope") == "controller");
   BOOST_TEST(j.at("all_hold") == true);
   // The paper's gains fail verify (full scope, and controller scope alike).
-  BOOST_TEST(RunCli("verify", dir.path()).exit_code == 1);
+  BOOST_TEST(RunCli("verify --mode audit", dir.path()).exit_code == 1);
   // simulate --gains with the controller-only file on paper-s2 keeps the scenario's observer (eshsmo).
   const auto s = RunCli("simulate paper-s2 --gains g.yaml --t-end 0.05 --out s2", dir.path());
   BOOST_TEST_REQUIRE(s.exit_code == 0, s.err);

@@ -30,7 +30,7 @@ BOOST_AUTO_TEST_SUITE(verify_cli)
 
 BOOST_AUTO_TEST_CASE(json_for_the_paper_gains) {
   ScratchDir dir("verify_json");
-  const auto r = RunCli("verify --json", dir.path());
+  const auto r = RunCli("verify --mode audit --json", dir.path());
   BOOST_TEST(r.exit_code == 1);
   const json j = json::parse(r.out);
   BOOST_TEST(j.at("all_hold") == false);
@@ -84,7 +84,7 @@ BOOST_AUTO_TEST_CASE(json_for_the_paper_gains) {
 
 BOOST_AUTO_TEST_CASE(table_and_a_gains_file) {
   ScratchDir dir("verify_table");
-  const auto r = RunCli("verify", dir.path());
+  const auto r = RunCli("verify --mode audit", dir.path());
   BOOST_TEST(r.exit_code == 1);
   BOOST_TEST(r.out.find("controller.Pi1_pd") != std::string::npos);
   BOOST_TEST(r.out.find("required checks do not hold") != std::string::npos);
@@ -95,7 +95,7 @@ BOOST_AUTO_TEST_CASE(table_and_a_gains_file) {
          "              K3: [1,1,1,1,1,1], K4: [10,10,10,10,10,10] }\n"
          "observer: { type: eshsmo }\n";  // with an observer: full scope (scope_test.cpp has controller-only)
   }
-  const auto g = RunCli("verify --gains good.yaml --json", dir.path());
+  const auto g = RunCli("verify --mode audit --gains good.yaml --json", dir.path());
   BOOST_TEST(g.exit_code == 1);
   const json j = json::parse(g.out);
   BOOST_TEST(j.at("theorem2_hold") == true);
@@ -112,8 +112,8 @@ BOOST_AUTO_TEST_CASE(table_and_a_gains_file) {
     std::ofstream f(dir.path() / "ffteso.yaml");
     f << "observer: { type: ffteso }\n";
   }
-  BOOST_TEST(RunCli("verify --gains ffteso.yaml", dir.path()).exit_code == 2);
-  BOOST_TEST(RunCli("verify --gains missing.yaml", dir.path()).exit_code == 2);
+  BOOST_TEST(RunCli("verify --mode audit --gains ffteso.yaml", dir.path()).exit_code == 2);
+  BOOST_TEST(RunCli("verify --mode audit --gains missing.yaml", dir.path()).exit_code == 2);
 }
 
 BOOST_AUTO_TEST_CASE(the_reduced_loop_simulation_keeps_to_its_step_budget_and_says_what_it_skipped) {
@@ -128,7 +128,7 @@ BOOST_AUTO_TEST_CASE(the_reduced_loop_simulation_keeps_to_its_step_budget_and_sa
          "              K2: [0.001,0.001,0.001,0.001,0.001,0.001], K3: [0.001,0.001,0.001,0.001,0.001,0.001],\n"
          "              K4: [0.001,0.001,0.001,0.001,0.001,0.001] }\n";
   }
-  const auto r = RunCli("verify --gains slow.yaml --json", dir.path());
+  const auto r = RunCli("verify --mode audit --gains slow.yaml --json", dir.path());
   BOOST_TEST_REQUIRE((r.exit_code == 0 || r.exit_code == 1), "stderr: " << r.err);
   const json j = json::parse(r.out);
   int t3 = 0, skipped = 0;
@@ -149,11 +149,11 @@ BOOST_AUTO_TEST_CASE(the_reduced_loop_simulation_keeps_to_its_step_budget_and_sa
   BOOST_TEST(t3 == 6);
   BOOST_TEST(skipped > 0);
   // The text report names the skipped runs too.
-  const auto text = RunCli("verify --gains slow.yaml", dir.path());
+  const auto text = RunCli("verify --mode audit --gains slow.yaml", dir.path());
   BOOST_TEST(text.out.find("NOT EVALUATED (step budget)") != std::string::npos, text.out);
   // The paper's gains: every simulated bound is evaluated, nothing skipped, the verdicts those of the JSON above
   // (json_for_the_paper_gains).
-  const json paper = json::parse(RunCli("verify --json", dir.path()).out);
+  const json paper = json::parse(RunCli("verify --mode audit --json", dir.path()).out);
   for (const json& b : paper.at("bounds")) {
     if (!b.at("simulation").is_null()) BOOST_TEST(b.at("simulation").at("runs_not_evaluated") == 0);
   }

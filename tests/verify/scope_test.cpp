@@ -35,7 +35,7 @@ BOOST_AUTO_TEST_SUITE(verify_scope)
 BOOST_AUTO_TEST_CASE(controller_only_file_with_good_gains_passes) {
   ScratchDir dir("scope_good");
   Write(dir.path() / "good.yaml", kGoodController);
-  const auto r = RunCli("verify --gains good.yaml --json", dir.path());
+  const auto r = RunCli("verify --mode audit --gains good.yaml --json", dir.path());
   BOOST_TEST(r.exit_code == 0, r.out);
   const json j = json::parse(r.out);
   BOOST_TEST(j.at("scope") == "controller");
@@ -49,13 +49,13 @@ BOOST_AUTO_TEST_CASE(controller_only_file_with_good_gains_passes) {
   for (const json& b : j.at("bounds")) BOOST_TEST(b.at("id") == "T3");
   BOOST_TEST(j.at("bounds").size() == 6u);
   // The text report says so in one line.
-  const auto t = RunCli("verify --gains good.yaml", dir.path());
+  const auto t = RunCli("verify --mode audit --gains good.yaml", dir.path());
   BOOST_TEST(t.exit_code == 0);
   BOOST_TEST(t.out.find("scope: controller (Theorem 2) — the gains file has no observer; Theorem 1 not evaluated") !=
              std::string::npos);
   // observer `none` is the same loop with measured state
   Write(dir.path() / "none.yaml", std::string(kGoodController) + "observer: { type: none }\n");
-  const auto n = RunCli("verify --gains none.yaml --json", dir.path());
+  const auto n = RunCli("verify --mode audit --gains none.yaml --json", dir.path());
   BOOST_TEST(n.exit_code == 0);
   BOOST_TEST(json::parse(n.out).at("scope") == "controller");
 }
@@ -63,7 +63,7 @@ BOOST_AUTO_TEST_CASE(controller_only_file_with_good_gains_passes) {
 BOOST_AUTO_TEST_CASE(paper_controller_gains_controller_only_fail) {
   ScratchDir dir("scope_paper");
   Write(dir.path() / "paper.yaml", "controller: { type: fstsmc }\n");  // every key left out: the paper's gains
-  const auto r = RunCli("verify --gains paper.yaml --json", dir.path());
+  const auto r = RunCli("verify --mode audit --gains paper.yaml --json", dir.path());
   BOOST_TEST(r.exit_code == 1);
   const json j = json::parse(r.out);
   BOOST_TEST(j.at("scope") == "controller");
@@ -78,7 +78,7 @@ BOOST_AUTO_TEST_CASE(paper_controller_gains_controller_only_fail) {
 BOOST_AUTO_TEST_CASE(a_file_with_the_paper_observer_is_full_scope) {
   ScratchDir dir("scope_full");
   Write(dir.path() / "obs.yaml", std::string(kGoodController) + "observer: { type: eshsmo }\n");
-  const auto r = RunCli("verify --gains obs.yaml --json", dir.path());
+  const auto r = RunCli("verify --mode audit --gains obs.yaml --json", dir.path());
   BOOST_TEST(r.exit_code == 1);  // Theorem 1 cannot hold (paper_errors.md E5, E6)
   const json j = json::parse(r.out);
   BOOST_TEST(j.at("scope") == "full");
@@ -86,7 +86,7 @@ BOOST_AUTO_TEST_CASE(a_file_with_the_paper_observer_is_full_scope) {
   BOOST_TEST(j.at("theorem2_hold") == true);
   BOOST_TEST(HasPrefix(j.at("checks"), "observer."));
   // the default (paper's gains) is full scope and unchanged
-  const json d = json::parse(RunCli("verify --json", dir.path()).out);
+  const json d = json::parse(RunCli("verify --mode audit --json", dir.path()).out);
   BOOST_TEST(d.at("scope") == "full");
   BOOST_TEST(HasPrefix(d.at("checks"), "observer."));
 }

@@ -62,7 +62,7 @@ BOOST_AUTO_TEST_SUITE(verify_vehicle)
 BOOST_AUTO_TEST_CASE(bluerov2_heavy_reports_the_constants_of_its_published_numbers) {
   ScratchDir dir("verify_vehicle_rov");
   const HandRov hand;
-  const auto r = RunCli("verify --vehicle bluerov2-heavy --json", dir.path());
+  const auto r = RunCli("verify --mode audit --vehicle bluerov2-heavy --json", dir.path());
   BOOST_TEST(r.exit_code == 1);  // Theorem 1 cannot hold (docs/verification.md "Consequence for tuning")
   const json j = json::parse(r.out);
   const json& a = j.at("assumptions");
@@ -78,18 +78,18 @@ BOOST_AUTO_TEST_CASE(bluerov2_heavy_reports_the_constants_of_its_published_numbe
   BOOST_TEST(lines[2].get<std::string>().find("scenario paper-s2") != std::string::npos);
 
   // The text report names the vehicle and prints every provenance line.
-  const auto text = RunCli("verify --vehicle bluerov2-heavy", dir.path());
+  const auto text = RunCli("verify --mode audit --vehicle bluerov2-heavy", dir.path());
   BOOST_TEST(text.exit_code == 1);
   BOOST_TEST(text.out.find("vehicle: bluerov2-heavy (built-in); scenario: paper-s2") != std::string::npos);
   for (const json& line : lines) BOOST_TEST(text.out.find("  " + line.get<std::string>() + "\n") != std::string::npos);
 
   // paper-s1 has no current and no disturbance: M_D = 0, L_k unchanged.
-  const json s1 = json::parse(RunCli("verify --vehicle bluerov2-heavy --scenario paper-s1 --json", dir.path()).out);
+  const json s1 = json::parse(RunCli("verify --mode audit --vehicle bluerov2-heavy --scenario paper-s1 --json", dir.path()).out);
   BOOST_TEST(s1.at("assumptions").at("xdot2_bound").get<double>() == 0.0);
   BOOST_TEST(s1.at("assumptions").at("lipschitz").get<double>() == hand.Lipschitz(),
              boost::test_tools::tolerance(1e-12));
   // An unknown scenario is bad input naming the flag.
-  const auto bad = RunCli("verify --scenario nowhere", dir.path());
+  const auto bad = RunCli("verify --mode audit --scenario nowhere", dir.path());
   BOOST_TEST(bad.exit_code == 2);
   BOOST_TEST(bad.err.rfind("uuvsmc: --scenario = nowhere", 0) == 0, "stderr: " << bad.err);
 }
@@ -106,7 +106,7 @@ BOOST_AUTO_TEST_CASE(a_vehicle_file_that_changes_only_the_damping_moves_lk_as_th
   const double original = hand.Lipschitz();
   hand.d_ii[3] = 0.5;
   hand.d_ii[4] = 2.4;
-  const json j = json::parse(RunCli("verify --vehicle damped.yaml --json", dir.path()).out);
+  const json j = json::parse(RunCli("verify --mode audit --vehicle damped.yaml --json", dir.path()).out);
   const double lk = j.at("assumptions").at("lipschitz").get<double>();
   BOOST_TEST(lk == hand.Lipschitz(), boost::test_tools::tolerance(1e-12));
   BOOST_TEST(lk > original + 1.0);  // the pitch block's damping term grows from 2.19 to 6.58 1/s
@@ -118,7 +118,7 @@ BOOST_AUTO_TEST_CASE(a_vehicle_file_that_changes_only_the_damping_moves_lk_as_th
 
 BOOST_AUTO_TEST_CASE(the_papers_vehicle_keeps_every_verdict_of_the_default_assumptions) {
   ScratchDir dir("verify_vehicle_paper");
-  const auto r = RunCli("verify --json", dir.path());
+  const auto r = RunCli("verify --mode audit --json", dir.path());
   const json j = json::parse(r.out);
   // The derived L_k: the roll block with G₄₄ = 4187.5·9.81·0.493, M₄₄ = 3702, D₄₄ = 9810 (Sec. 5.1).
   BOOST_TEST(j.at("assumptions").at("lipschitz").get<double>() ==
@@ -154,7 +154,7 @@ BOOST_AUTO_TEST_CASE(tune_on_bluerov2_heavy_names_it_and_its_gains_pass_verify_o
   BOOST_TEST(t.out.find("vehicle: bluerov2-heavy (built-in); scenario: paper-s1") != std::string::npos);
   BOOST_TEST(t.out.find("  lipschitz = 4.2523") != std::string::npos);
   BOOST_TEST(t.out.find("  xdot2_bound = 0:") != std::string::npos);  // paper-s1: no disturbance, no current
-  const auto v = RunCli("verify --gains rov.yaml --vehicle bluerov2-heavy", dir.path());
+  const auto v = RunCli("verify --mode audit --gains rov.yaml --vehicle bluerov2-heavy", dir.path());
   BOOST_TEST(v.exit_code == 0, v.out);
   // Independently of verify: the corrected gain condition (41) per DOF, m²K₃K₄ − K₂²[m³K₃/(m−1) + (2m−1)²K₁²] > 0.
   const uuvsmc::io::GainsFile g = uuvsmc::io::LoadGainsYaml(dir.path() / "rov.yaml", "rov.yaml");
