@@ -6,6 +6,7 @@
 //    Π₁(a,b,c) = Π₁ + a S₁₂ + b S₂₂ + c S₂₃, Π₂(a,b,c) = Π₂ − 2a S₁₁ − (b/2) S₁₂ − c S₁₃ (proofs/vdot_family.md),
 //    and Π₁(a,b,c) − t₁Π, Π₂(a,b,c) − t₂Π, Π − ℓI, from the gains of the file; each must equal the stored matrix
 //    exactly;
+//  - "hurwitz-2" (Theorem 1): μ₁ = β₂/β₁ > 0 and μ₂ = β₃/β₁ > 0 exactly;
 //  - "sliding-l1" (Theorem 1, per observer channel): μ₁ = β₂/β₁, μ₂ = β₃/β₁ exactly, and ‖g‖₁ of the impulse
 //    response g of s/(s² + μ₁s + μ₂) by its own method — Taylor steps of the state (g, ġ) in 192-bit GMP floats,
 //    |g| integrated exactly per step, with an explicit bound on the truncation, the propagated error and the tail
@@ -533,6 +534,17 @@ L1Result ImpulseResponseL1(const mpq_class& mu1, const mpq_class& mu2, const mpq
   return out;
 }
 
+/// Theorem 1's Hurwitz condition: s² + μ₁s + μ₂ (μ₁ = β₂/β₁, μ₂ = β₃/β₁ exactly from the gains) is Hurwitz, which
+/// for a monic quadratic is exactly μ₁ > 0 and μ₂ > 0 (Routh–Hurwitz).
+void CheckHurwitz2(const Cert& c, const Gains& g) {
+  if (!g.observer) throw Invalid(c.where + ": a hurwitz-2 certificate needs observer gains");
+  RequireEqual(c, "mu1", g.beta2 / g.beta1, "beta2/beta1 of the gains");
+  RequireEqual(c, "mu2", g.beta3 / g.beta1, "beta3/beta1 of the gains");
+  if (ExactNumber(c, "mu1") <= 0 || ExactNumber(c, "mu2") <= 0) {
+    throw Invalid(c.where + ": s^2 + mu1 s + mu2 is not Hurwitz (mu1, mu2 must be > 0)");
+  }
+}
+
 /// Theorem 1 per channel: μ₁, μ₂ exactly from the observer gains; δ and e₂(0) from the file's assumptions; ‖g‖₁
 /// and the sliding condition by ImpulseResponseL1.
 void CheckSlidingL1(const Cert& c, const Gains& g, const Assumptions& a) {
@@ -556,6 +568,14 @@ void CheckSlidingL1(const Cert& c, const Gains& g, const Assumptions& a) {
   if (it->second.hi < mpq_class(r.l1_lo) || it->second.lo > mpq_class(r.l1_hi)) {
     throw Invalid(c.where + ": the enclosure of g_l1 is disjoint from the checker's [" + Full(r.l1_lo) + ", " +
                   Full(r.l1_hi) + "]");
+  }
+  // The certificate's own bound e₂(0) + δ‖g‖₁ (its enclosure), where given, must meet the checker's.
+  if (const auto bound = c.numbers.find("bound"); bound != c.numbers.end()) {
+    const mpq_class lo = a.e2_initial[ch] + a.xdot2_bound[ch] * mpq_class(r.l1_lo);
+    const mpq_class hi = a.e2_initial[ch] + a.xdot2_bound[ch] * mpq_class(r.l1_hi);
+    if (bound->second.hi < lo || bound->second.lo > hi) {
+      throw Invalid(c.where + ": the enclosure of bound = e2_0 + delta g_l1 is disjoint from the checker's");
+    }
   }
   if (!(mpq_class(r.sup_hi) < g.beta1)) {
     throw Invalid(c.where + ": the sliding condition sup(e2_0 |g| + delta int|g|) < beta1 is not settled by the "
@@ -630,6 +650,8 @@ int Check(const std::string& path) {
             RequireEqual(c, "Y", (*assumptions.gamma_dot_bound)[static_cast<std::size_t>(*c.dof)],
                          "the assumptions' gamma_dot_bound[" + std::to_string(*c.dof) + "]");
           }
+        } else if (c.kind == "hurwitz-2") {
+          CheckHurwitz2(c, gains);
         } else if (c.kind == "sliding-l1") {
           CheckSlidingL1(c, gains, assumptions);
         } else {

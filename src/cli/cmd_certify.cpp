@@ -41,15 +41,14 @@ verify::CertifyAssumptions DeriveDefaults(const model::Vehicle& vehicle, const s
   verify::CertifyAssumptions a;
   const std::string from = "derived from vehicle " + vehicle_name + " and scenario " + scenario.name;
   const verify::DerivedAssumptions derived = verify::DeriveAssumptions(vehicle, scenario);
-  // δᵢ: every component of ẋ₂ is bounded by the norm bound M_D of eq. (23).
-  a.xdot2_bound.fill(derived.assumptions.xdot2_bound);
-  (*provenance)[0] = io::AssumptionValueText(a, 0) + ": " + from + " (M_D ≥ ‖ẋ₂‖ of eq. (23) bounds every channel)";
-  // e₂(0): the paper's initial estimation error (verify::InitialStates, x̂₂(0) = 0 at the paper-s2 state).
-  const verify::InitialStates initial;
-  for (int i = 0; i < 12; ++i) a.e2_initial[static_cast<std::size_t>(i)] = std::abs(initial.observer_e2[i]);
-  (*provenance)[1] = io::AssumptionValueText(a, 1) + ": the initial estimation error of paper-s2 (x̂₂(0) = 0)";
-  a.angular_rate_bound = 1.0;
-  (*provenance)[2] = io::AssumptionValueText(a, 2) + ": assumed (nothing in the vehicle or scenario bounds ω)";
+  // δᵢ per channel (the components whose norm is M_D of eq. (23)) and e₂(0) with x̂₂(0) = 0 from the scenario.
+  a.xdot2_bound = verify::DeriveXdot2ComponentBounds(vehicle, scenario);
+  (*provenance)[0] = io::AssumptionValueText(a, 0) + ": " + from +
+                     " (|A w| of the current per channel, the disturbance's through M^-1; their norm is M_D)";
+  a.e2_initial = verify::DeriveE2Initial(vehicle, scenario);
+  (*provenance)[1] = io::AssumptionValueText(a, 1) + ": " + from + " (|x2(0)| at t = 0 with x2_hat(0) = 0)";
+  a.angular_rate_bound = verify::kDefaultAngularRateBound;
+  (*provenance)[2] = io::AssumptionValueText(a, 2) + ": assumed (nothing in the vehicle or scenario bounds omega)";
   a.lipschitz = derived.assumptions.lipschitz;
   (*provenance)[3] = io::AssumptionValueText(a, 3) + ": " + from + " (reported; certify mode's theorems do not use it)";
   a.lambda1 = derived.assumptions.weights.lambda1;

@@ -102,6 +102,9 @@ ordered_json CounterexampleJson(const std::optional<verify::Counterexample>& c) 
                       {"limit", Number(c->limit)},              {"confirmed_by_simulation", c->confirmed_by_simulation}};
 }
 
+/// Theorem 1's bounds are per observer channel (0…11, held in CertifiedBound::dof); Theorem 2's per DOF.
+bool IndexedByChannel(const verify::TheoremReport& t) { return t.id == "theorem1"; }
+
 ordered_json TheoremJson(const verify::TheoremReport& t) {
   ordered_json conditions = ordered_json::array();
   for (const verify::Condition& c : t.conditions) {
@@ -118,9 +121,11 @@ ordered_json TheoremJson(const verify::TheoremReport& t) {
                                       {"counterexample", CounterexampleJson(c.counterexample)}});
   }
   ordered_json bounds = ordered_json::array();
+  const bool channels = IndexedByChannel(t);
   for (const verify::CertifiedBound& b : t.bounds) {
     bounds.push_back(ordered_json{{"id", b.id},
-                                  {"dof", Index(b.dof)},
+                                  {"dof", channels ? ordered_json(nullptr) : Index(b.dof)},
+                                  {"channel", channels ? Index(b.dof) : ordered_json(nullptr)},
                                   {"value", Optional(b.value)},
                                   {"unit", b.unit},
                                   {"meaning", b.meaning},
@@ -176,10 +181,11 @@ std::string CertifyReportText(const std::vector<verify::TheoremReport>& theorems
       }
     }
     if (!t.bounds.empty()) {
-      out += fmt::format("  {:<22} {:<6} {:>12} {:>12} {:>8}  {}\n", "bound", "dof", "certified", "simulated",
+      out += fmt::format("  {:<22} {:<8} {:>12} {:>12} {:>8}  {}\n", "bound", "where", "certified", "simulated",
                          "ratio", "meaning");
       for (const verify::CertifiedBound& b : t.bounds) {
-        out += fmt::format("  {:<22} {:<6} {:>12} {:>12} {:>8}  {}{}\n", b.id, Where(b.dof, std::nullopt),
+        const std::string where = IndexedByChannel(t) ? Where(std::nullopt, b.dof) : Where(b.dof, std::nullopt);
+        out += fmt::format("  {:<22} {:<8} {:>12} {:>12} {:>8}  {}{}\n", b.id, where,
                            G(b.value), G(b.simulated), G(Ratio(b)), b.unit.empty() ? "" : "[" + b.unit + "] ",
                            b.meaning);
       }

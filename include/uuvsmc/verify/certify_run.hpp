@@ -12,6 +12,7 @@
 #include "uuvsmc/verify/certify.hpp"
 #include "uuvsmc/verify/certify_assumptions.hpp"
 #include "uuvsmc/verify/certify_controller.hpp"
+#include "uuvsmc/verify/certify_observer.hpp"
 #include "uuvsmc/verify/inverse_margin.hpp"
 
 namespace uuvsmc::verify {
@@ -21,6 +22,7 @@ namespace uuvsmc::verify {
 inline constexpr double kDefaultGammaDotBoundWithoutObserver = 0.05;
 
 struct CertifyOptions {
+  Theorem1Options theorem1;
   Theorem2Options theorem2;
   bool inverse_margins{true};  ///< the bisections (each evaluates a theorem ~20 times without simulation)
   BisectOptions bisect;
@@ -33,7 +35,10 @@ struct CertifyRun {
   CertifyAssumptions assumptions;
 };
 
-/// Certifies the gains (no observer: Theorem 2 alone, a loop with measured state).
+/// Certifies the gains: Theorem 1 for the observer (with its bisected inverse margins when proven), then Theorem 2
+/// with gamma_dot_bound as given, or else derived — under the observer from Theorem 1 (GammaDotBound; when that
+/// is unbounded, Theorem 2 is inconclusive with the reason), without one kDefaultGammaDotBoundWithoutObserver.
+/// No observer: Theorem 2 alone (a loop with measured state).
 /// `assumptions.provenance` holds one line per field in the order of CertifyAssumptions (10 lines); the line of
 /// gamma_dot_bound is replaced when it is derived here.
 /// @throws InputError from the theorems' validation of the assumptions and options.
