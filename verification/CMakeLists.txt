@@ -27,3 +27,8 @@ install(TARGETS uuvsmc_check_certificate RUNTIME DESTINATION ${CMAKE_INSTALL_BIN
 uuvsmc_add_boost_test(verify_certificates SOURCES certificate_test.cpp LABELS verification)
 target_compile_definitions(verify_certificates PRIVATE UUVSMC_CHECKER_PATH="$<TARGET_FILE:uuvsmc_check_certificate>")
 add_dependencies(verify_certificates uuvsmc_check_certificate uuvsmc_cli)
+# `uuvsmc verify --mode certify` end to end; every certificate it writes re-checked by the checker.
+uuvsmc_add_boost_test(verify_certify_cli SOURCES certify_cli_test.cpp LABELS verification)
+target_compile_definitions(verify_certify_cli PRIVATE UUVSMC_CHECKER_PATH="$<TARGET_FILE:uuvsmc_check_certificate>")
+add_dependencies(verify_certify_cli uuvsmc_check_certificate uuvsmc_cli)
+set_tests_properties(verify_certify_cli PROPERTIES TIMEOUT 900)
