@@ -11,7 +11,8 @@
 //    response g of s/(s² + μ₁s + μ₂) by its own method — Taylor steps of the state (g, ġ) in 192-bit GMP floats,
 //    |g| integrated exactly per step, with an explicit bound on the truncation, the propagated error and the tail
 //    (the tail and the propagation by the quadratic Lyapunov function AᵀP + PA = −I solved in rationals) — against
-//    the certificate's enclosure and the sliding condition e₂(0)·sup|g| + δ‖g‖₁ < β₁.
+//    the certificate's enclosure and the sliding condition sup_t(e₂(0)|g(t)| + δ∫₀ᵗ|g|) < β₁ with the checker's own
+//    upper bound of the left side ("sliding-l1-split", the same check: the split bound is one bound of that sup).
 // Every matrix with the claim positive_definite is decided by leading principal minors computed by Bareiss'
 // fraction-free elimination in integers (the library uses an LDLᵀ in rationals: a different algorithm);
 // positive_semidefinite by every principal minor.
@@ -569,8 +570,9 @@ void CheckSlidingL1(const Cert& c, const Gains& g, const Assumptions& a) {
     throw Invalid(c.where + ": the enclosure of g_l1 is disjoint from the checker's [" + Full(r.l1_lo) + ", " +
                   Full(r.l1_hi) + "]");
   }
-  // The certificate's own bound e₂(0) + δ‖g‖₁ (its enclosure), where given, must meet the checker's.
-  if (const auto bound = c.numbers.find("bound"); bound != c.numbers.end()) {
+  // The certificate's own bound e₂(0) + δ‖g‖₁ (its enclosure), where given, must meet the checker's (the split
+  // form's bound max(e₂(0) + δ·g_lobe, e₂(0)·g_tail + δ‖g‖₁) is sharper: the checker's sup bound decides it).
+  if (const auto bound = c.numbers.find("bound"); bound != c.numbers.end() && c.kind == "sliding-l1") {
     const mpq_class lo = a.e2_initial[ch] + a.xdot2_bound[ch] * mpq_class(r.l1_lo);
     const mpq_class hi = a.e2_initial[ch] + a.xdot2_bound[ch] * mpq_class(r.l1_hi);
     if (bound->second.hi < lo || bound->second.lo > hi) {
@@ -652,7 +654,7 @@ int Check(const std::string& path) {
           }
         } else if (c.kind == "hurwitz-2") {
           CheckHurwitz2(c, gains);
-        } else if (c.kind == "sliding-l1") {
+        } else if (c.kind == "sliding-l1" || c.kind == "sliding-l1-split") {
           CheckSlidingL1(c, gains, assumptions);
         } else {
           throw Invalid(c.where + ": unknown certificate kind \"" + c.kind + "\"");
