@@ -277,7 +277,7 @@ BOOST_AUTO_TEST_CASE(t3_and_ultimate_bound_exceed_simulated_values) {
   }
 }
 
-BOOST_AUTO_TEST_CASE(bad_options_and_assumptions_are_input_errors) {
+BOOST_AUTO_TEST_CASE(theorem2_bad_options_and_assumptions_are_input_errors) {
   const uuvsmc::control::FstsmcGains gains;
   v::Theorem2Options o;
   o.reduced_dt = 0.0;

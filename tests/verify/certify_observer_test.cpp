@@ -531,7 +531,7 @@ BOOST_AUTO_TEST_CASE(component_rates_have_the_norm_of_derive_xdot2_bound) {
   }
 }
 
-BOOST_AUTO_TEST_CASE(bad_options_and_assumptions_are_input_errors) {
+BOOST_AUTO_TEST_CASE(theorem1_bad_options_and_assumptions_are_input_errors) {
   CertifyAssumptions a;
   Theorem1Options o;
   o.horizon = -1.0;
