@@ -5,6 +5,7 @@
 #include <boost/test/unit_test.hpp>
 
 #include <algorithm>
+#include <cstdio>
 #include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -108,10 +109,24 @@ BOOST_AUTO_TEST_CASE(paper_gains_full_loop) {
   const double beta_limit = beta->at("limit").get<double>();
   BOOST_TEST(beta_limit >= peak);                 // proven there: above the threshold
   BOOST_TEST(beta_limit <= peak * (1 + 1.01e-3));  // within the bisection's tolerance
+  // e₂(0)ᵢ + δᵢ‖g‖₁ < β₁ is sufficient, so the factor on e₂(0) reaches at least e2_scale (the split bound of
+  // Theorem 1 may prove more); the bisected limit is tight: proven at it, not proven 0.2 % beyond (re-run here
+  // with --assume, independently of the bisection).
   const json* scale = Margin(t1, "e2_initial_scale");
   BOOST_TEST_REQUIRE(scale != nullptr);
-  BOOST_TEST(scale->at("limit").get<double>() <= e2_scale);
-  BOOST_TEST(scale->at("limit").get<double>() >= e2_scale / (1 + 1.01e-3));
+  const double f = scale->at("limit").get<double>();
+  BOOST_TEST(f >= e2_scale / (1 + 1.01e-3));
+  for (const double factor : {f, f * 1.002}) {
+    std::string list = "e2_initial: [";
+    for (std::size_t ch = 0; ch < 12; ++ch) {
+      char buffer[40];
+      std::snprintf(buffer, sizeof(buffer), "%.17g", e2_initial[ch].get<double>() * factor);
+      list += (ch ? ", " : "") + std::string(buffer);
+    }
+    uuvsmc::test::Write(dir.path() / "e2.yaml", list + "]\n");
+    const json scaled = json::parse(RunCli("verify --json --assume e2.yaml", dir.path()).out);
+    BOOST_TEST((Theorem(scaled, "theorem1").at("verdict") == "proven") == (factor == f), factor);
+  }
   // Every proven condition has its certificate in the file, and the checker accepts them all.
   const json cert = json::parse(uuvsmc::test::ReadAll(dir.path() / "cert.json"));
   std::size_t proven = 0;
