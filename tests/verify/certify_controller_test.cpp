@@ -365,7 +365,7 @@ BOOST_AUTO_TEST_CASE(optimised_split_rate_lies_between_the_closed_form_and_an_up
   }
 }
 
-BOOST_AUTO_TEST_CASE(bad_options_and_assumptions_are_input_errors) {
+BOOST_AUTO_TEST_CASE(theorem2_bad_options_and_assumptions_are_input_errors) {
   const uuvsmc::control::FstsmcGains gains;
   v::Theorem2Options o;
   o.reduced_dt = 0.0;
