@@ -82,7 +82,7 @@ v::Condition Decomposition(const uuvsmc::control::FstsmcGains& g, int dof, const
   for (const M3* x : {&pi, &p1, &p2, &s1, &s2}) {
     BOOST_TEST_REQUIRE(exact::DecidePositiveDefinite(*x).positive_definite);  // a certificate of a true claim
   }
-  v::Certificate cert{"decomposition-lmi",
+  v::ProofCertificate cert{"decomposition-lmi",
                       {Exact("k1", k1), Exact("k2", k2), Exact("k3", k3), Exact("k4", k4), Exact("m", m),
                        Exact("C", exact::FromDouble(g.C[dof])), Exact("a", a), Exact("b", b), Exact("c", c),
                        Exact("t1", t1), Exact("t2", t2)},
@@ -100,7 +100,7 @@ v::Condition Decomposition(const uuvsmc::control::FstsmcGains& g, int dof, const
 v::Condition Sliding(const uuvsmc::observer::EshsmoGains& o, const v::CertifyAssumptions& a, int ch, double lo,
                      double hi) {
   const Rational b1 = exact::FromDouble(o.beta1);
-  v::Certificate cert{"sliding-l1",
+  v::ProofCertificate cert{"sliding-l1",
                       {Exact("mu1", exact::FromDouble(o.beta2) / b1), Exact("mu2", exact::FromDouble(o.beta3) / b1),
                        Exact("beta1", b1), Exact("delta", exact::FromDouble(a.xdot2_bound[ch])),
                        Exact("e2_0", exact::FromDouble(a.e2_initial[ch])), {"g_l1", "", lo, hi}},
@@ -156,7 +156,7 @@ struct Fixture {
     v::Condition inconclusive;
     inconclusive.id = "theorem2.other";
     inconclusive.verdict = v::Verdict::kInconclusive;  // not proven: not in the file
-    inconclusive.certificate = v::Certificate{"nothing-to-check", {}, {}};
+    inconclusive.certificate = v::ProofCertificate{"nothing-to-check", {}, {}};
     t2.conditions.push_back(inconclusive);
     const double l1 = L1RealRoots(10.0, 5.0);  // the paper's β: μ₁ = 20/2, μ₂ = 10/2
     v::TheoremReport t1{"theorem1", "", v::Verdict::kProven, {Sliding(observer, assumptions, 0, l1 * (1 - 1e-12), l1 * (1 + 1e-12))}, {}, {}};

@@ -1,6 +1,4 @@
-// The inputs both modes of `uuvsmc verify` read (cmd_verify.cpp: audit; cmd_certify.cpp: certify). Two
-// translation units, because the audit report's verify::Certificate (check.hpp, an enum) and certify mode's
-// verify::Certificate (certify.hpp, a struct) cannot meet in one.
+// The inputs both modes of `uuvsmc verify` read (cmd_verify.cpp: audit; cmd_certify.cpp: certify).
 #pragma once
 
 #include <filesystem>

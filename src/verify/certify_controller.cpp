@@ -144,7 +144,7 @@ struct DofCertificate {
   bool proven{false};
   std::string reason;
   double margin{kNaN};
-  std::optional<Certificate> certificate;
+  std::optional<ProofCertificate> certificate;
   // The certified constants (doubles of the exact rationals), for the bounds.
   double ell{kNaN}, t1{kNaN}, t2{kNaN};
   Matrix3 pi{Matrix3::Zero()};
@@ -216,7 +216,7 @@ DofCertificate CertifyDof(const DofGains& g, double y, bool optimise) {
   out.ell = exact::ToDouble(*ell);
   out.t1 = exact::ToDouble(best->t1);
   out.t2 = exact::ToDouble(best->t2);
-  Certificate c;
+  ProofCertificate c;
   c.kind = "decomposition-lmi";
   c.numbers = {Number("k1", rg.k1),
                Number("k2", rg.k2),

@@ -318,7 +318,7 @@ TheoremReport CertifyTheorem1(const observer::EshsmoGains& gains, const CertifyA
                                FormatValue(mu1), FormatValue(mu2),
                                hurwitz_ok ? "both positive, Hurwitz" : "not Hurwitz");
   if (hurwitz_ok) {
-    Certificate c;
+    ProofCertificate c;
     c.kind = "hurwitz-2";
     c.numbers = {Exact("mu1", ex.mu1), Exact("mu2", ex.mu2)};
     hurwitz.certificate = c;
@@ -355,7 +355,7 @@ TheoremReport CertifyTheorem1(const observer::EshsmoGains& gains, const CertifyA
                                        : "e2_0 + delta ||g||_1",
                              FormatValue(bound[1]), FormatValue(beta1), ToString(sn.root_case), FormatValue(sn.l1_lo),
                              FormatValue(sn.l1_hi));
-      Certificate cert;
+      ProofCertificate cert;
       cert.kind = use_split ? "sliding-l1-split" : "sliding-l1";
       cert.numbers = {Exact("beta1", exact::FromDouble(gains.beta1)),
                       Exact("beta2", exact::FromDouble(gains.beta2)),

@@ -16,7 +16,7 @@ v::TheoremReport Report() {
   v::TheoremReport t;
   t.id = "theorem2";
   t.statement = "a statement";
-  v::Condition proven{"c.proven", 0, std::nullopt, "ref", v::Verdict::kProven, 0.25, "ok", v::Certificate{"k", {}, {}}, std::nullopt};
+  v::Condition proven{"c.proven", 0, std::nullopt, "ref", v::Verdict::kProven, 0.25, "ok", v::ProofCertificate{"k", {}, {}}, std::nullopt};
   v::Condition refuted{"c.refuted", 1, std::nullopt, "ref", v::Verdict::kRefuted, -0.5, "bad", std::nullopt,
                        v::Counterexample{"reduced loop", {1.0}, 2.0, 3.0, 1.5, true}};
   v::Condition open{"c.open", 2, std::nullopt, "ref", v::Verdict::kInconclusive, 0.0, "?", std::nullopt, std::nullopt};

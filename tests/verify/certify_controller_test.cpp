@@ -40,7 +40,7 @@ double VOf(double m, double k1, double k2, double k3, double k4, double s, doubl
   return p11 * x1 * x1 + p22 * x2 * x2 + p33 * x3 * x3 + 2.0 * (p12 * x1 * x2 + p13 * x1 * x3 + p23 * x2 * x3);
 }
 
-const v::ExactMatrix& MatrixNamed(const v::Certificate& c, const std::string& name) {
+const v::ExactMatrix& MatrixNamed(const v::ProofCertificate& c, const std::string& name) {
   for (const v::ExactMatrix& m : c.matrices) {
     if (m.name == name) return m;
   }
@@ -48,7 +48,7 @@ const v::ExactMatrix& MatrixNamed(const v::Certificate& c, const std::string& na
   return c.matrices.front();
 }
 
-Rational NumberNamed(const v::Certificate& c, const std::string& name) {
+Rational NumberNamed(const v::ProofCertificate& c, const std::string& name) {
   for (const v::ExactNumber& n : c.numbers) {
     if (n.name == name) return *v::exact::Parse(n.exact);
   }
@@ -146,7 +146,7 @@ BOOST_AUTO_TEST_CASE(paper_gains_are_proven_and_certificates_recheck_by_sylveste
   for (const v::Condition& c : r.conditions) {
     if (c.id != "theorem2.decomposition") continue;
     BOOST_REQUIRE(c.certificate.has_value());
-    const v::Certificate& cert = *c.certificate;
+    const v::ProofCertificate& cert = *c.certificate;
     BOOST_TEST(cert.kind == "decomposition-lmi");
     const Rational m = NumberNamed(cert, "m"), k1 = NumberNamed(cert, "k1"), k2 = NumberNamed(cert, "k2");
     const Rational k3 = NumberNamed(cert, "k3"), k4 = NumberNamed(cert, "k4");
@@ -339,12 +339,12 @@ BOOST_AUTO_TEST_CASE(optimised_split_rate_lies_between_the_closed_form_and_an_up
     BOOST_TEST((ro.verdict == v::Verdict::kProven));
     for (std::size_t c = 0; c < rc.conditions.size(); ++c) {
       if (rc.conditions[c].id != "theorem2.decomposition") continue;
-      const v::Certificate& cc = *rc.conditions[c].certificate;
-      const v::Certificate& co = *ro.conditions[c].certificate;
+      const v::ProofCertificate& cc = *rc.conditions[c].certificate;
+      const v::ProofCertificate& co = *ro.conditions[c].certificate;
       const Rational tc = std::min(NumberNamed(cc, "t1"), NumberNamed(cc, "t2"));
       const Rational to = std::min(NumberNamed(co, "t1"), NumberNamed(co, "t2"));
       BOOST_TEST(to >= tc, "set " << k << " condition " << c);
-      for (const v::Certificate* cert : {&cc, &co}) {
+      for (const v::ProofCertificate* cert : {&cc, &co}) {
         const R3 pi = Parse3(MatrixNamed(*cert, "Pi")), p1 = Parse3(MatrixNamed(*cert, "Pi1abc"));
         const R3 p2 = Parse3(MatrixNamed(*cert, "Pi2abc"));
         // λ_min of the 2×2 pencil (A, B) on indices (i, j): the smaller root of det(A − λB) = 0.

@@ -68,7 +68,7 @@ struct ExactMatrix {
 
 /// What a third party needs to re-check a proven condition without the library: its inputs, the multipliers
 /// found, the matrices and numbers, and which property each must have.
-struct Certificate {
+struct ProofCertificate {
   std::string kind;  ///< how to check it, e.g. "decomposition-lmi", "sliding-l1" (docs/certify.md lists kinds)
   std::vector<ExactNumber> numbers;
   std::vector<ExactMatrix> matrices;
@@ -93,7 +93,7 @@ struct Condition {
   Verdict verdict{Verdict::kInconclusive};
   double margin{0.0};      ///< relative, scale-free signed margin (> 0 proven side); NaN when undefined
   std::string reason;      ///< one sentence: why proven/refuted/inconclusive
-  std::optional<Certificate> certificate;        ///< for kProven
+  std::optional<ProofCertificate> certificate;   ///< for kProven
   std::optional<Counterexample> counterexample;  ///< for kRefuted (and the worst found for kInconclusive)
 };
 

@@ -2,8 +2,7 @@
 /// The rigorous ingredients of Theorem 1 in certify mode (verify/certify_observer.hpp, proofs/observer_sliding.md):
 /// enclosures of the L1 norms of the impulse response g of G(s) = s/(s² + μ₁s + μ₂) of the reduced error system
 /// (31), the per-channel bounds they give on |e₂| and |ė₂| while e₁ = 0 slides, and from them Y, the bound on Γ̇
-/// of (44) under the observer. (A header of its own, without verify/certify.hpp: its source uses the interval
-/// arithmetic of src/verify/interval.hpp, whose verify::Certificate is the audit mode's enum.)
+/// of (44) under the observer.
 #pragma once
 
 #include <array>
