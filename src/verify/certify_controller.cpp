@@ -462,6 +462,21 @@ std::optional<Counterexample> FindDivergence(const DofGains& g, const Theorem2Op
 
 bool Positive(double x) { return std::isfinite(x) && x > 0.0; }
 
+/// Why the full closed loop (control::Fstsmc with the 6-DOF plant, `uuvsmc simulate`) cannot confirm a
+/// counterexample of these gains: control::Fstsmc takes only gains that FstsmcGains::Validate accepts (m > 2 and
+/// C, K₁…K₄ positive), and rejects the others as bad input (`simulate` exits 2). Empty when it accepts them.
+/// docs/certify.md "Theorem 2: falsification in the reduced and the full loop".
+std::string FullLoopRejection(const control::FstsmcGains& gains) {
+  try {
+    gains.Validate();
+  } catch (const InputError& e) {
+    return fmt::format("full loop not simulated: control::Fstsmc rejects these gains as bad input ({}), so the "
+                       "counterexample is of the reduced loop (44), the model Theorem 2 is stated for",
+                       e.what());
+  }
+  return {};
+}
+
 }  // namespace
 
 void Theorem2Options::Validate() const {
@@ -535,8 +550,10 @@ TheoremReport CertifyTheorem2(const control::FstsmcGains& gains, const CertifyAs
         c.reason = "K1..K4 and C of this DOF are positive";
       } else if (const std::optional<Counterexample> ce = FindDivergence(g, options); ce) {
         c.verdict = Verdict::kRefuted;
-        c.reason = "a gain is not positive and the reduced loop (44) diverges: " + ce->description;
         c.counterexample = ce;
+        const std::string full = FullLoopRejection(gains);
+        if (!full.empty()) c.counterexample->description += "; " + full;
+        c.reason = "a gain is not positive and the reduced loop (44) diverges: " + c.counterexample->description;
       } else {
         c.verdict = Verdict::kInconclusive;
         c.reason = "a gain is not positive (K1..K4, C must be > 0) and no diverging trajectory was found";
@@ -657,6 +674,7 @@ TheoremReport CertifyTheorem2(const control::FstsmcGains& gains, const CertifyAs
       }
       worst.limit = start_s;
       worst.confirmed_by_simulation = false;
+      if (const std::string full = FullLoopRejection(gains); !full.empty()) worst.description += "; " + full;
       dec.counterexample = worst;
     }
     report.conditions.push_back(std::move(dec));
