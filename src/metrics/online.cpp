@@ -63,13 +63,15 @@ void OnlineMetricsSink::OnSample(const sim::SampleView& view) noexcept {
     convergence_[i].Add(row.t, e);
     convergence_alt_[i].Add(row.t, e);
   }
-  // Observer (ComputeObserver).
-  const Vector6 dv = row.v_f_hat - row.v_f;
-  const Vector6 dmd = row.tau_md_hat - row.tau_md;
-  const Vector6 dforce = mass_matrix_ * dmd;
-  sum_vf_ += dv.cwiseAbs2();
-  sum_md_ += dmd.cwiseAbs2();
-  sum_force_ += dforce.cwiseAbs2();
+  // Observer (ComputeObserver): only metrics() with an observer reads these sums.
+  if (with_observer_) {
+    const Vector6 dv = row.v_f_hat - row.v_f;
+    const Vector6 dmd = row.tau_md_hat - row.tau_md;
+    const Vector6 dforce = mass_matrix_ * dmd;
+    sum_vf_ += dv.cwiseAbs2();
+    sum_md_ += dmd.cwiseAbs2();
+    sum_force_ += dforce.cwiseAbs2();
+  }
   // Thrust (ComputeThrust).
   if (row.saturated_mask != 0) ++saturated_;
   energy_ += model::ThrustSquaredNorm(row.u) * sample_period_;  // u is held over [t_k, t_k + dt)

@@ -27,11 +27,13 @@ PlantStatus Rk4Error(RunStatusCode code, double t, const Vector12& x, StepStatus
 }
 
 // The right-hand side of the integrated state: (6) + (8) for x ∈ R¹², the quaternion form for z ∈ R¹³.
-StepStatus Evaluate(const PlantModel& model, double t, const Vector12& x, const Vector6& tau, Vector12* x_dot) noexcept {
-  return model.Derivative(t, x, tau, x_dot);
+StepStatus Evaluate(const PlantModel& model, const PlantModel::Signals& signals, const Vector12& x,
+                    const Vector6& tau, Vector12* x_dot) noexcept {
+  return model.Derivative(x, tau, signals, x_dot);
 }
-StepStatus Evaluate(const PlantModel& model, double t, const Vector13& z, const Vector6& tau, Vector13* z_dot) noexcept {
-  return model.QuaternionDerivative(t, z, tau, z_dot);
+StepStatus Evaluate(const PlantModel& model, const PlantModel::Signals& signals, const Vector13& z,
+                    const Vector6& tau, Vector13* z_dot) noexcept {
+  return model.QuaternionDerivative(z, tau, signals, z_dot);
 }
 
 /// angle + 2πn with n the integer that brings it nearest to reference.
@@ -67,11 +69,16 @@ PlantModel::PlantModel(const model::Vehicle& vehicle, const scenario::Signal6& c
 
 StepStatus PlantModel::Derivative(double t, const Vector12& x, const Vector6& tau_applied,
                                   Vector12* x_dot_out) const noexcept {
+  return Derivative(x, tau_applied, EvaluateSignals(t), x_dot_out);
+}
+
+StepStatus PlantModel::Derivative(const Vector12& x, const Vector6& tau_applied, const Signals& signals,
+                                  Vector12* x_dot_out) const noexcept {
   if (!x.allFinite() || !tau_applied.allFinite()) return StepStatus::kNonFinite;
   const Vector6 eta = x.head<6>();
   const Vector6 v_r = x.tail<6>();
-  const Vector6 v_f = current_.Evaluate(t);        // inertial current v_f(t)
-  const Vector6 tau_e = disturbance_.Evaluate(t);  // environmental wrench τ_E(t) = τ_D(t), docs/equations.md §3.3
+  const Vector6& v_f = signals.v_f;        // inertial current v_f(t)
+  const Vector6& tau_e = signals.tau_e;    // environmental wrench τ_E(t) = τ_D(t), docs/equations.md §3.3
   if (!v_f.allFinite()) return StepStatus::kNonFinite;
   // One evaluation of the angles' trigonometry for both equations: J(η) = blockdiag(R, T), and g(η) reads the
   // down axis Rᵀe_z off R's third row. kEulerSingularity at |cos θ| ≤ kEulerCosThreshold.
@@ -93,11 +100,16 @@ StepStatus PlantModel::Derivative(double t, const Vector12& x, const Vector6& ta
 
 StepStatus PlantModel::QuaternionDerivative(double t, const Vector13& z, const Vector6& tau_applied,
                                             Vector13* z_dot_out) const noexcept {
+  return QuaternionDerivative(z, tau_applied, EvaluateSignals(t), z_dot_out);
+}
+
+StepStatus PlantModel::QuaternionDerivative(const Vector13& z, const Vector6& tau_applied, const Signals& signals,
+                                            Vector13* z_dot_out) const noexcept {
   if (!z.allFinite() || !tau_applied.allFinite()) return StepStatus::kNonFinite;
   const Vector4 q = z.segment<4>(3);
   const Vector6 v_r = z.tail<6>();
-  const Vector6 v_f = current_.Evaluate(t);
-  const Vector6 tau_e = disturbance_.Evaluate(t);
+  const Vector6& v_f = signals.v_f;
+  const Vector6& tau_e = signals.tau_e;
   if (!v_f.allFinite()) return StepStatus::kNonFinite;
   const Matrix3 r = model::QuaternionRotation(q);
   // v_f's angular part is an Euler-angle rate in (6) (zero in every scenario): as a body rate it is T⁻¹(Θ) v_f,ang.
@@ -177,16 +189,18 @@ PlantStatus Rk4Plant::Integrate(double t, X* state) noexcept {
     for (long i = 0; i < n; ++i) {
       const double ti = t0 + static_cast<double>(i) * h;
       // Classical RK4 stages; the wrench is held (ZOH), v_f(t) and τ_E(t) are evaluated at the stage times.
-      StepStatus s = Evaluate(model_, ti, x, tau_, &k1);
+      // The two midpoint stages share one time, so one evaluation of the signals (the same values either way).
+      StepStatus s = Evaluate(model_, model_.EvaluateSignals(ti), x, tau_, &k1);
       if (s != StepStatus::kOk) return Rk4Error(FromStep(s), ti, Reported(x), s, t);
+      const PlantModel::Signals mid = model_.EvaluateSignals(ti + 0.5 * h);
       X xs = x + 0.5 * h * k1;
-      s = Evaluate(model_, ti + 0.5 * h, xs, tau_, &k2);
+      s = Evaluate(model_, mid, xs, tau_, &k2);
       if (s != StepStatus::kOk) return Rk4Error(FromStep(s), ti + 0.5 * h, Reported(xs), s, t);
       xs = x + 0.5 * h * k2;
-      s = Evaluate(model_, ti + 0.5 * h, xs, tau_, &k3);
+      s = Evaluate(model_, mid, xs, tau_, &k3);
       if (s != StepStatus::kOk) return Rk4Error(FromStep(s), ti + 0.5 * h, Reported(xs), s, t);
       xs = x + h * k3;
-      s = Evaluate(model_, ti + h, xs, tau_, &k4);
+      s = Evaluate(model_, model_.EvaluateSignals(ti + h), xs, tau_, &k4);
       if (s != StepStatus::kOk) return Rk4Error(FromStep(s), ti + h, Reported(xs), s, t);
       x += (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
       // Commit each completed step, so a failure later in the interval leaves the last good point.

@@ -25,6 +25,9 @@ class TrackingTermsSink {
   TrackingTermsSink(const model::ThrusterLayout& layout, const TrackingWeights& weights)
       : layout_(&layout), weights_(&weights), thrust_(metrics::MetricsOptions{}, false, kTrackingLogStride) {}
 
+  /// The objective reads no attitude quaternion (sim::ReadsQuaternion).
+  static constexpr bool kReadsQuaternion = false;
+
   void Begin(const sim::RunInfo& info) {
     sample_period_ = info.dt * kTrackingLogStride;
     terms_ = TrackingTerms{};

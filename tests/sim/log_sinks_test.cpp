@@ -15,6 +15,7 @@
 #include "uuvsmc/control/stismc.hpp"
 #include "uuvsmc/io/output.hpp"
 #include "uuvsmc/metrics/metrics.hpp"
+#include "uuvsmc/metrics/online.hpp"
 #include "uuvsmc/model/kinematics.hpp"
 #include "uuvsmc/model/thrusters.hpp"
 #include "uuvsmc/model/vehicle.hpp"
@@ -149,9 +150,71 @@ struct CountingSink {
   }
 };
 
+/// Keeps every row, and says it does not read q (so the loop leaves LogRow::q at its default).
+struct RowsWithoutQuaternion {
+  static constexpr bool kReadsQuaternion = false;
+  std::vector<LogRow> rows;
+  void Begin(const RunInfo& /*info*/) {}
+  void OnSample(const SampleView& view) noexcept { rows.push_back(view.row); }
+  void End(const RunStatus& /*status*/) noexcept {}
+};
+
 }  // namespace
 
 BOOST_AUTO_TEST_SUITE(log_sinks)
+
+BOOST_AUTO_TEST_CASE(the_quaternion_is_filled_exactly_for_the_sinks_that_read_it) {
+  metrics::OnlineMetricsSink online(metrics::MetricsOptions{});
+  FullLog full;
+  RowsWithoutQuaternion bare;
+  CountingSink counting;  // says nothing: gets q
+  BOOST_TEST(!ReadsQuaternion(online));
+  BOOST_TEST(!ReadsQuaternion(bare));
+  BOOST_TEST(ReadsQuaternion(full));
+  BOOST_TEST(ReadsQuaternion(counting));
+  TeeSink<metrics::OnlineMetricsSink, FullLog> online_full(online, full);
+  TeeSink<metrics::OnlineMetricsSink, RowsWithoutQuaternion> online_bare(online, bare);
+  BOOST_TEST(ReadsQuaternion(online_full));
+  BOOST_TEST(!ReadsQuaternion(online_bare));
+  BOOST_TEST(SinkRef(online_full).reads_quaternion());
+  BOOST_TEST(!SinkRef(online_bare).reads_quaternion());
+  BOOST_TEST(!SinkRef(online).reads_quaternion());
+  // The CSV writes q (and so reads it) only for a run that integrates a quaternion, known after Begin.
+  std::ostringstream out;
+  StreamingCsvLog csv(out);
+  SimOptions euler;
+  SimOptions quaternion;
+  quaternion.attitude = AttitudeKind::kQuaternion;
+  const Matrix6 m = PaperVehicle().mass_matrix();
+  csv.Begin(RunInfo{0.001, 10, euler, m, 8});
+  BOOST_TEST(!csv.reads_quaternion());
+  csv.Begin(RunInfo{0.001, 10, quaternion, m, 8});
+  BOOST_TEST(csv.reads_quaternion());
+
+  // The same run into both: every number the same, q only where read, and there q(Θ) of the logged Euler angles
+  // (model::QuaternionFromEuler, the Euler plant's definition of it).
+  const scenario::Scenario s = Short("paper-s1", 0.5);
+  const auto run = [&](auto& sink) {
+    control::Fstsmc c(PaperVehicle(), control::FstsmcGains{});
+    observer::NoObserver obs;
+    const RunResult r = RunClosedLoop(s, PaperVehicle(), PaperLayout(), c, obs, SimOptions{}, sink);
+    BOOST_TEST_REQUIRE(r.status.ok(), r.status.message);
+  };
+  run(full);
+  run(bare);
+  BOOST_REQUIRE_EQUAL(full.rows().size(), 501u);
+  BOOST_REQUIRE_EQUAL(bare.rows.size(), 501u);
+  const Vector4 identity(1.0, 0.0, 0.0, 0.0);
+  double largest_turn = 0.0;
+  for (std::size_t i = 0; i < bare.rows.size(); ++i) {
+    const LogRow& f = full.rows()[i];
+    BOOST_TEST(SameRow(bare.rows[i], f), "row " << i);
+    BOOST_TEST((bare.rows[i].q == identity), "row " << i);
+    BOOST_TEST((f.q == model::QuaternionFromEuler(f.eta.segment<3>(3))), "row " << i);
+    largest_turn = std::max(largest_turn, (f.q - identity).cwiseAbs().maxCoeff());
+  }
+  BOOST_TEST(largest_turn > 1e-3);  // the helix turns ψ: the filled q is not the default
+}
 
 BOOST_AUTO_TEST_CASE(decimated_log_keeps_exactly_every_nth_full_log_row) {
   // paper-s2 with ESHSMO (estimates non-zero), 0.5 s = 501 samples; N = 7 keeps k = 0, 7, …, 497 (72 rows).

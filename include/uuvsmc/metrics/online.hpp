@@ -62,6 +62,9 @@ class OnlineMetricsSink {
   /// @throws InputError from options.Validate(), or ("OnlineMetricsSink.every") for every < 1.
   explicit OnlineMetricsSink(const MetricsOptions& options, bool with_observer = false, int every = 1);
 
+  /// No metric reads the attitude quaternion: the loop skips LogRow::q (sim::ReadsQuaternion).
+  static constexpr bool kReadsQuaternion = false;
+
   void Begin(const sim::RunInfo& info);
   void OnSample(const sim::SampleView& view) noexcept;
   void End(const sim::RunStatus& status) noexcept;

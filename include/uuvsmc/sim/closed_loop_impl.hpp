@@ -88,6 +88,7 @@ void RunLoop(const scenario::Scenario& scenario, const model::Vehicle& vehicle, 
   signals::ControlInput in;
   Vector6 tau_command = Vector6::Zero();
   Vector6 v_f_hat_previous = Vector6::Zero();  // v̂_f at the previous control sample
+  const bool fill_quaternion = ReadsQuaternion(sink);  // after Begin (the sink may decide there)
 
   for (long k = 0;; ++k) {
     const double t = static_cast<double>(k) * dt;  // == plant.time()
@@ -168,7 +169,7 @@ void RunLoop(const scenario::Scenario& scenario, const model::Vehicle& vehicle, 
     row.tau_applied = alloc.tau_applied;
     row.u = alloc.u;
     row.saturated_mask = alloc.saturated_mask;
-    row.q = plant.quaternion();
+    if (fill_quaternion) row.q = plant.quaternion();  // else LogRow's default (the sink never reads it)
     sink.OnSample(SampleView{k, row, in, control::SlidingVariable(controller)});
     if (k == n_periods) break;
 

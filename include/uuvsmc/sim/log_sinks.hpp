@@ -38,7 +38,8 @@ struct RunInfo {
 /// One control sample as a sink sees it, valid for the duration of the OnSample call.
 struct SampleView {
   long k{0};                             ///< sample index, t = k·Δt
-  const LogRow& row;                     ///< everything a log row holds
+  const LogRow& row;                     ///< everything a log row holds (row.q only for a sink that reads it:
+                                         ///< sim::ReadsQuaternion; otherwise LogRow's default)
   const signals::ControlInput& input;    ///< what the controller received: measurement, reference, estimate (with
                                          ///< the loop's v̂_f-derivative feed applied)
   const Vector6* sliding_variable{nullptr};  ///< the controller's sliding variable after this sample's Compute
@@ -53,6 +54,21 @@ concept LogSink = requires(S& s, const RunInfo& info, const SampleView& view, co
   { s.OnSample(view) } noexcept;
   { s.End(status) } noexcept;
 };
+
+/// Whether the loop must fill SampleView::row.q (the attitude quaternion, three sin/cos pairs per sample with the
+/// Euler attitude) for `sink`, asked once after Begin: a sink that never reads q says so with a `static constexpr
+/// bool kReadsQuaternion = false` member, one that knows only after Begin with a `reads_quaternion()` member;
+/// any other sink gets q (the safe default).
+template <class S>
+[[nodiscard]] constexpr bool ReadsQuaternion(const S& sink) noexcept {
+  if constexpr (requires { S::kReadsQuaternion; }) {
+    return S::kReadsQuaternion;
+  } else if constexpr (requires { { sink.reads_quaternion() } -> std::same_as<bool>; }) {
+    return sink.reads_quaternion();
+  } else {
+    return true;
+  }
+}
 
 /// Every `every`-th control sample (k = 0, every, 2·every, …) as a LogRow, in a vector reserved in Begin
 /// (N/every + 1 rows) and backed by transparent huge pages where available.
@@ -106,6 +122,8 @@ class StreamingCsvLog {
   void OnSample(const SampleView& view) noexcept;
   void End(const RunStatus& status) noexcept;
 
+  /// Whether the q columns are written (the run integrates a quaternion; known after Begin): ReadsQuaternion.
+  [[nodiscard]] bool reads_quaternion() const noexcept { return quaternion_; }
   /// False once a write to the stream failed.
   [[nodiscard]] bool ok() const noexcept { return ok_; }
   [[nodiscard]] long rows_written() const noexcept { return rows_written_; }
@@ -142,6 +160,10 @@ class TeeSink {
     first_->End(status);
     second_->End(status);
   }
+  /// q is filled when either sink reads it.
+  [[nodiscard]] bool reads_quaternion() const noexcept {
+    return ReadsQuaternion(*first_) || ReadsQuaternion(*second_);
+  }
 
  private:
   A* first_;
@@ -158,16 +180,20 @@ class SinkRef {
       : sink_(&sink),
         begin_([](void* p, const RunInfo& info) { static_cast<S*>(p)->Begin(info); }),
         on_sample_([](void* p, const SampleView& view) noexcept { static_cast<S*>(p)->OnSample(view); }),
-        end_([](void* p, const RunStatus& status) noexcept { static_cast<S*>(p)->End(status); }) {}
+        end_([](void* p, const RunStatus& status) noexcept { static_cast<S*>(p)->End(status); }),
+        reads_quaternion_([](const void* p) noexcept { return ReadsQuaternion(*static_cast<const S*>(p)); }) {}
   void Begin(const RunInfo& info) { begin_(sink_, info); }
   void OnSample(const SampleView& view) noexcept { on_sample_(sink_, view); }
   void End(const RunStatus& status) noexcept { end_(sink_, status); }
+  /// The referenced sink's ReadsQuaternion.
+  [[nodiscard]] bool reads_quaternion() const noexcept { return reads_quaternion_(sink_); }
 
  private:
   void* sink_;
   void (*begin_)(void*, const RunInfo&);
   void (*on_sample_)(void*, const SampleView&) noexcept;
   void (*end_)(void*, const RunStatus&) noexcept;
+  bool (*reads_quaternion_)(const void*) noexcept;
 };
 
 /// The header line of trajectory.csv (with its newline): t, η, η_d, e, v_r, v_f, v̂_f, τ_MD, τ̂_MD, τ_cmd,

@@ -53,6 +53,21 @@ class PlantModel {
   [[nodiscard]] StepStatus QuaternionDerivative(double t, const Vector13& z, const Vector6& tau_applied,
                                                 Vector13* z_dot_out) const noexcept;
 
+  /// The two time signals of the right-hand side at one time: v_f(t) and τ_E(t).
+  struct Signals {
+    Vector6 v_f;
+    Vector6 tau_e;
+  };
+  [[nodiscard]] Signals EvaluateSignals(double t) const noexcept {
+    return {current_.Evaluate(t), disturbance_.Evaluate(t)};
+  }
+  /// Derivative and QuaternionDerivative with the signals of their time given (EvaluateSignals(t)): the same
+  /// numbers, for a caller that evaluates several states at one time (RK4's two midpoint stages).
+  [[nodiscard]] StepStatus Derivative(const Vector12& x, const Vector6& tau_applied, const Signals& signals,
+                                      Vector12* x_dot_out) const noexcept;
+  [[nodiscard]] StepStatus QuaternionDerivative(const Vector13& z, const Vector6& tau_applied,
+                                                const Signals& signals, Vector13* z_dot_out) const noexcept;
+
   [[nodiscard]] const model::Vehicle& vehicle() const noexcept { return vehicle_; }
   [[nodiscard]] const scenario::Signal6& current() const noexcept { return current_; }
   [[nodiscard]] const scenario::Signal6& disturbance() const noexcept { return disturbance_; }
