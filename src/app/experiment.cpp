@@ -113,6 +113,7 @@ ExperimentResult RunOnline(const Experiment& ex, std::optional<sim::SinkRef> als
 }  // namespace
 
 ExperimentResult RunExperimentOnline(const Experiment& ex) { return RunOnline(ex, std::nullopt); }
+ExperimentResult RunExperimentOnline(const Experiment& ex, sim::SinkRef also) { return RunOnline(ex, also); }
 
 ExperimentResult RunExperimentToDirectory(const Experiment& ex, const std::filesystem::path& dir, int csv_every,
                                           bool log_sliding) {

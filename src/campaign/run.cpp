@@ -180,6 +180,29 @@ Summary BuildSummary(const CampaignSpec& spec, const std::vector<std::string>& c
     s.table += line + "\n";
     j["worst"].push_back(e);
   }
+  // Samples whose measured |s| after T₃ exceeded Theorem 2's certified bound (bound_ok = 0): counterexamples to
+  // the certificate's assumptions, the first kWorstSamples by index with their replay command.
+  if (bound_col >= 0) {
+    j["bound_exceeded"] = nlohmann::json::array();
+    for (const nlohmann::json& r : rows) {
+      if (j["bound_exceeded"].size() >= static_cast<std::size_t>(kWorstSamples)) break;
+      const nlohmann::json& b = r[static_cast<std::size_t>(bound_col)];
+      if (!b.is_number() || b.get<std::int64_t>() != 0) continue;
+      const std::int64_t idx = r[0].get<std::int64_t>();
+      const app::Experiment ex = SampleExperiment(spec, base, SampleValues(spec, base, points, idx));
+      const std::string rel = "replay/sample-" + std::to_string(idx);
+      bool written = false;
+      for (const auto& f : s.files) written = written || f.first == rel + "/scenario.yaml";
+      if (!written) {
+        s.files.emplace_back(rel + "/scenario.yaml", io::ScenarioToYaml(ex.scenario));
+        s.files.emplace_back(rel + "/gains.yaml", io::GainsToYaml(ex.gains));
+      }
+      const std::string command = ReplayCommand(spec, ex, (prefix.empty() ? std::string(".") : prefix) + "/" + rel);
+      if (j["bound_exceeded"].empty()) s.table += "bound exceeded (bound_ok = 0):\n";
+      s.table += fmt::format("  idx {} ({}): {}\n", idx, r[status_col].get<std::string>(), command);
+      j["bound_exceeded"].push_back({{"idx", idx}, {"status", r[status_col]}, {"command", command}});
+    }
+  }
   return s;
 }
 

@@ -1,8 +1,12 @@
 #include "uuvsmc/campaign/sample.hpp"
 
+#include <array>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <numbers>
+#include <utility>
 
 #include "uuvsmc/campaign/sampling.hpp"
 #include "uuvsmc/core/errors.hpp"
@@ -14,8 +18,10 @@
 #include "uuvsmc/registry/registry.hpp"
 #include "uuvsmc/scenario/limits.hpp"
 #include "uuvsmc/sim/run_types.hpp"
-#include "uuvsmc/verify/assumptions.hpp"
-#include "uuvsmc/verify/bounds.hpp"
+#include "uuvsmc/app/certify_defaults.hpp"
+#include "uuvsmc/verify/certify_controller.hpp"
+#include "uuvsmc/verify/certify_run.hpp"
+#include "uuvsmc/verify/observer_bounds.hpp"
 
 namespace uuvsmc::campaign {
 
@@ -75,6 +81,39 @@ double AngleScale(const FieldPath& f) { return f.index >= 3 ? kDeg : 1.0; }
 
 nlohmann::json Number(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); }
 nlohmann::json Number(const std::optional<double>& x) { return x ? Number(*x) : nlohmann::json(nullptr); }
+
+/// max |sᵢ(t)| over the samples t = kΔt ≥ fromᵢ of the controller's sliding variable (NaN once a NaN is seen): O(1) memory, noexcept and allocation-free per sample.
+class SlidingMaxAfter {
+ public:
+  explicit SlidingMaxAfter(const Vector6& from) : from_(from) {}
+  void Begin(const sim::RunInfo& info) {
+    dt_ = info.dt;
+    max_.setConstant(-1.0);
+  }
+  void OnSample(const sim::SampleView& view) noexcept {
+    if (view.sliding_variable == nullptr) return;
+    const double t = static_cast<double>(view.k) * dt_;
+    for (int i = 0; i < 6; ++i) {
+      if (t < from_[i] || std::isnan(max_[i])) continue;
+      const double a = std::abs((*view.sliding_variable)[i]);
+      if (std::isnan(a) || a > max_[i]) max_[i] = a;
+    }
+  }
+  void End(const sim::RunStatus& /*status*/) noexcept {}
+  /// The maxima; nullopt for a DOF no sample reached (T₃ beyond the horizon).
+  [[nodiscard]] std::array<std::optional<double>, 6> max() const noexcept {
+    std::array<std::optional<double>, 6> m;
+    for (int i = 0; i < 6; ++i) {
+      if (!(max_[i] < 0.0)) m[static_cast<std::size_t>(i)] = max_[i];
+    }
+    return m;
+  }
+
+ private:
+  Vector6 from_;
+  double dt_{0.0};
+  Vector6 max_{Vector6::Constant(-1.0)};
+};
 
 }  // namespace
 
@@ -242,6 +281,10 @@ std::vector<std::string> Columns(const CampaignSpec& spec) {
     if (r == "rmse" || r == "convergence_time" || r == "steady_state_error" || r == "final_error" ||
         r == "current_rmse" || r == "disturbance_rmse") {
       per_dof(r);
+    } else if (r == "sliding_bound") {
+      per_dof("t3");
+      per_dof("ultimate_s");
+      per_dof("max_s_after_t3");
     } else {
       c.push_back(r);
     }
@@ -251,32 +294,68 @@ std::vector<std::string> Columns(const CampaignSpec& spec) {
 
 std::size_t FirstMetricColumn(const CampaignSpec& spec) { return 3 + spec.vary.size() + spec.sweep.size() + 4; }
 
-std::vector<std::optional<double>> CertifiedBounds(const app::Experiment& ex) {
-  std::vector<std::optional<double>> bounds(6);
+SlidingCertificate CertifySliding(const app::Experiment& ex) {
+  SlidingCertificate out;
   const bool eshsmo = ex.observer == "eshsmo";
-  if (ex.controller != "fstsmc" || !(eshsmo || ex.observer == "none")) return bounds;
-  const model::Vehicle nominal(ex.vehicle.vehicle.params);
-  const verify::DerivedAssumptions derived = verify::DeriveAssumptions(nominal, ex.scenario);
-  verify::InitialStates initial;
-  const signals::Reference ref = ex.scenario.reference->Evaluate(0.0);
-  initial.tracking_error = ex.scenario.eta0 - ref.eta_d;
-  Matrix6 j;
-  if (model::Jacobian(ex.scenario.eta0, &j) != StepStatus::kOk) return bounds;
-  initial.tracking_error_rate = j * ex.scenario.v_r0 - ref.eta_d_dot;
-  const verify::TimeBounds tb = verify::ComputeTimeBounds(ex.gains.fstsmc, ex.gains.eshsmo, derived.assumptions,
-                                                          initial);
-  double observer_time = 0.0;
-  if (eshsmo) {
-    if (!tb.t0.defined() || !tb.t1.defined() || !tb.t2.defined()) return bounds;
-    observer_time = *tb.t0.value + *tb.t1.value + *tb.t2.value;
-  }
-  for (int i = 0; i < 6; ++i) {
-    // A DOF that starts on its reference has no convergence time to bound (metrics::ConvergenceTime).
-    if (tb.t3[static_cast<std::size_t>(i)].defined() && initial.tracking_error[i] != 0.0) {
-      bounds[static_cast<std::size_t>(i)] = observer_time + *tb.t3[static_cast<std::size_t>(i)].value;
+  if (ex.controller != "fstsmc" || !(eshsmo || ex.observer == "none")) return out;
+  verify::CertifyAssumptions a;
+  verify::Theorem2Options options;
+  options.simulate = false;
+  options.sample_dt = ex.scenario.dt;
+  try {
+    std::array<std::string, 10> provenance;
+    a = app::DeriveCertifyDefaults(model::Vehicle(ex.vehicle.vehicle.params), ex.vehicle.vehicle.name, ex.scenario,
+                                   ex.gains.fstsmc, &provenance);
+    if (eshsmo) {
+      const Vector6 y =
+          verify::GammaDotBound(ex.gains.eshsmo, a, ex.gains.fstsmc.C.asDiagonal().toDenseMatrix());
+      if (!y.allFinite()) return out;  // Theorem 1's sliding condition fails: no Y, Theorem 2 not evaluated
+      a.gamma_dot_bound = y;
+    } else {
+      a.gamma_dot_bound = Vector6::Constant(verify::kDefaultGammaDotBoundWithoutObserver);
     }
+  } catch (const InputError&) {
+    return out;
   }
-  return bounds;
+  // The inputs CertifyTheorem2 reads, as their bytes: the cache key.
+  const control::FstsmcGains& g = ex.gains.fstsmc;
+  std::vector<double> key;
+  key.reserve(64);
+  const Vector6& y = *a.gamma_dot_bound;
+  for (const Vector6* v : {&g.K1, &g.K2, &g.K3, &g.K4, &g.C, &y, &std::as_const(a.s0_bound), &std::as_const(a.z0_bound)}) {
+    key.insert(key.end(), v->data(), v->data() + 6);
+  }
+  key.push_back(g.m);
+  key.push_back(a.kappa_fraction);
+  key.push_back(options.sample_dt);
+  thread_local std::vector<double> cached_key;
+  thread_local SlidingCertificate cached;
+  const auto same = [&] {
+    if (cached_key.size() != key.size()) return false;
+    for (std::size_t i = 0; i < key.size(); ++i) {
+      if (std::bit_cast<std::uint64_t>(key[i]) != std::bit_cast<std::uint64_t>(cached_key[i])) return false;
+    }
+    return true;
+  };
+  if (same()) return cached;
+  try {
+    const verify::TheoremReport report = verify::CertifyTheorem2(g, a, options);
+    std::array<int, 6> found{};
+    if (report.verdict == verify::Verdict::kProven) {
+      for (const verify::CertifiedBound& b : report.bounds) {
+        if (!b.dof || !b.value || *b.dof < 0 || *b.dof >= 6) continue;
+        if (b.id == "T3") out.t3[*b.dof] = *b.value, found[static_cast<std::size_t>(*b.dof)] |= 1;
+        if (b.id == "ultimate_s") out.ultimate_s[*b.dof] = *b.value, found[static_cast<std::size_t>(*b.dof)] |= 2;
+      }
+      out.proven = true;
+      for (const int f : found) out.proven = out.proven && f == 3;
+    }
+  } catch (const InputError&) {
+    out = SlidingCertificate{};
+  }
+  cached_key = key;
+  cached = out;
+  return out;
 }
 
 nlohmann::json RunSample(const CampaignSpec& spec, const app::Experiment& base,
@@ -299,7 +378,12 @@ nlohmann::json RunSample(const CampaignSpec& spec, const app::Experiment& base,
     for (std::size_t i = 0; i < metric_count; ++i) row.push_back(nullptr);
     return row;
   }
-  const app::ExperimentResult result = app::RunExperimentOnline(ex);
+  const bool sliding = spec.records("bound_ok") || spec.records("sliding_bound");
+  const SlidingCertificate certificate = sliding ? CertifySliding(ex) : SlidingCertificate{};
+  SlidingMaxAfter tracker(certificate.t3);
+  const app::ExperimentResult result = certificate.proven ? app::RunExperimentOnline(ex, sim::SinkRef(tracker))
+                                                          : app::RunExperimentOnline(ex);
+  const std::array<std::optional<double>, 6> measured = tracker.max();
   const sim::RunStatus& status = result.run.status;
   row.push_back(sim::ToString(status.code));
   if (status.ok()) {
@@ -344,16 +428,26 @@ nlohmann::json RunSample(const CampaignSpec& spec, const app::Experiment& base,
     } else if (r == "energy") {
       row.push_back(Number(m.thrust.energy));
     } else if (r == "bound_ok") {
-      const std::vector<std::optional<double>> bounds = CertifiedBounds(ex);
-      std::optional<bool> ok;
-      for (int i = 0; i < 6; ++i) {
-        const auto& b = bounds[static_cast<std::size_t>(i)];
-        const auto& t = m.tracking.convergence_time[static_cast<std::size_t>(i)];
-        if (!b) continue;
-        const bool within = status.ok() && t.has_value() && *t <= *b;
-        ok = ok.value_or(true) && within;
+      if (!certificate.proven) {
+        row.push_back(nullptr);
+      } else {
+        // measured ≤ certified in every DOF the run reached after T₃ (a NaN or a failed run count as exceeded); a DOF
+        // whose T₃ lies beyond the horizon holds vacuously; no DOF reached: nothing compared, null.
+        bool within = status.ok();
+        bool compared = false;
+        for (std::size_t i = 0; i < 6; ++i) {
+          if (!measured[i]) continue;
+          compared = true;
+          within = within && *measured[i] <= certificate.ultimate_s[static_cast<int>(i)];
+        }
+        row.push_back(compared || !status.ok() ? nlohmann::json(within ? 1 : 0) : nlohmann::json(nullptr));
       }
-      row.push_back(ok ? nlohmann::json(*ok ? 1 : 0) : nlohmann::json(nullptr));
+    } else if (r == "sliding_bound") {
+      for (int i = 0; i < 6; ++i) row.push_back(certificate.proven ? Number(certificate.t3[i]) : nlohmann::json(nullptr));
+      for (int i = 0; i < 6; ++i) {
+        row.push_back(certificate.proven ? Number(certificate.ultimate_s[i]) : nlohmann::json(nullptr));
+      }
+      for (int i = 0; i < 6; ++i) row.push_back(certificate.proven ? Number(measured[static_cast<std::size_t>(i)]) : nlohmann::json(nullptr));
     }
   }
   return row;

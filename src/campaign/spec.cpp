@@ -233,7 +233,8 @@ std::string GridName(GridKind k) {
 const std::vector<std::string>& RecordNames() {
   static const std::vector<std::string> names{
       "status",      "rmse",       "convergence_time", "steady_state_error", "final_error",     "saturation_fraction",
-      "chattering",  "energy",     "current_rmse",     "disturbance_rmse",   "bound_ok"};
+      "chattering",  "energy",     "current_rmse",     "disturbance_rmse",   "bound_ok",
+      "sliding_bound"};
   return names;
 }
 

@@ -15,6 +15,7 @@
 #include "uuvsmc/model/thrusters.hpp"
 #include "uuvsmc/model/vehicle.hpp"
 #include "uuvsmc/registry/gain_set.hpp"
+#include "uuvsmc/sim/log_sinks.hpp"
 #include "uuvsmc/scenario/scenario.hpp"
 #include "uuvsmc/sim/closed_loop.hpp"
 
@@ -69,6 +70,9 @@ struct ExperimentResult {
 /// RunExperiment), so memory does not grow with the horizon; run.log is empty.
 /// @throws InputError from Validate(); numerical failures are reported in run.status, never thrown.
 [[nodiscard]] ExperimentResult RunExperimentOnline(const Experiment& experiment);
+/// The online run with a second sink fed the same samples (sim::TeeSink; the metrics are unchanged).
+/// @throws InputError from Validate(); numerical failures are reported in run.status, never thrown.
+[[nodiscard]] ExperimentResult RunExperimentOnline(const Experiment& experiment, sim::SinkRef also);
 
 /// The online run with trajectory.csv streamed to DIR as it is computed (sim::StreamingCsvLog, every csv_every-th
 /// sample; byte-identical to WriteRunOutputs' file): memory does not grow with the horizon. The CSV goes to a

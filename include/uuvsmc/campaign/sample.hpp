@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "uuvsmc/app/experiment.hpp"
+#include "uuvsmc/core/types.hpp"
 #include "uuvsmc/campaign/spec.hpp"
 
 namespace uuvsmc::campaign {
@@ -44,11 +45,22 @@ void SetFieldValue(app::Experiment& ex, const FieldPath& field, double value, co
 /// The index of the first metric column in Columns(spec).
 [[nodiscard]] std::size_t FirstMetricColumn(const CampaignSpec& spec);
 
-/// The certified bound of each DOF's convergence time for an experiment (FSTSMC with ESHSMO: T₀ + T₁ + T₂ + T₃,ᵢ;
-/// with no observer: T₃,ᵢ; verify::ComputeTimeBounds at e(0) = η(0) − η_d(0), ė(0) = J(η(0))v_r(0) − η̇_d(0), the
-/// vehicle-derived assumptions): nullopt where no bound exists (another controller or observer, a bound not
-/// defined).
-[[nodiscard]] std::vector<std::optional<double>> CertifiedBounds(const app::Experiment& ex);
+/// Theorem 2's certified statement for one experiment (docs/campaigns.md "bound_ok"): per DOF, from |s(0)| ≤ the
+/// sample's own |s(0)| (app::InitialSlidingBound), z(0) = 0 and |Γ̇| ≤ Y, s enters Q₃ by T₃ and stays, so
+/// |sᵢ(t)| ≤ ultimate_sᵢ for t ≥ T₃,ᵢ.
+struct SlidingCertificate {
+  /// verify::CertifyTheorem2 proven with T₃ and ultimate_s defined for every DOF (FSTSMC with ESHSMO or no observer).
+  bool proven{false};
+  Vector6 t3{Vector6::Zero()};          ///< s
+  Vector6 ultimate_s{Vector6::Zero()};  ///< m/s, rad/s
+};
+
+/// Certifies the experiment's FSTSMC gains by verify::CertifyTheorem2 (no simulation) under the derived defaults
+/// of `verify --mode certify` (app::DeriveCertifyDefaults): s0_bound = |s(0)| of the experiment, z0_bound = 0, Y
+/// from Theorem 1's GammaDotBound with ESHSMO, verify::kDefaultGammaDotBoundWithoutObserver without an observer.
+/// Not proven for another controller or observer, an unbounded Y, or a verdict other than proven. The last result
+/// is cached per thread by its inputs (a campaign whose gains and s(0) do not vary certifies once per thread).
+[[nodiscard]] SlidingCertificate CertifySliding(const app::Experiment& ex);
 
 /// Runs sample `index` and returns its row as a JSON array in the order of Columns(spec) (numbers round-trip;
 /// NaN and undefined values null). Never throws for a failed run or invalid sampled values: those are rows
