@@ -4,11 +4,14 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <optional>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Eigenvalues>
@@ -241,6 +244,26 @@ DofCertificate CertifyDof(const DofGains& g, double y, bool optimise) {
   out.reason = "Pi, Pi1(a,b,c), Pi2(a,b,c) ≻ 0 for " + which + ", with rates t1 = " + G(out.t1) +
                ", t2 = " + G(out.t2) + " (exact LDLᵀ)";
   return out;
+}
+
+/// CertifyDof memoised per thread on its inputs, bit for bit (the certificate is a function of them alone): a
+/// campaign certifying many samples of one gain set under one Y pays the split search once per thread
+/// (docs/campaigns.md "bound_ok"). The last 16 distinct inputs are kept.
+DofCertificate CachedCertifyDof(const DofGains& g, double y, bool optimise) {
+  using Key = std::array<std::uint64_t, 8>;
+  const Key key{std::bit_cast<std::uint64_t>(g.m),  std::bit_cast<std::uint64_t>(g.k1),
+                std::bit_cast<std::uint64_t>(g.k2), std::bit_cast<std::uint64_t>(g.k3),
+                std::bit_cast<std::uint64_t>(g.k4), std::bit_cast<std::uint64_t>(g.c),
+                std::bit_cast<std::uint64_t>(y),    optimise ? 1u : 0u};
+  constexpr std::size_t kEntries = 16;
+  thread_local std::vector<std::pair<Key, DofCertificate>> cache;
+  for (const auto& [k, cert] : cache) {
+    if (k == key) return cert;
+  }
+  DofCertificate cert = CertifyDof(g, y, optimise);
+  if (cache.size() >= kEntries) cache.erase(cache.begin());
+  cache.emplace_back(key, cert);
+  return cert;
 }
 
 /// Lemma 4's constants of one DOF from a certificate (docs/equations.md §7.6, rounded towards the safe side).
@@ -550,7 +573,7 @@ TheoremReport CertifyTheorem2(const control::FstsmcGains& gains, const CertifyAs
     dec.reference = kReference;
     DofCertificate cert;
     if (positive && std::isfinite(g.m) && g.m > 1.0) {
-      cert = CertifyDof(g, y, options.optimise_split);
+      cert = CachedCertifyDof(g, y, options.optimise_split);
       dec.margin = cert.margin;
       dec.reason = cert.reason;
       if (cert.proven && m_ok) {

@@ -145,6 +145,10 @@ BOOST_AUTO_TEST_CASE(bound_ok_columns_equal_an_independent_recomputation) {
         all_within = all_within && row["max_s_after_t3_" + d].get<double>() <= ultimate[i];
       }
       BOOST_TEST(row["bound_ok"].get<int>() == (all_within ? 1 : 0));
+      // Documented outcome of the samples that violate Y (sweep point 1, sway current at 3 rad/s): not flagged.
+      // T₃ = 0 (V(0) already lies in Q₃) and the certified ultimate |s| (6.4·10⁴ m/s for x, y, z) is four orders
+      // above the run's max |s| (≈ |s(0)| ≤ 5.3 m/s over the 2 s), so the broken assumption does not show.
+      if (worst["row"]["current.frequency[1]"].get<double>() == 3.0) BOOST_TEST(row["bound_ok"].get<int>() == 1);
     }
   }
 }
