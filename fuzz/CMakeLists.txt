@@ -25,6 +25,9 @@ foreach(area IN ITEMS core model scenario observer control sim metrics registry 
   file(GLOB area_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/${area}/*.cpp)
   list(APPEND uuvsmc_fuzz_plain ${area_sources})
 endforeach()
+# A campaign's bound_ok certifies each sample (Theorem 2, its split search by Ipopt) under certify mode's derived
+# assumptions (app/certify_defaults.cpp).
+list(APPEND uuvsmc_fuzz_plain ${PROJECT_SOURCE_DIR}/src/app/certify_defaults.cpp)
 list(REMOVE_ITEM uuvsmc_fuzz_plain ${uuvsmc_fuzz_instrumented})
 
 foreach(lib IN ITEMS uuvsmc_fuzz_plain uuvsmc_fuzz_instrumented)
@@ -34,7 +37,8 @@ foreach(lib IN ITEMS uuvsmc_fuzz_plain uuvsmc_fuzz_instrumented)
                                            ${PROJECT_SOURCE_DIR}/src)
   target_link_libraries(${lib} PUBLIC Eigen3::Eigen SUNDIALS::cvode_shared SUNDIALS::arkode_shared
                                       SUNDIALS::nvecserial_shared yaml-cpp nlohmann_json::nlohmann_json fmt::fmt
-                                      Boost::boost CLI11::CLI11 PkgConfig::GMP PkgConfig::SQLITE3 PkgConfig::LIBCRYPTO
+                                      Boost::boost CLI11::CLI11 PkgConfig::GMP PkgConfig::IPOPT PkgConfig::SQLITE3
+                                      PkgConfig::LIBCRYPTO
                                PRIVATE uuvsmc_warnings)
   target_include_directories(${lib} SYSTEM PRIVATE ${RANDOM123_INCLUDE_DIR})
 endforeach()
