@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <mutex>
 #include <optional>
 #include <random>
 #include <string>
@@ -260,7 +261,13 @@ DofCertificate CachedCertifyDof(const DofGains& g, double y, bool optimise) {
   for (const auto& [k, cert] : cache) {
     if (k == key) return cert;
   }
-  DofCertificate cert = CertifyDof(g, y, optimise);
+  // Ipopt's sequential MUMPS is not thread-safe: one split search at a time (a campaign certifies on its threads).
+  static std::mutex search_mutex;
+  DofCertificate cert;
+  {
+    const std::lock_guard<std::mutex> lock(search_mutex);
+    cert = CertifyDof(g, y, optimise);
+  }
   if (cache.size() >= kEntries) cache.erase(cache.begin());
   cache.emplace_back(key, cert);
   return cert;
