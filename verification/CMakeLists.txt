@@ -32,3 +32,7 @@ uuvsmc_add_boost_test(verify_certify_cli SOURCES certify_cli_test.cpp LABELS ver
 target_compile_definitions(verify_certify_cli PRIVATE UUVSMC_CHECKER_PATH="$<TARGET_FILE:uuvsmc_check_certificate>")
 add_dependencies(verify_certify_cli uuvsmc_check_certificate uuvsmc_cli)
 set_tests_properties(verify_certify_cli PROPERTIES TIMEOUT 900)
+# `uuvsmc tune` constrained by certify mode: its file proven by `verify` and the certificate accepted by the checker.
+uuvsmc_add_boost_test(verify_tune_certify SOURCES tune_certify_test.cpp LABELS verification)
+target_compile_definitions(verify_tune_certify PRIVATE UUVSMC_CHECKER_PATH="$<TARGET_FILE:uuvsmc_check_certificate>")
+add_dependencies(verify_tune_certify uuvsmc_check_certificate uuvsmc_cli)

@@ -1,6 +1,7 @@
-// `uuvsmc tune [--objective bound|tracking] [--scenario NAME] [--margin X] [--out FILE] [--max-iter N] [--free-m]
+// `uuvsmc tune [--objective bound|tracking] [--constraints certify|audit] [--scenario NAME] [--margin X] [--out FILE] [--max-iter N] [--free-m]
 // [--threads N] [--quiet]` (docs/tuning.md): Ipopt gain synthesis under Theorem 2's conditions; the returned point
-// is re-checked by verify (controller scope, interval certificate) and written only if it passes.
+// is re-checked by verify (certify mode's Theorem 2 proven; audit mode in controller scope with --constraints audit)
+// and written only if it passes.
 #include <filesystem>
 #include <ostream>
 #include <stdexcept>
@@ -51,6 +52,13 @@ int RunTuneCommand(const TuneArgs& args, std::ostream& out, std::ostream& err) {
     o.objective = tune::Objective::kTracking;
   } else {
     throw InputError("--objective", args.objective, "one of bound, tracking");
+  }
+  if (args.constraints == "certify") {
+    o.constraints = tune::ConstraintSet::kCertify;
+  } else if (args.constraints == "audit") {
+    o.constraints = tune::ConstraintSet::kAudit;
+  } else {
+    throw InputError("--constraints", args.constraints, "one of certify, audit");
   }
   {
     const std::filesystem::path path(args.scenario);

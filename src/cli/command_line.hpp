@@ -157,6 +157,8 @@ class CommandLine {
 
     tune_ = app_.add_subcommand("tune", "Synthesise FSTSMC gains that satisfy Theorem 2's conditions (Ipopt)");
     tune_->add_option("--objective", tune_args_.objective, "bound | tracking (default tracking)");
+    tune_->add_option("--constraints", tune_args_.constraints,
+                      "certify | audit: Theorem 2 of certify mode, or the paper's split (default certify)");
     tune_->add_option("--scenario", tune_args_.scenario, "built-in scenario name or YAML file (default paper-s1)");
     tune_->add_option("--margin", tune_args_.margin, "margin of every constraint (default 1e-3)");
     tune_->add_option("--out", tune_args_.out, "gains YAML to write (default tuned_gains.yaml)");

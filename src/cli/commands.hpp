@@ -46,6 +46,7 @@ int RunCertifyMode(const VerifyArgs& args, std::ostream& out);
 /// Raw option text of `uuvsmc tune`; every value is validated in RunTuneCommand.
 struct TuneArgs {
   std::string objective{"tracking"};
+  std::string constraints{"certify"};  // certify (Theorem 2 of certify mode) | audit (the paper's split)
   std::string scenario{"paper-s1"};
   std::string margin;    // empty: 1e-3
   std::string out;       // empty: tuned_gains.yaml

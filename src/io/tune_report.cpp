@@ -35,8 +35,9 @@ std::string TermsLine(const char* label, const tune::TrackingTerms& t) {
 }  // namespace
 
 std::string TuneHeaderText(const tune::TuneOptions& o) {
-  return fmt::format("uuvsmc tune: objective {}, scenario {}, margin {}, m {}\n", tune::ToString(o.objective),
-                     o.scenario.name, G(o.margins.eigen), o.free_m ? "free" : "fixed at " + G(o.start.m));
+  return fmt::format("uuvsmc tune: objective {}, constraints {}, scenario {}, margin {}, m {}\n",
+                     tune::ToString(o.objective), tune::ToString(o.constraints), o.scenario.name, G(o.margins.eigen),
+                     o.free_m ? "free" : "fixed at " + G(o.start.m));
 }
 
 std::string TuneAssumptionsText(const std::string& vehicle, const std::string& vehicle_source,
@@ -59,22 +60,41 @@ std::string TuneResultText(const tune::TuneOptions& o, const tune::TuneResult& r
                      "wall {:.1f} s\n",
                      r.ipopt_status_text, r.iterations, r.projection_iterations, r.evaluations,
                      o.objective == tune::Objective::kTracking ? " (simulations)" : "", r.wall_time_s);
-  out += fmt::format("objective: start (projected) {}, final {}{}\n", G(r.objective_start), G(r.objective_final),
+  out += fmt::format("objective: start {}, final {}{}\n", G(r.objective_start), G(r.objective_final),
                      r.returned_best_feasible ? " (the best feasible evaluated point, not Ipopt's last iterate)" : "");
   if (r.tracking_reference) out += TermsLine("paper", *r.tracking_reference);
   if (r.tracking_start) out += TermsLine("start", *r.tracking_start);
   if (r.tracking_final) out += TermsLine("tuned", *r.tracking_final);
-  out += "start (the paper's gains projected into the feasible set):\n" + GainsText(r.start);
+  out += (o.constraints == tune::ConstraintSet::kCertify
+              ? std::string("start (the paper's gains, clipped into the bounds: feasible, no projection):\n")
+              : std::string("start (the paper's gains projected into the feasible set):\n")) +
+         GainsText(r.start);
   out += "tuned gains:\n" + GainsText(r.gains);
-  const int worst = r.constraints.argmin;
-  out += fmt::format("smallest constraint slack (margin subtracted): {} ({}[{}])\n", G(r.constraints.min_value),
-                     tune::kConstraintCheckIds[worst % tune::kConstraintsPerDof],
-                     kDofNames[worst / tune::kConstraintsPerDof]);
+  if (o.constraints == tune::ConstraintSet::kCertify) {
+    out += "constraints: none beyond the bounds (certify mode's Theorem 2 needs only K1..K4, C > 0 and m > 2)\n";
+  } else {
+    const int worst = r.constraints.argmin;
+    out += fmt::format("smallest constraint slack (margin subtracted): {} ({}[{}])\n", G(r.constraints.min_value),
+                       tune::kConstraintCheckIds[worst % tune::kConstraintsPerDof],
+                       kDofNames[worst / tune::kConstraintsPerDof]);
+  }
   return out;
 }
 
 std::string TuneVerifyFailureLine(const tune::TuneResult& r) {
-  std::string out = "uuvsmc tune: the returned point fails verify (controller scope); nothing written:";
+  if (!r.certification.theorems.empty()) {
+    std::string out = fmt::format("uuvsmc tune: the returned point is not proven by verify (certify mode, Theorem 2 "
+                                  "{}); nothing written:", verify::ToString(r.certification.verdict));
+    for (const verify::TheoremReport& t : r.certification.theorems) {
+      for (const verify::Condition& c : t.conditions) {
+        if (c.verdict == verify::Verdict::kProven) continue;
+        out += fmt::format(" {}{} {} ({})", c.id, c.dof ? std::string("[") + kDofNames[*c.dof] + "]" : "",
+                           verify::ToString(c.verdict), c.reason);
+      }
+    }
+    return out + "\n";
+  }
+  std::string out = "uuvsmc tune: the returned point fails verify (audit mode, controller scope); nothing written:";
   for (const verify::Check* c : verify::FailingRequiredChecks(r.verification.checks)) {
     out += fmt::format(" {}{} margin {} ({})", c->id, c->dof ? std::string("[") + kDofNames[*c->dof] + "]" : "",
                        G(c->margin), verify::ToString(c->certificate));
@@ -83,9 +103,17 @@ std::string TuneVerifyFailureLine(const tune::TuneResult& r) {
 }
 
 std::string TuneWrittenLine(const tune::TuneResult& r, const std::string& path) {
+  if (!r.certification.theorems.empty()) {
+    int certificates = 0;
+    for (const verify::TheoremReport& t : r.certification.theorems) {
+      for (const verify::Condition& c : t.conditions) certificates += c.certificate ? 1 : 0;
+    }
+    return fmt::format("verify (certify mode): Theorem 2 proven, {} certificates; wrote {}\n", certificates, path);
+  }
   int required = 0;
   for (const verify::Check& c : r.verification.checks) required += c.required ? 1 : 0;
-  return fmt::format("verify (controller scope, interval certificate): all {} required checks hold; wrote {}\n",
+  return fmt::format("verify (audit mode, controller scope, interval certificates): all {} required checks hold; "
+                     "wrote {}\n",
                      required, path);
 }
 

@@ -106,6 +106,31 @@ DofQuantities Quantities(const AdGains& g) {
   return q;
 }
 
+/// The smallest generalized eigenvalue t of (A, B), B ≻ 0 (t = λ_min(B⁻¹A)), as a dual number: value by the
+/// generalized symmetric solver, whose eigenvectors satisfy vᵀBv = 1, and ∂t = vᵀ(∂A − t∂B)v (exact where t is
+/// simple). NaN when B is not positive definite.
+Ad GeneralizedMin(const AdMatrix3& a, const AdMatrix3& b) {
+  Matrix3 av;
+  Matrix3 bv;
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) {
+      av(r, c) = a(r, c).value();
+      bv(r, c) = b(r, c).value();
+    }
+  }
+  if (!(Eigen::SelfAdjointEigenSolver<Matrix3>(bv, Eigen::EigenvaluesOnly).eigenvalues()[0] > 0.0)) {
+    return Ad(kNaN, Derivs::Constant(kNaN));
+  }
+  const Eigen::GeneralizedSelfAdjointEigenSolver<Matrix3> es(av, bv);
+  const double t = es.eigenvalues()[0];
+  const Vector3 v = es.eigenvectors().col(0);
+  Derivs d = Derivs::Zero();
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) d += v[r] * v[c] * (a(r, c).derivatives() - t * b(r, c).derivatives());
+  }
+  return Ad(t, d);
+}
+
 /// The six local variables of DOF i in x: columns of the global Jacobian.
 int GlobalIndex(int i, int local) { return local < kGainsPerDof ? kGainsPerDof * i + local : kMIndex; }
 
@@ -152,6 +177,28 @@ double BoundObjective(const Eigen::VectorXd& x, const Vector6& e0, const Vector6
     total += t.value();
     if (grad != nullptr) {
       for (int l = 0; l < kLocal; ++l) (*grad)[GlobalIndex(i, l)] += t.derivatives()[l];
+    }
+  }
+  return total;
+}
+
+double CertifiedRateObjective(const Eigen::VectorXd& x, Eigen::VectorXd* grad) {
+  if (grad != nullptr) grad->setZero(kVariables);
+  double total = 0.0;
+  for (int i = 0; i < kDof; ++i) {
+    const AdGains g = LocalGains(x, i);
+    const verify::formulas::ControllerGains<Ad> k = Scalars(g);
+    // Certify mode's closed-form split (docs/certify.md "Theorem 2", proofs/vdot_family.md): V̇ ≤ −t₁(…)V^(a₃) −
+    // t₂V + …, t₁ = λ_min(Π⁻¹Π₁(a,b,c)), t₂ = λ_min(Π⁻¹Π₂(a,b,c)), both > 0 for every positive gain set, m > 2.
+    const verify::formulas::SplitMultipliers<Ad> split = verify::formulas::ClosedFormSplit(k);
+    const AdMatrix3 pi = ToMatrix(verify::formulas::Pi(k));
+    const Ad t1 = GeneralizedMin(ToMatrix(verify::formulas::Pi1Family(k, split)), pi);
+    const Ad t2 = GeneralizedMin(ToMatrix(verify::formulas::Pi2Family(k, split)), pi);
+    if (!(t1.value() > 0.0 && t2.value() > 0.0)) return kNaN;
+    const Ad f = 1.0 / t1 + 1.0 / t2;
+    total += f.value();
+    if (grad != nullptr) {
+      for (int l = 0; l < kLocal; ++l) (*grad)[GlobalIndex(i, l)] += f.derivatives()[l];
     }
   }
   return total;

@@ -23,13 +23,13 @@ int JacobianColumn(int row, int k) {
 }
 
 /// (row, column) of every structural non-zero, in Ipopt's order.
-std::vector<std::pair<int, int>> StructureOf(int performance_rows) {
+std::vector<std::pair<int, int>> StructureOf(int analytic_rows, int performance_rows) {
   std::vector<std::pair<int, int>> nz;
-  for (int r = 0; r < kConstraints; ++r) {
+  for (int r = 0; r < analytic_rows; ++r) {
     for (int c = 0; c < kJacobianPerRow; ++c) nz.emplace_back(r, JacobianColumn(r, c));
   }
   for (int r = 0; r < performance_rows; ++r) {
-    for (int c = 0; c < kVariables; ++c) nz.emplace_back(kConstraints + r, c);
+    for (int c = 0; c < kVariables; ++c) nz.emplace_back(analytic_rows + r, c);
   }
   return nz;
 }
@@ -41,9 +41,11 @@ std::vector<std::pair<int, int>> StructureOf(int performance_rows) {
 
 void GainProblem::Consider(const Eigen::VectorXd& x, double f, const std::optional<TrackingTerms>& terms) {
   if (!std::isfinite(f) || (best_ && !(f < best_->f))) return;
-  Eigen::VectorXd g;
-  EvaluateConstraints(x, s_.margins, s_.assumptions, &g, nullptr);
-  if (!(g.minCoeff() >= -kFeasibilityTolerance)) return;
+  if (analytic_rows() > 0) {
+    Eigen::VectorXd g;
+    EvaluateConstraints(x, s_.margins, s_.assumptions, &g, nullptr);
+    if (!(g.minCoeff() >= -kFeasibilityTolerance)) return;
+  }
   if (performance_rows() > 0 && !(terms && PerformanceValues(*terms).minCoeff() >= 0.0)) return;
   best_ = Best{x, f, terms};
 }
@@ -115,7 +117,9 @@ bool GainProblem::Objective(const Eigen::VectorXd& x, double* f) {
   switch (s_.objective) {
     case Objective::kBound: {
       ++evaluations_;
-      *f = BoundObjective(x, s_.e0, s_.e0_dot, s_.assumptions, nullptr);
+      *f = s_.constraints == ConstraintSet::kCertify
+               ? CertifiedRateObjective(x, nullptr)
+               : BoundObjective(x, s_.e0, s_.e0_dot, s_.assumptions, nullptr);
       Consider(x, *f, std::nullopt);
       return std::isfinite(*f);
     }
@@ -149,7 +153,9 @@ bool GainProblem::Gradient(const Eigen::VectorXd& x, Eigen::VectorXd* grad) {
   grad->setZero(kVariables);
   switch (s_.objective) {
     case Objective::kBound: {
-      const double f = BoundObjective(x, s_.e0, s_.e0_dot, s_.assumptions, grad);
+      const double f = s_.constraints == ConstraintSet::kCertify
+                           ? CertifiedRateObjective(x, grad)
+                           : BoundObjective(x, s_.e0, s_.e0_dot, s_.assumptions, grad);
       return std::isfinite(f) && grad->allFinite();
     }
     case Objective::kGainSum: {
@@ -175,17 +181,18 @@ bool GainProblem::Gradient(const Eigen::VectorXd& x, Eigen::VectorXd* grad) {
 }
 
 bool GainProblem::Constraints(const Eigen::VectorXd& x, Eigen::VectorXd* g, Eigen::MatrixXd* jac) {
-  Eigen::VectorXd ga;
-  Eigen::MatrixXd ja;
-  EvaluateConstraints(x, s_.margins, s_.assumptions, &ga, jac != nullptr ? &ja : nullptr);
+  const int a = analytic_rows();
   const int p = performance_rows();
-  g->resize(kConstraints + p);
-  g->head(kConstraints) = ga;
-  if (jac != nullptr) {
-    jac->setZero(kConstraints + p, kVariables);
-    jac->topRows(kConstraints) = ja;
+  g->resize(a + p);
+  if (jac != nullptr) jac->setZero(a + p, kVariables);
+  if (a > 0) {
+    Eigen::VectorXd ga;
+    Eigen::MatrixXd ja;
+    EvaluateConstraints(x, s_.margins, s_.assumptions, &ga, jac != nullptr ? &ja : nullptr);
+    g->head(a) = ga;
+    if (jac != nullptr) jac->topRows(a) = ja;
   }
-  if (p == 0) return ga.allFinite();
+  if (p == 0) return g->allFinite();
   const std::optional<TrackingTerms>& t = TermsAt(x);
   if (!t) return false;
   const Eigen::Vector4d c0 = PerformanceValues(*t);
@@ -193,14 +200,14 @@ bool GainProblem::Constraints(const Eigen::VectorXd& x, Eigen::VectorXd* g, Eige
   if (jac != nullptr) {
     if (!DifferencesAt(x)) return false;
     for (std::size_t k = 0; k < fd_index_.size(); ++k) {
-      jac->block(kConstraints, fd_index_[k], p, 1) = (PerformanceValues(fd_terms_[k]) - c0) / fd_step_[k];
+      jac->block(a, fd_index_[k], p, 1) = (PerformanceValues(fd_terms_[k]) - c0) / fd_step_[k];
     }
   }
   return g->allFinite() && (jac == nullptr || jac->allFinite());
 }
 
 std::vector<std::pair<int, int>> GainProblem::JacobianStructure() const {
-  return StructureOf(performance_rows());
+  return StructureOf(analytic_rows(), performance_rows());
 }
 
 }  // namespace uuvsmc::tune

@@ -16,6 +16,9 @@ namespace uuvsmc::tune {
 
 struct ProblemSetup {
   Objective objective{Objective::kBound};
+  /// kAudit: the 36 analytic rows of the paper's split; kCertify: none (Theorem 2 in certify mode needs only the
+  /// positivity and m > 2 the bounds impose), and kBound is the certified-rate objective.
+  ConstraintSet constraints{ConstraintSet::kAudit};
   Margins margins;
   verify::BoundAssumptions assumptions;
   Eigen::VectorXd x_lower, x_upper;  ///< kVariables; lower = upper fixes a variable
@@ -42,10 +45,13 @@ class GainProblem {
   /// false when the objective is not defined at x (a failed simulation, b₃ ≤ 0, …).
   bool Objective(const Eigen::VectorXd& x, double* f);
   bool Gradient(const Eigen::VectorXd& x, Eigen::VectorXd* grad);
-  /// The analytic constraints (kConstraints rows) followed by the performance constraints (kTracking with
+  /// The analytic constraints (analytic_rows(): kConstraints for kAudit, 0 for kCertify) followed by the performance constraints (kTracking with
   /// performance_constraints: 4 rows, finite-difference Jacobian from the same runs as the gradient).
   bool Constraints(const Eigen::VectorXd& x, Eigen::VectorXd* g, Eigen::MatrixXd* jac);
-  [[nodiscard]] int constraint_count() const noexcept { return kConstraints + performance_rows(); }
+  [[nodiscard]] int constraint_count() const noexcept { return analytic_rows() + performance_rows(); }
+  [[nodiscard]] int analytic_rows() const noexcept {
+    return s_.constraints == ConstraintSet::kAudit ? kConstraints : 0;
+  }
   [[nodiscard]] int performance_rows() const noexcept {
     return s_.objective == Objective::kTracking && s_.performance_constraints ? 4 : 0;
   }

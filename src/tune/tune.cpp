@@ -1,5 +1,5 @@
 // Gain synthesis (docs/tuning.md): project the start into the feasible set, solve, and re-check the returned point
-// with verify in controller scope, interval certificate included.
+// with verify: certify mode's Theorem 2 (ConstraintSet::kCertify) or audit mode in controller scope (kAudit).
 #include "uuvsmc/tune/tune.hpp"
 
 #include <algorithm>
@@ -57,6 +57,14 @@ Eigen::VectorXd Clip(Eigen::VectorXd x, const Eigen::VectorXd& lo, const Eigen::
 }
 
 }  // namespace
+
+const char* ToString(ConstraintSet c) noexcept {
+  switch (c) {
+    case ConstraintSet::kCertify: return "certify";
+    case ConstraintSet::kAudit: return "audit";
+  }
+  return "unknown";
+}
 
 const char* ToString(Objective o) noexcept {
   switch (o) {
@@ -144,6 +152,7 @@ namespace {
 
 ProblemSetup BaseSetup(const TuneOptions& o, double m_fixed) {
   ProblemSetup s;
+  s.constraints = o.constraints;
   s.margins = o.margins;
   s.assumptions = o.verify.assumptions;
   s.x_lower.resize(kVariables);
@@ -192,6 +201,41 @@ TrackingTerms AttachTracking(const TuneOptions& o, std::optional<TrackingEvaluat
   return *ref;
 }
 
+/// Certify mode's assumptions for a controller-only gains file, as `uuvsmc verify` derives them without an
+/// observer (docs/certify.md "Assumptions"): Y = 0.05 (the paper's reading, assumed), |s(0)| of the scenario's
+/// initial state with v̂_f(0) = 0, z(0) = 0, κ fraction ½. Theorem 2's verdict does not depend on them (only T₃ and
+/// the ultimate bound do).
+verify::CertifyAssumptions CertifyAssumptionsOf(const TuneOptions& o, const control::FstsmcGains& gains) {
+  verify::CertifyAssumptions a;
+  Vector6 e0;
+  Vector6 e0_dot;
+  InitialTrackingError(o.scenario, &e0, &e0_dot);
+  a.gamma_dot_bound = Vector6::Constant(verify::kDefaultGammaDotBoundWithoutObserver);
+  a.s0_bound = (e0_dot + gains.C.cwiseProduct(e0)).cwiseAbs();
+  a.z0_bound = Vector6::Zero();
+  a.lipschitz = o.verify.assumptions.lipschitz;
+  a.provenance = {"xdot2_bound: not used (no observer)",
+                  "e2_initial: not used (no observer)",
+                  "angular_rate_bound: not used (no observer)",
+                  "lipschitz: reported, not used",
+                  "lambda: default, not used",
+                  "sgn_integral_bound: default, not used",
+                  "gamma_dot_bound = 0.05 (all 6): assumed, the paper's reading (no observer)",
+                  "s0_bound: |s(0)| of scenario " + o.scenario.name + "'s initial state",
+                  "z0_bound = 0 (all 6): the controller's integral state starts at 0",
+                  "kappa_fraction = 0.5: default"};
+  return a;
+}
+
+/// Certify mode's Theorem 2 without simulations and inverse margins: the verdict and certificates only (the split
+/// search on, as `uuvsmc verify`).
+verify::CertifyOptions CertifyCheckOptions() {
+  verify::CertifyOptions c;
+  c.theorem2.simulate = false;
+  c.inverse_margins = false;
+  return c;
+}
+
 }  // namespace
 
 TuneResult Tune(const TuneOptions& options, const ProgressCallback& progress) {
@@ -208,7 +252,8 @@ TuneResult Tune(const TuneOptions& options, const ProgressCallback& progress) {
   // 1. Projection: the nearest feasible point to the start in the log-gains (analytic, cheap). Ipopt starts it
   //    from a point known to be feasible with wide slack for every margin ≤ 0.01 (K₁ = K₂ = K₃ = 1, K₄ = 10, the
   //    start's C and m; docs/tuning.md), so that every iterate stays near the feasible set.
-  if (options.project_start) {
+  //    With ConstraintSet::kCertify there are no analytic rows: the start clipped into the bounds is feasible.
+  if (options.project_start && options.constraints == ConstraintSet::kAudit) {
     ProblemSetup p = base;
     p.objective = Objective::kProjection;
     p.x_reference = x;
@@ -276,12 +321,19 @@ TuneResult Tune(const TuneOptions& options, const ProgressCallback& progress) {
   result.evaluations += problem.evaluations();
   result.constraints = ReportConstraints(x_final, options.margins, options.verify.assumptions);
 
-  // 3. Trust, then verify: the returned point against verify's own checks, with its interval certificate.
-  verify::VerifyOptions vo;  // `uuvsmc verify`'s, with the assumptions the constraints used
+  // 3. Trust, then verify: the returned point against verify's own checks. Audit mode (controller scope, interval
+  //    certificate) always, for the report; the final check is certify mode's Theorem 2 for kCertify.
+  verify::VerifyOptions vo;  // `uuvsmc verify --mode audit`'s, with the assumptions the constraints used
   vo.assumptions = options.verify.assumptions;
   vo.scope = verify::VerifyScope::kController;
   result.verification = verify::RunVerification(result.gains, observer::EshsmoGains{}, vo);
-  result.verified = result.verification.all_hold;
+  if (options.constraints == ConstraintSet::kCertify) {
+    result.certification = verify::RunCertify(result.gains, std::nullopt, CertifyAssumptionsOf(options, result.gains),
+                                              CertifyCheckOptions());
+    result.verified = result.certification.verdict == verify::Verdict::kProven;
+  } else {
+    result.verified = result.verification.all_hold;
+  }
   result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return result;
 }

@@ -109,10 +109,40 @@ BOOST_AUTO_TEST_CASE(tune_lines_name_the_failing_checks_and_count_the_required_o
                            MakeCheck("controller.paper_inequality", 0, false, false, -3.0),
                            MakeCheck("lemma4.c_pos", 5, true, false, -1e-3)};
   BOOST_TEST(io::TuneVerifyFailureLine(r) ==
-             "uuvsmc tune: the returned point fails verify (controller scope); nothing written: "
+             "uuvsmc tune: the returned point fails verify (audit mode, controller scope); nothing written: "
              "controller.Pi1_pd[z] margin -0.25 (agreed) lemma4.c_pos[psi] margin -0.001 (agreed)\n");
   BOOST_TEST(io::TuneWrittenLine(r, "g.yaml") ==
-             "verify (controller scope, interval certificate): all 3 required checks hold; wrote g.yaml\n");
+             "verify (audit mode, controller scope, interval certificates): all 3 required checks hold; "
+             "wrote g.yaml\n");
+}
+
+// With a certify run (ConstraintSet::kCertify) the lines say what certify mode decided: the conditions that are not
+// proven, or Theorem 2 proven with the count of the conditions that carry a certificate (here 2 of 3).
+BOOST_AUTO_TEST_CASE(tune_lines_of_a_certify_run_name_theorem2_and_count_its_certificates) {
+  uuvsmc::tune::TuneResult r;
+  verify::TheoremReport t;
+  t.id = "theorem2";
+  verify::Condition m;
+  m.id = "theorem2.m_gt_2";
+  m.verdict = verify::Verdict::kProven;
+  verify::Condition d;
+  d.id = "theorem2.decomposition";
+  d.dof = 3;
+  d.verdict = verify::Verdict::kProven;
+  d.certificate = verify::ProofCertificate{"decomposition-lmi", {}, {}};
+  verify::Condition e = d;
+  e.dof = 4;
+  t.conditions = {m, d, e};
+  r.certification.theorems = {t};
+  r.certification.verdict = verify::Verdict::kProven;
+  BOOST_TEST(io::TuneWrittenLine(r, "g.yaml") ==
+             "verify (certify mode): Theorem 2 proven, 2 certificates; wrote g.yaml\n");
+  r.certification.theorems[0].conditions[2].verdict = verify::Verdict::kInconclusive;
+  r.certification.theorems[0].conditions[2].reason = "not positive definite";
+  r.certification.verdict = verify::Verdict::kInconclusive;
+  BOOST_TEST(io::TuneVerifyFailureLine(r) ==
+             "uuvsmc tune: the returned point is not proven by verify (certify mode, Theorem 2 inconclusive); "
+             "nothing written: theorem2.decomposition[theta] inconclusive (not positive definite)\n");
 }
 
 BOOST_AUTO_TEST_SUITE_END()

@@ -34,6 +34,7 @@ BOOST_AUTO_TEST_CASE(bad_input_is_exit_2_and_writes_nothing) {
     const char* field;
   } cases[] = {
       {"tune --objective speed --out g.yaml", "--objective"},
+      {"tune --constraints paper --out g.yaml", "--constraints"},
       {"tune --margin -1 --out g.yaml", "--margin"},
       {"tune --margin 0.9 --out g.yaml", "--margin"},
       {"tune --margin abc --out g.yaml", "--margin"},
@@ -54,7 +55,7 @@ BOOST_AUTO_TEST_CASE(bad_input_is_exit_2_and_writes_nothing) {
 
 BOOST_AUTO_TEST_CASE(bound_run_writes_a_file_verify_passes) {
   ScratchDir dir("tune_bound");
-  const auto r = RunCli("tune --objective bound --margin 1e-3 --out g.yaml", dir.path());
+  const auto r = RunCli("tune --objective bound --constraints audit --margin 1e-3 --out g.yaml", dir.path());
   BOOST_TEST_REQUIRE(r.exit_code == 0, r.out << r.err);
   BOOST_TEST(r.out.find("objective") != std::string::npos);
   BOOST_TEST(r.out.find("constraint violation") != std::string::npos);  // per-iteration progress
@@ -75,7 +76,8 @@ BOOST_AUTO_TEST_CASE(bound_run_writes_a_file_verify_passes) {
   BOOST_TEST(m.at("observer") == "eshsmo");
   // Deterministic: a second run writes the same file.
   const std::string first = uuvsmc::test::ReadAll(dir.path() / "g.yaml");
-  BOOST_TEST_REQUIRE(RunCli("tune --objective bound --margin 1e-3 --quiet --out g2.yaml", dir.path())
+  BOOST_TEST_REQUIRE(RunCli("tune --objective bound --constraints audit --margin 1e-3 --quiet --out g2.yaml",
+                            dir.path())
                          .exit_code == 0);
   BOOST_TEST(uuvsmc::test::ReadAll(dir.path() / "g2.yaml") == first);
 }

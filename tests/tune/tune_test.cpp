@@ -27,6 +27,7 @@ double Rel(double a, double b) { return std::abs(a - b) / std::max({std::abs(a),
 /// Minimises Σ K₄ from start with C, K₁, K₂, K₃ fixed there (no projection of the start) under the given margins.
 tune::TuneResult MinimiseK4Sum(const FstsmcGains& start, const tune::Margins& margins) {
   tune::TuneOptions o;
+  o.constraints = tune::ConstraintSet::kAudit;  // the paper's split: the rows whose optima are closed forms
   o.objective = tune::Objective::kGainSum;
   o.start = start;
   o.project_start = false;
@@ -132,6 +133,7 @@ BOOST_AUTO_TEST_CASE(bound_objective_equals_verify_t3_and_its_gradient_is_exact)
 
 BOOST_AUTO_TEST_CASE(ipopt_derivative_checker_reports_no_errors) {
   tune::TuneOptions o;
+  o.constraints = tune::ConstraintSet::kAudit;  // the 36 analytic rows and the paper-split T₃
   o.objective = tune::Objective::kBound;
   o.free_m = true;  // m's column is checked too
   const tune::DerivativeCheck c = tune::RunIpoptDerivativeCheck(o, Generic());
@@ -196,6 +198,7 @@ BOOST_AUTO_TEST_CASE(gain_sum_closed_form_pi1_eigenvalue_binding) {
 
 BOOST_AUTO_TEST_CASE(bound_objective_returns_verified_gains_deterministically) {
   tune::TuneOptions o;
+  o.constraints = tune::ConstraintSet::kAudit;  // the paper's split, re-checked by audit mode
   o.objective = tune::Objective::kBound;
   o.margins = tune::Margins::All(1e-3);
   const tune::TuneResult a = tune::Tune(o);

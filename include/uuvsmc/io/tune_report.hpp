@@ -12,7 +12,7 @@
 
 namespace uuvsmc::io {
 
-/// "uuvsmc tune: objective …, scenario …, margin …, m …", with a final newline.
+/// "uuvsmc tune: objective …, constraints …, scenario …, margin …, m …", with a final newline.
 [[nodiscard]] std::string TuneHeaderText(const tune::TuneOptions& options);
 
 /// "vehicle: NAME (SOURCE); scenario S; assumptions derived from them:" and one indented line per provenance line
@@ -25,14 +25,17 @@ namespace uuvsmc::io {
 [[nodiscard]] std::string TuneProgressLine(const tune::IterationInfo& info);
 
 /// Ipopt's outcome, the objectives, the tracking terms (paper, start, tuned; kTracking), the start and the tuned
-/// gains, and the smallest constraint slack with its check id and DOF.
+/// gains, and the smallest constraint slack with its check id and DOF (ConstraintSet::kAudit; for kCertify the line
+/// that there are no constraints beyond the bounds).
 [[nodiscard]] std::string TuneResultText(const tune::TuneOptions& options, const tune::TuneResult& result);
 
-/// The one line for stderr when the returned point fails verify: every failing required check with its margin and
-/// certificate.
+/// The one line for stderr when the returned point fails the final check: for a certify run (certification has
+/// theorems) Theorem 2's verdict and every condition not proven with its verdict and reason; otherwise every failing
+/// required check of audit mode with its margin and certificate.
 [[nodiscard]] std::string TuneVerifyFailureLine(const tune::TuneResult& result);
 
-/// The closing line when the returned point passes verify and was written to `path`.
+/// The closing line when the returned point passes the final check and was written to `path`: "verify (certify
+/// mode): Theorem 2 proven, N certificates; …" (N the conditions with a certificate) or the audit-mode count.
 [[nodiscard]] std::string TuneWrittenLine(const tune::TuneResult& result, const std::string& path);
 
 }  // namespace uuvsmc::io

@@ -1,14 +1,16 @@
 /// @file
-/// Gain synthesis for FSTSMC with Ipopt (docs/tuning.md): gains that satisfy every required controller-scope
-/// check of `verify` (Theorem 2) with a margin, and minimise either the corrected Lemma 4 convergence-time bound
-/// or a simulated tracking cost.
+/// Gain synthesis for FSTSMC with Ipopt (docs/tuning.md): gains whose Theorem 2 certify mode proves (positive gains,
+/// m > 2: the variables' bounds; ConstraintSet::kCertify, the default) or that satisfy every required
+/// controller-scope check of audit-mode `verify` with a margin (kAudit), minimising a certified-rate or Lemma 4
+/// bound, or a simulated tracking cost.
 ///
 /// Decision variables, n = 31: per DOF i (x, y, z, φ, θ, ψ) the logarithms of C_i, K₁ᵢ, K₂ᵢ, K₃ᵢ, K₄ᵢ at
 /// x[5i + j] (j = 0 … 4, in that order), and m at x[30] (not logarithmic; fixed at the start value unless free).
 /// Log variables make every gain positive by construction (controller.gains_positive) and put gains that span
 /// 10⁻³ … 10⁷ on one scale; ∂/∂ log k = k ∂/∂k.
 ///
-/// Constraints, 6 per DOF (row 6i + r), each g ≥ 0 [Paper, Eqs. (41), (45), (46), (53)]:
+/// Constraints of ConstraintSet::kAudit (kCertify has none), 6 per DOF (row 6i + r), each g ≥ 0
+/// [Paper, Eqs. (41), (45), (46), (53)]:
 ///   r = 0  λ_min(Π) − X_eig                          controller.Pi_pd
 ///   r = 1  λ_min(Π₁) − X_eig                         controller.Pi1_pd
 ///   r = 2  λ_min(Π₂) − X_eig                         controller.Pi2_pd
@@ -35,6 +37,7 @@
 #include "uuvsmc/model/thrusters.hpp"
 #include "uuvsmc/model/vehicle_params.hpp"
 #include "uuvsmc/scenario/scenario.hpp"
+#include "uuvsmc/verify/certify_run.hpp"
 #include "uuvsmc/verify/verify.hpp"
 
 namespace uuvsmc::tune {
@@ -50,8 +53,23 @@ inline constexpr std::array<const char*, kConstraintsPerDof> kConstraintCheckIds
     "controller.Pi_pd", "controller.Pi1_pd", "controller.Pi2_pd",
     "controller.gain_condition", "lemma4.b_pos", "lemma4.c_pos"};
 
+/// Which stability conditions constrain the gains (docs/tuning.md "Constraints").
+enum class ConstraintSet {
+  /// Certify mode's Theorem 2 (docs/certify.md "Theorem 2", proofs/vdot_family.md): K₁…K₄, C > 0 and m > 2,
+  /// which the variables' bounds already impose (log-gains, m ≥ 2 + X_m): no analytic rows. The final check is
+  /// verify::RunCertify (Theorem 2 proven required).
+  kCertify,
+  /// The paper's split of V̇ (audit mode): the 36 rows above; the final check is audit-mode verify.
+  kAudit,
+};
+
+[[nodiscard]] const char* ToString(ConstraintSet c) noexcept;
+
 enum class Objective {
-  kBound,       ///< Σᵢ T₃ᵢ, the corrected Lemma 4 time formula at the scenario's initial state (analytic gradient)
+  /// kCertify: Σᵢ (1/t₁ᵢ + 1/t₂ᵢ), the time constants of certify mode's closed-form split (the certified rates
+  /// t₁ = λ_min(Π⁻¹Π₁(a,b,c)), t₂ = λ_min(Π⁻¹Π₂(a,b,c)) of formulas.hpp's ClosedFormSplit); kAudit: Σᵢ T₃ᵢ, the
+  /// corrected Lemma 4 time formula of the paper's split at the scenario's initial state (analytic gradients)
+  kBound,
   kTracking,    ///< weighted, normalised tracking cost of one simulated scenario (finite-difference gradient)
   kGainSum,     ///< Σ of the free gains (natural units): the smallest gains the proof admits (analytic)
   kProjection,  ///< Σ (log k − log k_ref)² + (m − m_ref)²: the nearest feasible point to `reference` (analytic)
@@ -113,6 +131,7 @@ struct TuneOptions {
   /// paper's (`uuvsmc tune --vehicle`).
   model::VehicleParams vehicle{model::VehicleParams::Paper()};
   model::ThrusterLayout layout{model::ThrusterLayout::Paper()};
+  ConstraintSet constraints{ConstraintSet::kCertify};
   Margins margins;
   GainBounds bounds;
   bool free_m{false};
@@ -186,9 +205,13 @@ struct TuneResult {
   ConstraintReport constraints;    ///< at the returned point
   std::vector<IterationInfo> history;
   /// The returned point re-checked by verify::RunVerification in controller scope (interval certificate
-  /// included), with the assumptions of TuneOptions::verify.
+  /// included), with the assumptions of TuneOptions::verify: the final check of ConstraintSet::kAudit.
   verify::VerifyReport verification;
-  bool verified{false};            ///< verification.all_hold
+  /// The returned point certified by verify::RunCertify (controller only, Y = the assumptions' gamma_dot_bound,
+  /// no inverse margins): the final check of ConstraintSet::kCertify.
+  verify::CertifyRun certification;
+  /// The final check passed: certification.verdict is proven (kCertify) or verification.all_hold (kAudit).
+  bool verified{false};
 };
 
 using ProgressCallback = std::function<void(const IterationInfo&)>;
@@ -208,6 +231,11 @@ using ProgressCallback = std::function<void(const IterationInfo&)>;
 /// g(x) with the margins subtracted, and its exact Jacobian (kConstraints × kVariables, dense) if jac ≠ nullptr.
 void EvaluateConstraints(const Eigen::VectorXd& x, const Margins& margins, const verify::BoundAssumptions& as,
                          Eigen::VectorXd* g, Eigen::MatrixXd* jac);
+
+/// The certified-rate objective Σᵢ (1/t₁ᵢ + 1/t₂ᵢ) of certify mode's closed-form split at x and its exact gradient
+/// (if grad ≠ nullptr): t₁ᵢ, t₂ᵢ the smallest generalized eigenvalues of (Π₁(a,b,c), Π) and (Π₂(a,b,c), Π),
+/// differentiated as ∂t = vᵀ(∂A − t∂Π)v with vᵀΠv = 1. NaN where Π is not positive definite.
+[[nodiscard]] double CertifiedRateObjective(const Eigen::VectorXd& x, Eigen::VectorXd* grad);
 
 /// The bound objective Σᵢ T₃ᵢ at x and its exact gradient (if grad ≠ nullptr); e(0), ė(0) per DOF. Returns NaN
 /// where a T₃ᵢ is not defined (b₃ ≤ 0 or c₃ ≤ 0).
