@@ -149,7 +149,9 @@ BOOST_AUTO_TEST_CASE(the_papers_vehicle_keeps_every_verdict_of_the_default_assum
 
 BOOST_AUTO_TEST_CASE(tune_on_bluerov2_heavy_names_it_and_its_gains_pass_verify_on_it) {
   ScratchDir dir("tune_vehicle_rov");
-  const auto t = RunCli("tune --vehicle bluerov2-heavy --objective bound --quiet --out rov.yaml", dir.path());
+  // --constraints audit: the paper's split, whose gain condition is re-derived below.
+  const auto t =
+      RunCli("tune --vehicle bluerov2-heavy --objective bound --constraints audit --quiet --out rov.yaml", dir.path());
   BOOST_TEST_REQUIRE(t.exit_code == 0, "stderr: " << t.err);
   BOOST_TEST(t.out.find("vehicle: bluerov2-heavy (built-in); scenario: paper-s1") != std::string::npos);
   BOOST_TEST(t.out.find("  lipschitz = 4.2523") != std::string::npos);

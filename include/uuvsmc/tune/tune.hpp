@@ -186,7 +186,7 @@ struct ConstraintReport {
 };
 
 struct TuneResult {
-  control::FstsmcGains start;      ///< the projected start (or options.start when not projected)
+  control::FstsmcGains start;      ///< the projected start (kAudit), else options.start clipped into the bounds
   control::FstsmcGains gains;      ///< the returned point: the lowest objective among the evaluated points whose
                                    ///< constraints hold (to 1e-9); Ipopt's last iterate if none did
   int ipopt_status{0};             ///< Ipopt::ApplicationReturnStatus of the main solve
