@@ -180,6 +180,11 @@ if(UUVSMC_BUILD_TESTS)
       endif()
     endif()
   endforeach()
+  # GCC 12's -Wmaybe-uninitialized misfires inside libstdc++'s <regex> at -O1 with the sanitizers (CI's ASan build):
+  # the one test that parses docs/paper_errors.md with std::regex.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    set_source_files_properties(tests/verify/audit_test.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+  endif()
   add_subdirectory(tests/install)
   # The example campaign at full size (minutes): label campaign-long, and verification-long so that every run that
   # leaves the long checks out (scripts/test.sh, CI) leaves it out too.
