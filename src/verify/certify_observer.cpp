@@ -214,19 +214,6 @@ constexpr std::array<const char*, 12> kChannelNames{"x/v_f,x", "y/v_f,y", "z/v_f
                                                     "psi/v_f,psi", "u/tau_MD,u", "v/tau_MD,v", "w/tau_MD,w",
                                                     "p/tau_MD,p", "q/tau_MD,q", "r/tau_MD,r"};
 
-void ValidateAssumptions(const CertifyAssumptions& a) {
-  for (int i = 0; i < 12; ++i) {
-    if (!(std::isfinite(a.xdot2_bound[i]) && a.xdot2_bound[i] >= 0.0)) {
-      throw InputError(fmt::format("assumptions.xdot2_bound[{}]", i), FormatValue(a.xdot2_bound[i]),
-                       "a finite rate bound >= 0");
-    }
-    if (!(std::isfinite(a.e2_initial[i]) && a.e2_initial[i] >= 0.0)) {
-      throw InputError(fmt::format("assumptions.e2_initial[{}]", i), FormatValue(a.e2_initial[i]),
-                       "a finite bound >= 0");
-    }
-  }
-}
-
 ExactNumber Exact(const std::string& name, const exact::Rational& q) {
   const double d = exact::ToDouble(q);
   return {name, exact::ToString(q), d, d};
@@ -289,7 +276,7 @@ TheoremReport CertifyTheorem1(const observer::EshsmoGains& gains, const CertifyA
                               const Theorem1Options& options) {
   gains.Validate();
   options.Validate();
-  ValidateAssumptions(assumptions);
+  ValidateObserverAssumptions(assumptions);
   const SlidingNorms sn = ComputeSlidingNorms(gains);
   const ExactMu ex = ExactMus(gains);
   const double mu1 = gains.beta2 / gains.beta1;

@@ -221,7 +221,9 @@ NormIntervals Norms(const observer::EshsmoGains& g) {
   return out;
 }
 
-void ValidateAssumptions(const CertifyAssumptions& a) {
+}  // namespace
+
+void ValidateObserverAssumptions(const CertifyAssumptions& a) {
   for (int i = 0; i < 12; ++i) {
     if (!(std::isfinite(a.xdot2_bound[i]) && a.xdot2_bound[i] >= 0.0)) {
       throw InputError(fmt::format("assumptions.xdot2_bound[{}]", i), FormatValue(a.xdot2_bound[i]),
@@ -233,8 +235,6 @@ void ValidateAssumptions(const CertifyAssumptions& a) {
     }
   }
 }
-
-}  // namespace
 
 SlidingNorms ComputeSlidingNorms(const observer::EshsmoGains& gains) { return Norms(gains).report; }
 
@@ -282,7 +282,7 @@ Vector6 GammaDotBound(const observer::EshsmoGains& gains, const CertifyAssumptio
                       const GammaDotOptions& options) {
   gains.Validate();
   options.Validate();
-  ValidateAssumptions(assumptions);
+  ValidateObserverAssumptions(assumptions);
   if (!(std::isfinite(assumptions.angular_rate_bound) && assumptions.angular_rate_bound >= 0.0)) {
     throw InputError("assumptions.angular_rate_bound", FormatValue(assumptions.angular_rate_bound),
                      "a finite angular-rate bound >= 0 (rad/s)");

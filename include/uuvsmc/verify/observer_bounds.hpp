@@ -78,6 +78,10 @@ struct SlidingNorms {
 [[nodiscard]] double B1NormSharp(double p12, double p22, double beta1, double beta2, double beta3,
                                  double sgn_integral_bound, int channels) noexcept;
 
+/// The observer's assumptions Theorem 1 and GammaDotBound read: every xdot2_bound[i] and e2_initial[i] finite and
+/// ≥ 0. @throws InputError naming "assumptions.xdot2_bound[i]" or "assumptions.e2_initial[i]".
+void ValidateObserverAssumptions(const CertifyAssumptions& assumptions);
+
 /// Options of GammaDotBound.
 struct GammaDotOptions {
   /// rad; |θ(t)| ≤ this along the run (T(Θ) of J = blockdiag(R, T) grows as 1/cos θ). An assumption, default 30°.
