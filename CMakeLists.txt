@@ -152,7 +152,14 @@ if(UUVSMC_BUILD_TESTS OR UUVSMC_BUILD_VERIFICATION)
     target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support ${PROJECT_SOURCE_DIR}/src)
     target_link_libraries(${name} PRIVATE uuvsmc Boost::unit_test_framework nlohmann_json::nlohmann_json
                                           yaml-cpp fmt::fmt uuvsmc_warnings ${ARG_LIBS})
-    add_test(NAME ${name} COMMAND ${name} --log_level=warning --report_level=short)
+    # Test cases labelled "slow" (whole scenarios, campaigns or CLI loops: about a second or more each in Release)
+    # run in the Release pass only; under the sanitizers (10-20x slower) they would dominate CI's time, and the
+    # code they reach is reached by the shorter cases too.
+    set(run_filter)
+    if(UUVSMC_SANITIZE)
+      set(run_filter "--run_test=!@slow")
+    endif()
+    add_test(NAME ${name} COMMAND ${name} --log_level=warning --report_level=short ${run_filter})
     set_tests_properties(${name} PROPERTIES LABELS "${ARG_LABELS}")
   endfunction()
 endif()

@@ -82,7 +82,7 @@ Csv ParseCsv(const std::string& text) {
 
 }  // namespace
 
-BOOST_AUTO_TEST_CASE(bound_ok_columns_equal_an_independent_recomputation) {
+BOOST_AUTO_TEST_CASE(bound_ok_columns_equal_an_independent_recomputation, *boost::unit_test::label("slow")) {
   ScratchDir dir("campaign_bound_ok");
   Write(dir.path() / "c.yaml", kCampaign);
   BOOST_REQUIRE(RunCli("campaign c.yaml --out run", dir.path()).exit_code == 0);

@@ -117,7 +117,7 @@ BOOST_AUTO_TEST_CASE(an_eta0_sample_is_the_initial_state_of_the_run) {
   BOOST_TEST(r.run.log.front().eta[4] == base.scenario.eta0[4]);  // an unvaried DOF keeps the base value
 }
 
-BOOST_AUTO_TEST_CASE(results_are_byte_identical_for_threads_and_merged_shards) {
+BOOST_AUTO_TEST_CASE(results_are_byte_identical_for_threads_and_merged_shards, *boost::unit_test::label("slow")) {
   ScratchDir dir("campaign_hash");
   Write(dir.path() / "c.yaml", kSmoke);
   BOOST_REQUIRE(RunCli("campaign c.yaml --out one --threads 1", dir.path()).exit_code == 0);
@@ -144,7 +144,7 @@ BOOST_AUTO_TEST_CASE(results_are_byte_identical_for_threads_and_merged_shards) {
   BOOST_TEST(summary["worst"].size() == 5u);
 }
 
-BOOST_AUTO_TEST_CASE(an_interrupted_campaign_resumes_to_the_same_result) {
+BOOST_AUTO_TEST_CASE(an_interrupted_campaign_resumes_to_the_same_result, *boost::unit_test::label("slow")) {
   ScratchDir dir("campaign_resume");
   std::string text = kSmoke;
   text.replace(text.find("t_end: 2"), 8, "t_end: 20");
@@ -192,7 +192,7 @@ BOOST_AUTO_TEST_CASE(an_interrupted_campaign_resumes_to_the_same_result) {
   BOOST_TEST((Results(dir.path() / "cut") == Results(dir.path() / "whole")));
 }
 
-BOOST_AUTO_TEST_CASE(a_replayed_worst_sample_reproduces_its_metrics) {
+BOOST_AUTO_TEST_CASE(a_replayed_worst_sample_reproduces_its_metrics, *boost::unit_test::label("slow")) {
   ScratchDir dir("campaign_replay");
   Write(dir.path() / "c.yaml", kSmoke);
   BOOST_REQUIRE(RunCli("campaign c.yaml --out run --threads 2", dir.path()).exit_code == 0);

@@ -171,7 +171,7 @@ BOOST_AUTO_TEST_CASE(reproduce_checks_its_output_directory_before_running_any_sc
   BOOST_TEST((Snapshot(dir.path()) == before));
 }
 
-BOOST_AUTO_TEST_CASE(reproduce_is_one_transaction_over_all_its_folders_and_tables) {
+BOOST_AUTO_TEST_CASE(reproduce_is_one_transaction_over_all_its_folders_and_tables, *boost::unit_test::label("slow")) {
   // A first reproduction; then a run folder's name is taken by a regular file. The second reproduction runs, and
   // fails moving its outputs into place (exit 4, the user's path named): every earlier table and run folder is
   // byte-identical and nothing new is left.

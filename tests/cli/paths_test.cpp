@@ -80,7 +80,7 @@ BOOST_AUTO_TEST_CASE(bad_paths_exit_2_naming_the_field) {
   BOOST_TEST(r.err.rfind("uuvsmc: reference.file = ", 0) == 0, r.err);
 }
 
-BOOST_AUTO_TEST_CASE(show_scenario_loads_back_to_byte_identical_runs) {
+BOOST_AUTO_TEST_CASE(show_scenario_loads_back_to_byte_identical_runs, *boost::unit_test::label("slow")) {
   ScratchDir dir("cli_paths_show");
   const auto& d = dir.path();
   const auto list = RunCli("scenarios", d);
@@ -131,7 +131,7 @@ BOOST_AUTO_TEST_CASE(show_gains_loads_back_to_the_default_gains) {
   BOOST_TEST(bad.err == "uuvsmc: --controller = lqr: one of fstsmc, stismc, pid, open_loop\n");
 }
 
-BOOST_AUTO_TEST_CASE(demo_lawnmower_runs_end_to_end_with_fstsmc_and_pid) {
+BOOST_AUTO_TEST_CASE(demo_lawnmower_runs_end_to_end_with_fstsmc_and_pid, *boost::unit_test::label("slow")) {
   ScratchDir dir("cli_paths_lawnmower");
   for (const char* controller : {"fstsmc", "pid"}) {
     const auto r = RunCli(std::string("simulate demo-lawnmower --controller ") + controller + " --out o", dir.path());

@@ -219,7 +219,7 @@ BOOST_AUTO_TEST_CASE(each_bad_vehicle_is_exit_2_with_one_line_naming_the_field) 
 }
 
 
-BOOST_AUTO_TEST_CASE(the_committed_bluerov2_gains_meet_theorem_2_on_that_vehicle_and_fly_its_missions) {
+BOOST_AUTO_TEST_CASE(the_committed_bluerov2_gains_meet_theorem_2_on_that_vehicle_and_fly_its_missions, *boost::unit_test::label("slow")) {
   // examples/bluerov2-heavy/gains.yaml (made by `tune --scenario bluerov2-helix`, its header says how): verify in
   // controller scope on the BlueROV2 re-checks every Theorem 2 condition with interval certificates (exit 0), and
   // on each BlueROV2 scenario the gains complete the run without saturating a thruster (the numbers of

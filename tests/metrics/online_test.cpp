@@ -84,14 +84,14 @@ using uuvsmc::test::NanAfterController;
 
 BOOST_AUTO_TEST_SUITE(online_metrics)
 
-BOOST_AUTO_TEST_CASE(paper_s1_fstsmc_online_equals_the_full_log_metrics) {
+BOOST_AUTO_TEST_CASE(paper_s1_fstsmc_online_equals_the_full_log_metrics, *boost::unit_test::label("slow")) {
   const scenario::Scenario s = scenario::FindBuiltinScenario("paper-s1");
   const TrackingMetrics t = CompareOnlineWithBatch(s, "none", 1);
   // The comparison covers defined convergence times (paper-s1 settles in every position DOF).
   for (int i = 0; i < 3; ++i) BOOST_TEST(t.convergence_time[i].has_value());
 }
 
-BOOST_AUTO_TEST_CASE(paper_s2_eshsmo_online_equals_the_full_log_metrics) {
+BOOST_AUTO_TEST_CASE(paper_s2_eshsmo_online_equals_the_full_log_metrics, *boost::unit_test::label("slow")) {
   const scenario::Scenario s = scenario::FindBuiltinScenario("paper-s2");
   CompareOnlineWithBatch(s, "eshsmo", 1);
 }

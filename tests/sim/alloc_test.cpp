@@ -144,7 +144,7 @@ BOOST_AUTO_TEST_CASE(the_open_loop_controller_does_not_allocate_per_sample) {
   }
 }
 
-BOOST_AUTO_TEST_CASE(online_metrics_memory_does_not_depend_on_the_horizon) {
+BOOST_AUTO_TEST_CASE(online_metrics_memory_does_not_depend_on_the_horizon, *boost::unit_test::label("slow")) {
   // paper-s1 with FSTSMC (RK4, one step per period): the heap allocations and bytes of a run with
   // metrics::OnlineMetricsSink, and those of StreamingCsvLog, are the same for 20 s and 200 s (20 001 and 200 001
   // samples); those of the default FullLog grow by exactly the reserved rows, sizeof(LogRow) per extra sample, so

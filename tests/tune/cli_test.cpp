@@ -53,7 +53,7 @@ BOOST_AUTO_TEST_CASE(bad_input_is_exit_2_and_writes_nothing) {
   }
 }
 
-BOOST_AUTO_TEST_CASE(bound_run_writes_a_file_verify_passes) {
+BOOST_AUTO_TEST_CASE(bound_run_writes_a_file_verify_passes, *boost::unit_test::label("slow")) {
   ScratchDir dir("tune_bound");
   const auto r = RunCli("tune --objective bound --constraints audit --margin 1e-3 --out g.yaml", dir.path());
   BOOST_TEST_REQUIRE(r.exit_code == 0, r.out << r.err);

@@ -224,7 +224,7 @@ BOOST_AUTO_TEST_CASE(bound_objective_returns_verified_gains_deterministically) {
   BOOST_TEST(a.iterations == b.iterations);
 }
 
-BOOST_AUTO_TEST_CASE(tracking_on_a_short_scenario_is_verified_and_deterministic) {
+BOOST_AUTO_TEST_CASE(tracking_on_a_short_scenario_is_verified_and_deterministic, *boost::unit_test::label("slow")) {
   tune::TuneOptions o;
   o.objective = tune::Objective::kTracking;
   o.scenario.t_end = 4.0;

@@ -280,7 +280,7 @@ BOOST_AUTO_TEST_CASE(random_positive_gains_over_six_decades_are_all_proven) {
   }
 }
 
-BOOST_AUTO_TEST_CASE(t3_and_ultimate_bound_exceed_simulated_values) {
+BOOST_AUTO_TEST_CASE(t3_and_ultimate_bound_exceed_simulated_values, *boost::unit_test::label("slow")) {
   // Several gain sets: T₃ is an upper bound of the simulated entry time into Q₃ under bang-bang Γ̇ = ±Y, and the
   // ultimate |s| bound is above the max |s| after entry (a violation would be a bug).
   std::vector<uuvsmc::control::FstsmcGains> sets(3);

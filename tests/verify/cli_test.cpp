@@ -122,7 +122,7 @@ BOOST_AUTO_TEST_CASE(table_and_a_gains_file) {
   BOOST_TEST(RunCli("verify --mode audit --gains missing.yaml", dir.path()).exit_code == 2);
 }
 
-BOOST_AUTO_TEST_CASE(the_reduced_loop_simulation_keeps_to_its_step_budget_and_says_what_it_skipped) {
+BOOST_AUTO_TEST_CASE(the_reduced_loop_simulation_keeps_to_its_step_budget_and_says_what_it_skipped, *boost::unit_test::label("slow")) {
   // K₁…K₄ = 1e-3 (the condition of Theorem 2 holds: m²k₃k₄ = 9e-6 > k₂²[m³k₃/(m−1) + (2m−1)²k₁²] = 1.35e-8):
   // the per-run bounds of the reduced loop (from the spread of initial states, Γ̇ ≡ 0) are huge, and the RK4
   // covered them step by step (95–137 s of wall time). Within the budget the runs that have not met their target

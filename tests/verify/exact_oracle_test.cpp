@@ -239,7 +239,7 @@ BOOST_AUTO_TEST_CASE(controller_verdicts_agree_with_a_ginac_oracle_on_random_and
   }
 }
 
-BOOST_AUTO_TEST_CASE(observer_verdicts_agree_with_a_ginac_oracle_on_random_and_boundary_gains) {
+BOOST_AUTO_TEST_CASE(observer_verdicts_agree_with_a_ginac_oracle_on_random_and_boundary_gains, *boost::unit_test::label("slow")) {
   std::mt19937_64 rng(20240242);
   Tally tally;
   constexpr int kSets = 60;

@@ -147,7 +147,7 @@ BOOST_AUTO_TEST_CASE(the_papers_vehicle_keeps_every_verdict_of_the_default_assum
   }
 }
 
-BOOST_AUTO_TEST_CASE(tune_on_bluerov2_heavy_names_it_and_its_gains_pass_verify_on_it) {
+BOOST_AUTO_TEST_CASE(tune_on_bluerov2_heavy_names_it_and_its_gains_pass_verify_on_it, *boost::unit_test::label("slow")) {
   ScratchDir dir("tune_vehicle_rov");
   // --constraints audit: the paper's split, whose gain condition is re-derived below.
   const auto t =
