@@ -26,13 +26,12 @@ namespace {
 
 /// The gains file of `gains` with a controller section only (no observer section: `simulate --gains` keeps the
 /// scenario's observer and `verify --gains` checks it in controller scope), written by io::GainsToYaml.
-std::string ControllerOnlyYaml(const control::FstsmcGains& gains) {
+std::string ControllerOnlyYaml(const control::FstsmcGains& gains, const std::string& header) {
   io::GainsFile file;
   file.controller_type = "fstsmc";
   file.fstsmc = gains;
   file.controller_given = true;  // and observer_given false: no observer section
-  const std::string text =
-      "# uuvsmc tune: FSTSMC gains satisfying Theorem 2's conditions (controller scope)\n" + io::GainsToYaml(file);
+  const std::string text = header + io::GainsToYaml(file);
   // Round trip: what is written must parse back to exactly these gains, with no observer section.
   const io::GainsFile back = io::ParseGainsYaml(text);
   if (back.observer_given || back.fstsmc.m != gains.m || back.fstsmc.C != gains.C || back.fstsmc.K1 != gains.K1 ||
@@ -96,6 +95,10 @@ int RunTuneCommand(const TuneArgs& args, std::ostream& out, std::ostream& err) {
     o.thrust_fraction = ParseDouble("--thrust-fraction", args.thrust_fraction, 1e-6, 1.0, "a fraction in [1e-6, 1]");
   }
   o.free_m = args.free_m;
+  // Honest outcomes: the wall-clock limit (docs/tuning.md "Outcomes").
+  if (!args.max_time.empty()) {
+    o.max_time = ParseDouble("--max-time", args.max_time, 1e-3, 1e6, "a number of seconds in [0.001, 1e6]");
+  }
   const std::filesystem::path out_path(args.out.empty() ? std::string("tuned_gains.yaml") : args.out);
   o.Validate();
   // Checked (probed in its directory) before the solve; a device node, FIFO or directory is refused, never replaced.
@@ -103,20 +106,34 @@ int RunTuneCommand(const TuneArgs& args, std::ostream& out, std::ostream& err) {
 
   out << io::TuneHeaderText(o);
   out << io::TuneAssumptionsText(vehicle.vehicle.name, vehicle.source, o, derived.provenance);
+  // One progress line per Ipopt iteration on stderr (the report stays on stdout).
   const tune::ProgressCallback progress = [&](const tune::IterationInfo& i) {
     if (args.quiet) return;
-    out << io::TuneProgressLine(i);
-    out.flush();
+    err << io::TuneProgressLine(i);
+    err.flush();
   };
   const tune::TuneResult r = tune::Tune(o, progress);
 
   out << io::TuneResultText(o, r);
-  if (!r.verified) {
-    err << io::TuneVerifyFailureLine(r);
+  out << io::TuneOutcomeText(r);
+  const std::string what = "FSTSMC gains satisfying Theorem 2's conditions (controller scope)";
+  // Accepted: converged and every re-checked constraint holds; only then the success line. Otherwise exit 1, and
+  // the best point only on request, its header saying what it is.
+  if (!r.accepted()) {
+    std::string written;
+    if (args.write_best) {
+      io::OutputSet outputs(out_path, io::OutputKind::kFile);
+      outputs.Add({}, ControllerOnlyYaml(r.gains, io::TuneFileHeader(r, "the best point of a run that is not "
+                                                                         "accepted (--write-best)")));
+      outputs.Commit();
+      written = out_path.string();
+    }
+    err << io::TuneNotAcceptedLine(r, written);
+    if (!r.verified) err << io::TuneVerifyFailureLine(r, written);
     return 1;
   }
   io::OutputSet outputs(out_path, io::OutputKind::kFile);
-  outputs.Add({}, ControllerOnlyYaml(r.gains));
+  outputs.Add({}, ControllerOnlyYaml(r.gains, io::TuneFileHeader(r, what)));
   outputs.Commit();
   out << io::TuneWrittenLine(r, out_path.string());
   return 0;

@@ -174,6 +174,11 @@ class CommandLine {
     tune_->add_flag("--quiet", tune_args_.quiet, "no per-iteration progress");
     tune_->add_option("--ipopt-print-level", tune_args_.ipopt_print_level,
                       "Ipopt's own log level (default 0: none)");
+    // Honest outcomes (docs/tuning.md "Outcomes").
+    tune_->add_option("--max-time", tune_args_.max_time,
+                      "wall-clock limit in seconds; the run then stops with the best feasible point (default none)");
+    tune_->add_flag("--write-best", tune_args_.write_best,
+                    "write the best point even when the run is not accepted (exit 1); the file's header says so");
 
     campaign_ = app_.add_subcommand("campaign",
                                     "Run a Monte Carlo campaign or sweep (docs/campaigns.md): campaign FILE | "

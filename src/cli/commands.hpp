@@ -57,11 +57,16 @@ struct TuneArgs {
   std::string vehicle;  // empty: the scenario's, else paper
   bool free_m{false};
   bool quiet{false};
+  // Honest outcomes (docs/tuning.md "Outcomes"): a wall-clock limit, and writing the best point of a run that is
+  // not accepted.
+  std::string max_time;  // empty: no limit
+  bool write_best{false};
 };
 
-/// `uuvsmc tune` (docs/tuning.md): progress and a report on `out`; writes the controller-only gains YAML only
-/// when the returned point passes verify in controller scope. @returns 0 written, 1 the point fails verify
-/// (the failing checks and margins on `err`, nothing written).
+/// `uuvsmc tune` (docs/tuning.md): a report on `out`, per-iteration progress on `err` (unless quiet); writes the
+/// gains YAML only when the run is accepted (Ipopt converged and every re-checked constraint and the final verify
+/// hold), or with write_best, then with a header saying what it is. @returns 0 accepted and written, 1 not accepted
+/// (the outcome and the failed checks on `err`; nothing written without write_best).
 /// @throws InputError for bad options (exit code 2, nothing written); IoError when the file cannot be written
 ///         (exit code 4).
 int RunTuneCommand(const TuneArgs& args, std::ostream& out, std::ostream& err);

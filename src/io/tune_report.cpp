@@ -3,6 +3,7 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -49,9 +50,11 @@ std::string TuneAssumptionsText(const std::string& vehicle, const std::string& v
 }
 
 std::string TuneProgressLine(const tune::IterationInfo& i) {
-  return fmt::format("  {:<10} iter {:>3}  objective {:>14.8g}  constraint violation {:>9.3g}  evaluations {}\n",
-                     i.projection ? "projection" : "solve", i.iteration, i.objective, i.constraint_violation,
-                     i.evaluations);
+  const std::string remaining = std::isnan(i.remaining_s) ? std::string("?") : fmt::format("{:.1f} s", i.remaining_s);
+  return fmt::format("  {:<10} iter {:>3}/{}  objective {:>14.8g}  constraint violation {:>9.3g}  step {:>9.3g}  "
+                     "elapsed {:.1f} s  remaining <= {}  evaluations {}\n",
+                     i.projection ? "projection" : "solve", i.iteration, i.max_iter, i.objective,
+                     i.constraint_violation, i.step, i.elapsed_s, remaining, i.evaluations);
 }
 
 std::string TuneResultText(const tune::TuneOptions& o, const tune::TuneResult& r) {
@@ -69,7 +72,9 @@ std::string TuneResultText(const tune::TuneOptions& o, const tune::TuneResult& r
               ? std::string("start (the paper's gains, clipped into the bounds: feasible, no projection):\n")
               : std::string("start (the paper's gains projected into the feasible set):\n")) +
          GainsText(r.start);
-  out += "tuned gains:\n" + GainsText(r.gains);
+  out += (r.accepted() ? std::string("tuned gains:\n")
+                       : std::string("returned gains (not accepted: see the outcome below):\n")) +
+         GainsText(r.gains);
   if (o.constraints == tune::ConstraintSet::kCertify) {
     out += "constraints: none beyond the bounds (certify mode's Theorem 2 needs only K1..K4, C > 0 and m > 2)\n";
   } else {
@@ -81,10 +86,12 @@ std::string TuneResultText(const tune::TuneOptions& o, const tune::TuneResult& r
   return out;
 }
 
-std::string TuneVerifyFailureLine(const tune::TuneResult& r) {
+std::string TuneVerifyFailureLine(const tune::TuneResult& r, const std::string& written) {
+  const std::string what = written.empty() ? std::string("nothing written")
+                                           : "written to " + written + " only as the best point (--write-best)";
   if (!r.certification.theorems.empty()) {
     std::string out = fmt::format("uuvsmc tune: the returned point is not proven by verify (certify mode, Theorem 2 "
-                                  "{}); nothing written:", verify::ToString(r.certification.verdict));
+                                  "{}); {}:", verify::ToString(r.certification.verdict), what);
     for (const verify::TheoremReport& t : r.certification.theorems) {
       for (const verify::Condition& c : t.conditions) {
         if (c.verdict == verify::Verdict::kProven) continue;
@@ -94,12 +101,38 @@ std::string TuneVerifyFailureLine(const tune::TuneResult& r) {
     }
     return out + "\n";
   }
-  std::string out = "uuvsmc tune: the returned point fails verify (audit mode, controller scope); nothing written:";
+  std::string out = "uuvsmc tune: the returned point fails verify (audit mode, controller scope); " + what + ":";
   for (const verify::Check* c : verify::FailingRequiredChecks(r.verification.checks)) {
     out += fmt::format(" {}{} margin {} ({})", c->id, c->dof ? std::string("[") + kDofNames[*c->dof] + "]" : "",
                        G(c->margin), verify::ToString(c->certificate));
   }
   return out + "\n";
+}
+
+std::string TuneOutcomeText(const tune::TuneResult& r) {
+  std::string out = fmt::format("outcome: {} ({}){}\n", tune::ToString(r.outcome), r.outcome_reason,
+                                r.outcome == tune::Outcome::kConverged ? "" : ": not a converged result");
+  for (const std::string& c : r.passed) out += "  holds: " + c + "\n";
+  for (const std::string& c : r.failed) out += "  FAILS: " + c + "\n";
+  return out;
+}
+
+std::string TuneNotAcceptedLine(const tune::TuneResult& r, const std::string& written) {
+  return fmt::format("uuvsmc tune: {} ({}), {} of {} checks fail; {}\n", tune::ToString(r.outcome), r.outcome_reason,
+                     r.failed.size(), r.failed.size() + r.passed.size(),
+                     written.empty() ? std::string("nothing written (--write-best writes the best point)")
+                                     : "the best point written to " + written + " (--write-best)");
+}
+
+std::string TuneFileHeader(const tune::TuneResult& r, const std::string& what) {
+  std::string out = "# uuvsmc tune: " + what + "\n";
+  out += fmt::format("# outcome: {} ({}; {})\n", tune::ToString(r.outcome), r.outcome_reason, r.ipopt_status_text);
+  if (!r.accepted()) {
+    out += "# NOT a verified result: written by --write-best, the best point of a run that exited with code 1\n";
+    for (const std::string& c : r.failed) out += "# failed: " + c + "\n";
+  }
+  for (const std::string& c : r.passed) out += "# holds: " + c + "\n";
+  return out;
 }
 
 std::string TuneWrittenLine(const tune::TuneResult& r, const std::string& path) {

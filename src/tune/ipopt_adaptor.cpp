@@ -6,6 +6,8 @@
 #include <IpJournalist.hpp>
 #include <IpTNLP.hpp>
 #include <algorithm>
+#include <chrono>
+#include <cmath>
 #include <cstdarg>
 #include <cstdio>
 #include <limits>
@@ -124,8 +126,10 @@ class GainTnlp : public Ipopt::TNLP {
 
   bool intermediate_callback(Ipopt::AlgorithmMode, Ipopt::Index iter, Ipopt::Number obj_value, Ipopt::Number inf_pr,
                              Ipopt::Number inf_du, Ipopt::Number, Ipopt::Number, Ipopt::Number, Ipopt::Number,
-                             Ipopt::Number, Ipopt::Index, const Ipopt::IpoptData*,
+                             Ipopt::Number alpha_pr, Ipopt::Index, const Ipopt::IpoptData*,
                              Ipopt::IpoptCalculatedQuantities*) override {
+    using Seconds = std::chrono::duration<double>;
+    const auto now = std::chrono::steady_clock::now();
     IterationInfo info;
     info.iteration = iter;
     info.objective = obj_value;
@@ -133,9 +137,25 @@ class GainTnlp : public Ipopt::TNLP {
     info.dual_infeasibility = inf_du;
     info.evaluations = problem_->evaluations();
     info.projection = settings_.projection;
+    info.step = alpha_pr;
+    info.elapsed_s = Seconds(now - settings_.run_start).count();
+    info.max_iter = settings_.max_iter;
+    // Remaining: the iteration rate of this solve times the iterations left, capped by the deadline.
+    info.remaining_s = kNaN;
+    if (iter > 0) {
+      info.remaining_s = Seconds(now - solve_start_).count() / iter * std::max(0, settings_.max_iter - iter);
+    }
+    if (settings_.deadline) {
+      const double left = std::max(0.0, Seconds(*settings_.deadline - now).count());
+      info.remaining_s = std::isnan(info.remaining_s) ? left : std::min(info.remaining_s, left);
+    }
     outcome_->history.push_back(info);
     outcome_->iterations = iter;
     if (progress_) progress_(info);
+    if (settings_.deadline && now >= *settings_.deadline) {
+      outcome_->time_limit_hit = true;
+      return false;  // Ipopt ends with User_Requested_Stop
+    }
     return true;
   }
 
@@ -145,6 +165,7 @@ class GainTnlp : public Ipopt::TNLP {
   const ProgressCallback& progress_;
   SolveOutcome* outcome_;
   std::vector<std::pair<int, int>> structure_;
+  std::chrono::steady_clock::time_point solve_start_{std::chrono::steady_clock::now()};
 };
 
 std::string StatusText(Ipopt::ApplicationReturnStatus s) {
@@ -173,6 +194,44 @@ std::string StatusText(Ipopt::ApplicationReturnStatus s) {
 }
 
 }  // namespace
+
+const char* ToString(Outcome o) noexcept {
+  switch (o) {
+    case Outcome::kConverged: return "converged";
+    case Outcome::kStopped: return "stopped";
+    case Outcome::kInfeasible: return "infeasible";
+    case Outcome::kFailed: return "failed";
+  }
+  return "failed";
+}
+
+StatusOutcome ClassifyIpoptStatus(int status, bool time_limit) noexcept {
+  // Every enumerator of Ipopt 3.11's ApplicationReturnStatus, explicitly (-Wswitch names a new one).
+  switch (static_cast<Ipopt::ApplicationReturnStatus>(status)) {
+    case Ipopt::Solve_Succeeded: return {Outcome::kConverged, "tolerance met"};
+    case Ipopt::Solved_To_Acceptable_Level: return {Outcome::kStopped, "acceptable (not converged)"};
+    case Ipopt::Feasible_Point_Found: return {Outcome::kStopped, "feasible point found (not converged)"};
+    case Ipopt::Maximum_Iterations_Exceeded: return {Outcome::kStopped, "iteration limit"};
+    case Ipopt::Maximum_CpuTime_Exceeded: return {Outcome::kStopped, "CPU time limit"};
+    case Ipopt::User_Requested_Stop:
+      return time_limit ? StatusOutcome{Outcome::kStopped, "time limit"}
+                        : StatusOutcome{Outcome::kFailed, "stopped by the caller"};
+    case Ipopt::Infeasible_Problem_Detected: return {Outcome::kInfeasible, "locally infeasible problem detected"};
+    case Ipopt::Search_Direction_Becomes_Too_Small: return {Outcome::kFailed, "search direction too small"};
+    case Ipopt::Diverging_Iterates: return {Outcome::kFailed, "diverging iterates"};
+    case Ipopt::Restoration_Failed: return {Outcome::kFailed, "restoration phase failed"};
+    case Ipopt::Error_In_Step_Computation: return {Outcome::kFailed, "error in the step computation"};
+    case Ipopt::Not_Enough_Degrees_Of_Freedom: return {Outcome::kFailed, "not enough degrees of freedom"};
+    case Ipopt::Invalid_Problem_Definition: return {Outcome::kFailed, "invalid problem definition"};
+    case Ipopt::Invalid_Option: return {Outcome::kFailed, "invalid option"};
+    case Ipopt::Invalid_Number_Detected: return {Outcome::kFailed, "invalid number (NaN or Inf) in the problem"};
+    case Ipopt::Unrecoverable_Exception: return {Outcome::kFailed, "unrecoverable exception"};
+    case Ipopt::NonIpopt_Exception_Thrown: return {Outcome::kFailed, "exception thrown"};
+    case Ipopt::Insufficient_Memory: return {Outcome::kFailed, "insufficient memory"};
+    case Ipopt::Internal_Error: return {Outcome::kFailed, "Ipopt internal error"};
+  }
+  return {Outcome::kFailed, "unknown Ipopt status"};
+}
 
 SolveOutcome SolveWithIpopt(GainProblem* problem, const SolveSettings& settings, const ProgressCallback& progress) {
   SolveOutcome outcome;

@@ -2,6 +2,8 @@
 // limited-memory Hessian, progress through the intermediate callback, and Ipopt's derivative checker.
 #pragma once
 
+#include <chrono>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -22,6 +24,10 @@ struct SolveSettings {
   bool derivative_test{false};  ///< run Ipopt's first-order derivative checker, max_iter 0
   double derivative_test_perturbation{1e-7};
   double derivative_test_tol{1e-5};
+  /// The start of the run (IterationInfo::elapsed_s) and the wall-clock deadline (TuneOptions::max_time): the
+  /// intermediate callback stops the solve (User_Requested_Stop) at the first iteration past it.
+  std::chrono::steady_clock::time_point run_start{std::chrono::steady_clock::now()};
+  std::optional<std::chrono::steady_clock::time_point> deadline;
 };
 
 struct SolveOutcome {
@@ -32,6 +38,7 @@ struct SolveOutcome {
   int iterations{0};
   std::vector<IterationInfo> history;
   std::string journal;  ///< Ipopt's output when derivative_test (captured at the warning level)
+  bool time_limit_hit{false};  ///< the deadline stopped the solve
 };
 
 [[nodiscard]] SolveOutcome SolveWithIpopt(GainProblem* problem, const SolveSettings& settings,

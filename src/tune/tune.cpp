@@ -6,6 +6,10 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <string>
+#include <utility>
+
+#include <fmt/format.h>
 
 #include "gain_problem.hpp"
 #include "ipopt_adaptor.hpp"
@@ -108,6 +112,9 @@ void TuneOptions::Validate() const {
   if (free_m && !(start.m <= bounds.m_upper)) {
     throw InputError("start.m", FormatValue(start.m), "m ≤ bounds.m_upper");
   }
+  if (max_time && !(std::isfinite(*max_time) && *max_time > 0.0 && *max_time <= 1e6)) {
+    throw InputError("--max-time", FormatValue(*max_time), "a number of seconds in (0, 1e6]");
+  }
   if (max_iter && (*max_iter < 0 || *max_iter > 100000)) {
     throw InputError("--max-iter", std::to_string(*max_iter), "an integer in [0, 100000]");
   }
@@ -178,8 +185,14 @@ ProblemSetup BaseSetup(const TuneOptions& o, double m_fixed) {
   return s;
 }
 
-SolveSettings Settings(const TuneOptions& o, Objective objective, bool projection) {
+SolveSettings Settings(const TuneOptions& o, Objective objective, bool projection,
+                       std::chrono::steady_clock::time_point run_start) {
   SolveSettings st;
+  st.run_start = run_start;
+  if (o.max_time) {
+    st.deadline = run_start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                  std::chrono::duration<double>(*o.max_time));
+  }
   st.max_iter = projection ? 200 : o.max_iter.value_or(objective == Objective::kTracking ? 40 : 500);
   st.tol = objective == Objective::kTracking ? std::max(o.tol, 1e-5) : o.tol;
   st.acceptable_tol = objective == Objective::kTracking ? std::max(100.0 * st.tol, 1e-3) : 100.0 * st.tol;
@@ -236,6 +249,47 @@ verify::CertifyOptions CertifyCheckOptions() {
   return c;
 }
 
+/// Fills result->passed and result->failed (TuneResult): the outcome, the performance rows of a tracking tune
+/// re-evaluated on a fresh simulation of the returned gains, and the final verify.
+std::string G6(double x) { return fmt::format("{:.6g}", x); }
+
+void RecordChecks(const TuneOptions& o, GainProblem& problem, TuneResult* r) {
+  const auto add = [r](bool holds, std::string text) { (holds ? r->passed : r->failed).push_back(std::move(text)); };
+  add(r->outcome == Outcome::kConverged,
+      std::string("ipopt: ") + ToString(r->outcome) + " (" + r->outcome_reason + "; " + r->ipopt_status_text +
+          " after " + std::to_string(r->iterations) + " iterations)");
+  if (problem.performance_rows() > 0) {
+    const std::optional<TrackingTerms> terms = problem.setup().tracking->Simulate(r->gains);
+    if (!terms) {
+      add(false, "tracking constraints: the re-simulation of the returned gains failed");
+    } else {
+      const Eigen::Vector4d v = problem.PerformanceValues(*terms);
+      r->performance_recheck = v;
+      const TrackingTerms& ref = problem.setup().tracking_reference;
+      static constexpr const char* kAxis[3] = {"x", "y", "z"};
+      for (int i = 0; i < 3; ++i) {
+        add(v[i] >= 0.0, std::string("tracking constraint RMSE ") + kAxis[i] + " (re-simulated): " +
+                             G6(terms->rmse[i]) + (v[i] >= 0.0 ? " <= " : " > ") +
+                             G6(o.rmse_limit) + " x " + G6(ref.rmse[i]) + " m");
+      }
+      add(v[3] >= 0.0, std::string("tracking constraint saturation (re-simulated): smooth fraction ") +
+                           G6(terms->smooth_saturation) + (v[3] >= 0.0 ? " <= " : " > ") +
+                           G6(problem.setup().saturation_limit));
+    }
+  }
+  if (o.constraints == ConstraintSet::kCertify) {
+    add(r->verified, std::string("verify (certify mode): Theorem 2 ") + verify::ToString(r->certification.verdict));
+  } else {
+    int required = 0;
+    for (const verify::Check& c : r->verification.checks) required += c.required ? 1 : 0;
+    const std::size_t failing = verify::FailingRequiredChecks(r->verification.checks).size();
+    add(r->verified, "verify (audit mode, controller scope): " +
+                         (failing == 0 ? "all " + std::to_string(required) + " required checks hold"
+                                       : std::to_string(failing) + " of " + std::to_string(required) +
+                                             " required checks fail"));
+  }
+}
+
 }  // namespace
 
 TuneResult Tune(const TuneOptions& options, const ProgressCallback& progress) {
@@ -264,8 +318,9 @@ TuneResult Tune(const TuneOptions& options, const ProgressCallback& progress) {
     safe.K4.setConstant(10.0);
     p.x_start = Clip(VariablesOf(safe), base.x_lower, base.x_upper);
     GainProblem problem(p);
-    const SolveOutcome out = SolveWithIpopt(&problem, Settings(options, Objective::kProjection, true), progress);
+    const SolveOutcome out = SolveWithIpopt(&problem, Settings(options, Objective::kProjection, true, t0), progress);
     result.projection_iterations = out.iterations;
+    result.time_limit_hit = out.time_limit_hit;
     result.evaluations += problem.evaluations();
     result.history.insert(result.history.end(), out.history.begin(), out.history.end());
     x = out.x;
@@ -296,9 +351,15 @@ TuneResult Tune(const TuneOptions& options, const ProgressCallback& progress) {
     result.objective_start = problem.Objective(x, &f0) ? f0 : std::numeric_limits<double>::quiet_NaN();
     if (tracking) result.tracking_start = problem.last_terms();
   }
-  const SolveOutcome out = SolveWithIpopt(&problem, Settings(options, options.objective, false), progress);
+  const SolveOutcome out = SolveWithIpopt(&problem, Settings(options, options.objective, false, t0), progress);
   result.ipopt_status = out.status;
   result.ipopt_status_text = out.status_text;
+  result.time_limit_hit = result.time_limit_hit || out.time_limit_hit;
+  {
+    const StatusOutcome c = ClassifyIpoptStatus(out.status, out.time_limit_hit);
+    result.outcome = c.outcome;
+    result.outcome_reason = c.reason;
+  }
   result.iterations = out.iterations;
   result.history.insert(result.history.end(), out.history.begin(), out.history.end());
   // The returned point: the evaluated point with the lowest objective among the feasible ones (Ipopt's last
@@ -334,6 +395,7 @@ TuneResult Tune(const TuneOptions& options, const ProgressCallback& progress) {
   } else {
     result.verified = result.verification.all_hold;
   }
+  RecordChecks(options, problem, &result);
   result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return result;
 }

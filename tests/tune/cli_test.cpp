@@ -58,7 +58,7 @@ BOOST_AUTO_TEST_CASE(bound_run_writes_a_file_verify_passes) {
   const auto r = RunCli("tune --objective bound --constraints audit --margin 1e-3 --out g.yaml", dir.path());
   BOOST_TEST_REQUIRE(r.exit_code == 0, r.out << r.err);
   BOOST_TEST(r.out.find("objective") != std::string::npos);
-  BOOST_TEST(r.out.find("constraint violation") != std::string::npos);  // per-iteration progress
+  BOOST_TEST(r.err.find("constraint violation") != std::string::npos);  // per-iteration progress, on stderr
   const uuvsmc::io::GainsFile file = uuvsmc::io::LoadGainsYaml((dir.path() / "g.yaml").string());
   BOOST_TEST(file.controller_given);
   BOOST_TEST(!file.observer_given);  // controller-only: simulate keeps the scenario's observer

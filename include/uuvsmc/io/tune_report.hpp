@@ -32,7 +32,22 @@ namespace uuvsmc::io {
 /// The one line for stderr when the returned point fails the final check: for a certify run (certification has
 /// theorems) Theorem 2's verdict and every condition not proven with its verdict and reason; otherwise every failing
 /// required check of audit mode with its margin and certificate.
-[[nodiscard]] std::string TuneVerifyFailureLine(const tune::TuneResult& result);
+/// `written`: the path the best point was nevertheless written to (`--write-best`), said instead of "nothing
+/// written".
+[[nodiscard]] std::string TuneVerifyFailureLine(const tune::TuneResult& result, const std::string& written = {});
+
+/// "outcome: converged (…)" or "outcome: stopped (…): not a converged result", then one indented line per check of
+/// the returned point (TuneResult::passed as "holds: …", TuneResult::failed as "FAILS: …"), with final newlines.
+[[nodiscard]] std::string TuneOutcomeText(const tune::TuneResult& result);
+
+/// The one stderr line of a run that is not accepted (exit code 1): the outcome, the number of failed checks, and
+/// "nothing written (--write-best writes the best point)" or "the best point written to PATH (--write-best)".
+[[nodiscard]] std::string TuneNotAcceptedLine(const tune::TuneResult& result, const std::string& written);
+
+/// The YAML comment block opening a gains file: "# uuvsmc tune: …" with the outcome, and for a file written by
+/// `--write-best` of a run that is not accepted, "NOT a verified result" and every failed check; each line starts
+/// with "# ".
+[[nodiscard]] std::string TuneFileHeader(const tune::TuneResult& result, const std::string& what);
 
 /// The closing line when the returned point passes the final check and was written to `path`: "verify (certify
 /// mode): Theorem 2 proven, N certificates; …" (N the conditions with a certificate) or the audit-mode count.

@@ -77,6 +77,30 @@ enum class Objective {
 
 [[nodiscard]] const char* ToString(Objective o) noexcept;
 
+/// What a tune run achieved (docs/tuning.md "Outcomes"): the classification of Ipopt's return status. Only
+/// kConverged may be reported as a result; every other outcome is exit code 1 of `uuvsmc tune`.
+enum class Outcome {
+  kConverged,   ///< Solve_Succeeded: Ipopt's tolerance met
+  kStopped,     ///< an iteration, CPU or wall-time limit, or an acceptable (not converged) point: the best feasible
+                ///< evaluated point is returned
+  kInfeasible,  ///< Ipopt detected a (locally) infeasible problem
+  kFailed,      ///< any other end (numerical trouble, invalid problem, exception)
+};
+
+[[nodiscard]] const char* ToString(Outcome o) noexcept;
+
+/// An Ipopt return status classified: the outcome and a short reason ("iteration limit", "acceptable (not
+/// converged)", …).
+struct StatusOutcome {
+  Outcome outcome{Outcome::kFailed};
+  const char* reason{""};
+};
+
+/// Maps every Ipopt::ApplicationReturnStatus (given as its int value) to an outcome; an unknown value is kFailed.
+/// `time_limit`: the solve was stopped by TuneOptions::max_time (the intermediate callback's User_Requested_Stop;
+/// Ipopt 3.11 has no max_wall_time), which is kStopped; another User_Requested_Stop is kFailed.
+[[nodiscard]] StatusOutcome ClassifyIpoptStatus(int status, bool time_limit) noexcept;
+
 /// Margins of the constraints (one CLI --margin sets all four).
 struct Margins {
   double eigen{1e-3};    ///< X_eig: λ_min(Π), λ_min(Π₁), λ_min(Π₂) ≥ X_eig
@@ -155,6 +179,9 @@ struct TuneOptions {
   /// Ipopt iterations of the main solve; default 40 for kTracking (each iteration costs ≈ 31 simulations), 500
   /// for the analytic objectives.
   std::optional<int> max_iter;
+  /// Wall-clock limit of the whole run (s, both solves; `uuvsmc tune --max-time`): checked at every Ipopt
+  /// iteration, which stops the solve (Outcome::kStopped) once it is exceeded. Empty: no limit.
+  std::optional<double> max_time;
   double tol{1e-8};             ///< Ipopt tol (kTracking uses max(tol, 1e-5): its gradient is accurate to ~1e-6)
   double constr_viol_tol{1e-10};
   int ipopt_print_level{0};     ///< Ipopt's own console output (0: none; 5: its iteration log)
@@ -176,6 +203,12 @@ struct IterationInfo {
   double dual_infeasibility{0.0};
   int evaluations{0};  ///< objective evaluations so far (simulations for kTracking)
   bool projection{false};  ///< the start-point projection phase
+  double step{0.0};        ///< alpha_pr, the primal step size of this iteration (0 at iteration 0)
+  double elapsed_s{0.0};   ///< wall time since Tune started
+  /// Estimated wall time left in this solve: the iteration rate times the iterations left to max_iter, capped by
+  /// what max_time leaves; NaN at iteration 0 (no rate yet).
+  double remaining_s{0.0};
+  int max_iter{0};         ///< this solve's iteration limit
 };
 
 /// The constraint values of one gain set, with the check each stands for.
@@ -212,6 +245,19 @@ struct TuneResult {
   verify::CertifyRun certification;
   /// The final check passed: certification.verdict is proven (kCertify) or verification.all_hold (kAudit).
   bool verified{false};
+  /// The main solve's outcome (ClassifyIpoptStatus of ipopt_status) and its reason.
+  Outcome outcome{Outcome::kFailed};
+  std::string outcome_reason;
+  bool time_limit_hit{false};  ///< TuneOptions::max_time stopped a solve
+  /// kTracking with performance constraints: the returned gains simulated again (TrackingEvaluator, the run the
+  /// objective uses) and the four rows re-evaluated, ≥ 0 holds (RMSE x, y, z, smooth saturation); empty otherwise.
+  std::optional<Eigen::Vector4d> performance_recheck;
+  /// Every check of the returned point, in order: the outcome, the re-simulated performance rows, the final verify.
+  /// Each is "NAME: TEXT"; `failed` lists those that do not hold.
+  std::vector<std::string> passed;
+  std::vector<std::string> failed;
+  /// What `uuvsmc tune` may report as a result (exit code 0): converged, and every re-checked constraint holds.
+  [[nodiscard]] bool accepted() const noexcept { return outcome == Outcome::kConverged && failed.empty(); }
 };
 
 using ProgressCallback = std::function<void(const IterationInfo&)>;
