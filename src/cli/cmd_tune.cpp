@@ -2,13 +2,20 @@
 // [--threads N] [--quiet]` (docs/tuning.md): Ipopt gain synthesis under Theorem 2's conditions; the returned point
 // is re-checked by verify (certify mode's Theorem 2 proven; audit mode in controller scope with --constraints audit)
 // and written only if it passes.
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
 #include <filesystem>
+#include <optional>
 #include <ostream>
 #include <stdexcept>
 #include <string>
 
 #include "cli/commands.hpp"
 #include "cli/parse.hpp"
+#include "uuvsmc/app/certify_defaults.hpp"
 #include "uuvsmc/app/experiment.hpp"
 #include "uuvsmc/core/status.hpp"
 #include "uuvsmc/io/gains_yaml.hpp"
@@ -17,6 +24,7 @@
 #include "uuvsmc/io/tune_report.hpp"
 #include "uuvsmc/model/vehicle.hpp"
 #include "uuvsmc/scenario/scenario.hpp"
+#include "uuvsmc/tune/observer_tune.hpp"
 #include "uuvsmc/tune/tune.hpp"
 #include "uuvsmc/verify/assumptions.hpp"
 
@@ -41,9 +49,102 @@ std::string ControllerOnlyYaml(const control::FstsmcGains& gains, const std::str
   return text;
 }
 
+// ---------------------------------------------------------------------------------------------------------------
+// Observer gains (docs/tuning.md "Observer gains"): `--tune observer` (the ESHSMO's β₁…β₃ with the paper's
+// controller gains) and `--tune both` (the controller solve first, then the observer with its C).
+
+/// A gains file with both sections (FSTSMC and ESHSMO), round-tripped like ControllerOnlyYaml.
+std::string ControllerAndObserverYaml(const control::FstsmcGains& gains, const observer::EshsmoGains& eshsmo,
+                                      const std::string& header) {
+  io::GainsFile file;
+  file.controller_type = "fstsmc";
+  file.fstsmc = gains;
+  file.observer_type = "eshsmo";
+  file.eshsmo = eshsmo;
+  file.controller_given = true;
+  file.observer_given = true;
+  const std::string text = header + io::GainsToYaml(file);
+  const io::GainsFile back = io::ParseGainsYaml(text);
+  if (!back.observer_given || back.observer_type != "eshsmo" || back.eshsmo.beta1 != eshsmo.beta1 ||
+      back.eshsmo.beta2 != eshsmo.beta2 || back.eshsmo.beta3 != eshsmo.beta3 || back.eshsmo.l1 != eshsmo.l1 ||
+      back.eshsmo.l2 != eshsmo.l2 || back.fstsmc.C != gains.C || back.fstsmc.K4 != gains.K4 ||
+      back.fstsmc.m != gains.m) {
+    throw std::runtime_error("the gains YAML does not round-trip");
+  }
+  return text;
+}
+
+int RunObserverTune(const TuneArgs& args, const tune::TuneOptions& o, const io::ResolvedVehicle& vehicle,
+                    bool tune_controller, const std::filesystem::path& out_path,
+                    const tune::ProgressCallback& progress, std::ostream& out, std::ostream& err) {
+  const auto t0 = std::chrono::steady_clock::now();
+  std::optional<tune::TuneResult> controller;
+  control::FstsmcGains controller_gains = o.start;  // --tune observer: the paper's controller gains
+  if (tune_controller) {
+    out << io::TuneHeaderText(o);
+    controller = tune::Tune(o, progress);
+    out << io::TuneResultText(o, *controller);
+    out << io::TuneOutcomeText(*controller);
+    controller_gains = controller->gains;
+  }
+  tune::ObserverTuneOptions ob;
+  ob.controller = controller_gains;
+  ob.margin = o.margins.eigen;
+  if (!args.max_iter.empty()) ob.max_iter = *o.max_iter;
+  if (o.max_time) {
+    const double spent = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    ob.max_time = std::max(1e-3, *o.max_time - spent);  // what the controller solve left
+  }
+  // δ, e2_0 and the rest of certify mode's assumptions as `uuvsmc verify` derives them for this file.
+  std::array<std::string, 10> provenance;
+  ob.assumptions = app::DeriveCertifyDefaults(model::Vehicle(o.vehicle), vehicle.vehicle.name, o.scenario,
+                                              controller_gains, &provenance);
+  ob.assumptions.provenance.assign(provenance.begin(), provenance.end());
+  ob.Validate();
+  out << fmt::format("uuvsmc tune: observer ESHSMO under Theorem 1 (certify mode), objective sum of Y, scenario {}, "
+                     "margin {}, controller gains {}\n",
+                     o.scenario.name, o.margins.eigen, tune_controller ? "tuned above" : "the paper's");
+  out << "vehicle: " << vehicle.vehicle.name << " (" << vehicle.source << "); scenario: " << o.scenario.name
+      << "; certify assumptions derived from them:\n";
+  for (const std::string& line : provenance) out << "  " << line << "\n";
+  const tune::ObserverTuneResult r = tune::TuneObserver(ob, progress);
+  out << io::TuneObserverResultText(r);
+  const tune::TuneResult* c = controller ? &*controller : nullptr;
+  const bool accepted = r.accepted() && (c == nullptr || c->accepted());
+  if (!accepted) {
+    std::string written;
+    if (args.write_best) {
+      io::OutputSet outputs(out_path, io::OutputKind::kFile);
+      outputs.Add({}, ControllerAndObserverYaml(controller_gains, r.gains,
+                                                io::TuneObserverFileHeader(r, c, "the best point of a run that is "
+                                                                                 "not accepted (--write-best)")));
+      outputs.Commit();
+      written = out_path.string();
+    }
+    err << io::TuneObserverNotAcceptedLine(r, c, written);
+    return 1;
+  }
+  io::OutputSet outputs(out_path, io::OutputKind::kFile);
+  outputs.Add({}, ControllerAndObserverYaml(
+                      controller_gains, r.gains,
+                      io::TuneObserverFileHeader(r, c, tune_controller ? "FSTSMC and ESHSMO gains (tuned together)"
+                                                                       : "ESHSMO gains tuned under Theorem 1 with "
+                                                                         "the paper's FSTSMC gains")));
+  outputs.Commit();
+  out << io::TuneObserverWrittenLine(r, out_path.string());
+  return 0;
+}
+
 }  // namespace
 
 int RunTuneCommand(const TuneArgs& args, std::ostream& out, std::ostream& err) {
+  // Observer gains (docs/tuning.md "Observer gains"): which gains are tuned.
+  if (args.target != "controller" && args.target != "observer" && args.target != "both") {
+    throw InputError("--tune", args.target, "one of controller, observer, both");
+  }
+  const bool tune_controller = args.target != "observer";
+  const bool tune_observer = args.target != "controller";
+  const std::string scenario_name = !args.scenario.empty() ? args.scenario : tune_observer ? "paper-s2" : "paper-s1";
   tune::TuneOptions o;
   if (args.objective == "bound") {
     o.objective = tune::Objective::kBound;
@@ -60,14 +161,14 @@ int RunTuneCommand(const TuneArgs& args, std::ostream& out, std::ostream& err) {
     throw InputError("--constraints", args.constraints, "one of certify, audit");
   }
   {
-    const std::filesystem::path path(args.scenario);
+    const std::filesystem::path path(scenario_name);
     if (path.extension() == ".yaml" || path.extension() == ".yml") {
       o.scenario = io::LoadScenarioYaml(path, "--scenario");
     } else {
       try {
-        o.scenario = scenario::FindBuiltinScenario(args.scenario);
+        o.scenario = scenario::FindBuiltinScenario(scenario_name);
       } catch (const InputError& e) {
-        throw InputError("--scenario", args.scenario, e.allowed());  // the flag the user wrote
+        throw InputError("--scenario", scenario_name, e.allowed());  // the flag the user wrote
       }
     }
   }
@@ -104,14 +205,16 @@ int RunTuneCommand(const TuneArgs& args, std::ostream& out, std::ostream& err) {
   // Checked (probed in its directory) before the solve; a device node, FIFO or directory is refused, never replaced.
   io::CheckOutputTarget(out_path, io::OutputKind::kFile, "--out");
 
-  out << io::TuneHeaderText(o);
-  out << io::TuneAssumptionsText(vehicle.vehicle.name, vehicle.source, o, derived.provenance);
   // One progress line per Ipopt iteration on stderr (the report stays on stdout).
   const tune::ProgressCallback progress = [&](const tune::IterationInfo& i) {
     if (args.quiet) return;
     err << io::TuneProgressLine(i);
     err.flush();
   };
+  if (tune_observer) return RunObserverTune(args, o, vehicle, tune_controller, out_path, progress, out, err);
+
+  out << io::TuneHeaderText(o);
+  out << io::TuneAssumptionsText(vehicle.vehicle.name, vehicle.source, o, derived.provenance);
   const tune::TuneResult r = tune::Tune(o, progress);
 
   out << io::TuneResultText(o, r);

@@ -159,7 +159,8 @@ class CommandLine {
     tune_->add_option("--objective", tune_args_.objective, "bound | tracking (default tracking)");
     tune_->add_option("--constraints", tune_args_.constraints,
                       "certify | audit: Theorem 2 of certify mode, or the paper's split (default certify)");
-    tune_->add_option("--scenario", tune_args_.scenario, "built-in scenario name or YAML file (default paper-s1)");
+    tune_->add_option("--scenario", tune_args_.scenario,
+                      "built-in scenario name or YAML file (default paper-s1; paper-s2 with --tune observer|both)");
     tune_->add_option("--margin", tune_args_.margin, "margin of every constraint (default 1e-3)");
     tune_->add_option("--out", tune_args_.out, "gains YAML to write (default tuned_gains.yaml)");
     tune_->add_option("--max-iter", tune_args_.max_iter,
@@ -179,6 +180,10 @@ class CommandLine {
                       "wall-clock limit in seconds; the run then stops with the best feasible point (default none)");
     tune_->add_flag("--write-best", tune_args_.write_best,
                     "write the best point even when the run is not accepted (exit 1); the file's header says so");
+    // Observer gains (docs/tuning.md "Observer gains").
+    tune_->add_option("--tune", tune_args_.target,
+                      "controller | observer | both: the FSTSMC gains, the ESHSMO's beta1..beta3 under Theorem 1, "
+                      "or both (default controller)");
 
     campaign_ = app_.add_subcommand("campaign",
                                     "Run a Monte Carlo campaign or sweep (docs/campaigns.md): campaign FILE | "

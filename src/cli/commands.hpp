@@ -47,7 +47,7 @@ int RunCertifyMode(const VerifyArgs& args, std::ostream& out);
 struct TuneArgs {
   std::string objective{"tracking"};
   std::string constraints{"certify"};  // certify (Theorem 2 of certify mode) | audit (the paper's split)
-  std::string scenario{"paper-s1"};
+  std::string scenario;  // empty: paper-s1 (--tune controller), paper-s2 (observer, both)
   std::string margin;    // empty: 1e-3
   std::string out;       // empty: tuned_gains.yaml
   std::string max_iter;  // empty: the library default
@@ -61,6 +61,8 @@ struct TuneArgs {
   // not accepted.
   std::string max_time;  // empty: no limit
   bool write_best{false};
+  // Observer gains (docs/tuning.md "Observer gains"): which gains to tune.
+  std::string target{"controller"};  // controller | observer | both
 };
 
 /// `uuvsmc tune` (docs/tuning.md): a report on `out`, per-iteration progress on `err` (unless quiet); writes the

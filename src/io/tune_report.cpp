@@ -53,7 +53,7 @@ std::string TuneProgressLine(const tune::IterationInfo& i) {
   const std::string remaining = std::isnan(i.remaining_s) ? std::string("?") : fmt::format("{:.1f} s", i.remaining_s);
   return fmt::format("  {:<10} iter {:>3}/{}  objective {:>14.8g}  constraint violation {:>9.3g}  step {:>9.3g}  "
                      "elapsed {:.1f} s  remaining <= {}  evaluations {}\n",
-                     i.projection ? "projection" : "solve", i.iteration, i.max_iter, i.objective,
+                     i.projection ? "projection" : (i.observer ? "observer" : "solve"), i.iteration, i.max_iter, i.objective,
                      i.constraint_violation, i.step, i.elapsed_s, remaining, i.evaluations);
 }
 
@@ -133,6 +133,75 @@ std::string TuneFileHeader(const tune::TuneResult& r, const std::string& what) {
   }
   for (const std::string& c : r.passed) out += "# holds: " + c + "\n";
   return out;
+}
+
+std::string TuneObserverResultText(const tune::ObserverTuneResult& r) {
+  const tune::ObserverQuantities q0 = tune::ObserverClosedForms(r.start);
+  const tune::ObserverQuantities q = tune::ObserverClosedForms(r.gains);
+  std::string out = fmt::format("Ipopt (observer): {} after {} iterations; {} objective evaluations; wall {:.1f} s\n",
+                                r.ipopt_status_text, r.iterations, r.evaluations, r.wall_time_s);
+  const auto gains = [](const char* label, const observer::EshsmoGains& g, const tune::ObserverQuantities& k) {
+    return fmt::format("  {:<9} beta1 {}, beta2 {}, beta3 {} (mu1 {}, mu2 {}; roots -{}, -{})\n", label, G(g.beta1),
+                       G(g.beta2), G(g.beta3), G(k.mu1), G(k.mu2), G(k.slow_root), G(k.fast_root));
+  };
+  out += "observer gains (ESHSMO; l1, l2 kept):\n" + gains("start", r.start, q0) +
+         gains(r.accepted() ? "tuned" : "returned", r.gains, q);
+  out += fmt::format("  sum of Y (GammaDotBound): start {}, final {}; decay floor {} 1/s; smallest row slack {}\n",
+                     G(r.y_start.sum()), G(r.y_final.sum()), G(r.decay_floor),
+                     G(r.constraints.size() > 0 ? r.constraints.minCoeff() : 0.0));
+  out += fmt::format("outcome (observer): {} ({}){}\n", tune::ToString(r.outcome), r.outcome_reason,
+                     r.outcome == tune::Outcome::kConverged ? "" : ": not a converged result");
+  for (const std::string& c : r.passed) out += "  holds: " + c + "\n";
+  for (const std::string& c : r.failed) out += "  FAILS: " + c + "\n";
+  return out;
+}
+
+std::string TuneObserverNotAcceptedLine(const tune::ObserverTuneResult& r, const tune::TuneResult* controller,
+                                        const std::string& written) {
+  std::size_t failed = r.failed.size();
+  std::size_t total = r.failed.size() + r.passed.size();
+  std::string outcome = fmt::format("observer {} ({})", tune::ToString(r.outcome), r.outcome_reason);
+  if (controller != nullptr) {
+    failed += controller->failed.size();
+    total += controller->failed.size() + controller->passed.size();
+    outcome = fmt::format("controller {} ({}), ", tune::ToString(controller->outcome), controller->outcome_reason) +
+              outcome;
+  }
+  return fmt::format("uuvsmc tune: {}, {} of {} checks fail; {}\n", outcome, failed, total,
+                     written.empty() ? std::string("nothing written (--write-best writes the best point)")
+                                     : "the best point written to " + written + " (--write-best)");
+}
+
+std::string TuneObserverFileHeader(const tune::ObserverTuneResult& r, const tune::TuneResult* controller,
+                                   const std::string& what) {
+  const bool accepted = r.accepted() && (controller == nullptr || controller->accepted());
+  std::string out = "# uuvsmc tune: " + what + "\n";
+  if (controller != nullptr) {
+    out += fmt::format("# outcome (controller): {} ({}; {})\n", tune::ToString(controller->outcome),
+                       controller->outcome_reason, controller->ipopt_status_text);
+  }
+  out += fmt::format("# outcome (observer): {} ({}; {})\n", tune::ToString(r.outcome), r.outcome_reason,
+                     r.ipopt_status_text);
+  if (!accepted) {
+    out += "# NOT a verified result: written by --write-best, the best point of a run that exited with code 1\n";
+    if (controller != nullptr) {
+      for (const std::string& c : controller->failed) out += "# failed: " + c + "\n";
+    }
+    for (const std::string& c : r.failed) out += "# failed: " + c + "\n";
+  }
+  if (controller != nullptr) {
+    for (const std::string& c : controller->passed) out += "# holds: " + c + "\n";
+  }
+  for (const std::string& c : r.passed) out += "# holds: " + c + "\n";
+  return out;
+}
+
+std::string TuneObserverWrittenLine(const tune::ObserverTuneResult& r, const std::string& path) {
+  std::string verdicts;
+  for (const verify::TheoremReport& t : r.certification.theorems) {
+    verdicts += (verdicts.empty() ? "" : ", ") + fmt::format("{} {}", t.id, verify::ToString(t.verdict));
+  }
+  return fmt::format("verify (certify mode, observer and controller): {}; wrote {}\n", verdicts, path);
 }
 
 std::string TuneWrittenLine(const tune::TuneResult& r, const std::string& path) {

@@ -195,6 +195,8 @@ std::string StatusText(Ipopt::ApplicationReturnStatus s) {
 
 }  // namespace
 
+std::string IpoptStatusText(int status) { return StatusText(static_cast<Ipopt::ApplicationReturnStatus>(status)); }
+
 const char* ToString(Outcome o) noexcept {
   switch (o) {
     case Outcome::kConverged: return "converged";

@@ -41,6 +41,9 @@ struct SolveOutcome {
   bool time_limit_hit{false};  ///< the deadline stopped the solve
 };
 
+/// The name of an Ipopt::ApplicationReturnStatus given as its int value ("Solve_Succeeded", …).
+[[nodiscard]] std::string IpoptStatusText(int status);
+
 [[nodiscard]] SolveOutcome SolveWithIpopt(GainProblem* problem, const SolveSettings& settings,
                                           const ProgressCallback& progress);
 

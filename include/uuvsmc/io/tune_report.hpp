@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "uuvsmc/tune/observer_tune.hpp"
 #include "uuvsmc/tune/tune.hpp"
 
 namespace uuvsmc::io {
@@ -52,5 +53,24 @@ namespace uuvsmc::io {
 /// The closing line when the returned point passes the final check and was written to `path`: "verify (certify
 /// mode): Theorem 2 proven, N certificates; …" (N the conditions with a certificate) or the audit-mode count.
 [[nodiscard]] std::string TuneWrittenLine(const tune::TuneResult& result, const std::string& path);
+
+// Observer gains (`uuvsmc tune --tune observer|both`, tune/observer_tune.hpp).
+
+/// The observer solve: start and returned β₁…β₃, μ₁, μ₂ and the roots, ΣY at both, the decay floor, the smallest
+/// sliding slack, then the outcome and every check as TuneOutcomeText; with final newlines.
+[[nodiscard]] std::string TuneObserverResultText(const tune::ObserverTuneResult& result);
+
+/// The one stderr line of an observer (or both) run that is not accepted, as TuneNotAcceptedLine; `controller` the
+/// controller solve of --tune both (nullptr for --tune observer).
+[[nodiscard]] std::string TuneObserverNotAcceptedLine(const tune::ObserverTuneResult& result,
+                                                      const tune::TuneResult* controller, const std::string& written);
+
+/// The comment block of a gains file with an observer section, as TuneFileHeader over both solves.
+[[nodiscard]] std::string TuneObserverFileHeader(const tune::ObserverTuneResult& result,
+                                                 const tune::TuneResult* controller, const std::string& what);
+
+/// The closing line of an accepted observer (or both) run written to `path`: "verify (certify mode): Theorem 1
+/// proven, Theorem 2 proven; wrote PATH".
+[[nodiscard]] std::string TuneObserverWrittenLine(const tune::ObserverTuneResult& result, const std::string& path);
 
 }  // namespace uuvsmc::io

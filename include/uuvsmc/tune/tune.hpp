@@ -203,6 +203,7 @@ struct IterationInfo {
   double dual_infeasibility{0.0};
   int evaluations{0};  ///< objective evaluations so far (simulations for kTracking)
   bool projection{false};  ///< the start-point projection phase
+  bool observer{false};    ///< the observer-gain solve (observer_tune.hpp)
   double step{0.0};        ///< alpha_pr, the primal step size of this iteration (0 at iteration 0)
   double elapsed_s{0.0};   ///< wall time since Tune started
   /// Estimated wall time left in this solve: the iteration rate times the iterations left to max_iter, capped by
