@@ -1,7 +1,8 @@
-// `uuvsmc tune [--objective bound|tracking] [--constraints certify|audit] [--scenario NAME] [--margin X] [--out FILE] [--max-iter N] [--free-m]
-// [--threads N] [--quiet]` (docs/tuning.md): Ipopt gain synthesis under Theorem 2's conditions; the returned point
-// is re-checked by verify (certify mode's Theorem 2 proven; audit mode in controller scope with --constraints audit)
-// and written only if it passes.
+// `uuvsmc tune [--tune controller|observer|both] [--objective bound|tracking] [--constraints certify|audit]
+// [--scenario NAME] [--margin X] [--out FILE] [--max-iter N] [--max-time S] [--write-best] [--free-m] [--threads N]
+// [--quiet]` (docs/tuning.md): Ipopt gain synthesis under Theorem 2's conditions (and the ESHSMO's under Theorem 1);
+// the run's outcome is classified, the returned point re-checked (tracking constraints by simulation, verify), and
+// the file written only when the run is accepted (or with --write-best, its header saying what it is).
 #include <fmt/format.h>
 
 #include <algorithm>

@@ -191,6 +191,14 @@ BOOST_AUTO_TEST_CASE(tune_observer_writes_a_file_verify_proves) {
   BOOST_TEST(Has(s.out, "outcome (observer): stopped (iteration limit)"), s.out);
   BOOST_TEST(!Has(s.out, "; wrote "), s.out);
   BOOST_TEST(!std::filesystem::exists(dir.path() / "s.yaml"));
+  // With --write-best the file exists, with both sections, and its header says what it is.
+  const auto w = RunCli("tune --tune observer --max-iter 1 --write-best --quiet --out w.yaml", dir.path());
+  BOOST_TEST(w.exit_code == 1, w.out << w.err);
+  BOOST_TEST(Has(w.err, "the best point written to w.yaml (--write-best)"), w.err);
+  const std::string text = ReadAll(dir.path() / "w.yaml");
+  BOOST_TEST(Has(text, "# outcome (observer): stopped (iteration limit; Maximum_Iterations_Exceeded)\n"), text);
+  BOOST_TEST(Has(text, "# NOT a verified result"), text);
+  BOOST_TEST(uuvsmc::io::LoadGainsYaml((dir.path() / "w.yaml").string()).observer_given);
 }
 
 BOOST_AUTO_TEST_CASE(tune_both_writes_both_sections) {
