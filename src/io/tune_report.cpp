@@ -53,8 +53,8 @@ std::string TuneProgressLine(const tune::IterationInfo& i) {
   const std::string remaining = std::isnan(i.remaining_s) ? std::string("?") : fmt::format("{:.1f} s", i.remaining_s);
   return fmt::format("  {:<10} iter {:>3}/{}  objective {:>14.8g}  constraint violation {:>9.3g}  step {:>9.3g}  "
                      "elapsed {:.1f} s  remaining <= {}  evaluations {}\n",
-                     i.projection ? "projection" : (i.observer ? "observer" : "solve"), i.iteration, i.max_iter, i.objective,
-                     i.constraint_violation, i.step, i.elapsed_s, remaining, i.evaluations);
+                     i.projection ? "projection" : (i.observer ? "observer" : "solve"), i.iteration, i.max_iter,
+                     i.objective, i.constraint_violation, i.step, i.elapsed_s, remaining, i.evaluations);
 }
 
 std::string TuneResultText(const tune::TuneOptions& o, const tune::TuneResult& r) {

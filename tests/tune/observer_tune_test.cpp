@@ -131,7 +131,8 @@ BOOST_AUTO_TEST_CASE(constraint_jacobian_matches_central_differences) {
 // The optimum, derived by hand: ΣY grows with μ₂ at fixed μ₁ and along the decay floor with μ₁ (docs/tuning.md), so
 // the decay floor a = r and the root separation b = ρa bind: μ₁ = (1 + ρ)r, μ₂ = ρr², with r the paper's slow root
 // 5 − √20 (μ = 10, 5); the tie-break makes the worst sliding row bind: β₁ = max_i bound_i/(1 − X).
-BOOST_AUTO_TEST_CASE(tuned_observer_is_the_hand_optimum_and_slides_with_a_positive_margin) {
+BOOST_AUTO_TEST_CASE(tuned_observer_is_the_hand_optimum_and_slides_with_a_positive_margin,
+                     *boost::unit_test::label("slow")) {
   const tune::ObserverTuneOptions o = PaperS2Options();
   const tune::ObserverTuneResult r = tune::TuneObserver(o);
   BOOST_TEST_REQUIRE((r.outcome == tune::Outcome::kConverged), r.ipopt_status_text);
@@ -168,7 +169,7 @@ BOOST_AUTO_TEST_CASE(tuned_observer_is_the_hand_optimum_and_slides_with_a_positi
   BOOST_TEST(again.gains.beta3 == r.gains.beta3);
 }
 
-BOOST_AUTO_TEST_CASE(tune_observer_writes_a_file_verify_proves) {
+BOOST_AUTO_TEST_CASE(tune_observer_writes_a_file_verify_proves, *boost::unit_test::label("slow")) {
   ScratchDir dir("tune_observer_cli");
   const auto t = RunCli("tune --tune observer --quiet --out o.yaml", dir.path());
   BOOST_TEST_REQUIRE(t.exit_code == 0, t.out << t.err);
@@ -201,7 +202,7 @@ BOOST_AUTO_TEST_CASE(tune_observer_writes_a_file_verify_proves) {
   BOOST_TEST(uuvsmc::io::LoadGainsYaml((dir.path() / "w.yaml").string()).observer_given);
 }
 
-BOOST_AUTO_TEST_CASE(tune_both_writes_both_sections) {
+BOOST_AUTO_TEST_CASE(tune_both_writes_both_sections, *boost::unit_test::label("slow")) {
   ScratchDir dir("tune_both_cli");
   const auto t = RunCli("tune --tune both --objective bound --quiet --out b.yaml", dir.path());
   BOOST_TEST_REQUIRE(t.exit_code == 0, t.out << t.err);
@@ -217,7 +218,7 @@ BOOST_AUTO_TEST_CASE(tune_both_writes_both_sections) {
   BOOST_TEST(v.exit_code == 0, v.out << v.err);
 }
 
-BOOST_AUTO_TEST_CASE(bad_tune_target_is_exit_2_and_writes_nothing) {
+BOOST_AUTO_TEST_CASE(bad_tune_target_is_exit_2_and_writes_nothing, *boost::unit_test::label("slow")) {
   ScratchDir dir("tune_observer_bad");
   const struct {
     const char* args;

@@ -116,7 +116,7 @@ BOOST_AUTO_TEST_CASE(projection_converges_to_the_clipped_reference_and_is_accept
   BOOST_TEST(Has(s.failed[0], "stopped (iteration limit"), s.failed[0]);
 }
 
-BOOST_AUTO_TEST_CASE(max_iter_1_is_stopped_exit_1_and_writes_nothing) {
+BOOST_AUTO_TEST_CASE(max_iter_1_is_stopped_exit_1_and_writes_nothing, *boost::unit_test::label("slow")) {
   ScratchDir dir("tune_outcome_stopped");
   WriteShortScenario(dir.path());
   const auto r = RunCli("tune --scenario short.yaml --max-iter 1 --out g.yaml", dir.path());
@@ -143,7 +143,7 @@ BOOST_AUTO_TEST_CASE(max_iter_1_is_stopped_exit_1_and_writes_nothing) {
   BOOST_TEST(Has(q.err, "uuvsmc tune: stopped (iteration limit)"), q.err);
 }
 
-BOOST_AUTO_TEST_CASE(write_best_writes_a_file_that_says_stopped) {
+BOOST_AUTO_TEST_CASE(write_best_writes_a_file_that_says_stopped, *boost::unit_test::label("slow")) {
   ScratchDir dir("tune_outcome_best");
   WriteShortScenario(dir.path());
   const auto r = RunCli("tune --scenario short.yaml --max-iter 1 --write-best --quiet --out g.yaml", dir.path());
@@ -164,7 +164,8 @@ BOOST_AUTO_TEST_CASE(write_best_writes_a_file_that_says_stopped) {
 
 // A tracking constraint that the returned point breaks (thrust fraction far below what any gains reach) is named
 // among the failed checks, from the re-simulation.
-BOOST_AUTO_TEST_CASE(a_broken_tracking_constraint_is_reported_from_the_re_simulation) {
+BOOST_AUTO_TEST_CASE(a_broken_tracking_constraint_is_reported_from_the_re_simulation,
+                     *boost::unit_test::label("slow")) {
   ScratchDir dir("tune_outcome_constraint");
   WriteShortScenario(dir.path());
   const auto r = RunCli("tune --scenario short.yaml --max-iter 1 --thrust-fraction 1e-6 --quiet --out g.yaml",
@@ -175,7 +176,7 @@ BOOST_AUTO_TEST_CASE(a_broken_tracking_constraint_is_reported_from_the_re_simula
   BOOST_TEST(!HasSuccessLine(r), r.out << r.err);
 }
 
-BOOST_AUTO_TEST_CASE(max_time_stops_the_run) {
+BOOST_AUTO_TEST_CASE(max_time_stops_the_run, *boost::unit_test::label("slow")) {
   ScratchDir dir("tune_outcome_time");
   WriteShortScenario(dir.path());
   // 1 ms: past before Ipopt's first iteration ends (the reference run alone takes longer).
@@ -187,7 +188,7 @@ BOOST_AUTO_TEST_CASE(max_time_stops_the_run) {
   BOOST_TEST(!HasSuccessLine(r), r.out << r.err);
 }
 
-BOOST_AUTO_TEST_CASE(a_converged_checked_run_exits_0_and_says_converged) {
+BOOST_AUTO_TEST_CASE(a_converged_checked_run_exits_0_and_says_converged, *boost::unit_test::label("slow")) {
   ScratchDir dir("tune_outcome_converged");
   const auto r = RunCli("tune --objective bound --quiet --out g.yaml", dir.path());
   BOOST_TEST_REQUIRE(r.exit_code == 0, r.out << r.err);
@@ -200,7 +201,7 @@ BOOST_AUTO_TEST_CASE(a_converged_checked_run_exits_0_and_says_converged) {
   BOOST_TEST(!Has(text, "NOT a verified result"), text);
 }
 
-BOOST_AUTO_TEST_CASE(bad_max_time_is_exit_2_and_writes_nothing) {
+BOOST_AUTO_TEST_CASE(bad_max_time_is_exit_2_and_writes_nothing, *boost::unit_test::label("slow")) {
   ScratchDir dir("tune_outcome_bad");
   for (const char* value : {"0", "-1", "abc", "1e7", "nan", "inf"}) {
     const auto r = RunCli(std::string("tune --objective bound --max-time ") + value + " --out g.yaml", dir.path());
