@@ -1,14 +1,22 @@
-// `uuvsmc tune [--objective bound|tracking] [--constraints certify|audit] [--scenario NAME] [--margin X] [--out FILE] [--max-iter N] [--free-m]
-// [--threads N] [--quiet]` (docs/tuning.md): Ipopt gain synthesis under Theorem 2's conditions; the returned point
-// is re-checked by verify (certify mode's Theorem 2 proven; audit mode in controller scope with --constraints audit)
-// and written only if it passes.
+// `uuvsmc tune [--tune controller|observer|both] [--objective bound|tracking] [--constraints certify|audit]
+// [--scenario NAME] [--margin X] [--out FILE] [--max-iter N] [--max-time S] [--write-best] [--free-m] [--threads N]
+// [--quiet]` (docs/tuning.md): Ipopt gain synthesis under Theorem 2's conditions (and the ESHSMO's under Theorem 1);
+// the run's outcome is classified, the returned point re-checked (tracking constraints by simulation, verify), and
+// the file written only when the run is accepted (or with --write-best, its header saying what it is).
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
 #include <filesystem>
+#include <optional>
 #include <ostream>
 #include <stdexcept>
 #include <string>
 
 #include "cli/commands.hpp"
 #include "cli/parse.hpp"
+#include "uuvsmc/app/certify_defaults.hpp"
 #include "uuvsmc/app/experiment.hpp"
 #include "uuvsmc/core/status.hpp"
 #include "uuvsmc/io/gains_yaml.hpp"
@@ -17,6 +25,7 @@
 #include "uuvsmc/io/tune_report.hpp"
 #include "uuvsmc/model/vehicle.hpp"
 #include "uuvsmc/scenario/scenario.hpp"
+#include "uuvsmc/tune/observer_tune.hpp"
 #include "uuvsmc/tune/tune.hpp"
 #include "uuvsmc/verify/assumptions.hpp"
 
@@ -26,13 +35,12 @@ namespace {
 
 /// The gains file of `gains` with a controller section only (no observer section: `simulate --gains` keeps the
 /// scenario's observer and `verify --gains` checks it in controller scope), written by io::GainsToYaml.
-std::string ControllerOnlyYaml(const control::FstsmcGains& gains) {
+std::string ControllerOnlyYaml(const control::FstsmcGains& gains, const std::string& header) {
   io::GainsFile file;
   file.controller_type = "fstsmc";
   file.fstsmc = gains;
   file.controller_given = true;  // and observer_given false: no observer section
-  const std::string text =
-      "# uuvsmc tune: FSTSMC gains satisfying Theorem 2's conditions (controller scope)\n" + io::GainsToYaml(file);
+  const std::string text = header + io::GainsToYaml(file);
   // Round trip: what is written must parse back to exactly these gains, with no observer section.
   const io::GainsFile back = io::ParseGainsYaml(text);
   if (back.observer_given || back.fstsmc.m != gains.m || back.fstsmc.C != gains.C || back.fstsmc.K1 != gains.K1 ||
@@ -42,9 +50,102 @@ std::string ControllerOnlyYaml(const control::FstsmcGains& gains) {
   return text;
 }
 
+// ---------------------------------------------------------------------------------------------------------------
+// Observer gains (docs/tuning.md "Observer gains"): `--tune observer` (the ESHSMO's β₁…β₃ with the paper's
+// controller gains) and `--tune both` (the controller solve first, then the observer with its C).
+
+/// A gains file with both sections (FSTSMC and ESHSMO), round-tripped like ControllerOnlyYaml.
+std::string ControllerAndObserverYaml(const control::FstsmcGains& gains, const observer::EshsmoGains& eshsmo,
+                                      const std::string& header) {
+  io::GainsFile file;
+  file.controller_type = "fstsmc";
+  file.fstsmc = gains;
+  file.observer_type = "eshsmo";
+  file.eshsmo = eshsmo;
+  file.controller_given = true;
+  file.observer_given = true;
+  const std::string text = header + io::GainsToYaml(file);
+  const io::GainsFile back = io::ParseGainsYaml(text);
+  if (!back.observer_given || back.observer_type != "eshsmo" || back.eshsmo.beta1 != eshsmo.beta1 ||
+      back.eshsmo.beta2 != eshsmo.beta2 || back.eshsmo.beta3 != eshsmo.beta3 || back.eshsmo.l1 != eshsmo.l1 ||
+      back.eshsmo.l2 != eshsmo.l2 || back.fstsmc.C != gains.C || back.fstsmc.K4 != gains.K4 ||
+      back.fstsmc.m != gains.m) {
+    throw std::runtime_error("the gains YAML does not round-trip");
+  }
+  return text;
+}
+
+int RunObserverTune(const TuneArgs& args, const tune::TuneOptions& o, const io::ResolvedVehicle& vehicle,
+                    bool tune_controller, const std::filesystem::path& out_path,
+                    const tune::ProgressCallback& progress, std::ostream& out, std::ostream& err) {
+  const auto t0 = std::chrono::steady_clock::now();
+  std::optional<tune::TuneResult> controller;
+  control::FstsmcGains controller_gains = o.start;  // --tune observer: the paper's controller gains
+  if (tune_controller) {
+    out << io::TuneHeaderText(o);
+    controller = tune::Tune(o, progress);
+    out << io::TuneResultText(o, *controller);
+    out << io::TuneOutcomeText(*controller);
+    controller_gains = controller->gains;
+  }
+  tune::ObserverTuneOptions ob;
+  ob.controller = controller_gains;
+  ob.margin = o.margins.eigen;
+  if (!args.max_iter.empty()) ob.max_iter = *o.max_iter;
+  if (o.max_time) {
+    const double spent = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    ob.max_time = std::max(1e-3, *o.max_time - spent);  // what the controller solve left
+  }
+  // δ, e2_0 and the rest of certify mode's assumptions as `uuvsmc verify` derives them for this file.
+  std::array<std::string, 10> provenance;
+  ob.assumptions = app::DeriveCertifyDefaults(model::Vehicle(o.vehicle), vehicle.vehicle.name, o.scenario,
+                                              controller_gains, &provenance);
+  ob.assumptions.provenance.assign(provenance.begin(), provenance.end());
+  ob.Validate();
+  out << fmt::format("uuvsmc tune: observer ESHSMO under Theorem 1 (certify mode), objective sum of Y, scenario {}, "
+                     "margin {}, controller gains {}\n",
+                     o.scenario.name, o.margins.eigen, tune_controller ? "tuned above" : "the paper's");
+  out << "vehicle: " << vehicle.vehicle.name << " (" << vehicle.source << "); scenario: " << o.scenario.name
+      << "; certify assumptions derived from them:\n";
+  for (const std::string& line : provenance) out << "  " << line << "\n";
+  const tune::ObserverTuneResult r = tune::TuneObserver(ob, progress);
+  out << io::TuneObserverResultText(r);
+  const tune::TuneResult* c = controller ? &*controller : nullptr;
+  const bool accepted = r.accepted() && (c == nullptr || c->accepted());
+  if (!accepted) {
+    std::string written;
+    if (args.write_best) {
+      io::OutputSet outputs(out_path, io::OutputKind::kFile);
+      outputs.Add({}, ControllerAndObserverYaml(controller_gains, r.gains,
+                                                io::TuneObserverFileHeader(r, c, "the best point of a run that is "
+                                                                                 "not accepted (--write-best)")));
+      outputs.Commit();
+      written = out_path.string();
+    }
+    err << io::TuneObserverNotAcceptedLine(r, c, written);
+    return 1;
+  }
+  io::OutputSet outputs(out_path, io::OutputKind::kFile);
+  outputs.Add({}, ControllerAndObserverYaml(
+                      controller_gains, r.gains,
+                      io::TuneObserverFileHeader(r, c, tune_controller ? "FSTSMC and ESHSMO gains (tuned together)"
+                                                                       : "ESHSMO gains tuned under Theorem 1 with "
+                                                                         "the paper's FSTSMC gains")));
+  outputs.Commit();
+  out << io::TuneObserverWrittenLine(r, out_path.string());
+  return 0;
+}
+
 }  // namespace
 
 int RunTuneCommand(const TuneArgs& args, std::ostream& out, std::ostream& err) {
+  // Observer gains (docs/tuning.md "Observer gains"): which gains are tuned.
+  if (args.target != "controller" && args.target != "observer" && args.target != "both") {
+    throw InputError("--tune", args.target, "one of controller, observer, both");
+  }
+  const bool tune_controller = args.target != "observer";
+  const bool tune_observer = args.target != "controller";
+  const std::string scenario_name = !args.scenario.empty() ? args.scenario : tune_observer ? "paper-s2" : "paper-s1";
   tune::TuneOptions o;
   if (args.objective == "bound") {
     o.objective = tune::Objective::kBound;
@@ -61,14 +162,14 @@ int RunTuneCommand(const TuneArgs& args, std::ostream& out, std::ostream& err) {
     throw InputError("--constraints", args.constraints, "one of certify, audit");
   }
   {
-    const std::filesystem::path path(args.scenario);
+    const std::filesystem::path path(scenario_name);
     if (path.extension() == ".yaml" || path.extension() == ".yml") {
       o.scenario = io::LoadScenarioYaml(path, "--scenario");
     } else {
       try {
-        o.scenario = scenario::FindBuiltinScenario(args.scenario);
+        o.scenario = scenario::FindBuiltinScenario(scenario_name);
       } catch (const InputError& e) {
-        throw InputError("--scenario", args.scenario, e.allowed());  // the flag the user wrote
+        throw InputError("--scenario", scenario_name, e.allowed());  // the flag the user wrote
       }
     }
   }
@@ -96,27 +197,47 @@ int RunTuneCommand(const TuneArgs& args, std::ostream& out, std::ostream& err) {
     o.thrust_fraction = ParseDouble("--thrust-fraction", args.thrust_fraction, 1e-6, 1.0, "a fraction in [1e-6, 1]");
   }
   o.free_m = args.free_m;
+  // Honest outcomes: the wall-clock limit (docs/tuning.md "Outcomes").
+  if (!args.max_time.empty()) {
+    o.max_time = ParseDouble("--max-time", args.max_time, 1e-3, 1e6, "a number of seconds in [0.001, 1e6]");
+  }
   const std::filesystem::path out_path(args.out.empty() ? std::string("tuned_gains.yaml") : args.out);
   o.Validate();
   // Checked (probed in its directory) before the solve; a device node, FIFO or directory is refused, never replaced.
   io::CheckOutputTarget(out_path, io::OutputKind::kFile, "--out");
 
-  out << io::TuneHeaderText(o);
-  out << io::TuneAssumptionsText(vehicle.vehicle.name, vehicle.source, o, derived.provenance);
+  // One progress line per Ipopt iteration on stderr (the report stays on stdout).
   const tune::ProgressCallback progress = [&](const tune::IterationInfo& i) {
     if (args.quiet) return;
-    out << io::TuneProgressLine(i);
-    out.flush();
+    err << io::TuneProgressLine(i);
+    err.flush();
   };
+  if (tune_observer) return RunObserverTune(args, o, vehicle, tune_controller, out_path, progress, out, err);
+
+  out << io::TuneHeaderText(o);
+  out << io::TuneAssumptionsText(vehicle.vehicle.name, vehicle.source, o, derived.provenance);
   const tune::TuneResult r = tune::Tune(o, progress);
 
   out << io::TuneResultText(o, r);
-  if (!r.verified) {
-    err << io::TuneVerifyFailureLine(r);
+  out << io::TuneOutcomeText(r);
+  const std::string what = "FSTSMC gains satisfying Theorem 2's conditions (controller scope)";
+  // Accepted: converged and every re-checked constraint holds; only then the success line. Otherwise exit 1, and
+  // the best point only on request, its header saying what it is.
+  if (!r.accepted()) {
+    std::string written;
+    if (args.write_best) {
+      io::OutputSet outputs(out_path, io::OutputKind::kFile);
+      outputs.Add({}, ControllerOnlyYaml(r.gains, io::TuneFileHeader(r, "the best point of a run that is not "
+                                                                         "accepted (--write-best)")));
+      outputs.Commit();
+      written = out_path.string();
+    }
+    err << io::TuneNotAcceptedLine(r, written);
+    if (!r.verified) err << io::TuneVerifyFailureLine(r, written);
     return 1;
   }
   io::OutputSet outputs(out_path, io::OutputKind::kFile);
-  outputs.Add({}, ControllerOnlyYaml(r.gains));
+  outputs.Add({}, ControllerOnlyYaml(r.gains, io::TuneFileHeader(r, what)));
   outputs.Commit();
   out << io::TuneWrittenLine(r, out_path.string());
   return 0;
