@@ -40,6 +40,33 @@ find_package(fmt REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Boost 1.74 REQUIRED)  # header-only parts: Boost.Interval
 
+# Python (optional): the `uuvsmc` module (python/, docs/python.md) for Debian's /usr/bin/python3 with numpy and
+# pybind11 (pybind11-dev python3-dev python3-numpy). AUTO builds it when they are found (not in sanitizer or fuzz
+# builds, whose instrumented library a plain interpreter cannot load), ON requires them, OFF leaves it out.
+set(UUVSMC_BUILD_PYTHON AUTO CACHE STRING "Build the Python module: AUTO (when pybind11 and numpy are found), ON or OFF")
+set_property(CACHE UUVSMC_BUILD_PYTHON PROPERTY STRINGS AUTO ON OFF)
+set(UUVSMC_HAVE_PYTHON OFF)
+if(UUVSMC_BUILD_PYTHON STREQUAL "ON" OR (UUVSMC_BUILD_PYTHON STREQUAL "AUTO" AND NOT UUVSMC_SANITIZE
+                                           AND NOT UUVSMC_BUILD_FUZZERS))
+  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3)  # Debian's, not a python3 that comes first on PATH (pyenv, venv)
+  endif()
+  find_package(Python3 COMPONENTS Interpreter Development.Module)
+  set(uuvsmc_numpy_rc 1)
+  if(Python3_FOUND)
+    execute_process(COMMAND ${Python3_EXECUTABLE} -c "import numpy" RESULT_VARIABLE uuvsmc_numpy_rc
+                    OUTPUT_QUIET ERROR_QUIET)
+    find_package(pybind11 2.6 CONFIG QUIET)
+  endif()
+  if(Python3_FOUND AND pybind11_FOUND AND uuvsmc_numpy_rc EQUAL 0)
+    set(UUVSMC_HAVE_PYTHON ON)
+  elseif(UUVSMC_BUILD_PYTHON STREQUAL "ON")
+    message(FATAL_ERROR "UUVSMC_BUILD_PYTHON=ON needs Python 3 with numpy and pybind11 (scripts/setup.sh)")
+  else()
+    message(STATUS "Python module not built (needs pybind11-dev python3-dev python3-numpy)")
+  endif()
+endif()
+
 # MPI (optional): campaign::RunOnMpi across the ranks of an mpirun job (campaign/executor.hpp); AUTO builds it when
 # MPI is found (Debian's OpenMPI: libopenmpi-dev openmpi-bin), ON requires it, OFF leaves it out (RunOnMpi is then
 # RunOnThreads).
@@ -208,6 +235,9 @@ if(UUVSMC_BUILD_BENCHMARKS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/benchmarks/CMa
 endif()
 if(UUVSMC_BUILD_FUZZERS)
   add_subdirectory(fuzz)
+endif()
+if(UUVSMC_HAVE_PYTHON)
+  add_subdirectory(python)
 endif()
 
 # ---------------------------------------------------------------------------------------------------------------------

@@ -5,6 +5,10 @@
 #include <ostream>
 #include <string>
 
+#include "uuvsmc/app/experiment.hpp"
+#include "uuvsmc/registry/gain_set.hpp"
+#include "uuvsmc/scenario/scenario.hpp"
+
 namespace uuvsmc::cli {
 
 /// Raw option text of `uuvsmc simulate`; every value is validated in RunSimulateCommand.
@@ -29,6 +33,15 @@ struct SimulateArgs {
 };
 
 [[nodiscard]] const char* VersionString();
+
+/// The experiment `uuvsmc simulate` runs for `args` (the scenario, names, options and vehicles resolved and
+/// validated; nothing run). @throws InputError naming the option or file field, as the command reports it.
+[[nodiscard]] app::Experiment BuildExperiment(const SimulateArgs& args);
+/// The same with the scenario already resolved (args.scenario unused) and, when `gains` holds a set, the gains
+/// (args.gains unused; else args.gains is read as the command does): what the Python module calls for a Scenario
+/// or Gains object, so that it builds exactly the CLI's experiment.
+[[nodiscard]] app::Experiment BuildExperiment(const SimulateArgs& args, scenario::Scenario scenario,
+                                              std::optional<registry::GainSet> gains);
 int RunSimulateCommand(const SimulateArgs& args, std::ostream& out, std::ostream& err);
 int RunScenariosCommand(std::ostream& out);
 /// `uuvsmc vehicles`: the built-in vehicles, one line each (name, thrusters, mass, description).

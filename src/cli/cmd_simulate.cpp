@@ -2,6 +2,8 @@
 
 #include <filesystem>
 #include <limits>
+#include <optional>
+#include <utility>
 #include <ostream>
 
 #include "cli/app.hpp"
@@ -39,8 +41,13 @@ std::string FormatVector(const Vector6& v) {
 }  // namespace
 
 app::Experiment BuildExperiment(const SimulateArgs& args) {
+  return BuildExperiment(args, ResolveScenario(args.scenario), std::nullopt);
+}
+
+app::Experiment BuildExperiment(const SimulateArgs& args, scenario::Scenario scenario,
+                                std::optional<registry::GainSet> gains) {
   app::Experiment ex;
-  ex.scenario = ResolveScenario(args.scenario);
+  ex.scenario = std::move(scenario);
   // A name given as an option is checked here, under its flag; one from a file was checked by its parser.
   if (!args.controller.empty() && registry::FindController(args.controller) == nullptr) {
     throw InputError("--controller", args.controller, "one of " + registry::Names(registry::Controllers(), ", "));
@@ -50,8 +57,8 @@ app::Experiment BuildExperiment(const SimulateArgs& args) {
   }
   ex.controller = args.controller.empty() ? ex.scenario.default_controller : args.controller;
   ex.observer = args.observer.empty() ? ex.scenario.default_observer : args.observer;
-  if (!args.gains.empty()) {
-    ex.gains = io::LoadGainsYaml(args.gains, "--gains");
+  if (gains || !args.gains.empty()) {
+    ex.gains = gains ? std::move(*gains) : io::LoadGainsYaml(args.gains, "--gains");
     // A gains file names its controller and observer types; explicit options win, else the file decides.
     if (args.controller.empty() && ex.gains.controller_given) ex.controller = ex.gains.controller_type;
     if (args.observer.empty() && ex.gains.observer_given) ex.observer = ex.gains.observer_type;
