@@ -161,6 +161,9 @@ py::array LogView(const py::object& self, std::size_t offset, py::ssize_t cols, 
   const auto& r = self.cast<const SimulationResult&>();
   const auto& log = r.result.run.log;
   const auto n = static_cast<py::ssize_t>(log.size());
+  if (n == 0) {  // a run with keep_log=False: empty arrays of the documented shape
+    return cols == 0 ? py::array(dtype, {py::ssize_t{0}}, {item}) : py::array(dtype, {py::ssize_t{0}, cols}, {cols * item, item});
+  }
   const char* base = reinterpret_cast<const char*>(log.data()) + offset;
   constexpr auto row = static_cast<py::ssize_t>(sizeof(sim::LogRow));
   py::array a = cols == 0 ? py::array(dtype, {n}, {row}, base, self)
@@ -224,7 +227,7 @@ py::object Simulate(const py::object& scenario_arg, const py::object& controller
                     const py::object& gains, const py::object& vehicle, const py::object& integrator,
                     const py::object& attitude, const py::object& rtol, const py::object& atol, const py::object& dt,
                     const py::object& t_end, const py::object& seed, const py::object& observer_substeps,
-                    const py::object& plant_vehicle) {
+                    const py::object& plant_vehicle, bool keep_log) {
   // Everything Python is read here, with the GIL; the C++ work below runs without it.
   cli::SimulateArgs args;
   py::object law;
@@ -277,7 +280,9 @@ py::object Simulate(const py::object& scenario_arg, const py::object& controller
       if (plant.replace) ex.plant_vehicle = *plant.replace;
       ex.Validate();
     }
-    out->result = py_law ? RunWithPythonController(ex, *py_law) : app::RunExperiment(ex);
+    out->result = py_law     ? RunWithPythonController(ex, *py_law)
+                  : keep_log ? app::RunExperiment(ex)
+                             : app::RunExperimentOnline(ex);  // the CLI's run: metrics online, no log
     out->experiment = std::move(ex);
   }
   if (py_law && py_law->error()) std::rethrow_exception(py_law->error());
@@ -522,7 +527,7 @@ noted. metrics is metrics.json as a dict (the same numbers as `uuvsmc simulate`)
         py::arg("integrator") = "cvode", py::kw_only(), py::arg("attitude") = py::none(),
         py::arg("rtol") = py::none(), py::arg("atol") = py::none(), py::arg("dt") = py::none(),
         py::arg("t_end") = py::none(), py::arg("seed") = py::none(), py::arg("observer_substeps") = py::none(),
-        py::arg("plant_vehicle") = py::none(), R"doc(
+        py::arg("plant_vehicle") = py::none(), py::arg("keep_log") = true, R"doc(
 Runs one closed-loop experiment, as `uuvsmc simulate` does for the same inputs (the same numbers).
 
 scenario: a Scenario, a built-in name, a .yaml/.yml path or a dict. controller: a kind (fstsmc, stismc, pid,
@@ -532,6 +537,8 @@ tau_md_hat, dv_f_hat/dt (the slow prototyping path: the GIL is taken at every st
 the first step if it exists). observer: eshsmo, ffteso or none. gains: a Gains, a dict or a gains file path.
 vehicle, plant_vehicle: a Vehicle, a built-in name or a vehicle file. integrator: cvode, arkode or rk4. The other
 options are those of the CLI (attitude euler|quaternion, rtol, atol, dt, t_end, seed, observer_substeps).
+keep_log=False runs as the CLI without --out does (metrics online, no log: the arrays are empty; the metrics are
+the same bit for bit; memory does not grow with the horizon; a callable controller always keeps the log).
 
 The GIL is released while C++ runs: several threads can simulate at once. Raises ValueError (uuvsmc.InputError)
 with the CLI's message for bad input, uuvsmc.SimulationError when the run fails numerically.)doc");

@@ -112,3 +112,14 @@ def test_to_yaml_round_trips():
     assert v.to_yaml() == run_cli("show", "vehicle", "bluerov2-heavy").stdout
     assert v.thruster_count == 8 and v.source == "built-in"
     assert uuvsmc.scenarios() == [line.split()[0] for line in run_cli("scenarios").stdout.splitlines()]
+
+
+def test_without_log_equals_the_cli_without_out():
+    """keep_log=False is the CLI's run without --out (online metrics, no log): the same metrics.json numbers, which
+    are also those of the full-log run."""
+    cli = json.loads(run_cli("simulate", "paper-s2", "--observer", "eshsmo", "--t-end", "2").stdout)
+    online = uuvsmc.simulate("paper-s2", observer="eshsmo", t_end=2, keep_log=False)
+    full = uuvsmc.simulate("paper-s2", observer="eshsmo", t_end=2)
+    assert len(online) == 0 and online.eta.shape == (0, 6) and online.t.shape == (0,)
+    assert without_wall_time(online.metrics) == without_wall_time(cli)
+    assert without_wall_time(full.metrics) == without_wall_time(cli)
