@@ -31,8 +31,8 @@ packages=(
   ccache                     # compiler cache: rebuilds of unchanged sources (CI's second build, other clones)
   clang-14 libclang-rt-14-dev  # libFuzzer + sanitizers for the fuzz targets (fuzz/, build-fuzz)
   pybind11-dev python3-dev python3-numpy  # the Python module (python/, docs/python.md; CMake UUVSMC_BUILD_PYTHON)
-  python3-pytest python3-nbconvert python3-nbclient python3-ipykernel python3-matplotlib python3-pandas
-                             # its tests, the example notebook run headless, its plots, to_pandas()
+  python3-pytest python3-nbconvert python3-nbclient python3-ipykernel python3-matplotlib python3-pandas python3-yaml
+                             # its tests, the example notebook run headless, its plots, to_pandas(), YAML in tests
 )
 
 missing=()

@@ -123,3 +123,32 @@ def test_without_log_equals_the_cli_without_out():
     assert len(online) == 0 and online.eta.shape == (0, 6) and online.t.shape == (0,)
     assert without_wall_time(online.metrics) == without_wall_time(cli)
     assert without_wall_time(full.metrics) == without_wall_time(cli)
+
+
+def test_vehicle_objects_equal_the_cli(tmp_path):
+    """A Vehicle from a file runs as `--vehicle FILE`; a Vehicle from a dict of the same file's keys (read with
+    PyYAML, an independent parser) runs the same numbers."""
+    yaml = pytest.importorskip("yaml")
+    text = run_cli("show", "vehicle", "bluerov2-heavy").stdout
+    path = tmp_path / "rov.yaml"
+    path.write_text(text)
+    metrics, trajectory = cli_run(tmp_path, "bluerov2-helix", ["--t-end", "2", "--vehicle", str(path)])
+    from_file = uuvsmc.simulate("bluerov2-helix", t_end=2, vehicle=uuvsmc.Vehicle(str(path)))
+    assert without_wall_time(from_file.metrics) == without_wall_time(metrics)
+    from_dict = uuvsmc.simulate("bluerov2-helix", t_end=2, vehicle=uuvsmc.Vehicle(yaml.safe_load(text)))
+    assert from_dict.metrics["tracking"] == metrics["tracking"]
+    assert from_dict.metrics["thrust"] == metrics["thrust"]
+    assert from_dict.trajectory_csv(10) == trajectory
+    assert uuvsmc.Vehicle(yaml.safe_load(text)).source == "python dict"
+
+
+def test_to_pandas_is_the_log():
+    pd = pytest.importorskip("pandas")
+    r = uuvsmc.simulate("paper-s2", observer="eshsmo", t_end=0.5)
+    df = r.to_pandas()
+    assert isinstance(df, pd.DataFrame) and len(df) == len(r)
+    np.testing.assert_array_equal(df.index.to_numpy(), r.t)
+    np.testing.assert_array_equal(df["eta_psi"].to_numpy(), r.eta[:, 5])
+    np.testing.assert_array_equal(df["tau_md_hat_z"].to_numpy(), r.tau_md_hat[:, 2])
+    np.testing.assert_array_equal(df["u8"].to_numpy(), r.thrust[:, 7])
+    assert list(df.columns[-5:]) == ["saturated_mask", "q_w", "q_x", "q_y", "q_z"]
