@@ -5,7 +5,8 @@ set(UUVSMC_PYTHON_DIR ${CMAKE_BINARY_DIR}/python/uuvsmc)
 
 # The module links the CLI's own experiment builder and verify command (src/cli/), so that it builds the same
 # experiment and prints the same verdicts for the same inputs.
-pybind11_add_module(uuvsmc_python MODULE
+# NO_EXTRAS: no link-time optimisation (the loop's work is in libuuvsmc.so; LTO only lengthened the link) and no strip.
+pybind11_add_module(uuvsmc_python MODULE NO_EXTRAS
                     src/module.cpp src/sim.cpp src/analysis.cpp
                     ${PROJECT_SOURCE_DIR}/src/cli/cmd_simulate.cpp ${PROJECT_SOURCE_DIR}/src/cli/cmd_verify.cpp
                     ${PROJECT_SOURCE_DIR}/src/cli/cmd_certify.cpp)

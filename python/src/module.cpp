@@ -42,9 +42,11 @@ py::object& InputErrorType() {
 std::string OptionText(const py::handle& value) {
   if (py::isinstance<py::str>(value)) return value.cast<std::string>();
   if (py::isinstance<py::bool_>(value)) return py::str(value).cast<std::string>();  // refused by the parsers
-  if (py::isinstance<py::int_>(value)) return py::str(value).cast<std::string>();
-  if (py::isinstance<py::float_>(value)) return py::repr(value).cast<std::string>();
-  // numpy scalars and other numbers: their float value, shortest round-trip.
+  // Integers (int, numpy integers: anything with __index__) in decimal.
+  if (PyIndex_Check(value.ptr()) != 0) {
+    return py::str(py::reinterpret_steal<py::object>(PyNumber_Index(value.ptr()))).cast<std::string>();
+  }
+  // Other numbers (float, numpy floats) as the Python float's repr, shortest round-trip.
   return py::repr(py::float_(py::reinterpret_borrow<py::object>(value))).cast<std::string>();
 }
 

@@ -114,6 +114,16 @@ def test_to_yaml_round_trips():
     assert uuvsmc.scenarios() == [line.split()[0] for line in run_cli("scenarios").stdout.splitlines()]
 
 
+def test_numpy_scalars_are_numbers():
+    """Options given as numpy scalars reach the CLI's parsers as the same numbers (a float64 as its shortest
+    round-trip text, an integer in decimal)."""
+    a = uuvsmc.simulate("paper-s1-noise", t_end=np.float64(0.5), dt=np.float64(0.002), seed=np.int64(3))
+    b = uuvsmc.simulate("paper-s1-noise", t_end=0.5, dt=0.002, seed=3)
+    assert without_wall_time(a.metrics) == without_wall_time(b.metrics)
+    with pytest.raises(ValueError, match=r"^--seed = 2\.5: "):
+        uuvsmc.simulate("paper-s1", seed=2.5)
+
+
 def test_without_log_equals_the_cli_without_out():
     """keep_log=False is the CLI's run without --out (online metrics, no log): the same metrics.json numbers, which
     are also those of the full-log run."""
