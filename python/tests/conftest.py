@@ -24,11 +24,11 @@ def python_env():
     return env
 
 
-def run_cli(*args, check=True):
+def run_cli(*args, check=True, cwd=None):
     """Runs the uuvsmc executable; returns the CompletedProcess (text)."""
     if not CLI:
         pytest.skip("UUVSMC_CLI is not set (run through ctest)")
-    p = subprocess.run([CLI, *args], capture_output=True, text=True, timeout=240)
+    p = subprocess.run([CLI, *args], capture_output=True, text=True, timeout=240, cwd=cwd)
     if check and p.returncode != 0:
         raise AssertionError(f"uuvsmc {' '.join(args)} exited {p.returncode}: {p.stderr}")
     return p

@@ -37,23 +37,29 @@ def run_python(code, cwd):
                           env=python_env())
 
 
-@pytest.mark.parametrize("call,cli_args", CASES)
-def test_value_error_carries_the_cli_message(tmp_path, call, cli_args):
-    p = run_cli(*cli_args, check=False)
+@pytest.fixture(scope="module")
+def python_messages(tmp_path_factory):
+    """Every call of CASES in one fresh interpreter (a crash of any fails every case): per call, the exception's
+    type name, whether it is a uuvsmc.InputError, its message and field, or None when nothing was raised."""
+    lines = ["out = []"]
+    for call, _ in CASES:
+        lines += ["try:", f"    {call}", "    out.append(None)", "except ValueError as e:",
+                  "    out.append([type(e).__name__, isinstance(e, uuvsmc.InputError), str(e), e.field])"]
+    lines.append("print(json.dumps(out))")
+    q = run_python("\n".join(lines), tmp_path_factory.mktemp("errors"))
+    assert q.returncode == 0, q.stderr  # a crash of the interpreter fails here
+    return json.loads(q.stdout)
+
+
+@pytest.mark.parametrize("index", range(len(CASES)), ids=[c for c, _ in CASES])
+def test_value_error_carries_the_cli_message(tmp_path, python_messages, index):
+    call, cli_args = CASES[index]
+    p = run_cli(*cli_args, check=False, cwd=tmp_path)
     assert p.returncode == 2, p.stderr
     cli_line = p.stderr.strip()
     assert cli_line.startswith("uuvsmc: ") and "\n" not in cli_line
-    code = f"""
-    try:
-        {call}
-    except ValueError as e:
-        print(json.dumps([type(e).__name__, isinstance(e, uuvsmc.InputError), str(e), e.field]))
-    else:
-        print(json.dumps(None))
-    """
-    q = run_python(code, tmp_path)
-    assert q.returncode == 0, q.stderr  # a crash of the interpreter fails here
-    name, is_input_error, message, field = json.loads(q.stdout)
+    assert python_messages[index] is not None, call
+    name, is_input_error, message, field = python_messages[index]
     assert is_input_error and name == "InputError"
     assert "uuvsmc: " + message == cli_line
     assert message.startswith(field + " = ")
