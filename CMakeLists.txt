@@ -70,12 +70,27 @@ endif()
 
 # ---------------------------------------------------------------------------------------------------------------------
 # The library: one target, its sources grouped by area (src/<area>/ mirrors include/uuvsmc/<area>/).
-set(UUVSMC_AREAS core model scenario observer control sim metrics verify registry tune io app campaign)
+set(UUVSMC_AREAS core model scenario observer control sim metrics verify registry tune io app campaign report)
 set(UUVSMC_SOURCES)
 foreach(area IN LISTS UUVSMC_AREAS)
   file(GLOB area_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${area}/*.cpp)
   list(APPEND UUVSMC_SOURCES ${area_sources})
 endforeach()
+
+# The report's assets (docs/report.md): plotly.js, pinned in tools/report/package-lock.json and installed there by
+# scripts/setup.sh (npm ci), embedded into the library at build time with the renderer and the style of src/report/
+# (an assembler source of .incbin directives), so `uuvsmc report` needs no network and no file at run time.
+set(UUVSMC_PLOTLY_JS ${CMAKE_CURRENT_SOURCE_DIR}/tools/report/node_modules/plotly.js-dist-min/plotly.min.js
+    CACHE FILEPATH "plotly.min.js embedded into uuvsmc report's pages")
+if(NOT EXISTS ${UUVSMC_PLOTLY_JS})
+  message(FATAL_ERROR "plotly.js not found at ${UUVSMC_PLOTLY_JS}: run scripts/setup.sh (it runs npm ci in "
+                      "tools/report), or set UUVSMC_PLOTLY_JS")
+endif()
+enable_language(ASM)
+configure_file(cmake/report_assets.S.in ${CMAKE_CURRENT_BINARY_DIR}/report_assets.S @ONLY)
+set_source_files_properties(${CMAKE_CURRENT_BINARY_DIR}/report_assets.S PROPERTIES
+                            OBJECT_DEPENDS "${UUVSMC_PLOTLY_JS};${CMAKE_CURRENT_SOURCE_DIR}/src/report/report.js;${CMAKE_CURRENT_SOURCE_DIR}/src/report/report.css")
+list(APPEND UUVSMC_SOURCES ${CMAKE_CURRENT_BINARY_DIR}/report_assets.S)
 
 add_library(uuvsmc SHARED ${UUVSMC_SOURCES})
 add_library(uuvsmc::uuvsmc ALIAS uuvsmc)
@@ -192,6 +207,16 @@ if(UUVSMC_BUILD_TESTS)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/campaign/long_campaign.sh $<TARGET_FILE:uuvsmc_cli>
                    ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/campaign-long)
   set_tests_properties(campaign_s1_robustness_long PROPERTIES LABELS "campaign-long;verification-long" TIMEOUT 3600)
+  # The report's pages in headless Chromium (tests/report/browser.test.mjs, node's test runner, playwright-core
+  # from tools/report): label report, in the default run (about 30 s).
+  find_program(UUVSMC_NODE NAMES node nodejs)
+  if(UUVSMC_NODE)
+    add_test(NAME report_browser COMMAND ${UUVSMC_NODE} --test ${CMAKE_CURRENT_SOURCE_DIR}/tests/report/browser.test.mjs)
+    set_tests_properties(report_browser PROPERTIES LABELS report TIMEOUT 900
+                         ENVIRONMENT "UUVSMC_CLI=$<TARGET_FILE:uuvsmc_cli>;UUVSMC_REPORT_WORK=${CMAKE_CURRENT_BINARY_DIR}/report-browser;UUVSMC_NODE_MODULES=${CMAKE_CURRENT_SOURCE_DIR}/tools/report/node_modules")
+  else()
+    message(WARNING "node not found: the report's browser tests (label report) are not registered; run scripts/setup.sh")
+  endif()
   if(UUVSMC_HAVE_MPI)
     add_subdirectory(tests/mpi)  # programs run under mpirun by ctest (label mpi)
   endif()

@@ -30,7 +30,13 @@ packages=(
   libopenmpi-dev openmpi-bin # MPI campaign executor (campaign::RunOnMpi; CMake option UUVSMC_WITH_MPI, AUTO)
   ccache                     # compiler cache: rebuilds of unchanged sources (CI's second build, other clones)
   clang-14 libclang-rt-14-dev  # libFuzzer + sanitizers for the fuzz targets (fuzz/, build-fuzz)
+  chromium                   # headless browser of the report's tests and of `uuvsmc report --figures`
 )
+# node and npm (tools/report: plotly.js embedded by the build, playwright-core for the browser tests): Debian's
+# packages unless a node with npm is already there (e.g. a NodeSource install, which conflicts with them).
+if ! command -v node >/dev/null || ! command -v npm >/dev/null; then
+  packages+=(nodejs npm)
+fi
 
 missing=()
 for p in "${packages[@]}"; do
@@ -47,6 +53,17 @@ if ((${#missing[@]})); then
   DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -q --no-install-recommends "${missing[@]}"
 else
   echo "setup: all Debian packages present"
+fi
+
+# The report's browser tooling, pinned by tools/report/package-lock.json: npm ci, skipped when node_modules was
+# installed from this very lockfile (a copy of it is kept there).
+report_tools="$root/tools/report"
+if ! cmp -s "$report_tools/package-lock.json" "$report_tools/node_modules/.uuvsmc-package-lock.json"; then
+  echo "setup: npm ci in tools/report (plotly.js-dist-min, playwright-core)"
+  (cd "$report_tools" && npm ci --ignore-scripts --no-audit --no-fund)
+  cp "$report_tools/package-lock.json" "$report_tools/node_modules/.uuvsmc-package-lock.json"
+else
+  echo "setup: tools/report/node_modules matches its lockfile"
 fi
 
 werror=OFF

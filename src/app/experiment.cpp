@@ -248,14 +248,20 @@ io::RunDescription Describe(const Experiment& ex) {
   return desc;
 }
 
+RunFiles MakeRunFiles(const Experiment& ex, const ExperimentResult& result, int csv_every) {
+  RunFiles files;
+  files.trajectory_csv =
+      io::TrajectoryCsv(result.run.log, csv_every, ex.options.attitude == sim::AttitudeKind::kQuaternion);
+  files.metrics_json = io::MetricsJson(Describe(ex), result.metrics, ex.metrics, result.run);
+  return files;
+}
+
 void AddRunOutputs(io::OutputSet& outputs, const std::filesystem::path& folder, const Experiment& ex,
                    const ExperimentResult& result, int csv_every) {
   // Both documents are built before either is staged: a formatter that throws stages nothing.
-  const std::string csv =
-      io::TrajectoryCsv(result.run.log, csv_every, ex.options.attitude == sim::AttitudeKind::kQuaternion);
-  const std::string json = io::MetricsJson(Describe(ex), result.metrics, ex.metrics, result.run);
-  outputs.Add(folder / "trajectory.csv", csv);
-  outputs.Add(folder / "metrics.json", json);
+  const RunFiles files = MakeRunFiles(ex, result, csv_every);
+  outputs.Add(folder / "trajectory.csv", files.trajectory_csv);
+  outputs.Add(folder / "metrics.json", files.metrics_json);
 }
 
 void WriteRunOutputs(const std::filesystem::path& dir, const Experiment& ex, const ExperimentResult& result,

@@ -98,12 +98,17 @@ std::vector<ReproductionRun> ReproductionPlan(const ReproduceOptions& options) {
   return plan;
 }
 
-Reproduction RunReproduction(const ReproduceOptions& options) { return RunPlan(ReproductionPlan(options)); }
+Reproduction RunReproduction(const ReproduceOptions& options) {
+  return RunPlan(ReproductionPlan(options), options.progress);
+}
 
-Reproduction RunPlan(std::vector<ReproductionRun> plan) {
+Reproduction RunPlan(std::vector<ReproductionRun> plan, const ReproduceProgress& progress) {
   Reproduction r;
   r.runs = std::move(plan);
-  for (ReproductionRun& run : r.runs) run.result = RunExperiment(run.experiment);
+  for (std::size_t i = 0; i < r.runs.size(); ++i) {
+    if (progress) progress(i, r.runs.size(), r.runs[i]);
+    r.runs[i].result = RunExperiment(r.runs[i].experiment);
+  }
   for (const PaperRow& row : kPaperRows) {
     const ReproductionRun* run = FindRun(r.runs, row.run_id);
     for (int i = 0; i < 6; ++i) {

@@ -33,6 +33,21 @@ int RunSimulateCommand(const SimulateArgs& args, std::ostream& out, std::ostream
 int RunScenariosCommand(std::ostream& out);
 /// `uuvsmc vehicles`: the built-in vehicles, one line each (name, thrusters, mass, description).
 int RunVehiclesCommand(std::ostream& out);
-int RunReproduceCommand(const std::string& out_dir, bool quick, std::ostream& out, std::ostream& err);
+/// `uuvsmc reproduce [--out DIR] [--quick] [--no-report]`: progress per run on `err`; DIR/report.html unless
+/// no_report (docs/report.md).
+int RunReproduceCommand(const std::string& out_dir, bool quick, bool no_report, std::ostream& out, std::ostream& err);
+
+/// Raw option text of `uuvsmc report` (docs/report.md).
+struct ReportArgs {
+  std::string path;     ///< a simulate, reproduce or campaign folder, or a verify --json file
+  std::string out;      ///< empty: PATH/report.html (a folder) or PATH with .html (a file)
+  std::string figures;  ///< empty: none; else every figure as DIR/ID.svg and DIR/ID.png
+};
+
+/// `uuvsmc report PATH [--out FILE.html] [--figures DIR]`: one self-contained HTML page, written atomically.
+/// @throws InputError (exit 2) for a PATH that is no known output, a truncated or damaged file in it, an --out
+///         of the wrong kind or in a missing directory, --figures without Chromium; IoError (exit 4) when a file
+///         cannot be read or written.
+int RunReportCommand(const ReportArgs& args, std::ostream& out, std::ostream& err);
 
 }  // namespace uuvsmc::cli

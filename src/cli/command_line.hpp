@@ -135,6 +135,15 @@ class CommandLine {
         app_.add_subcommand("reproduce", "Run the paper's scenarios and print Tables 2 and 3, paper beside ours");
     reproduce_->add_option("--out", reproduce_out_, "output directory (default out/reproduce)");
     reproduce_->add_flag("--quick", reproduce_quick_, "shorter horizons (smoke run; not comparable to the paper)");
+    reproduce_->add_flag("--no-report", reproduce_no_report_, "do not write DIR/report.html");
+
+    report_ = app_.add_subcommand("report", "Write one self-contained HTML report of an output (docs/report.md)");
+    report_->add_option("PATH", report_args_.path,
+                        "a simulate, reproduce or campaign --out folder, or a verify --json file")
+        ->required();
+    report_->add_option("--out", report_args_.out, "the HTML file (default PATH/report.html, or PATH.html for a file)");
+    report_->add_option("--figures", report_args_.figures,
+                        "also write every figure as DIR/ID.svg and DIR/ID.png (needs headless chromium)");
 
     verify_ = app_.add_subcommand("verify",
                                   "Certify the stability theorems for given gains (or audit the paper's proof)");
@@ -199,7 +208,7 @@ class CommandLine {
       bool known = false;
       for (const CLI::App* sub : app_.get_subcommands({})) known = known || sub->get_name() == word;
       if (!known) {
-        err << "uuvsmc: " << OneLine("COMMAND = " + word + ": one of simulate, scenarios, vehicles, show, reproduce, verify, tune, campaign")
+        err << "uuvsmc: " << OneLine("COMMAND = " + word + ": one of simulate, scenarios, vehicles, show, reproduce, verify, tune, campaign, report")
             << "\n";
         return kExitBadInput;
       }
@@ -239,7 +248,8 @@ class CommandLine {
       if (*scenarios_) return RunScenariosCommand(out);
       if (*vehicles_) return RunVehiclesCommand(out);
       if (*show_) return RunShowCommand(show_args_, out);
-      if (*reproduce_) return RunReproduceCommand(reproduce_out_, reproduce_quick_, out, err);
+      if (*reproduce_) return RunReproduceCommand(reproduce_out_, reproduce_quick_, reproduce_no_report_, out, err);
+      if (*report_) return RunReportCommand(report_args_, out, err);
       if (*verify_) return RunVerifyCommand(verify_args_, out, err);
       if (*tune_) return RunTuneCommand(tune_args_, out, err);
       if (*campaign_) return RunCampaignCommand(campaign_args_, out, err);
@@ -271,6 +281,9 @@ class CommandLine {
   SimulateArgs sim_;
   std::string reproduce_out_;
   bool reproduce_quick_{false};
+  bool reproduce_no_report_{false};
+  CLI::App* report_{nullptr};
+  ReportArgs report_args_;
   VerifyArgs verify_args_;
   TuneArgs tune_args_;
   ShowArgs show_args_;

@@ -13,7 +13,7 @@ BOOST_AUTO_TEST_CASE(an_unknown_command_word_with_a_line_break_is_one_line) {
   const uuvsmc::test::ScratchDir dir("cli_fuzz_command_word");
   const uuvsmc::test::CliResult r = uuvsmc::test::RunCli("'fro\nb'", dir.path());
   BOOST_TEST(r.exit_code == 2);
-  BOOST_TEST(r.err == "uuvsmc: COMMAND = fro b: one of simulate, scenarios, vehicles, show, reproduce, verify, tune, campaign\n");
+  BOOST_TEST(r.err == "uuvsmc: COMMAND = fro b: one of simulate, scenarios, vehicles, show, reproduce, verify, tune, campaign, report\n");
   BOOST_TEST(r.out.empty());
 }
 

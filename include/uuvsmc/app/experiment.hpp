@@ -93,8 +93,16 @@ struct ExperimentResult {
 /// What a report records of the experiment: identity, integrator settings, gains (YAML) and readings.
 [[nodiscard]] io::RunDescription Describe(const Experiment& experiment);
 
+/// The two files of a run folder as text: trajectory.csv (every csv_every-th sample) and metrics.json.
+struct RunFiles {
+  std::string trajectory_csv;
+  std::string metrics_json;
+};
+[[nodiscard]] RunFiles MakeRunFiles(const Experiment& experiment, const ExperimentResult& result, int csv_every);
+
 /// Stages FOLDER/trajectory.csv (every csv_every-th sample) and FOLDER/metrics.json (FOLDER relative to the
 /// target of `outputs`, empty for the target itself) in `outputs`; nothing is in place before outputs.Commit().
+
 void AddRunOutputs(io::OutputSet& outputs, const std::filesystem::path& folder, const Experiment& experiment,
                    const ExperimentResult& result, int csv_every);
 

@@ -3,6 +3,8 @@
 /// paper's layout — the published value, ours, and the relative difference in each cell [Paper, Sec. 5].
 #pragma once
 
+#include <cstddef>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -34,9 +36,13 @@ struct Reproduction {
   std::vector<TableCell> cells;
 };
 
+/// Called before run `index` (0-based) of `count` starts (the progress of `uuvsmc reproduce`).
+using ReproduceProgress = std::function<void(std::size_t index, std::size_t count, const ReproductionRun& run)>;
+
 struct ReproduceOptions {
   bool quick{false};  ///< 20 s horizons: a smoke run, not comparable to the paper
   sim::IntegratorKind integrator{sim::IntegratorKind::kCvode};
+  ReproduceProgress progress;  ///< empty: none
 };
 
 /// The experiments of the reproduction, in order: paper-s1 FSTSMC and STISMC; paper-s1-noise FSTSMC;
@@ -48,7 +54,7 @@ struct ReproduceOptions {
 
 /// Runs a given plan (e.g. ReproductionPlan() with other integrator settings or readings, as the answer-file
 /// generator and the sensitivity study in verification/ do) and fills the table cells of the runs it contains.
-[[nodiscard]] Reproduction RunPlan(std::vector<ReproductionRun> plan);
+[[nodiscard]] Reproduction RunPlan(std::vector<ReproductionRun> plan, const ReproduceProgress& progress = {});
 
 /// Tables 2 and 3 in the paper's layout plus the pool and noise summaries, as text.
 [[nodiscard]] std::string FormatTables(const Reproduction& r);

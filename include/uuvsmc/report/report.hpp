@@ -1,0 +1,68 @@
+/// @file
+/// `uuvsmc report`: one self-contained HTML page (plotly.js, the renderer, the style and the data inline; no
+/// network, no file at run time) for what the other commands write (docs/report.md): a `simulate` folder, a
+/// `reproduce` folder, a `campaign` folder or a `verify --json` file. The figures' data is decimated by
+/// MinMaxDecimate (report/decimate.hpp) and every trace carries the CSV or JSON name it came from.
+#pragma once
+
+#include <cstddef>
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <optional>
+#include <string>
+
+namespace uuvsmc::report {
+
+/// What a PATH holds.
+enum class SourceKind { kSimulate, kReproduce, kCampaign, kVerify };
+
+[[nodiscard]] const char* ToString(SourceKind kind) noexcept;
+
+struct ReportOptions {
+  std::size_t buckets{500};          ///< min/max buckets of a time series (≤ 2·buckets + 2 points per trace)
+  std::size_t max_points_3d{4000};   ///< points of a 3D path (every k-th sample)
+  std::string field{"PATH"};         ///< what the user wrote, for InputError
+};
+
+/// The files of an output by relative path ("s1-fstsmc/trajectory.csv"); std::nullopt when absent. Read is
+/// given the path as the user would see it for messages.
+struct FileSource {
+  std::filesystem::path root;  ///< the folder (or the file, for verify) as the user named it
+  /// In-memory files (reproduce writes its report from what it stages); empty: read root/relative from disk.
+  const std::map<std::string, std::string>* memory{nullptr};
+  [[nodiscard]] std::optional<std::string> Read(const std::string& relative) const;
+  [[nodiscard]] bool Has(const std::string& relative) const;
+  [[nodiscard]] std::string Display(const std::string& relative) const;  ///< root/relative, for messages
+};
+
+/// The kind of output at `path`: a directory with tables.json (reproduce), with summary.json and results.csv
+/// (campaign), with metrics.json and trajectory.csv (simulate); a file holding `verify --json` (certify or
+/// audit). @throws InputError(field, path, what is allowed) for anything else.
+[[nodiscard]] SourceKind DetectKind(const std::filesystem::path& path, const std::string& field);
+
+/// The HTML report of the output at `path` (DetectKind). @throws InputError for an unknown output, a file that
+/// is not what its name says (a truncated CSV names the file and the line, a JSON parse error the file), IoError
+/// when a file cannot be read.
+[[nodiscard]] std::string BuildReport(const std::filesystem::path& path, const ReportOptions& options = {});
+
+/// The report of one kind from `files` (reproduce passes what it stages).
+[[nodiscard]] std::string BuildReport(SourceKind kind, const FileSource& files, const ReportOptions& options = {});
+
+/// The page's HTML around a data document (JSON text of {"title", "kind", "sections": […]}, docs/report.md):
+/// plotly.js, the renderer and the style inline. `mode` "figures" makes the page export every figure as SVG and
+/// PNG into a <pre id="uuvsmc-export"> element (--figures).
+[[nodiscard]] std::string WrapHtml(const std::string& title, const std::string& data_json);
+
+/// The embedded plotly.js bundle (its version is in docs/report.md and tools/report/package.json).
+[[nodiscard]] std::string_view PlotlyJs() noexcept;
+
+/// Writes each figure of the report `html_path` as DIR/<figure id>.svg and .png through headless Chromium
+/// (`chromium` on PATH, or UUVSMC_CHROMIUM): the page's export mode renders every figure with Plotly.toImage and
+/// Chromium's --dump-dom hands the images back. Written as one transaction (io::OutputSet).
+/// @returns the number of figures written. @throws InputError("--figures", …) when Chromium is not found or
+/// hands back no figure.
+std::size_t WriteFigures(const std::filesystem::path& html_path, const std::filesystem::path& dir,
+                         const std::string& field);
+
+}  // namespace uuvsmc::report

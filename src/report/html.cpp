@@ -1,0 +1,219 @@
+// The page around the data document, the embedded assets, and --figures through headless Chromium.
+#include <fmt/format.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "uuvsmc/core/errors.hpp"
+#include "uuvsmc/core/status.hpp"
+#include "uuvsmc/io/output.hpp"
+#include "uuvsmc/report/report.hpp"
+
+// Defined by the generated report_assets.S (CMakeLists.txt): the bytes of each asset, NUL-terminated.
+extern "C" const char uuvsmc_report_plotly_js[];
+extern "C" const char uuvsmc_report_plotly_js_end[];
+extern "C" const char uuvsmc_report_renderer_js[];
+extern "C" const char uuvsmc_report_css[];
+
+namespace uuvsmc::report {
+namespace {
+
+std::string EscapeHtml(const std::string& s) {
+  std::string out;
+  for (const char c : s) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+std::string UnescapeHtml(const std::string& s) {
+  std::string out;
+  out.reserve(s.size());
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (s[i] != '&') {
+      out += s[i];
+      continue;
+    }
+    static constexpr std::array<std::pair<const char*, char>, 5> kEntities{
+        {{"&amp;", '&'}, {"&lt;", '<'}, {"&gt;", '>'}, {"&quot;", '"'}, {"&#39;", '\''}}};
+    bool matched = false;
+    for (const auto& [name, ch] : kEntities) {
+      const std::size_t n = std::strlen(name);
+      if (s.compare(i, n, name) == 0) {
+        out += ch;
+        i += n - 1;
+        matched = true;
+        break;
+      }
+    }
+    if (!matched) out += '&';
+  }
+  return out;
+}
+
+std::string DecodeBase64(std::string_view in) {
+  std::string out;
+  unsigned value = 0;
+  int bits = 0;
+  for (const char c : in) {
+    int d = -1;
+    if (c >= 'A' && c <= 'Z') d = c - 'A';
+    else if (c >= 'a' && c <= 'z') d = c - 'a' + 26;
+    else if (c >= '0' && c <= '9') d = c - '0' + 52;
+    else if (c == '+') d = 62;
+    else if (c == '/') d = 63;
+    if (d < 0) continue;  // padding, whitespace
+    value = (value << 6) | static_cast<unsigned>(d);
+    bits += 6;
+    if (bits >= 8) {
+      bits -= 8;
+      out += static_cast<char>((value >> bits) & 0xffU);
+    }
+  }
+  return out;
+}
+
+std::string DecodePercent(std::string_view in) {
+  std::string out;
+  for (std::size_t i = 0; i < in.size(); ++i) {
+    if (in[i] == '%' && i + 2 < in.size()) {
+      out += static_cast<char>(std::stoi(std::string(in.substr(i + 1, 2)), nullptr, 16));
+      i += 2;
+    } else {
+      out += in[i];
+    }
+  }
+  return out;
+}
+
+/// The bytes of a data: URL (base64 or percent-encoded).
+std::string DecodeDataUrl(const std::string& url) {
+  const std::size_t comma = url.find(',');
+  if (url.rfind("data:", 0) != 0 || comma == std::string::npos) return {};
+  const std::string_view head(url.data(), comma);
+  const std::string_view body(url.data() + comma + 1, url.size() - comma - 1);
+  return head.find(";base64") != std::string_view::npos ? DecodeBase64(body) : DecodePercent(body);
+}
+
+std::string FindChromium() {
+  if (const char* env = std::getenv("UUVSMC_CHROMIUM"); env != nullptr && *env != '\0') return env;
+  const char* path = std::getenv("PATH");
+  std::string dirs = path != nullptr ? path : "/usr/bin:/bin";
+  std::size_t begin = 0;
+  while (begin <= dirs.size()) {
+    const std::size_t end = std::min(dirs.find(':', begin), dirs.size());
+    for (const char* name : {"chromium", "chromium-browser"}) {
+      const std::string candidate = dirs.substr(begin, end - begin) + "/" + name;
+      if (::access(candidate.c_str(), X_OK) == 0) return candidate;
+    }
+    begin = end + 1;
+  }
+  return {};
+}
+
+std::string ShellQuote(const std::string& s) {
+  std::string out = "'";
+  for (const char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+}  // namespace
+
+std::string_view PlotlyJs() noexcept {
+  return {uuvsmc_report_plotly_js, static_cast<std::size_t>(uuvsmc_report_plotly_js_end - uuvsmc_report_plotly_js)};
+}
+
+std::string WrapHtml(const std::string& title, const std::string& data_json) {
+  // '<' never stands outside a JSON string, and inside one \u003c is the same character: the data cannot close
+  // its <script> element.
+  std::string data;
+  data.reserve(data_json.size());
+  for (const char c : data_json) {
+    if (c == '<') {
+      data += "\\u003c";
+    } else {
+      data += c;
+    }
+  }
+  std::string html;
+  const std::string_view plotly = PlotlyJs();
+  html.reserve(plotly.size() + data.size() + 65536);
+  html += "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n";
+  html += "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n";
+  html += "<title>" + EscapeHtml(title) + "</title>\n<style>\n";
+  html += uuvsmc_report_css;
+  html += "</style>\n<script>\n";
+  html += plotly;
+  html += "\n</script>\n</head>\n<body>\n<div id=\"app\"></div>\n";
+  html += "<script id=\"uuvsmc-data\" type=\"application/json\">";
+  html += data;
+  html += "</script>\n<script>\n";
+  html += uuvsmc_report_renderer_js;
+  html += "</script>\n</body>\n</html>\n";
+  return html;
+}
+
+std::size_t WriteFigures(const std::filesystem::path& html_path, const std::filesystem::path& dir,
+                         const std::string& field) {
+  const std::string chromium = FindChromium();
+  if (chromium.empty()) {
+    throw InputError(field, dir.string(),
+                     "headless Chromium to draw the figures: install the Debian package chromium (scripts/setup.sh) "
+                     "or set UUVSMC_CHROMIUM to its executable");
+  }
+  const std::string url = "file://" + std::filesystem::absolute(html_path).lexically_normal().string() + "#export";
+  const std::string command =
+      ShellQuote(chromium) +
+      " --headless --no-sandbox --disable-gpu --use-angle=swiftshader --enable-unsafe-swiftshader "
+      "--no-first-run --no-default-browser-check --disable-extensions --virtual-time-budget=120000 "
+      "--run-all-compositor-stages-before-draw --dump-dom " +
+      ShellQuote(url) + " 2>/dev/null";
+  FILE* pipe = ::popen(command.c_str(), "r");
+  if (pipe == nullptr) throw IoError::FromErrno(chromium, "run", errno);
+  std::string dom;
+  std::array<char, 65536> buffer{};
+  std::size_t n = 0;
+  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) dom.append(buffer.data(), n);
+  ::pclose(pipe);
+  const std::string open = "<pre id=\"uuvsmc-export\">";
+  const std::size_t begin = dom.find(open);
+  const std::size_t end = begin == std::string::npos ? begin : dom.find("</pre>", begin);
+  if (begin == std::string::npos || end == std::string::npos) {
+    throw InputError(field, dir.string(),
+                     "figures drawn by headless Chromium (" + chromium + " returned a page without them)");
+  }
+  nlohmann::json images;
+  try {
+    images = nlohmann::json::parse(UnescapeHtml(dom.substr(begin + open.size(), end - begin - open.size())));
+  } catch (const nlohmann::json::exception&) {
+    throw InputError(field, dir.string(), "figures drawn by headless Chromium (their export was damaged)");
+  }
+  io::OutputSet outputs(dir, io::OutputKind::kDirectory);
+  std::size_t count = 0;
+  for (const auto& [id, img] : images.items()) {
+    const std::string svg = DecodeDataUrl(img.value("svg", ""));
+    const std::string png = DecodeDataUrl(img.value("png", ""));
+    if (svg.empty() || png.empty()) continue;
+    outputs.Add(id + ".svg", svg);
+    outputs.Add(id + ".png", png);
+    ++count;
+  }
+  if (count == 0) throw InputError(field, dir.string(), "a report with at least one figure");
+  outputs.Commit();
+  return count;
+}
+
+}  // namespace uuvsmc::report

@@ -1,0 +1,281 @@
+// Browser tests of `uuvsmc report` (docs/report.md), ctest label report: headless Chromium from Debian
+// (/usr/bin/chromium, or UUVSMC_CHROMIUM) driven by playwright-core (pinned in tools/report/package-lock.json).
+// For a simulate, a reproduce --quick, a verify --json (certify and audit) and a small campaign report: the page
+// loads with every request other than the file itself aborted (and none is made) and no console error; every
+// expected figure is present with its trace names; every point of every time-series trace is a row of the CSV it
+// names (times and values equal), a trace of a short series has exactly the CSV's rows, a decimated one keeps the
+// column's global min and max; Table 2/3 cells equal tables.json; verify's conditions are listed failing first with
+// the JSON's margins; a campaign's histograms hold the ok samples of results.csv. A screenshot of each report is
+// written to UUVSMC_REPORT_WORK/screenshots/.
+//
+// Environment: UUVSMC_CLI (the uuvsmc executable), UUVSMC_REPORT_WORK (a scratch folder, emptied first),
+// UUVSMC_NODE_MODULES (tools/report/node_modules).
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { spawnSync } from 'node:child_process';
+import fs from 'node:fs';
+import path from 'node:path';
+import { createRequire } from 'node:module';
+
+const cli = process.env.UUVSMC_CLI;
+const work = process.env.UUVSMC_REPORT_WORK;
+const modules = process.env.UUVSMC_NODE_MODULES;
+const chromiumPath = process.env.UUVSMC_CHROMIUM || '/usr/bin/chromium';
+assert.ok(cli && work && modules, 'UUVSMC_CLI, UUVSMC_REPORT_WORK and UUVSMC_NODE_MODULES must be set');
+const require = createRequire(path.join(modules, 'noop.js'));
+const { chromium } = require('playwright-core');
+
+const BUCKETS = 500;  // report::ReportOptions::buckets
+let browser;
+
+function run(args, expectCode = 0) {
+  const r = spawnSync(cli, args, { cwd: work, encoding: 'utf8', maxBuffer: 1 << 28 });
+  assert.equal(r.status, expectCode, `uuvsmc ${args.join(' ')}: exit ${r.status}\n${r.stderr}`);
+  return r;
+}
+
+/// A numeric CSV (header row) as { names, cols: Map(name -> Float64Array), rows }.
+function readCsv(file) {
+  const lines = fs.readFileSync(path.join(work, file), 'utf8').split('\n');
+  assert.equal(lines.pop(), '', `${file} ends with a newline`);
+  const names = lines[0].split(',');
+  const rows = lines.length - 1;
+  const cols = new Map(names.map((n) => [n, new Float64Array(rows)]));
+  for (let r = 0; r < rows; ++r) {
+    const f = lines[r + 1].split(',');
+    assert.equal(f.length, names.length, `${file} line ${r + 2}`);
+    names.forEach((n, c) => { cols.get(n)[r] = f[c] === '' ? NaN : Number(f[c]); });
+  }
+  return { names, cols, rows };
+}
+
+/// Opens a report with the network blocked; returns { page, requests, errors, figures }.
+async function openReport(file, shot) {
+  const context = await browser.newContext({ viewport: { width: 1280, height: 900 } });
+  const page = await context.newPage();
+  const url = 'file://' + path.join(work, file);
+  const requests = [];
+  const errors = [];
+  await context.route('**/*', (route) => {
+    const u = route.request().url();
+    if (u === url) return route.continue();
+    requests.push(u);
+    return route.abort();
+  });
+  page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
+  page.on('pageerror', (e) => errors.push(String(e)));
+  await page.goto(url, { waitUntil: 'load' });
+  await page.waitForSelector('body[data-rendered]', { timeout: 240000 });
+  const figures = await page.evaluate(() => {
+    const out = {};
+    for (const gd of document.querySelectorAll('.plot')) {
+      out[gd.id] = gd.data.map((t) => ({ name: t.name, type: t.type, x: t.x, y: t.y, z: t.z, meta: t.meta }));
+    }
+    return out;
+  });
+  fs.mkdirSync(path.join(work, 'screenshots'), { recursive: true });
+  await page.screenshot({ path: path.join(work, 'screenshots', shot + '.png'), fullPage: true });
+  const rendered = await page.evaluate(() => document.body.dataset.rendered);
+  assert.equal(Number(rendered), Object.keys(figures).length, 'every figure rendered');
+  assert.deepEqual(errors, [], 'no console error');
+  assert.deepEqual(requests, [], 'no request left the page');
+  return { page, context, figures };
+}
+
+const csvCache = new Map();
+function csv(file) {
+  if (!csvCache.has(file)) csvCache.set(file, readCsv(file));
+  return csvCache.get(file);
+}
+
+/// Every point of a time-series trace is a row of its CSV; returns the number of traces checked.
+function checkSeries(figures) {
+  let checked = 0;
+  for (const [id, traces] of Object.entries(figures)) {
+    for (const t of traces) {
+      if (t.type !== 'scatter' || !t.meta || !t.meta.source || !t.meta.source.endsWith('trajectory.csv')) continue;
+      const table = csv(t.meta.source);
+      const time = table.cols.get('t');
+      const [a, b] = t.meta.column.split(' - ');
+      const ya = table.cols.get(a);
+      const yb = b === undefined ? null : table.cols.get(b);
+      assert.ok(ya && (b === undefined || yb), `${id}: ${t.meta.column} is a column of ${t.meta.source}`);
+      const value = (r) => (yb ? ya[r] - yb[r] : ya[r]);
+      assert.equal(t.meta.rows, table.rows, `${id} ${t.name}: rows`);
+      assert.equal(t.x.length, t.meta.kept, `${id} ${t.name}: points`);
+      if (table.rows <= 2 * BUCKETS + 2) assert.equal(t.x.length, table.rows, `${id} ${t.name}: every row`);
+      else assert.ok(t.x.length <= 2 * BUCKETS + 2, `${id} ${t.name}: at most 2 buckets + 2 points`);
+      let r = 0;
+      for (let j = 0; j < t.x.length; ++j) {
+        while (r < table.rows && time[r] !== t.x[j]) ++r;  // times ascend: each point is a later row
+        assert.ok(r < table.rows, `${id} ${t.name}: point ${j} (t = ${t.x[j]}) is a row of the CSV`);
+        const v = value(r);
+        if (Number.isNaN(v)) assert.equal(t.y[j], null, `${id} ${t.name}: NaN at t = ${t.x[j]}`);
+        else assert.equal(t.y[j], v, `${id} ${t.name}: value at t = ${t.x[j]}`);
+        ++r;
+      }
+      let lo = Infinity;
+      let hi = -Infinity;
+      for (let i = 0; i < table.rows; ++i) {
+        const v = value(i);
+        if (Number.isFinite(v)) { lo = Math.min(lo, v); hi = Math.max(hi, v); }
+      }
+      const shown = t.y.filter((v) => v !== null);
+      assert.equal(Math.min(...shown), lo, `${id} ${t.name}: global minimum kept`);
+      assert.equal(Math.max(...shown), hi, `${id} ${t.name}: global maximum kept`);
+      ++checked;
+    }
+  }
+  return checked;
+}
+
+function names(figures, id) {
+  assert.ok(figures[id], `figure ${id} present`);
+  return figures[id].map((t) => t.name);
+}
+
+const DOF_ERRORS = ['e_x', 'e_y', 'e_z', 'e_phi_deg', 'e_theta_deg', 'e_psi_deg'];
+
+before(async () => {
+  fs.rmSync(work, { recursive: true, force: true });
+  fs.mkdirSync(work, { recursive: true });
+  run(['simulate', 'paper-s2', '--t-end', '5', '--csv-every', '5', '--log-sliding', '--out', 'sim']);
+  run(['report', 'sim']);
+  run(['reproduce', '--quick', '--out', 'repro']);
+  const certify = run(['verify', '--json']);
+  fs.writeFileSync(path.join(work, 'verify.json'), certify.stdout);
+  run(['report', 'verify.json']);
+  const audit = spawnSync(cli, ['verify', '--mode', 'audit', '--json'], { cwd: work, encoding: 'utf8' });
+  assert.ok(audit.status === 0 || audit.status === 1, audit.stderr);
+  fs.writeFileSync(path.join(work, 'audit.json'), audit.stdout);
+  run(['report', 'audit.json']);
+  fs.writeFileSync(path.join(work, 'tiny.yaml'), [
+    'campaign:',
+    '  name: tiny',
+    '  base: { scenario: paper-s1, controller: fstsmc, observer: none, gains: paper, integrator: rk4, t_end: 2 }',
+    '  samples: 6',
+    '  seed: 3',
+    '  vary:',
+    '    plant.mass: { relative_uniform: 0.1 }',
+    '    eta0[5]: { uniform: [-30, 30] }',
+    '  record: [rmse, saturation_fraction, status]',
+    '',
+  ].join('\n'));
+  run(['campaign', 'tiny.yaml', '--out', 'camp']);
+  run(['report', 'camp']);
+  browser = await chromium.launch({
+    executablePath: chromiumPath,
+    args: ['--no-sandbox', '--use-angle=swiftshader', '--enable-unsafe-swiftshader'],
+  });
+});
+
+after(async () => { if (browser) await browser.close(); });
+
+test('simulate report: every figure, every trace a CSV column, every row shown', async () => {
+  const { figures, context } = await openReport('sim/report.html', 'simulate');
+  assert.deepEqual(names(figures, 'fig-trajectory-3d'), ['reference η_d', 'vehicle η']);
+  assert.deepEqual(names(figures, 'fig-pose'),
+    ['x', 'x_d', 'y', 'y_d', 'z', 'z_d', 'phi_deg', 'phi_deg_d', 'theta_deg', 'theta_deg_d', 'psi_deg', 'psi_deg_d']);
+  assert.deepEqual(names(figures, 'fig-error'), DOF_ERRORS);
+  assert.deepEqual(names(figures, 'fig-thrust'), ['u1', 'u2', 'u3', 'u4', 'u5', 'u6', 'u7', 'u8']);
+  assert.equal(names(figures, 'fig-tau').length, 12);
+  assert.equal(names(figures, 'fig-observer-current').length, 12);
+  assert.equal(names(figures, 'fig-observer-disturbance').length, 12);
+  assert.deepEqual(names(figures, 'fig-sliding'), ['s_1', 's_2', 's_3', 's_4_deg_s', 's_5_deg_s', 's_6_deg_s']);
+  const table = csv('sim/trajectory.csv');
+  assert.equal(table.rows, 1001);
+  assert.equal(checkSeries(figures), 12 + 6 + 8 + 12 + 12 + 12 + 6);
+  // The 3D path: every row (1001 ≤ 4000 points), x/y/z equal to the CSV.
+  const path3d = figures['fig-trajectory-3d'][1];
+  assert.equal(path3d.x.length, table.rows);
+  for (const j of [0, 1, 500, 1000]) {
+    assert.equal(path3d.x[j], table.cols.get('x')[j]);
+    assert.equal(path3d.y[j], table.cols.get('y')[j]);
+    assert.equal(path3d.z[j], table.cols.get('z')[j]);
+  }
+  await context.close();
+});
+
+test('reproduce report: Figs. 3-16 counterparts, and Tables 2 and 3 equal tables.json', async () => {
+  const { page, figures, context } = await openReport('repro/report.html', 'reproduce');
+  for (const id of ['fig-3', 'fig-4', 'fig-5', 'fig-6', 'fig-7', 'fig-8', 'fig-9', 'fig-10', 'fig-11', 'fig-13',
+    'fig-15', 'fig-16']) {
+    assert.ok(figures[id], `${id} present`);
+  }
+  assert.deepEqual(names(figures, 'fig-3'), ['reference η_d', 'FSTSMC (s1-fstsmc)', 'STISMC (s1-stismc)']);
+  assert.deepEqual(names(figures, 'fig-4').slice(0, 2), ['FSTSMC e_x', 'STISMC e_x']);
+  assert.deepEqual(names(figures, 'fig-8').slice(0, 2), ['ESHSMO-FSTSMC x', 'FFTESO-FSTSMC x']);
+  assert.deepEqual(names(figures, 'fig-13'), ['psi_deg', 'psi_deg_d', 'z', 'z_d']);
+  // 20 s at every 10th sample of 1 ms: 2001 rows per run, decimated to at most 1002 points per trace.
+  assert.equal(csv('repro/s1-fstsmc/trajectory.csv').rows, 2001);
+  const checked = checkSeries(figures);
+  assert.ok(checked >= 12 + 16 + 12 + 12 + 12 + 12 + 16 + 4 + 14, `series checked: ${checked}`);
+  const tables = JSON.parse(fs.readFileSync(path.join(work, 'repro/tables.json'), 'utf8'));
+  for (const table of ['2', '3']) {
+    const cells = tables.cells.filter((c) => c.table === table);
+    const shown = await page.evaluate((id) => Array.from(document.querySelectorAll(`#${id} td[data-paper]`))
+      .map((td) => ({ ...td.dataset, cls: td.className })), `table-${table}`);
+    assert.equal(shown.length, cells.length, `table ${table}: cells`);
+    cells.forEach((c, i) => {
+      const s = shown[i];
+      assert.equal(Number(s.paper), c.paper, `table ${table} cell ${i} paper`);
+      assert.equal(s.ours === 'null' ? null : Number(s.ours), c.ours, `table ${table} cell ${i} ours`);
+      assert.equal(s.rel === 'null' ? null : Number(s.rel), c.relative_difference, `table ${table} cell ${i} rel`);
+      assert.equal(s.dof, c.dof);
+      const a = c.relative_difference === null ? null : Math.abs(c.relative_difference);
+      const expected = a === null ? 'na' : a <= 0.1 ? 'dev-low' : a <= 0.5 ? 'dev-mid' : 'dev-high';
+      assert.equal(s.cls, expected, `table ${table} cell ${i} colour`);
+    });
+  }
+  const size = fs.statSync(path.join(work, 'repro/report.html')).size;
+  assert.ok(size < 15e6, `reproduce report ${size} bytes`);
+  await context.close();
+});
+
+for (const [file, shot] of [['verify.html', 'verify-certify'], ['audit.html', 'verify-audit']]) {
+  test(`verify report (${shot}): every condition with its margin, failing first`, async () => {
+    const { page, figures, context } = await openReport(file, shot);
+    const j = JSON.parse(fs.readFileSync(path.join(work, file.replace('.html', '.json')), 'utf8'));
+    const groups = j.mode === 'certify'
+      ? j.theorems.map((t) => ({ id: `table-${t.id}`, items: t.conditions, ok: (c) => c.verdict === 'proven' }))
+      : [{ id: 'table-checks', items: j.checks, ok: (c) => c.holds }];
+    let bars = 0;
+    for (const g of groups) {
+      const rows = await page.evaluate((id) => Array.from(document.querySelectorAll(`#${id} tr`)).slice(1)
+        .map((tr) => ({ id: tr.cells[0].textContent, margin: tr.querySelector('td[data-margin]').dataset.margin })),
+      g.id);
+      assert.equal(rows.length, g.items.length, `${g.id}: every condition`);
+      const failing = g.items.filter((c) => !g.ok(c));
+      const ordered = [...failing, ...g.items.filter(g.ok)];
+      rows.forEach((r, i) => {
+        assert.equal(r.id, ordered[i].id, `${g.id} row ${i}`);
+        assert.equal(r.margin === 'null' ? null : Number(r.margin), ordered[i].margin ?? null, `${g.id} row ${i}`);
+      });
+      bars += g.items.length;
+    }
+    assert.equal(figures['fig-margins'].reduce((n, t) => n + t.x.length, 0), bars);
+    await context.close();
+  });
+}
+
+test('campaign report: histograms of the ok samples, metrics against each varied parameter', async () => {
+  const { page, figures, context } = await openReport('camp/report.html', 'campaign');
+  const lines = fs.readFileSync(path.join(work, 'camp/results.csv'), 'utf8').trim().split('\n');
+  const header = lines[0].split(',');
+  const rows = lines.slice(1).map((l) => l.split(','));  // no quoted fields: every sample is ok
+  const col = (n) => rows.filter((r) => r[header.indexOf('status')] === 'ok').map((r) => Number(r[header.indexOf(n)]));
+  assert.deepEqual(figures['fig-hist-rmse_x'][0].x, col('rmse_x'));
+  assert.deepEqual(figures['fig-hist-saturation_fraction'][0].x, col('saturation_fraction'));
+  for (const p of ['plant.mass', 'eta0[5]']) {
+    const f = figures[`fig-vs-${p}`];
+    assert.ok(f, `fig-vs-${p}`);
+    assert.equal(f.length, 7);  // rmse x..psi, saturation_fraction
+    assert.deepEqual(f[0].x, col(p));
+    assert.deepEqual(f[0].y, col('rmse_x'));
+  }
+  const summary = JSON.parse(fs.readFileSync(path.join(work, 'camp/summary.json'), 'utf8'));
+  const replay = await page.evaluate(() => Array.from(document.querySelectorAll('#table-worst td.command'))
+    .map((td) => td.textContent));
+  assert.deepEqual(replay, summary.worst.map((w) => w.command));
+  await context.close();
+});
