@@ -33,7 +33,10 @@ int RunReportCommand(const ReportArgs& args, std::ostream& out, std::ostream& er
   const std::filesystem::path target = args.out.empty() ? DefaultReportPath(source, kind) : std::filesystem::path(args.out);
   // Checked before any work: the report's file, and the figures' folder.
   io::CheckOutputTarget(target, io::OutputKind::kFile, "--out");
-  if (!args.figures.empty()) io::CheckOutputTarget(args.figures, io::OutputKind::kDirectory, "--figures");
+  if (!args.figures.empty()) {
+    (void)report::FindChromium("--figures", args.figures);
+    io::CheckOutputTarget(args.figures, io::OutputKind::kDirectory, "--figures");
+  }
   const std::string html = report::BuildReport(kind, report::FileSource{source, nullptr});
   io::OutputSet outputs(target, io::OutputKind::kFile);
   outputs.Add({}, html);

@@ -108,8 +108,10 @@ std::string DecodeDataUrl(const std::string& url) {
   return head.find(";base64") != std::string_view::npos ? DecodeBase64(body) : DecodePercent(body);
 }
 
-std::string FindChromium() {
-  if (const char* env = std::getenv("UUVSMC_CHROMIUM"); env != nullptr && *env != '\0') return env;
+std::string FindChromiumPath() {
+  if (const char* env = std::getenv("UUVSMC_CHROMIUM"); env != nullptr && *env != '\0') {
+    return ::access(env, X_OK) == 0 ? std::string(env) : std::string();
+  }
   const char* path = std::getenv("PATH");
   std::string dirs = path != nullptr ? path : "/usr/bin:/bin";
   std::size_t begin = 0;
@@ -166,14 +168,22 @@ std::string WrapHtml(const std::string& title, const std::string& data_json) {
   return html;
 }
 
+std::string FindChromium(const std::string& field, const std::string& value) {
+  std::string chromium = FindChromiumPath();
+  if (chromium.empty()) {
+    const char* env = std::getenv("UUVSMC_CHROMIUM");
+    throw InputError(field, value,
+                     std::string("headless Chromium to draw the figures, which is missing (") +
+                         (env != nullptr && *env != '\0' ? "UUVSMC_CHROMIUM = " + std::string(env) + " is not executable"
+                                                         : std::string("no chromium on PATH")) +
+                         "): install the Debian package chromium (scripts/setup.sh) or set UUVSMC_CHROMIUM");
+  }
+  return chromium;
+}
+
 std::size_t WriteFigures(const std::filesystem::path& html_path, const std::filesystem::path& dir,
                          const std::string& field) {
-  const std::string chromium = FindChromium();
-  if (chromium.empty()) {
-    throw InputError(field, dir.string(),
-                     "headless Chromium to draw the figures: install the Debian package chromium (scripts/setup.sh) "
-                     "or set UUVSMC_CHROMIUM to its executable");
-  }
+  const std::string chromium = FindChromium(field, dir.string());
   const std::string url = "file://" + std::filesystem::absolute(html_path).lexically_normal().string() + "#export";
   const std::string command =
       ShellQuote(chromium) +
@@ -189,7 +199,7 @@ std::size_t WriteFigures(const std::filesystem::path& html_path, const std::file
   while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) dom.append(buffer.data(), n);
   ::pclose(pipe);
   const std::string open = "<pre id=\"uuvsmc-export\">";
-  const std::size_t begin = dom.find(open);
+  const std::size_t begin = dom.rfind(open);  // the last: the renderer's own text names the element too
   const std::size_t end = begin == std::string::npos ? begin : dom.find("</pre>", begin);
   if (begin == std::string::npos || end == std::string::npos) {
     throw InputError(field, dir.string(),

@@ -279,3 +279,14 @@ test('campaign report: histograms of the ok samples, metrics against each varied
   assert.deepEqual(replay, summary.worst.map((w) => w.command));
   await context.close();
 });
+
+test('--figures: each figure as SVG and PNG, with the page\'s content', () => {
+  run(['report', 'verify.json', '--out', 'verify-figures.html', '--figures', 'figs']);
+  const svg = fs.readFileSync(path.join(work, 'figs', 'fig-margins.svg'), 'utf8');
+  const png = fs.readFileSync(path.join(work, 'figs', 'fig-margins.png'));
+  assert.ok(svg.startsWith('<svg'), 'an SVG document');
+  const j = JSON.parse(fs.readFileSync(path.join(work, 'verify.json'), 'utf8'));
+  assert.ok(svg.includes(j.theorems[0].conditions[0].id), 'the SVG names the conditions');
+  assert.deepEqual([...png.subarray(0, 8)], [0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a], 'a PNG file');
+  assert.deepEqual(fs.readdirSync(path.join(work, 'figs')).sort(), ['fig-margins.png', 'fig-margins.svg']);
+});

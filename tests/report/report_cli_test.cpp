@@ -50,7 +50,7 @@ BOOST_AUTO_TEST_CASE(a_path_that_is_no_known_output_is_bad_input) {
   uuvsmc::test::Write(dir.path() / "x.json", "{\"a\": 1}\n");
   uuvsmc::test::Write(dir.path() / "x.txt", "hello\n");
   const auto before = Snapshot(dir.path());
-  for (const std::string& path : {"empty", "x.json", "x.txt", "missing"}) {
+  for (const std::string path : {"empty", "x.json", "x.txt", "missing"}) {
     const CliResult r = RunCli("report " + path, dir.path());
     BOOST_TEST_CONTEXT(path) {
       BOOST_TEST(r.exit_code == 2);
@@ -206,4 +206,16 @@ BOOST_AUTO_TEST_CASE(csv_readers_on_crafted_text) {
              "r.csv = line 2: a closing quote (the file is truncated)");
   BOOST_TEST(message([] { (void)ParseTextCsv("a,b\n1,2\n3\n", "r.csv"); }) ==
              "r.csv = line 3: a row of 2 fields like the header (it has 1)");
+}
+
+BOOST_AUTO_TEST_CASE(figures_without_chromium_are_bad_input_before_any_work) {
+  ScratchDir dir("report_figures");
+  Simulate(dir.path());
+  const auto before = Snapshot(dir.path());
+  const CliResult r = RunCli("report o --figures figs", dir.path(), "UUVSMC_CHROMIUM=/nonexistent/chromium ");
+  BOOST_TEST(r.exit_code == 2);
+  BOOST_TEST(r.err == "uuvsmc: --figures = figs: headless Chromium to draw the figures, which is missing "
+                      "(UUVSMC_CHROMIUM = /nonexistent/chromium is not executable): install the Debian package "
+                      "chromium (scripts/setup.sh) or set UUVSMC_CHROMIUM\n");
+  BOOST_TEST((Snapshot(dir.path()) == before));  // no report.html, no figs/
 }

@@ -32,11 +32,12 @@ inline void Write(const std::filesystem::path& p, const std::string& text) {
   f << text;
 }
 
-/// Runs `uuvsmc ARGS` (ARGS is shell text) with the working directory `cwd`.
-inline CliResult RunCli(const std::string& args, const std::filesystem::path& cwd) {
+/// Runs `uuvsmc ARGS` (ARGS is shell text) with the working directory `cwd`; `env` (shell text, e.g.
+/// "NAME=value ") is put before the command.
+inline CliResult RunCli(const std::string& args, const std::filesystem::path& cwd, const std::string& env = "") {
   const std::filesystem::path out_file = cwd / ".cli_stdout";
   const std::filesystem::path err_file = cwd / ".cli_stderr";
-  const std::string command = "cd '" + cwd.string() + "' && '" + std::string(UUVSMC_CLI_PATH) + "' " + args +
+  const std::string command = "cd '" + cwd.string() + "' && " + env + "'" + std::string(UUVSMC_CLI_PATH) + "' " + args +
                               " >'" + out_file.string() + "' 2>'" + err_file.string() + "'";
   const int status = std::system(command.c_str());
   CliResult r;

@@ -57,6 +57,10 @@ struct FileSource {
 /// The embedded plotly.js bundle (its version is in docs/report.md and tools/report/package.json).
 [[nodiscard]] std::string_view PlotlyJs() noexcept;
 
+/// The headless Chromium executable: UUVSMC_CHROMIUM when set, else `chromium` (or `chromium-browser`) on PATH.
+/// @throws InputError(field, value, …) naming what is missing.
+[[nodiscard]] std::string FindChromium(const std::string& field, const std::string& value);
+
 /// Writes each figure of the report `html_path` as DIR/<figure id>.svg and .png through headless Chromium
 /// (`chromium` on PATH, or UUVSMC_CHROMIUM): the page's export mode renders every figure with Plotly.toImage and
 /// Chromium's --dump-dom hands the images back. Written as one transaction (io::OutputSet).
