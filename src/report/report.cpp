@@ -44,6 +44,14 @@ constexpr std::array<const char*, 6> kWrenchLabel{"X (N)", "Y (N)", "Z (N)", "K 
 /// Colours of the runs compared in one figure (the paper's red, blue, black).
 constexpr std::array<const char*, 4> kRunColour{"#d62728", "#1f77b4", "#2ca02c", "#9467bd"};
 
+/// j[key], or null when j is not an object or has no such key (a const json's operator[] would be undefined).
+const json& At(const json& j, const char* key) {
+  static const json kNull;
+  if (!j.is_object()) return kNull;
+  const auto it = j.find(key);
+  return it == j.end() ? kNull : *it;
+}
+
 std::string Axis(char a, int k) { return k == 1 ? std::string(1, a) : fmt::format("{}{}", a, k); }
 
 json Vec(const std::vector<double>& v, const std::vector<std::size_t>& idx) {
@@ -271,7 +279,7 @@ json ErrorFigure(const std::string& id, const std::string& title, const std::str
   json fig = PerDof(id, title, caption, {&r}, {""}, kError, nullptr, Titles(kDofLabel, "e "), o);
   // The convergence band ±b|e_i(0)| (b = 5 %, docs/metrics.md) and the convergence time of metrics.json.
   json shapes = json::array();
-  const json& tc = r.metrics["tracking"]["convergence_time"];
+  const json& tc = At(At(r.metrics, "tracking"), "convergence_time");
   for (int k = 0; k < 6; ++k) {
     const std::vector<double>& e = r.Col(kError[static_cast<std::size_t>(k)]);
     const double band = 0.05 * std::fabs(e.front());
@@ -301,7 +309,7 @@ json ThrustFigure(const std::string& id, const std::string& title, const std::st
   json shapes = json::array();
   Decimation d;
   std::vector<std::string> titles;
-  const json& thrusters = runs.front()->metrics["vehicle"]["thrusters"];
+  const json& thrusters = At(At(runs.front()->metrics, "vehicle"), "thrusters");
   for (std::size_t k = 0; k < cols.size(); ++k) {
     titles.push_back(cols[k] + " (N)");
     for (std::size_t i = 0; i < runs.size(); ++i) {
@@ -384,7 +392,7 @@ json RunSection(const Run& r, const std::string& heading, const ReportOptions& o
 
 json MetricsTable(const Run& r) {
   json rows = json::array();
-  const json& tr = r.metrics["tracking"];
+  const json& tr = At(r.metrics, "tracking");
   auto row = [&](const std::string& label, const json& values) {
     json cells = json::array({{{"v", label}}});
     for (std::size_t k = 0; k < 6; ++k) {
@@ -394,12 +402,12 @@ json MetricsTable(const Run& r) {
     }
     rows.push_back(cells);
   };
-  row("RMSE", tr["rmse"]);
-  row("convergence time (s)", tr["convergence_time"]);
-  row("steady-state error", tr["steady_state_error"]);
+  row("RMSE", At(tr, "rmse"));
+  row("convergence time (s)", At(tr, "convergence_time"));
+  row("steady-state error", At(tr, "steady_state_error"));
   if (r.metrics.contains("observer_error")) {
-    row("current RMSE", r.metrics["observer_error"]["current_rmse"]);
-    row("disturbance RMSE", r.metrics["observer_error"]["disturbance_rmse"]);
+    row("current RMSE", At(At(r.metrics, "observer_error"), "current_rmse"));
+    row("disturbance RMSE", At(At(r.metrics, "observer_error"), "disturbance_rmse"));
   }
   return {{"id", "table-metrics"}, {"title", "metrics.json (m for x, y, z; deg for angles)"},
           {"columns", {"metric", "x", "y", "z", "φ", "θ", "ψ"}}, {"rows", rows}};
@@ -428,19 +436,19 @@ std::string DeviationClass(const json& rel) {
 
 json PaperTable(const json& tables, const std::string& table) {
   json rows = json::array();
-  const json& cells = tables["cells"];
+  const json& cells = At(tables, "cells");
   for (std::size_t i = 0; i + 6 <= cells.size(); i += 6) {
     if (cells[i].value("table", "") != table) continue;
     json row = json::array({{{"v", cells[i].value("metric", "")}}, {{"v", cells[i].value("method", "")}}});
     for (std::size_t k = 0; k < 6; ++k) {
       const json& c = cells[i + k];
-      const std::string ours = c["ours"].is_number() ? fmt::format("{:.4g}", c["ours"].get<double>()) : "n/a";
-      const std::string rel = c["relative_difference"].is_number()
-                                  ? fmt::format("{:+.0f} %", 100.0 * c["relative_difference"].get<double>())
+      const std::string ours = At(c, "ours").is_number() ? fmt::format("{:.4g}", At(c, "ours").get<double>()) : "n/a";
+      const std::string rel = At(c, "relative_difference").is_number()
+                                  ? fmt::format("{:+.0f} %", 100.0 * At(c, "relative_difference").get<double>())
                                   : "";
-      row.push_back({{"v", fmt::format("{:.4g} | {} | {}", c["paper"].get<double>(), ours, rel)},
-                     {"cls", DeviationClass(c["relative_difference"])},
-                     {"data", {{"paper", c["paper"]}, {"ours", c["ours"]}, {"rel", c["relative_difference"]},
+      row.push_back({{"v", fmt::format("{:.4g} | {} | {}", At(c, "paper").get<double>(), ours, rel)},
+                     {"cls", DeviationClass(At(c, "relative_difference"))},
+                     {"data", {{"paper", At(c, "paper")}, {"ours", At(c, "ours")}, {"rel", At(c, "relative_difference")},
                                {"dof", c.value("dof", "")}}}});
     }
     rows.push_back(row);
@@ -465,7 +473,7 @@ json ReproduceDoc(const FileSource& files, const ReportOptions& o) {
   std::map<std::string, Run> runs;
   json run_rows = json::array();
   double t_end = 0.0;
-  for (const json& run : tables["runs"]) {
+  for (const json& run : At(tables, "runs")) {
     const std::string id = run.value("id", "");
     const std::string status = run.value("status", "");
     run_rows.push_back(json::array({{{"v", id}}, {{"v", run.value("scenario", "")}}, {{"v", run.value("controller", "")}},
@@ -648,8 +656,8 @@ json VerifyDoc(const FileSource& files, const json& j) {
   if (j.value("mode", "") == "certify") {
     verdict = j.value("verdict", "");
     title = fmt::format("uuvsmc verify (certify): {}", verdict);
-    for (const json& th : j["theorems"]) {
-      std::vector<json> conds(th["conditions"].begin(), th["conditions"].end());
+    for (const json& th : At(j, "theorems")) {
+      std::vector<json> conds(At(th, "conditions").begin(), At(th, "conditions").end());
       std::stable_sort(conds.begin(), conds.end(), [](const json& a, const json& b) {
         return (a.value("verdict", "") != "proven") > (b.value("verdict", "") != "proven");
       });
@@ -660,16 +668,16 @@ json VerifyDoc(const FileSource& files, const json& j) {
         const std::string v = c.value("verdict", "");
         rows.push_back(json::array(
             {{{"v", c.value("id", "")}},
-             {{"v", c["dof"].is_number() ? kDof[c["dof"].get<std::size_t>() % 6] : "—"}},
-             {{"v", c["channel"].is_number() ? std::to_string(c["channel"].get<int>()) : "—"}},
+             {{"v", At(c, "dof").is_number() ? kDof[At(c, "dof").get<std::size_t>() % 6] : "—"}},
+             {{"v", At(c, "channel").is_number() ? std::to_string(At(c, "channel").get<int>()) : "—"}},
              {{"v", v}, {"cls", v == "proven" ? "dev-low" : v == "refuted" ? "dev-high" : "dev-mid"}},
-             {{"v", Num(c["margin"])}, {"data", {{"margin", c["margin"]}}}},
-             {{"v", c["certificate"].is_string() ? c["certificate"].get<std::string>() : "—"}},
+             {{"v", Num(At(c, "margin"))}, {"data", {{"margin", At(c, "margin")}}}},
+             {{"v", At(c, "certificate").is_string() ? At(c, "certificate").get<std::string>() : "—"}},
              {{"v", c.value("reference", "")}},
              {{"v", c.value("reason", "")}, {"cls", "reason"}}}));
-        ids.push_back(c.value("id", "") + (c["dof"].is_number() ? "[" + std::to_string(c["dof"].get<int>()) + "]" : "") +
-                      (c["channel"].is_number() ? "{" + std::to_string(c["channel"].get<int>()) + "}" : ""));
-        margins.push_back(c["margin"]);
+        ids.push_back(c.value("id", "") + (At(c, "dof").is_number() ? "[" + std::to_string(At(c, "dof").get<int>()) + "]" : "") +
+                      (At(c, "channel").is_number() ? "{" + std::to_string(At(c, "channel").get<int>()) + "}" : ""));
+        margins.push_back(At(c, "margin"));
       }
       const std::string id = th.value("id", "");
       margin_traces.push_back({{"type", "bar"}, {"orientation", "h"}, {"name", id}, {"y", ids}, {"x", margins},
@@ -685,7 +693,7 @@ json VerifyDoc(const FileSource& files, const json& j) {
     const bool all = j.value("all_hold", false);
     verdict = all ? "all hold" : "some fail";
     title = fmt::format("uuvsmc verify (audit): {}", verdict);
-    std::vector<json> checks(j["checks"].begin(), j["checks"].end());
+    std::vector<json> checks(At(j, "checks").begin(), At(j, "checks").end());
     std::stable_sort(checks.begin(), checks.end(), [](const json& a, const json& b) {
       return !a.value("holds", false) > !b.value("holds", false);
     });
@@ -696,15 +704,15 @@ json VerifyDoc(const FileSource& files, const json& j) {
       const bool holds = c.value("holds", false);
       rows.push_back(json::array(
           {{{"v", c.value("id", "")}},
-           {{"v", c["dof"].is_number() ? kDof[c["dof"].get<std::size_t>() % 6] : "—"}},
+           {{"v", At(c, "dof").is_number() ? kDof[At(c, "dof").get<std::size_t>() % 6] : "—"}},
            {{"v", holds ? "holds" : "fails"}, {"cls", holds ? "dev-low" : "dev-high"}},
            {{"v", c.value("required", false) ? "yes" : "no (paper's claim)"}},
-           {{"v", Num(c["margin"])}, {"data", {{"margin", c["margin"]}}}},
+           {{"v", Num(At(c, "margin"))}, {"data", {{"margin", At(c, "margin")}}}},
            {{"v", c.value("certified", false) ? "certified" : "floating point"}},
            {{"v", c.value("equation", "")}},
            {{"v", c.value("note", "")}, {"cls", "reason"}}}));
-      ids.push_back(c.value("id", "") + (c["dof"].is_number() ? "[" + std::to_string(c["dof"].get<int>()) + "]" : ""));
-      margins.push_back(c["margin"]);
+      ids.push_back(c.value("id", "") + (At(c, "dof").is_number() ? "[" + std::to_string(At(c, "dof").get<int>()) + "]" : ""));
+      margins.push_back(At(c, "margin"));
     }
     margin_traces.push_back({{"type", "bar"}, {"orientation", "h"}, {"name", "checks"}, {"y", ids}, {"x", margins},
                              {"meta", {{"source", files.root.string()}}}});
@@ -766,17 +774,17 @@ json CampaignDoc(const FileSource& files) {
   for (const json& m : summary.value("metrics", json::array())) {
     rows.push_back(json::array({{{"v", m.value("column", "")}}, {{"v", std::to_string(m.value("count", 0))}},
                                 {{"v", Num(m["p5"])}}, {{"v", Num(m["p50"])}}, {{"v", Num(m["p95"])}},
-                                {{"v", Num(m["max"])}}}));
+                                {{"v", Num(At(m, "max"))}}}));
   }
   items.push_back({{"table", {{"id", "table-summary"}, {"title", "summary.json: per metric over the ok samples"},
                               {"columns", {"metric", "count", "P5", "P50", "P95", "max"}}, {"rows", rows}}}});
   // Failures and worst samples, with their replay commands.
   json worst = json::array();
   for (const json& w : summary.value("worst", json::array())) {
-    const std::string status = w.contains("row") ? S(w["row"], "status", "") : "";
+    const std::string status = w.contains("row") ? S(At(w, "row"), "status", "") : "";
     worst.push_back(json::array({{{"v", std::to_string(w.value("idx", -1))}},
                                  {{"v", status}, {"cls", status == "ok" ? "" : "dev-high"}},
-                                 {{"v", Num(w["key"])}},
+                                 {{"v", Num(At(w, "key"))}},
                                  {{"v", w.value("command", "")}, {"cls", "command"}}}));
   }
   for (const json& w : summary.value("bound_exceeded", json::array())) {
@@ -787,7 +795,7 @@ json CampaignDoc(const FileSource& files) {
                               {"title", fmt::format("Failures ({} of {}, rate {}) and the worst samples, with the "
                                                     "commands that replay them",
                                                     summary.value("failures", 0), summary.value("samples", 0),
-                                                    Num(summary["failure_rate"]))},
+                                                    Num(At(summary, "failure_rate")))},
                               {"columns", {"sample", "status", "max position RMSE", "replay"}}, {"rows", worst}}}});
   // Histograms of each metric column (ok samples with a value).
   for (const std::size_t c : metrics) {
@@ -924,6 +932,7 @@ SourceKind DetectKind(const std::filesystem::path& path, const std::string& fiel
 
 std::string BuildReport(SourceKind kind, const FileSource& files, const ReportOptions& options) {
   json doc;
+  try {
   switch (kind) {
     case SourceKind::kSimulate: doc = SimulateDoc(files, options); break;
     case SourceKind::kReproduce: doc = ReproduceDoc(files, options); break;
@@ -933,6 +942,11 @@ std::string BuildReport(SourceKind kind, const FileSource& files, const ReportOp
       doc = VerifyDoc(files, ParseJson(text.value_or(""), files.Display("")));
       break;
     }
+  }
+  } catch (const json::exception& e) {
+    // A JSON file that parses but is not as uuvsmc writes it (a key of another type).
+    throw InputError(files.root.string(), "(unexpected content)",
+                     std::string("the files of uuvsmc ") + ToString(kind) + " as it writes them: " + e.what());
   }
   doc["build"] = fmt::format("uuvsmc {} ({})", build_info::kVersion, build_info::kGitDescribe);
   return WrapHtml(doc.value("title", "uuvsmc report"), doc.dump(-1, ' ', false, json::error_handler_t::replace));
