@@ -534,8 +534,9 @@ json ReproduceDoc(const FileSource& files, const ReportOptions& o) {
   }
   if (s1f && s1n) {
     figs.push_back({{"figure", PerDof("fig-6", "Fig. 6 — tracking error without and with measurement noise",
-                                      "The paper shows FSTSMC's errors with noise staying close to those "
-                                      "without (red: without, black: with)." + s1_model +
+                                      "The paper shows FSTSMC's errors with measurement noise (its black "
+                                      "line) staying close to those without (red). Ours: red without noise, blue "
+                                      "with." + s1_model +
                                           " Our noise is the scenario paper-s1-noise (docs/scenarios.md).",
                                       {s1f, s1n}, {"without noise", "with noise"}, kError, nullptr,
                                       Titles(kDofLabel, "e "), o)}});

@@ -184,7 +184,15 @@ BOOST_AUTO_TEST_CASE(reproduce_is_one_transaction_over_all_its_folders_and_table
   const auto before = Snapshot(dir.path());
   const CliResult r = RunCli("reproduce --quick --out r", dir.path());
   BOOST_TEST(r.exit_code == 4, "stderr: " << r.err);
-  BOOST_TEST(r.err == "uuvsmc: cannot write r/s2-ffteso/trajectory.csv: Not a directory\n");
+  // The progress lines (one per run and the total, docs/report.md), then the one failure line.
+  const std::string failure = "uuvsmc: cannot write r/s2-ffteso/trajectory.csv: Not a directory\n";
+  BOOST_TEST(CountLines(r.err) == 7 + 1 + 1, "stderr: " << r.err);
+  BOOST_TEST(r.err.rfind("uuvsmc: reproduce: run 1/7 s1-fstsmc (paper-s1, fstsmc + none, 20 s horizon), elapsed ", 0) ==
+             0U);
+  BOOST_TEST(r.err.find("uuvsmc: reproduce: run 7/7 pool-station-keeping ") != std::string::npos);
+  BOOST_TEST(r.err.find("uuvsmc: reproduce: 7 runs done, elapsed ") != std::string::npos);
+  BOOST_TEST((r.err.size() >= failure.size() && r.err.compare(r.err.size() - failure.size(), failure.size(), failure) == 0),
+             "stderr: " << r.err);
   BOOST_TEST((Snapshot(dir.path()) == before));
 }
 
