@@ -74,7 +74,10 @@ async function openReport(file, shot) {
     return out;
   });
   fs.mkdirSync(path.join(work, 'screenshots'), { recursive: true });
-  await page.screenshot({ path: path.join(work, 'screenshots', shot + '.png'), fullPage: true });
+  // The whole page up to 6000 px (the reproduce page is far longer; its figures are checked above).
+  const height = await page.evaluate(() => document.documentElement.scrollHeight);
+  await page.screenshot({ path: path.join(work, 'screenshots', shot + '.png'), fullPage: true,
+    clip: { x: 0, y: 0, width: 1280, height: Math.min(height, 6000) } });
   const rendered = await page.evaluate(() => document.body.dataset.rendered);
   assert.equal(Number(rendered), Object.keys(figures).length, 'every figure rendered');
   assert.deepEqual(errors, [], 'no console error');

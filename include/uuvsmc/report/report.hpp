@@ -7,7 +7,6 @@
 
 #include <cstddef>
 #include <filesystem>
-#include <functional>
 #include <map>
 #include <optional>
 #include <string>
@@ -50,8 +49,8 @@ struct FileSource {
 [[nodiscard]] std::string BuildReport(SourceKind kind, const FileSource& files, const ReportOptions& options = {});
 
 /// The page's HTML around a data document (JSON text of {"title", "kind", "sections": […]}, docs/report.md):
-/// plotly.js, the renderer and the style inline. `mode` "figures" makes the page export every figure as SVG and
-/// PNG into a <pre id="uuvsmc-export"> element (--figures).
+/// plotly.js, the renderer and the style inline. Opened with the address ending in #export, the page also renders
+/// every figure as SVG and PNG into a <pre id="uuvsmc-export"> element (WriteFigures).
 [[nodiscard]] std::string WrapHtml(const std::string& title, const std::string& data_json);
 
 /// The embedded plotly.js bundle (its version is in docs/report.md and tools/report/package.json).
