@@ -33,7 +33,13 @@ packages=(
   pybind11-dev python3-dev python3-numpy  # the Python module (python/, docs/python.md; CMake UUVSMC_BUILD_PYTHON)
   python3-pytest python3-nbconvert python3-nbclient python3-ipykernel python3-matplotlib python3-pandas python3-yaml
                              # its tests, the example notebook run headless, its plots, to_pandas(), YAML in tests
+  chromium                   # headless browser of the report's tests and of `uuvsmc report --figures`
 )
+# node and npm (tools/report: plotly.js embedded by the build, playwright-core for the browser tests): Debian's
+# packages unless a node with npm is already there (e.g. a NodeSource install, which conflicts with them).
+if ! command -v node >/dev/null || ! command -v npm >/dev/null; then
+  packages+=(nodejs npm)
+fi
 
 missing=()
 for p in "${packages[@]}"; do
@@ -50,6 +56,17 @@ if ((${#missing[@]})); then
   DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -q --no-install-recommends "${missing[@]}"
 else
   echo "setup: all Debian packages present"
+fi
+
+# The report's browser tooling, pinned by tools/report/package-lock.json: npm ci, skipped when node_modules was
+# installed from this very lockfile (a copy of it is kept there).
+report_tools="$root/tools/report"
+if ! cmp -s "$report_tools/package-lock.json" "$report_tools/node_modules/.uuvsmc-package-lock.json"; then
+  echo "setup: npm ci in tools/report (plotly.js-dist-min, playwright-core)"
+  (cd "$report_tools" && npm ci --ignore-scripts --no-audit --no-fund)
+  cp "$report_tools/package-lock.json" "$report_tools/node_modules/.uuvsmc-package-lock.json"
+else
+  echo "setup: tools/report/node_modules matches its lockfile"
 fi
 
 werror=OFF
