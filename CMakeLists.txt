@@ -39,6 +39,7 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Boost 1.74 REQUIRED)  # header-only parts: Boost.Interval
+find_package(Pagmo REQUIRED)  # the PSO baseline of the gain synthesis (tune/pso.hpp; Debian's libpagmo-dev)
 
 # MPI (optional): campaign::RunOnMpi across the ranks of an mpirun job (campaign/executor.hpp); AUTO builds it when
 # MPI is found (Debian's OpenMPI: libopenmpi-dev openmpi-bin), ON requires it, OFF leaves it out (RunOnMpi is then
@@ -96,7 +97,7 @@ endif()
 target_link_libraries(uuvsmc PUBLIC Eigen3::Eigen PkgConfig::GMP Boost::boost
                              PRIVATE ${UUVSMC_MPI_LINK}
                                      SUNDIALS::cvode_shared SUNDIALS::arkode_shared SUNDIALS::nvecserial_shared
-                                     PkgConfig::IPOPT PkgConfig::SQLITE3 PkgConfig::LIBCRYPTO yaml-cpp
+                                     PkgConfig::IPOPT $<LINK_ONLY:Pagmo::pagmo> PkgConfig::SQLITE3 PkgConfig::LIBCRYPTO yaml-cpp
                                      nlohmann_json::nlohmann_json fmt::fmt Boost::boost
                                      $<BUILD_INTERFACE:uuvsmc_warnings>)
 target_include_directories(uuvsmc SYSTEM PRIVATE ${RANDOM123_INCLUDE_DIR})

@@ -19,6 +19,7 @@ packages=(
   libeigen3-dev              # Eigen 3.4
   libsundials-dev            # SUNDIALS 6.4 (CVODE, ARKODE)
   coinor-libipopt-dev        # Ipopt
+  libpagmo-dev               # pagmo's PSO, the global baseline of `tune --method pso`
   libboost-dev libboost-test-dev   # Boost.Interval (header-only), Boost.Test
   libbenchmark-dev           # Google Benchmark
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libfmt-dev

@@ -3,6 +3,7 @@
 // is re-checked by verify (certify mode's Theorem 2 proven; audit mode in controller scope with --constraints audit)
 // and written only if it passes.
 #include <filesystem>
+#include <optional>
 #include <ostream>
 #include <stdexcept>
 #include <string>
@@ -96,10 +97,22 @@ int RunTuneCommand(const TuneArgs& args, std::ostream& out, std::ostream& err) {
     o.thrust_fraction = ParseDouble("--thrust-fraction", args.thrust_fraction, 1e-6, 1.0, "a fraction in [1e-6, 1]");
   }
   o.free_m = args.free_m;
+  CheckTuneVariantArgs(args);
   const std::filesystem::path out_path(args.out.empty() ? std::string("tuned_gains.yaml") : args.out);
   o.Validate();
   // Checked (probed in its directory) before the solve; a device node, FIFO or directory is refused, never replaced.
   io::CheckOutputTarget(out_path, io::OutputKind::kFile, "--out");
+  if (IsTuneVariant(args)) {  // robust tuning or the PSO baseline (cmd_tune_variants.cpp)
+    const std::optional<tune::TuneResult> r =
+        RunTuneVariant(args, o, io::TuneAssumptionsText(vehicle.vehicle.name, vehicle.source, o, derived.provenance),
+                       out, err);
+    if (!r) return 1;
+    io::OutputSet outputs(out_path, io::OutputKind::kFile);
+    outputs.Add({}, ControllerOnlyYaml(r->gains));
+    outputs.Commit();
+    out << io::TuneWrittenLine(*r, out_path.string());
+    return 0;
+  }
 
   out << io::TuneHeaderText(o);
   out << io::TuneAssumptionsText(vehicle.vehicle.name, vehicle.source, o, derived.provenance);

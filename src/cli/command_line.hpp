@@ -174,6 +174,16 @@ class CommandLine {
     tune_->add_flag("--quiet", tune_args_.quiet, "no per-iteration progress");
     tune_->add_option("--ipopt-print-level", tune_args_.ipopt_print_level,
                       "Ipopt's own log level (default 0: none)");
+    tune_->add_option("--robust", tune_args_.robust,
+                      "campaign YAML: minimise a risk of the tracking cost over its sampled experiments");
+    tune_->add_option("--robust-samples", tune_args_.robust_samples,
+                      "robust: training samples 0..N-1 of the campaign (default 8)");
+    tune_->add_option("--robust-holdout", tune_args_.robust_holdout,
+                      "robust: held-out samples N..N+M-1 evaluated after the solve (default 0)");
+    tune_->add_option("--risk", tune_args_.risk, "robust: mean | worst | cvar:ALPHA (default worst)");
+    tune_->add_option("--method", tune_args_.method, "ipopt | pso (pagmo's particle swarm; default ipopt)");
+    tune_->add_option("--evaluations", tune_args_.evaluations, "pso: objective evaluations (default 2000)");
+    tune_->add_option("--seed", tune_args_.seed, "pso: the swarm's seed (default 1)");
 
     campaign_ = app_.add_subcommand("campaign",
                                     "Run a Monte Carlo campaign or sweep (docs/campaigns.md): campaign FILE | "

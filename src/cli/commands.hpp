@@ -2,8 +2,11 @@
 // main.cpp.
 #pragma once
 
+#include <optional>
 #include <ostream>
 #include <string>
+
+#include "uuvsmc/tune/tune.hpp"
 
 namespace uuvsmc::cli {
 
@@ -57,6 +60,15 @@ struct TuneArgs {
   std::string vehicle;  // empty: the scenario's, else paper
   bool free_m{false};
   bool quiet{false};
+  // Robust tuning and the PSO baseline (cmd_tune_variants.cpp; docs/tuning.md "Robust objectives", "Global
+  // baseline"). Empty: not given.
+  std::string robust;          // --robust CAMPAIGN.yaml
+  std::string robust_samples;  // --robust-samples N (default 8)
+  std::string robust_holdout;  // --robust-holdout M (default 0)
+  std::string risk;            // --risk mean|worst|cvar:ALPHA (default worst)
+  std::string method;          // --method ipopt|pso (default ipopt)
+  std::string evaluations;     // --evaluations N (pso; default 2000)
+  std::string seed;            // --seed S (pso; default 1)
 };
 
 /// `uuvsmc tune` (docs/tuning.md): progress and a report on `out`; writes the controller-only gains YAML only
@@ -65,5 +77,16 @@ struct TuneArgs {
 /// @throws InputError for bad options (exit code 2, nothing written); IoError when the file cannot be written
 ///         (exit code 4).
 int RunTuneCommand(const TuneArgs& args, std::ostream& out, std::ostream& err);
+
+/// Checks the options of robust tuning and the PSO baseline (each only with its mode). @throws InputError.
+void CheckTuneVariantArgs(const TuneArgs& args);
+/// Whether `args` ask for robust tuning or the PSO baseline instead of the nominal Ipopt solve.
+[[nodiscard]] bool IsTuneVariant(const TuneArgs& args);
+/// Runs robust tuning (--robust) or the PSO baseline (--method pso) with the options RunTuneCommand resolved,
+/// prints its report; the result to write when its final check passed, else nullopt (the failure line on `err`).
+/// @throws InputError for bad options.
+[[nodiscard]] std::optional<tune::TuneResult> RunTuneVariant(const TuneArgs& args, tune::TuneOptions options,
+                                                             const std::string& vehicle_line, std::ostream& out,
+                                                             std::ostream& err);
 
 }  // namespace uuvsmc::cli

@@ -96,6 +96,13 @@ TrackingEvaluator::TrackingEvaluator(scenario::Scenario scenario, TrackingWeight
   options_.rk4_substeps = 1;
 }
 
+TrackingEvaluator::TrackingEvaluator(scenario::Scenario scenario, TrackingWeights weights,
+                                     const model::VehicleParams& nominal, const model::VehicleParams& plant,
+                                     model::ThrusterLayout layout)
+    : TrackingEvaluator(std::move(scenario), weights, nominal, std::move(layout)) {
+  plant_.emplace(plant);
+}
+
 std::optional<TrackingTerms> TrackingEvaluator::Simulate(const control::FstsmcGains& gains) {
   ++simulations_;
   try {
@@ -106,8 +113,11 @@ std::optional<TrackingTerms> TrackingEvaluator::Simulate(const control::FstsmcGa
   registry::GainSet set = gains_;  // a copy per run: Simulate runs on several threads
   set.fstsmc = gains;
   TrackingTermsSink sink(layout_, weights_);
-  const sim::RunResult run = registry::RunClosedLoop("fstsmc", scenario_.default_observer, set, scenario_, vehicle_,
-                                                     layout_, options_, sim::SinkRef(sink));
+  const sim::RunResult run =
+      plant_ ? registry::RunClosedLoop("fstsmc", scenario_.default_observer, set, scenario_, vehicle_, *plant_,
+                                       layout_, options_, sim::SinkRef(sink))
+             : registry::RunClosedLoop("fstsmc", scenario_.default_observer, set, scenario_, vehicle_, layout_,
+                                       options_, sim::SinkRef(sink));
   if (!run.status.ok() || sink.samples() == 0) return std::nullopt;
   TrackingTerms t = sink.Terms();
   if (!(t.rmse.allFinite() && t.itse.allFinite() && std::isfinite(t.total_variation))) return std::nullopt;

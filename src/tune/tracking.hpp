@@ -25,6 +25,10 @@ class TrackingEvaluator {
   ///         a registered kind.
   TrackingEvaluator(scenario::Scenario scenario, TrackingWeights weights, const model::VehicleParams& vehicle,
                     model::ThrusterLayout layout);
+  /// Model mismatch (robust tuning, docs/tuning.md "Robust objectives"): the controller and the observer use
+  /// `nominal`, the plant integrates `plant` (registry::RunClosedLoop's two-vehicle form).
+  TrackingEvaluator(scenario::Scenario scenario, TrackingWeights weights, const model::VehicleParams& nominal,
+                    const model::VehicleParams& plant, model::ThrusterLayout layout);
   /// One run of FSTSMC with `gains` and the scenario's default observer (paper's observer gains), through the
   /// registry's dispatch (registry::RunClosedLoop); nullopt when the gains are invalid or the run fails.
   /// Thread-safe: the members are only read.
@@ -35,6 +39,7 @@ class TrackingEvaluator {
   scenario::Scenario scenario_;
   TrackingWeights weights_;
   model::Vehicle vehicle_;
+  std::optional<model::Vehicle> plant_;  ///< the plant's vehicle under model mismatch
   model::ThrusterLayout layout_;
   sim::SimOptions options_;
   registry::GainSet gains_;  ///< the paper's observer gains; the controller's are set per run

@@ -9,6 +9,7 @@
 
 #include "gain_problem.hpp"
 #include "ipopt_adaptor.hpp"
+#include "setup.hpp"
 #include "tracking.hpp"
 #include "uuvsmc/core/format.hpp"
 #include "uuvsmc/core/status.hpp"
@@ -148,7 +149,7 @@ control::FstsmcGains GainsOf(const Eigen::VectorXd& x, const control::FstsmcGain
   return g;
 }
 
-namespace {
+// The pieces shared with the robust and PSO solvers (src/tune/setup.hpp).
 
 ProblemSetup BaseSetup(const TuneOptions& o, double m_fixed) {
   ProblemSetup s;
@@ -235,8 +236,6 @@ verify::CertifyOptions CertifyCheckOptions() {
   c.inverse_margins = false;
   return c;
 }
-
-}  // namespace
 
 TuneResult Tune(const TuneOptions& options, const ProgressCallback& progress) {
   options.Validate();

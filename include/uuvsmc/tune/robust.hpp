@@ -1,0 +1,119 @@
+/// @file
+/// Robust gain synthesis (docs/tuning.md "Robust objectives"): the tracking cost J_k of each of N sampled
+/// experiments (a campaign file's vary section: plant parameters, current, disturbance, initial state; the
+/// nominal model in the controller and the observer, the perturbed plant in the loop), aggregated by a risk
+/// measure — the mean, the CVaR_α (Rockafellar–Uryasev epigraph) or the worst case (epigraph) — and minimised
+/// with Ipopt over the variables of `Tune` (certify constraint set: bounds only).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "uuvsmc/campaign/spec.hpp"
+#include "uuvsmc/model/thrusters.hpp"
+#include "uuvsmc/model/vehicle_params.hpp"
+#include "uuvsmc/scenario/scenario.hpp"
+#include "uuvsmc/tune/tune.hpp"
+#include "uuvsmc/verify/verify.hpp"
+
+namespace uuvsmc::tune {
+
+enum class RiskKind {
+  kMean,   ///< (1/N) Σ J_k
+  kCvar,   ///< CVaR_α: min_t t + Σ (J_k − t)₊ / ((1 − α)N), the mean of the worst (1 − α) fraction
+  kWorst,  ///< max_k J_k
+};
+
+struct Risk {
+  RiskKind kind{RiskKind::kWorst};
+  double alpha{0.5};  ///< kCvar: α ∈ (0, 1)
+};
+
+/// "mean", "worst" or "cvar:ALPHA" with ALPHA ∈ (0, 1). @throws InputError(field, text, the allowed forms).
+[[nodiscard]] Risk ParseRisk(const std::string& text, const std::string& field = "--risk");
+[[nodiscard]] std::string ToString(const Risk& risk);
+
+/// The risk measure of the costs computed directly: the mean; the maximum; CVaR_α from the costs sorted
+/// decreasingly, J₍₁₎ ≥ J₍₂₎ ≥ …, with β = (1 − α)N: (Σ_{k ≤ ⌊β⌋} J₍ₖ₎ + (β − ⌊β⌋) J₍⌊β⌋+1₎) / β (the value of
+/// the Rockafellar–Uryasev minimum for N equally likely outcomes, found without it).
+/// @pre costs non-empty.
+[[nodiscard]] double RiskOf(const std::vector<double>& costs, const Risk& risk);
+
+/// One sampled experiment: its scenario (current, disturbance, initial state as sampled; the observer in
+/// default_observer) and the parameters its plant integrates.
+struct RobustSample {
+  std::int64_t index{0};  ///< the campaign's sample index
+  scenario::Scenario scenario;
+  model::VehicleParams plant;
+};
+
+/// The experiments a robust tune simulates, from a campaign file: the nominal vehicle and layout (the base's
+/// vehicle), the base scenario (t_end and dt as the base sets them), and samples first … first + count − 1.
+struct RobustExperiments {
+  scenario::Scenario scenario;  ///< the base's (the nominal experiment's)
+  model::VehicleParams vehicle{model::VehicleParams::Paper()};
+  model::ThrusterLayout layout{model::ThrusterLayout::Paper()};
+  std::string vehicle_name;
+  std::vector<RobustSample> samples;
+};
+/// @throws InputError naming the campaign key for what a robust tune cannot honour: a sweep section, a varied
+///         controller or observer gain or noise seed (the tuner chooses the gains, runs without noise seeds of its
+///         own), a base controller other than fstsmc, base gains other than the paper's; count < 1, first < 0 or
+///         first + count > the campaign's samples ("--robust-samples"); and as campaign::SampleExperiment.
+[[nodiscard]] RobustExperiments LoadRobustExperiments(const campaign::CampaignSpec& spec, std::int64_t first,
+                                                      std::int64_t count);
+
+/// Per sample: J_k = TrackingCost(terms_k(gains), terms_k(reference), weights) — normalised by that sample's own run
+/// with the reference gains (so the reference gains score the sum of the weights on every sample); NaN where a
+/// run fails. Runs in parallel over `threads` (results do not depend on it).
+/// @throws InputError naming "--robust" when a sample's reference run fails.
+[[nodiscard]] std::vector<double> SampleCosts(const std::vector<RobustSample>& samples,
+                                              const model::VehicleParams& nominal,
+                                              const model::ThrusterLayout& layout, const control::FstsmcGains& gains,
+                                              const control::FstsmcGains& reference, const TrackingWeights& weights,
+                                              int threads);
+
+/// Theorem 2 (certify mode, campaign::CertifySliding's defaults) for one sample's vehicle and initial state.
+struct SampleCertification {
+  std::int64_t index{0};
+  bool proven{false};
+  double t3_max{0.0};          ///< max over DOFs of T₃ (s); NaN unless proven
+  double ultimate_s_max{0.0};  ///< max over DOFs of the ultimate bound on |s| after T₃; NaN unless proven
+};
+
+struct RobustResult {
+  TuneResult tune;  ///< gains, Ipopt's status and counts, the nominal certification (certification, verified)
+  Risk risk;
+  std::vector<double> costs_start;  ///< J_k at the start
+  std::vector<double> costs_final;  ///< J_k at the returned gains
+  double risk_start{0.0};           ///< RiskOf(costs_start)
+  double risk_final{0.0};           ///< RiskOf(costs_final)
+  /// Ipopt's objective at its last iterate: t + Σz_k/((1 − α)N) (CVaR), s (worst), the mean — and the direct risk
+  /// of the costs at that iterate's gains (they agree at an optimum of the epigraph).
+  double epigraph_last{0.0};
+  double risk_last{0.0};
+  /// Theorem 2 per sample (the training samples' plants and initial states).
+  std::vector<SampleCertification> sample_certification;
+};
+
+/// Minimises the risk of the samples' costs over the gains (options.objective must be kTracking and
+/// options.constraints kCertify; options.scenario, vehicle and layout are the nominal experiment; performance rows
+/// are not imposed). Variables: Tune's 31, then s (worst) or t, z₁…z_N (CVaR); rows s − J_k ≥ 0 or
+/// z_k + t − J_k ≥ 0. Gradients: forward differences of every J_k (options.fd_step), all N × (1 + free) runs of a
+/// point spread over options.threads. Returned: the evaluated point (iterates, trials, difference points) with
+/// the lowest direct risk, certified for the nominal vehicle by Tune's final check (RunCertify).
+/// Deterministic, and independent of the thread count.
+/// @throws InputError from options.Validate(), for an objective other than tracking or constraints other than
+///         certify, empty samples, and as SampleCosts.
+[[nodiscard]] RobustResult RobustTune(const TuneOptions& options, const std::vector<RobustSample>& samples,
+                                      const Risk& risk, const ProgressCallback& progress = {});
+
+/// Theorem 2 for each sample's vehicle and initial state with `gains`, observer = the sample scenario's default
+/// (campaign::CertifySliding's assumptions: Y from Theorem 1 under ESHSMO, else the assumed 0.05).
+[[nodiscard]] std::vector<SampleCertification> CertifySamples(const std::vector<RobustSample>& samples,
+                                                              const model::VehicleParams& nominal,
+                                                              const model::ThrusterLayout& layout,
+                                                              const control::FstsmcGains& gains);
+
+}  // namespace uuvsmc::tune

@@ -1,0 +1,28 @@
+// Internal: the pieces of Tune (src/tune/tune.cpp) that the robust solver (robust.cpp) and the PSO baseline
+// (pso.cpp) share with it, so that all three pose the same problem and check the returned point the same way.
+#pragma once
+
+#include <optional>
+
+#include "gain_problem.hpp"
+#include "ipopt_adaptor.hpp"
+#include "tracking.hpp"
+#include "uuvsmc/tune/tune.hpp"
+#include "uuvsmc/verify/certify_run.hpp"
+
+namespace uuvsmc::tune {
+
+/// The variables' bounds (log-gains; m fixed at m_fixed unless free), e(0), ė(0), weights, step and threads of
+/// `o`, no objective yet.
+[[nodiscard]] ProblemSetup BaseSetup(const TuneOptions& o, double m_fixed);
+/// Ipopt's settings of a solve (the iteration limit and tolerances of the objective).
+[[nodiscard]] SolveSettings Settings(const TuneOptions& o, Objective objective, bool projection);
+/// Builds the tracking evaluator of o.scenario into *tracking, points the setup at it and simulates the reference
+/// gains once. @throws InputError when the reference gains' run fails.
+TrackingTerms AttachTracking(const TuneOptions& o, std::optional<TrackingEvaluator>* tracking, ProblemSetup* s);
+/// Certify mode's assumptions of the final check for a controller-only gains file (docs/tuning.md).
+[[nodiscard]] verify::CertifyAssumptions CertifyAssumptionsOf(const TuneOptions& o, const control::FstsmcGains& gains);
+/// Certify mode's Theorem 2 without simulations and inverse margins (the final check's options).
+[[nodiscard]] verify::CertifyOptions CertifyCheckOptions();
+
+}  // namespace uuvsmc::tune
