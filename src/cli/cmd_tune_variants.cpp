@@ -104,7 +104,8 @@ std::optional<tune::TuneResult> RunRobust(const TuneArgs& args, tune::TuneOption
     out << fmt::format("held-out samples {}..{}:\n", n, n + m - 1) << SummaryLine("start", before, risk)
         << SummaryLine("tuned", after, risk);
   }
-  out << "tuned gains:\n" << io::TuneResultText(o, r.tune).substr(io::TuneResultText(o, r.tune).find("tuned gains:\n") + 13);
+  const std::string text = io::TuneResultText(o, r.tune);  // its gains and constraints lines
+  out << text.substr(text.find("tuned gains:\n"));
   int proven = 0;
   double t3 = 0.0;
   for (const tune::SampleCertification& c : r.sample_certification) {

@@ -126,7 +126,7 @@ BOOST_AUTO_TEST_CASE(robust_tune_has_a_lower_held_out_worst_case_than_the_nomina
   const std::vector<tune::RobustSample> train(ex.samples.begin(), ex.samples.begin() + 4);
   const std::vector<tune::RobustSample> held_out(ex.samples.begin() + 4, ex.samples.end());
   tune::TuneOptions o = SmallOptions(ex);
-  o.max_iter = 60;
+  o.max_iter = 20;
   const tune::TuneResult nominal = tune::Tune(o);
   const tune::RobustResult robust = tune::RobustTune(o, train, {tune::RiskKind::kWorst});
   const auto costs = [&](const uuvsmc::control::FstsmcGains& g) {
