@@ -12,6 +12,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/parse.hpp"
+#include "uuvsmc/campaign/robust.hpp"
 #include "uuvsmc/campaign/spec.hpp"
 #include "uuvsmc/core/status.hpp"
 #include "uuvsmc/io/tune_report.hpp"
@@ -69,7 +70,7 @@ std::optional<tune::TuneResult> RunRobust(const TuneArgs& args, tune::TuneOption
     throw InputError(m > 0 ? "--robust-holdout" : "--robust-samples", std::to_string(m > 0 ? m : n),
                      "training + held-out samples ≤ the campaign's " + std::to_string(spec.samples));
   }
-  tune::RobustExperiments ex = tune::LoadRobustExperiments(spec, 0, n + m);
+  campaign::RobustExperiments ex = campaign::LoadRobustExperiments(spec, 0, n + m);
   const std::vector<tune::RobustSample> held_out(ex.samples.begin() + n, ex.samples.end());
   ex.samples.resize(static_cast<std::size_t>(n));
   o.scenario = ex.scenario;
@@ -106,17 +107,19 @@ std::optional<tune::TuneResult> RunRobust(const TuneArgs& args, tune::TuneOption
   }
   const std::string text = io::TuneResultText(o, r.tune);  // its gains and constraints lines
   out << text.substr(text.find("tuned gains:\n"));
+  const std::vector<campaign::SampleCertification> certification =
+      campaign::CertifyRobustSamples(ex.samples, o.layout, r.tune.gains);
   int proven = 0;
   double t3 = 0.0;
-  for (const tune::SampleCertification& c : r.sample_certification) {
+  for (const campaign::SampleCertification& c : certification) {
     proven += c.proven ? 1 : 0;
     if (c.proven) t3 = std::max(t3, c.t3_max);
   }
   out << fmt::format("Theorem 2 on the training samples' plants and initial states (observer {}): proven for {} of "
                      "{}{}\n",
-                     o.scenario.default_observer, proven, r.sample_certification.size(),
+                     o.scenario.default_observer, proven, certification.size(),
                      proven > 0 ? ", largest T3 " + G(t3) + " s" : std::string());
-  for (const tune::SampleCertification& c : r.sample_certification) {
+  for (const campaign::SampleCertification& c : certification) {
     if (!c.proven) out << fmt::format("  sample {}: not proven\n", c.index);
   }
   if (!r.tune.verified) {

@@ -21,9 +21,6 @@
 #include "gain_problem.hpp"
 #include "setup.hpp"
 #include "tracking.hpp"
-#include "uuvsmc/app/experiment.hpp"
-#include "uuvsmc/campaign/sample.hpp"
-#include "uuvsmc/campaign/sampling.hpp"
 #include "uuvsmc/core/status.hpp"
 #include "uuvsmc/core/format.hpp"
 
@@ -431,49 +428,6 @@ double RiskOf(const std::vector<double>& costs, const Risk& risk) {
   return kNaN;
 }
 
-RobustExperiments LoadRobustExperiments(const campaign::CampaignSpec& spec, std::int64_t first, std::int64_t count) {
-  if (!spec.sweep.empty()) {
-    throw InputError("campaign.sweep", spec.sweep.front().field.path, "no sweep section with tune --robust");
-  }
-  for (const campaign::VaryEntry& v : spec.vary) {
-    const campaign::FieldKind k = v.field.kind;
-    if (k == campaign::FieldKind::kControllerGain || k == campaign::FieldKind::kObserverGain ||
-        k == campaign::FieldKind::kNoiseSeed) {
-      throw InputError("campaign.vary." + v.field.path, v.field.path,
-                       "plant.*, current.*, disturbance.*, eta0[i] or v_r0[i] (tune chooses the controller's gains, "
-                       "keeps the paper's observer gains and runs without noise)");
-    }
-  }
-  if (!spec.base.controller.empty() && spec.base.controller != "fstsmc") {
-    throw InputError("campaign.base.controller", spec.base.controller, "fstsmc (the controller tune synthesises)");
-  }
-  if (!spec.base.gains.empty() && spec.base.gains != "paper") {
-    throw InputError("campaign.base.gains", spec.base.gains, "paper (tune chooses the controller's gains)");
-  }
-  if (count < 1 || first < 0 || first > spec.samples - count) {
-    throw InputError("--robust-samples", std::to_string(count),
-                     "an integer in [1, " + std::to_string(spec.samples) + "] (the campaign's samples)");
-  }
-  const app::Experiment base = campaign::BuildBaseExperiment(spec.base, spec.base_dir);
-  const std::vector<std::vector<double>> points = campaign::SweepPoints(spec);
-  RobustExperiments out;
-  out.scenario = base.scenario;
-  out.scenario.default_observer = base.observer;
-  out.vehicle = base.vehicle.vehicle.params;
-  out.layout = base.vehicle.vehicle.layout;
-  out.vehicle_name = base.vehicle.vehicle.name;
-  for (std::int64_t i = first; i < first + count; ++i) {
-    const app::Experiment ex = campaign::SampleExperiment(spec, base, campaign::SampleValues(spec, base, points, i));
-    RobustSample s;
-    s.index = i;
-    s.scenario = ex.scenario;
-    s.scenario.default_observer = ex.observer;
-    s.plant = ex.PlantParams();
-    out.samples.push_back(std::move(s));
-  }
-  return out;
-}
-
 std::vector<double> SampleCosts(const std::vector<RobustSample>& samples, const model::VehicleParams& nominal,
                                 const model::ThrusterLayout& layout, const control::FstsmcGains& gains,
                                 const control::FstsmcGains& reference, const TrackingWeights& weights, int threads) {
@@ -484,33 +438,6 @@ std::vector<double> SampleCosts(const std::vector<RobustSample>& samples, const 
     costs[k] = CostOf(set.evaluators[k].Simulate(gains), set.reference[k], weights);
   });
   return costs;
-}
-
-std::vector<SampleCertification> CertifySamples(const std::vector<RobustSample>& samples,
-                                                const model::VehicleParams& nominal,
-                                                const model::ThrusterLayout& layout,
-                                                const control::FstsmcGains& gains) {
-  (void)nominal;
-  std::vector<SampleCertification> out;
-  for (const RobustSample& s : samples) {
-    app::Experiment ex;
-    ex.scenario = s.scenario;
-    ex.controller = "fstsmc";
-    ex.observer = s.scenario.default_observer;
-    ex.gains.fstsmc = gains;
-    // The theorem's vehicle constants (L_k, M_D of Theorem 1's Y) from the sample's plant.
-    ex.vehicle.vehicle.params = s.plant;
-    ex.vehicle.vehicle.layout = layout;
-    ex.vehicle.vehicle.name = "sample " + std::to_string(s.index);
-    const campaign::SlidingCertificate c = campaign::CertifySliding(ex);
-    SampleCertification r;
-    r.index = s.index;
-    r.proven = c.proven;
-    r.t3_max = c.proven ? c.t3.maxCoeff() : kNaN;
-    r.ultimate_s_max = c.proven ? c.ultimate_s.maxCoeff() : kNaN;
-    out.push_back(r);
-  }
-  return out;
 }
 
 RobustResult RobustTune(const TuneOptions& options, const std::vector<RobustSample>& samples, const Risk& risk,
@@ -584,7 +511,7 @@ RobustResult RobustTune(const TuneOptions& options, const std::vector<RobustSamp
   result.tune.objective_final = result.risk_final;
   result.tune.evaluations = problem.evaluations() + static_cast<int>(samples.size());  // + the reference runs
 
-  // Stability: Theorem 2 for the nominal vehicle by Tune's final check, and per training sample.
+  // Stability: Theorem 2 for the nominal vehicle by Tune's final check (the samples': campaign/robust.hpp).
   verify::VerifyOptions vo;
   vo.assumptions = options.verify.assumptions;
   vo.scope = verify::VerifyScope::kController;
@@ -593,7 +520,6 @@ RobustResult RobustTune(const TuneOptions& options, const std::vector<RobustSamp
                                                  CertifyAssumptionsOf(options, result.tune.gains),
                                                  CertifyCheckOptions());
   result.tune.verified = result.tune.certification.verdict == verify::Verdict::kProven;
-  result.sample_certification = CertifySamples(samples, options.vehicle, options.layout, result.tune.gains);
   result.tune.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return result;
 }

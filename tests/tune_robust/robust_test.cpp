@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "run_cli.hpp"
+#include "uuvsmc/campaign/robust.hpp"
 #include "uuvsmc/campaign/spec.hpp"
 #include "uuvsmc/core/status.hpp"
 #include "uuvsmc/tune/robust.hpp"
@@ -50,7 +51,7 @@ double CvarByScan(const std::vector<double>& j, double alpha) {
 
 /// Tune's options on the campaign's nominal experiment with only C free (K₁…K₄ fixed at the paper's): a small
 /// problem Ipopt solves to its tolerance in a few iterations.
-tune::TuneOptions SmallOptions(const tune::RobustExperiments& ex) {
+tune::TuneOptions SmallOptions(const uuvsmc::campaign::RobustExperiments& ex) {
   tune::TuneOptions o;
   o.objective = tune::Objective::kTracking;
   o.scenario = ex.scenario;
@@ -91,7 +92,7 @@ BOOST_AUTO_TEST_CASE(cvar_epigraph_at_the_optimum_equals_the_direct_cvar) {
   // Every gain fixed (at gains other than the paper's, so that the normalised J_k differ): Ipopt solves the
   // epigraph over t, z₁…z₄ alone, a linear programme, to its tolerance; its optimum must be the CVaR of the J_k.
   const uuvsmc::campaign::CampaignSpec spec = uuvsmc::campaign::ParseCampaignYaml(kCampaign, "test", ".");
-  const tune::RobustExperiments ex = tune::LoadRobustExperiments(spec, 0, 4);
+  const uuvsmc::campaign::RobustExperiments ex = uuvsmc::campaign::LoadRobustExperiments(spec, 0, 4);
   tune::TuneOptions o = SmallOptions(ex);
   o.start.C << 0.6, 0.8, 1.5, 2.0, 0.7, 1.2;
   o.start.K1 *= 1.3;
@@ -111,7 +112,11 @@ BOOST_AUTO_TEST_CASE(cvar_epigraph_at_the_optimum_equals_the_direct_cvar) {
     BOOST_TEST(r.epigraph_last >= r.risk_last - 1e-9);
     BOOST_TEST(std::abs(r.risk_last - CvarByScan(r.costs_final, alpha)) <= 1e-12 * r.risk_last);
     BOOST_TEST(r.tune.verified);  // Theorem 2 proven for the nominal vehicle
-    BOOST_TEST(r.sample_certification.size() == 4u);
+    // Theorem 2 on each sample's plant and initial state: without an observer it needs only the gains' positivity
+    // and m > 2 (docs/certify.md), so every sample is proven
+    const auto cert = uuvsmc::campaign::CertifyRobustSamples(ex.samples, o.layout, r.tune.gains);
+    BOOST_TEST(cert.size() == 4u);
+    for (const auto& c : cert) BOOST_TEST(c.proven, "sample " << c.index);
   }
   // the worst-case epigraph likewise: s* = max J_k
   const tune::RobustResult w = tune::RobustTune(o, ex.samples, {tune::RiskKind::kWorst});
@@ -122,7 +127,7 @@ BOOST_AUTO_TEST_CASE(cvar_epigraph_at_the_optimum_equals_the_direct_cvar) {
 
 BOOST_AUTO_TEST_CASE(robust_tune_has_a_lower_held_out_worst_case_than_the_nominal_tune) {
   const uuvsmc::campaign::CampaignSpec spec = uuvsmc::campaign::ParseCampaignYaml(kCampaign, "test", ".");
-  const tune::RobustExperiments ex = tune::LoadRobustExperiments(spec, 0, 12);
+  const uuvsmc::campaign::RobustExperiments ex = uuvsmc::campaign::LoadRobustExperiments(spec, 0, 12);
   const std::vector<tune::RobustSample> train(ex.samples.begin(), ex.samples.begin() + 4);
   const std::vector<tune::RobustSample> held_out(ex.samples.begin() + 4, ex.samples.end());
   tune::TuneOptions o = SmallOptions(ex);

@@ -3,14 +3,14 @@
 /// experiments (a campaign file's vary section: plant parameters, current, disturbance, initial state; the
 /// nominal model in the controller and the observer, the perturbed plant in the loop), aggregated by a risk
 /// measure — the mean, the CVaR_α (Rockafellar–Uryasev epigraph) or the worst case (epigraph) — and minimised
-/// with Ipopt over the variables of `Tune` (certify constraint set: bounds only).
+/// with Ipopt over the variables of `Tune` (certify constraint set: bounds only). The samples from a campaign
+/// file and their Theorem 2 report: campaign/robust.hpp.
 #pragma once
 
 #include <cstdint>
 #include <string>
 #include <vector>
 
-#include "uuvsmc/campaign/spec.hpp"
 #include "uuvsmc/model/thrusters.hpp"
 #include "uuvsmc/model/vehicle_params.hpp"
 #include "uuvsmc/scenario/scenario.hpp"
@@ -48,22 +48,6 @@ struct RobustSample {
   model::VehicleParams plant;
 };
 
-/// The experiments a robust tune simulates, from a campaign file: the nominal vehicle and layout (the base's
-/// vehicle), the base scenario (t_end and dt as the base sets them), and samples first … first + count − 1.
-struct RobustExperiments {
-  scenario::Scenario scenario;  ///< the base's (the nominal experiment's)
-  model::VehicleParams vehicle{model::VehicleParams::Paper()};
-  model::ThrusterLayout layout{model::ThrusterLayout::Paper()};
-  std::string vehicle_name;
-  std::vector<RobustSample> samples;
-};
-/// @throws InputError naming the campaign key for what a robust tune cannot honour: a sweep section, a varied
-///         controller or observer gain or noise seed (the tuner chooses the gains, runs without noise seeds of its
-///         own), a base controller other than fstsmc, base gains other than the paper's; count < 1, first < 0 or
-///         first + count > the campaign's samples ("--robust-samples"); and as campaign::SampleExperiment.
-[[nodiscard]] RobustExperiments LoadRobustExperiments(const campaign::CampaignSpec& spec, std::int64_t first,
-                                                      std::int64_t count);
-
 /// Per sample: J_k = TrackingCost(terms_k(gains), terms_k(reference), weights) — normalised by that sample's own run
 /// with the reference gains (so the reference gains score the sum of the weights on every sample); NaN where a
 /// run fails. Runs in parallel over `threads` (results do not depend on it).
@@ -73,14 +57,6 @@ struct RobustExperiments {
                                               const model::ThrusterLayout& layout, const control::FstsmcGains& gains,
                                               const control::FstsmcGains& reference, const TrackingWeights& weights,
                                               int threads);
-
-/// Theorem 2 (certify mode, campaign::CertifySliding's defaults) for one sample's vehicle and initial state.
-struct SampleCertification {
-  std::int64_t index{0};
-  bool proven{false};
-  double t3_max{0.0};          ///< max over DOFs of T₃ (s); NaN unless proven
-  double ultimate_s_max{0.0};  ///< max over DOFs of the ultimate bound on |s| after T₃; NaN unless proven
-};
 
 struct RobustResult {
   TuneResult tune;  ///< gains, Ipopt's status and counts, the nominal certification (certification, verified)
@@ -93,8 +69,6 @@ struct RobustResult {
   /// of the costs at that iterate's gains (they agree at an optimum of the epigraph).
   double epigraph_last{0.0};
   double risk_last{0.0};
-  /// Theorem 2 per sample (the training samples' plants and initial states).
-  std::vector<SampleCertification> sample_certification;
 };
 
 /// Minimises the risk of the samples' costs over the gains (options.objective must be kTracking and
@@ -102,18 +76,12 @@ struct RobustResult {
 /// are not imposed). Variables: Tune's 31, then s (worst) or t, z₁…z_N (CVaR); rows s − J_k ≥ 0 or
 /// z_k + t − J_k ≥ 0. Gradients: forward differences of every J_k (options.fd_step), all N × (1 + free) runs of a
 /// point spread over options.threads. Returned: the evaluated point (iterates, trials, difference points) with
-/// the lowest direct risk, certified for the nominal vehicle by Tune's final check (RunCertify).
+/// the lowest direct risk, certified for the nominal vehicle by Tune's final check (RunCertify); the samples'
+/// vehicles are certified by campaign::CertifyRobustSamples (campaign/robust.hpp).
 /// Deterministic, and independent of the thread count.
 /// @throws InputError from options.Validate(), for an objective other than tracking or constraints other than
 ///         certify, empty samples, and as SampleCosts.
 [[nodiscard]] RobustResult RobustTune(const TuneOptions& options, const std::vector<RobustSample>& samples,
                                       const Risk& risk, const ProgressCallback& progress = {});
-
-/// Theorem 2 for each sample's vehicle and initial state with `gains`, observer = the sample scenario's default
-/// (campaign::CertifySliding's assumptions: Y from Theorem 1 under ESHSMO, else the assumed 0.05).
-[[nodiscard]] std::vector<SampleCertification> CertifySamples(const std::vector<RobustSample>& samples,
-                                                              const model::VehicleParams& nominal,
-                                                              const model::ThrusterLayout& layout,
-                                                              const control::FstsmcGains& gains);
 
 }  // namespace uuvsmc::tune
