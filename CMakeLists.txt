@@ -39,6 +39,7 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Boost 1.74 REQUIRED)  # header-only parts: Boost.Interval
+find_package(Pagmo REQUIRED)  # the PSO baseline of the gain synthesis (tune/pso.hpp; Debian's libpagmo-dev)
 
 # Python (optional): the `uuvsmc` module (python/, docs/python.md) for Debian's /usr/bin/python3 with numpy and
 # pybind11 (pybind11-dev python3-dev python3-numpy). AUTO builds it when they are found (not in sanitizer or fuzz
@@ -138,7 +139,7 @@ endif()
 target_link_libraries(uuvsmc PUBLIC Eigen3::Eigen PkgConfig::GMP Boost::boost
                              PRIVATE ${UUVSMC_MPI_LINK}
                                      SUNDIALS::cvode_shared SUNDIALS::arkode_shared SUNDIALS::nvecserial_shared
-                                     PkgConfig::IPOPT PkgConfig::SQLITE3 PkgConfig::LIBCRYPTO yaml-cpp
+                                     PkgConfig::IPOPT $<LINK_ONLY:Pagmo::pagmo> PkgConfig::SQLITE3 PkgConfig::LIBCRYPTO yaml-cpp
                                      nlohmann_json::nlohmann_json fmt::fmt Boost::boost
                                      $<BUILD_INTERFACE:uuvsmc_warnings>)
 target_include_directories(uuvsmc SYSTEM PRIVATE ${RANDOM123_INCLUDE_DIR})
@@ -221,7 +222,11 @@ if(UUVSMC_BUILD_TESTS)
             message(STATUS "GiNaC not found: tests/verify/exact_oracle_test.cpp is not built")
           endif()
         endif()
-        uuvsmc_add_boost_test(test_${area} SOURCES ${test_sources} LABELS unit)
+        set(area_labels unit)
+        if(area STREQUAL "tune_robust")
+          set(area_labels tune)  # robust tuning and the PSO baseline (tens of seconds; no hot-path or parser code)
+        endif()
+        uuvsmc_add_boost_test(test_${area} SOURCES ${test_sources} LABELS ${area_labels})
         add_dependencies(test_${area} uuvsmc_cli)
         if(area STREQUAL "verify" AND GINAC_ORACLE_FOUND)
           target_link_libraries(test_${area} PRIVATE PkgConfig::GINAC_ORACLE)

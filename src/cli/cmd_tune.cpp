@@ -136,6 +136,12 @@ int RunObserverTune(const TuneArgs& args, const tune::TuneOptions& o, const io::
   return 0;
 }
 
+/// The end of a controller tune (Ipopt's, robust or PSO): the outcome and every check printed; exit 0 and the gains
+/// file only when the run is accepted (converged and every re-check holds), otherwise exit 1 and the best point only
+/// with --write-best, its header saying what it is (docs/tuning.md "Outcomes").
+int FinishControllerTune(const TuneArgs& args, const tune::TuneResult& r, const std::filesystem::path& out_path,
+                         std::ostream& out, std::ostream& err);
+
 }  // namespace
 
 int RunTuneCommand(const TuneArgs& args, std::ostream& out, std::ostream& err) {
@@ -201,10 +207,17 @@ int RunTuneCommand(const TuneArgs& args, std::ostream& out, std::ostream& err) {
   if (!args.max_time.empty()) {
     o.max_time = ParseDouble("--max-time", args.max_time, 1e-3, 1e6, "a number of seconds in [0.001, 1e6]");
   }
+  CheckTuneVariantArgs(args);
   const std::filesystem::path out_path(args.out.empty() ? std::string("tuned_gains.yaml") : args.out);
   o.Validate();
   // Checked (probed in its directory) before the solve; a device node, FIFO or directory is refused, never replaced.
   io::CheckOutputTarget(out_path, io::OutputKind::kFile, "--out");
+  if (IsTuneVariant(args)) {  // robust tuning or the PSO baseline (cmd_tune_variants.cpp), judged as Ipopt's run
+    const tune::TuneResult r =
+        RunTuneVariant(args, o, io::TuneAssumptionsText(vehicle.vehicle.name, vehicle.source, o, derived.provenance),
+                       out, err);
+    return FinishControllerTune(args, r, out_path, out, err);
+  }
 
   // One progress line per Ipopt iteration on stderr (the report stays on stdout).
   const tune::ProgressCallback progress = [&](const tune::IterationInfo& i) {
@@ -219,6 +232,13 @@ int RunTuneCommand(const TuneArgs& args, std::ostream& out, std::ostream& err) {
   const tune::TuneResult r = tune::Tune(o, progress);
 
   out << io::TuneResultText(o, r);
+  return FinishControllerTune(args, r, out_path, out, err);
+}
+
+namespace {
+
+int FinishControllerTune(const TuneArgs& args, const tune::TuneResult& r, const std::filesystem::path& out_path,
+                         std::ostream& out, std::ostream& err) {
   out << io::TuneOutcomeText(r);
   const std::string what = "FSTSMC gains satisfying Theorem 2's conditions (controller scope)";
   // Accepted: converged and every re-checked constraint holds; only then the success line. Otherwise exit 1, and
@@ -242,5 +262,7 @@ int RunTuneCommand(const TuneArgs& args, std::ostream& out, std::ostream& err) {
   out << io::TuneWrittenLine(r, out_path.string());
   return 0;
 }
+
+}  // namespace
 
 }  // namespace uuvsmc::cli

@@ -2,8 +2,11 @@
 // main.cpp.
 #pragma once
 
+#include <optional>
 #include <ostream>
 #include <string>
+
+#include "uuvsmc/tune/tune.hpp"
 
 namespace uuvsmc::cli {
 
@@ -63,6 +66,15 @@ struct TuneArgs {
   bool write_best{false};
   // Observer gains (docs/tuning.md "Observer gains"): which gains to tune.
   std::string target{"controller"};  // controller | observer | both
+  // Robust tuning and the PSO baseline (cmd_tune_variants.cpp; docs/tuning.md "Robust objectives", "Global
+  // baseline"). Empty: not given.
+  std::string robust;          // --robust CAMPAIGN.yaml
+  std::string robust_samples;  // --robust-samples N (default 8)
+  std::string robust_holdout;  // --robust-holdout M (default 0)
+  std::string risk;            // --risk mean|worst|cvar:ALPHA (default worst)
+  std::string method;          // --method ipopt|pso (default ipopt)
+  std::string evaluations;     // --evaluations N (pso; default 2000)
+  std::string seed;            // --seed S (pso; default 1)
 };
 
 /// `uuvsmc tune` (docs/tuning.md): a report on `out`, per-iteration progress on `err` (unless quiet); writes the
@@ -72,5 +84,15 @@ struct TuneArgs {
 /// @throws InputError for bad options (exit code 2, nothing written); IoError when the file cannot be written
 ///         (exit code 4).
 int RunTuneCommand(const TuneArgs& args, std::ostream& out, std::ostream& err);
+
+/// Checks the options of robust tuning and the PSO baseline (each only with its mode). @throws InputError.
+void CheckTuneVariantArgs(const TuneArgs& args);
+/// Whether `args` ask for robust tuning or the PSO baseline instead of the nominal Ipopt solve.
+[[nodiscard]] bool IsTuneVariant(const TuneArgs& args);
+/// Runs robust tuning (--robust) or the PSO baseline (--method pso) with the options RunTuneCommand resolved,
+/// prints its report (progress on `err`) and returns the result with its outcome and checks, which RunTuneCommand
+/// judges as it judges Ipopt's nominal run. @throws InputError for bad options.
+[[nodiscard]] tune::TuneResult RunTuneVariant(const TuneArgs& args, tune::TuneOptions options,
+                                              const std::string& vehicle_line, std::ostream& out, std::ostream& err);
 
 }  // namespace uuvsmc::cli

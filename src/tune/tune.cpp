@@ -13,6 +13,7 @@
 
 #include "gain_problem.hpp"
 #include "ipopt_adaptor.hpp"
+#include "setup.hpp"
 #include "tracking.hpp"
 #include "uuvsmc/core/format.hpp"
 #include "uuvsmc/core/status.hpp"
@@ -155,7 +156,7 @@ control::FstsmcGains GainsOf(const Eigen::VectorXd& x, const control::FstsmcGain
   return g;
 }
 
-namespace {
+// The pieces shared with the robust and PSO solvers (src/tune/setup.hpp).
 
 ProblemSetup BaseSetup(const TuneOptions& o, double m_fixed) {
   ProblemSetup s;
@@ -249,15 +250,15 @@ verify::CertifyOptions CertifyCheckOptions() {
   return c;
 }
 
-/// Fills result->passed and result->failed (TuneResult): the outcome, the performance rows of a tracking tune
-/// re-evaluated on a fresh simulation of the returned gains, and the final verify.
+namespace {
+
 std::string G6(double x) { return fmt::format("{:.6g}", x); }
 
+/// Fills result->passed and result->failed (TuneResult): the outcome, the performance rows of a tracking tune
+/// re-evaluated on a fresh simulation of the returned gains, and the final verify.
 void RecordChecks(const TuneOptions& o, GainProblem& problem, TuneResult* r) {
   const auto add = [r](bool holds, std::string text) { (holds ? r->passed : r->failed).push_back(std::move(text)); };
-  add(r->outcome == Outcome::kConverged,
-      std::string("ipopt: ") + ToString(r->outcome) + " (" + r->outcome_reason + "; " + r->ipopt_status_text +
-          " after " + std::to_string(r->iterations) + " iterations)");
+  RecordOutcomeCheck("ipopt", r);
   if (problem.performance_rows() > 0) {
     const std::optional<TrackingTerms> terms = problem.setup().tracking->Simulate(r->gains);
     if (!terms) {
@@ -277,6 +278,19 @@ void RecordChecks(const TuneOptions& o, GainProblem& problem, TuneResult* r) {
                            G6(problem.setup().saturation_limit));
     }
   }
+  RecordVerifyCheck(o, r);
+}
+
+}  // namespace
+
+void RecordOutcomeCheck(const char* label, TuneResult* r) {
+  (r->outcome == Outcome::kConverged ? r->passed : r->failed)
+      .push_back(std::string(label) + ": " + ToString(r->outcome) + " (" + r->outcome_reason + "; " +
+                 r->ipopt_status_text + " after " + std::to_string(r->iterations) + " iterations)");
+}
+
+void RecordVerifyCheck(const TuneOptions& o, TuneResult* r) {
+  const auto add = [r](bool holds, std::string text) { (holds ? r->passed : r->failed).push_back(std::move(text)); };
   if (o.constraints == ConstraintSet::kCertify) {
     add(r->verified, std::string("verify (certify mode): Theorem 2 ") + verify::ToString(r->certification.verdict));
   } else {
@@ -289,8 +303,6 @@ void RecordChecks(const TuneOptions& o, GainProblem& problem, TuneResult* r) {
                                              " required checks fail"));
   }
 }
-
-}  // namespace
 
 TuneResult Tune(const TuneOptions& options, const ProgressCallback& progress) {
   options.Validate();
