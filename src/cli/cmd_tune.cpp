@@ -88,6 +88,7 @@ int RunTuneCommand(const TuneArgs& args, std::ostream& out, std::ostream& err) {
   if (!args.threads.empty()) {
     o.threads = static_cast<int>(ParseUnsigned("--threads", args.threads, 1, 64, "an integer in [1, 64]"));
   }
+  if (!args.gradient.empty()) o.gradient = tune::ParseGradientMethod(args.gradient);
   if (!args.ipopt_print_level.empty()) {
     o.ipopt_print_level = static_cast<int>(
         ParseUnsigned("--ipopt-print-level", args.ipopt_print_level, 0, 12, "an integer in [0, 12]"));

@@ -165,6 +165,9 @@ class CommandLine {
     tune_->add_option("--max-iter", tune_args_.max_iter,
                       "Ipopt iterations of the main solve (default 40 tracking, 500 bound)");
     tune_->add_option("--threads", tune_args_.threads, "threads for the finite differences (default 2)");
+    tune_->add_option("--gradient", tune_args_.gradient,
+                      "tracking gradient: exact | central | forward (default exact; forward for a scenario with an "
+                      "observer or noise)");
     tune_->add_option("--thrust-fraction", tune_args_.thrust_fraction,
                       "tracking: largest (smooth) fraction of samples with a saturated thruster (default: the paper "
                       "gains')");

@@ -52,6 +52,7 @@ struct TuneArgs {
   std::string out;       // empty: tuned_gains.yaml
   std::string max_iter;  // empty: the library default
   std::string threads;   // empty: 2
+  std::string gradient;  // empty: exact where the scenario allows it, else forward
   std::string ipopt_print_level;  // empty: 0
   std::string thrust_fraction;    // empty: the paper gains' smooth saturated fraction
   std::string vehicle;  // empty: the scenario's, else paper

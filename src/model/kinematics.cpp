@@ -1,5 +1,7 @@
 #include "uuvsmc/model/kinematics.hpp"
 
+#include "uuvsmc/model/kinematics_kernels.hpp"
+
 #include <Eigen/Geometry>
 #include <cmath>
 
@@ -8,99 +10,17 @@
 namespace uuvsmc::model {
 namespace {
 
-// Sines and cosines of Θ = (φ, θ, ψ), computed once per evaluation and shared by R, T, T⁻¹ and Ṫ; 1/cos θ and
-// tan θ are filled in by WithSecant once the singularity check has passed.
-struct Trig {
-  double sphi, cphi, sth, cth, spsi, cpsi;
-  double inv_cth{0.0};
-  double tth{0.0};
-};
+// The kernels of model/kinematics_kernels.hpp at double (the Dual instantiation differentiates the same code).
+using Trig = kernels::Trig<double>;
+using kernels::FillEulerRate;
+using kernels::FillEulerRateInverse;
+using kernels::FillJacobianDerivative;
+using kernels::FillRotation;
+using kernels::IsSingular;
+using kernels::WithSecant;
 
-Trig WithSecant(Trig t) noexcept {
-  t.inv_cth = 1.0 / t.cth;
-  t.tth = t.sth * t.inv_cth;
-  return t;
-}
-
-Trig ComputeTrig(const Vector6& eta) noexcept {
-  return {std::sin(eta[3]), std::cos(eta[3]), std::sin(eta[4]),
-          std::cos(eta[4]), std::sin(eta[5]), std::cos(eta[5])};
-}
-
-Trig ComputeTrig(const Vector3& theta) noexcept {
-  return {std::sin(theta[0]), std::cos(theta[0]), std::sin(theta[1]),
-          std::cos(theta[1]), std::sin(theta[2]), std::cos(theta[2])};
-}
-
-bool IsSingular(const Trig& t) noexcept { return std::fabs(t.cth) <= kEulerCosThreshold; }
-
-// R(Θ) = R_z(ψ) R_y(θ) R_x(φ)   [Paper, Eq. (5)], docs/equations.md §2
-void FillRotation(const Trig& t, Eigen::Ref<Matrix3> r) noexcept {
-  r(0, 0) = t.cpsi * t.cth;
-  r(0, 1) = -t.spsi * t.cphi + t.cpsi * t.sth * t.sphi;
-  r(0, 2) = t.spsi * t.sphi + t.cpsi * t.cphi * t.sth;
-  r(1, 0) = t.spsi * t.cth;
-  r(1, 1) = t.cpsi * t.cphi + t.sphi * t.sth * t.spsi;
-  r(1, 2) = -t.cpsi * t.sphi + t.sth * t.spsi * t.cphi;
-  r(2, 0) = -t.sth;
-  r(2, 1) = t.cth * t.sphi;
-  r(2, 2) = t.cth * t.cphi;
-}
-
-// T(Θ), Θ̇ = T ω   docs/equations.md §2. Precondition: t from WithSecant (cos θ ≠ 0).
-void FillEulerRate(const Trig& t, Eigen::Ref<Matrix3> m) noexcept {
-  const double inv_cth = t.inv_cth;
-  const double tth = t.tth;
-  m(0, 0) = 1.0;
-  m(0, 1) = t.sphi * tth;
-  m(0, 2) = t.cphi * tth;
-  m(1, 0) = 0.0;
-  m(1, 1) = t.cphi;
-  m(1, 2) = -t.sphi;
-  m(2, 0) = 0.0;
-  m(2, 1) = t.sphi * inv_cth;
-  m(2, 2) = t.cphi * inv_cth;
-}
-
-// T⁻¹(Θ), ω = T⁻¹ Θ̇   docs/equations.md §2 (closed form, regular everywhere)
-void FillEulerRateInverse(const Trig& t, Eigen::Ref<Matrix3> m) noexcept {
-  m(0, 0) = 1.0;
-  m(0, 1) = 0.0;
-  m(0, 2) = -t.sth;
-  m(1, 0) = 0.0;
-  m(1, 1) = t.cphi;
-  m(1, 2) = t.cth * t.sphi;
-  m(2, 0) = 0.0;
-  m(2, 1) = -t.sphi;
-  m(2, 2) = t.cth * t.cphi;
-}
-
-// Ṫ = ∂T/∂φ φ̇ + ∂T/∂θ θ̇ with Θ̇ = T(Θ) ω   docs/equations.md §2. Precondition: t from WithSecant.
-void FillEulerRateDerivative(const Trig& t, const Vector3& omega, Eigen::Ref<Matrix3> m) noexcept {
-  const double inv_cth = t.inv_cth;
-  const double tth = t.tth;
-  const double inv_cth2 = inv_cth * inv_cth;
-  const double q = omega[1];
-  const double r = omega[2];
-  const double phi_dot = omega[0] + (t.sphi * q + t.cphi * r) * tth;  // Θ̇ = T ω, row 1
-  const double theta_dot = t.cphi * q - t.sphi * r;                   // Θ̇ = T ω, row 2
-  m(0, 0) = 0.0;
-  m(0, 1) = t.cphi * tth * phi_dot + t.sphi * theta_dot * inv_cth2;
-  m(0, 2) = -t.sphi * tth * phi_dot + t.cphi * theta_dot * inv_cth2;
-  m(1, 0) = 0.0;
-  m(1, 1) = -t.sphi * phi_dot;
-  m(1, 2) = -t.cphi * phi_dot;
-  m(2, 0) = 0.0;
-  m(2, 1) = (t.cphi * t.cth * phi_dot + t.sphi * t.sth * theta_dot) * inv_cth2;
-  m(2, 2) = (-t.sphi * t.cth * phi_dot + t.cphi * t.sth * theta_dot) * inv_cth2;
-}
-
-void FillJacobian(const Trig& t, Matrix6* j) noexcept {
-  j->topRightCorner<3, 3>().setZero();
-  j->bottomLeftCorner<3, 3>().setZero();
-  FillRotation(t, j->topLeftCorner<3, 3>());
-  FillEulerRate(t, j->bottomRightCorner<3, 3>());
-}
+Trig ComputeTrig(const Vector6& eta) noexcept { return kernels::ComputeTrig<double>(eta, 3); }
+Trig ComputeTrig(const Vector3& theta) noexcept { return kernels::ComputeTrig<double>(theta, 0); }
 
 void FillJacobianInverse(const Trig& t, Matrix6* j_inv) noexcept {
   Matrix3 r;
@@ -109,14 +29,6 @@ void FillJacobianInverse(const Trig& t, Matrix6* j_inv) noexcept {
   j_inv->topRightCorner<3, 3>().setZero();
   j_inv->bottomLeftCorner<3, 3>().setZero();
   FillEulerRateInverse(t, j_inv->bottomRightCorner<3, 3>());
-}
-
-// J̇ = blockdiag(R S(ω), Ṫ)   docs/equations.md §2 (no angular current)
-void FillJacobianDerivative(const Trig& t, const Matrix3& r, const Vector3& omega, Matrix6* j_dot) noexcept {
-  j_dot->topLeftCorner<3, 3>().noalias() = r * Skew(omega);  // Ṙ = R S(ω)
-  j_dot->topRightCorner<3, 3>().setZero();
-  j_dot->bottomLeftCorner<3, 3>().setZero();
-  FillEulerRateDerivative(t, omega, j_dot->bottomRightCorner<3, 3>());
 }
 
 }  // namespace
@@ -142,14 +54,7 @@ StepStatus EulerRateMatrix(const Vector3& theta, Matrix3* t_out) noexcept {
   return StepStatus::kOk;
 }
 
-StepStatus Jacobian(const Vector6& eta, Matrix6* j_out) noexcept {
-  if (!eta.allFinite()) return StepStatus::kNonFinite;
-  const Trig raw = ComputeTrig(eta);
-  if (IsSingular(raw)) return StepStatus::kEulerSingularity;
-  const Trig t = WithSecant(raw);
-  FillJacobian(t, j_out);  // J(η) = blockdiag(R, T)   [Paper, Eq. (6)]
-  return StepStatus::kOk;
-}
+StepStatus Jacobian(const Vector6& eta, Matrix6* j_out) noexcept { return kernels::JacobianOf<double>(eta, j_out); }
 
 Matrix6 JacobianInverse(const Vector6& eta) noexcept {
   Matrix6 j_inv;
@@ -164,7 +69,7 @@ StepStatus JacobianDerivative(const Vector6& eta, const Vector6& nu, Matrix6* jd
   const Trig t = WithSecant(raw);
   Matrix3 r;
   FillRotation(t, r);
-  FillJacobianDerivative(t, r, nu.tail<3>(), jdot_out);
+  FillJacobianDerivative(t, r, Vector3(nu.tail<3>()), jdot_out);
   return StepStatus::kOk;
 }
 
@@ -198,25 +103,7 @@ Vector6 BodyCurrent(const Vector6& eta, const Vector6& v_f) noexcept {
 }
 
 StepStatus ComputeKinematics(const Vector6& eta, const Vector6& nu, KinematicsTerms* out) noexcept {
-  if (!eta.allFinite() || !nu.allFinite()) return StepStatus::kNonFinite;
-  const Trig raw = ComputeTrig(eta);
-  if (IsSingular(raw)) return StepStatus::kEulerSingularity;
-  const Trig t = WithSecant(raw);
-  Matrix3 r;
-  FillRotation(t, r);
-  // J = blockdiag(R, T)   [Paper, Eq. (6)]
-  out->j.topLeftCorner<3, 3>() = r;
-  out->j.topRightCorner<3, 3>().setZero();
-  out->j.bottomLeftCorner<3, 3>().setZero();
-  FillEulerRate(t, out->j.bottomRightCorner<3, 3>());
-  // J⁻¹ = blockdiag(Rᵀ, T⁻¹)   docs/equations.md §2
-  out->j_inv.topLeftCorner<3, 3>() = r.transpose();
-  out->j_inv.topRightCorner<3, 3>().setZero();
-  out->j_inv.bottomLeftCorner<3, 3>().setZero();
-  FillEulerRateInverse(t, out->j_inv.bottomRightCorner<3, 3>());
-  // J̇ = blockdiag(R S(ω), Ṫ)   docs/equations.md §2
-  FillJacobianDerivative(t, r, nu.tail<3>(), &out->j_dot);
-  return StepStatus::kOk;
+  return kernels::ComputeKinematicsOf<double>(eta, nu, out);
 }
 
 Vector4 QuaternionProduct(const Vector4& a, const Vector4& b) noexcept {

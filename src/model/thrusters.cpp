@@ -153,57 +153,14 @@ ThrusterLayout ThrusterLayout::Paper() {
   return ThrusterLayout(std::move(thrusters));
 }
 
-namespace {
-
-// u = sat(u_command) per thruster and τ_applied = B u, into *out (u_command already there).
-void SaturateInto(const ThrusterLayout& layout, Allocation* out) noexcept {
-  const int n = layout.size();
-  out->u.resize(n);
-  const ThrusterVector& lo = layout.min_thrust();
-  const ThrusterVector& hi = layout.max_thrust();
-  for (int i = 0; i < n; ++i) {
-    const double ui = out->u_command[i];
-    // sat_[min_i, max_i](u_i)   [Paper, Sec. 5.1]; a NaN command passes through as NaN for the caller to detect.
-    if (ui > hi[i]) {
-      out->u[i] = hi[i];
-      out->saturated_mask = static_cast<std::uint16_t>(out->saturated_mask | (1U << i));
-    } else if (ui < lo[i]) {
-      out->u[i] = lo[i];
-      out->saturated_mask = static_cast<std::uint16_t>(out->saturated_mask | (1U << i));
-    } else {
-      out->u[i] = ui;
-    }
-  }
-  detail::WithThrusterCount(n, [&](auto count) {
-    constexpr int kN = decltype(count)::value;
-    const Eigen::Matrix<double, 6, kN> b = layout.configuration();
-    const Eigen::Matrix<double, kN, 1> u = out->u;
-    out->tau_applied.noalias() = b * u;  // τ = B u   [Paper, Eq. (10)]
-  });
-}
-
-}  // namespace
-
 Allocation Allocate(const ThrusterLayout& layout, const Vector6& tau_command) noexcept {
-  Allocation out;
-  const int n = layout.size();
-  out.u_command.resize(n);
-  // The two products on fixed-size n-row copies: for the paper's 8 thrusters, the bits of the former Matrix8x6 code.
-  detail::WithThrusterCount(n, [&](auto count) {
-    constexpr int kN = decltype(count)::value;
-    const Eigen::Matrix<double, kN, 6> pinv = layout.pseudo_inverse();
-    Eigen::Matrix<double, kN, 1> u_command;
-    u_command.noalias() = pinv * tau_command;  // u = B_W⁺ τ   docs/equations.md §4.4
-    out.u_command = u_command;
-  });
-  SaturateInto(layout, &out);
-  return out;
+  return detail::AllocateOf<double>(layout, tau_command);
 }
 
 Allocation Saturate(const ThrusterLayout& layout, const ThrusterVector& u_command) noexcept {
   Allocation out;
   out.u_command = u_command;
-  SaturateInto(layout, &out);
+  detail::SaturateInto(layout, &out);
   return out;
 }
 

@@ -57,18 +57,7 @@ Matrix6 Vehicle::Coriolis(const Vector6& nu) const noexcept {
   return c;
 }
 
-Vector6 Vehicle::CoriolisTimesVelocity(const Vector6& nu) const noexcept {
-  // C(ν)ν = [ν₂ × a; ν₁ × a + ν₂ × b], [a; b] = M ν (docs/equations.md §3.2; Munk moment ν₁ × a included).
-  const Vector6 p = m_ * nu;
-  const Vector3 a = p.head<3>();
-  const Vector3 b = p.tail<3>();
-  const Vector3 nu1 = nu.head<3>();
-  const Vector3 nu2 = nu.tail<3>();
-  Vector6 out;
-  out.head<3>() = nu2.cross(a);
-  out.tail<3>() = nu1.cross(a) + nu2.cross(b);
-  return out;
-}
+Vector6 Vehicle::CoriolisTimesVelocity(const Vector6& nu) const noexcept { return CoriolisTimesVelocityOf<double>(nu); }
 
 Matrix6 Vehicle::Damping(const Vector6& nu) const noexcept {
   // D(ν) = D_L + diag(d_N,i |ν_i|)   [Paper, Sec. 5.1], positive signs (docs/equations.md §3.1)
@@ -80,27 +69,13 @@ Matrix6 Vehicle::Damping(const Vector6& nu) const noexcept {
 Vector6 Vehicle::Restoring(const Vector6& eta) const noexcept { return RestoringFromDown(DownInBody(eta)); }
 
 Vector6 Vehicle::RestoringFromDown(const Vector3& down_in_body) const noexcept {
-  // g(η) = −[f_g + f_b; r_G × f_g + r_B × f_b], f_g = W Rᵀe_z, f_b = −B Rᵀe_z   [Fossen 2011, Eq. (4.6)]
-  const Vector3& f = down_in_body;
-  const Vector3 moment_arm = params_.weight * params_.r_g - params_.buoyancy * params_.r_b;  // W r_G − B r_B
-  Vector6 g;
-  g.head<3>() = -(params_.weight - params_.buoyancy) * f;
-  g.tail<3>() = f.cross(moment_arm);
-  return g;
+  return RestoringFromDownOf<double>(down_in_body);
 }
 
 Vector6 Vehicle::F(const Vector6& nu, const Vector6& eta) const noexcept { return FWithDown(nu, DownInBody(eta)); }
 
 Vector6 Vehicle::FWithDown(const Vector6& nu, const Vector3& down_in_body) const noexcept {
-  // f(ν, η) = C(ν)ν + D(ν)ν + g(η)   [Paper, Eq. (9)]
-  if (linear_damping_is_diagonal_) {
-    const Vector6 d = linear_damping_diagonal_ + params_.quadratic_damping.cwiseProduct(nu.cwiseAbs());
-    return CoriolisTimesVelocity(nu) + d.cwiseProduct(nu) + RestoringFromDown(down_in_body);
-  }
-  Vector6 damping;
-  damping.noalias() = params_.linear_damping * nu;
-  damping += params_.quadratic_damping.cwiseProduct(nu.cwiseAbs()).cwiseProduct(nu);
-  return CoriolisTimesVelocity(nu) + damping + RestoringFromDown(down_in_body);
+  return FWithDownOf<double>(nu, down_in_body);
 }
 
 Vector6 Vehicle::Acceleration(const Vector6& nu, const Vector6& eta, const Vector6& tau) const noexcept {
@@ -109,8 +84,7 @@ Vector6 Vehicle::Acceleration(const Vector6& nu, const Vector6& eta, const Vecto
 
 Vector6 Vehicle::AccelerationWithDown(const Vector6& nu, const Vector3& down_in_body,
                                       const Vector6& tau) const noexcept {
-  // ν̇_r = M⁻¹ (τ − f(ν_r, η))   [Paper, Eq. (8)]
-  return m_inv_ * (tau - FWithDown(nu, down_in_body));
+  return AccelerationWithDownOf<double>(nu, down_in_body, tau);
 }
 
 double Vehicle::KineticEnergy(const Vector6& nu) const noexcept { return 0.5 * nu.dot(m_ * nu); }

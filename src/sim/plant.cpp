@@ -2,6 +2,8 @@
 #include "uuvsmc/sim/plant.hpp"
 
 #include <cmath>
+
+#include <Eigen/Geometry>  // cross() of Vehicle::*Of (model/vehicle.hpp templates)
 #include <numbers>
 #include <type_traits>
 
@@ -74,28 +76,7 @@ StepStatus PlantModel::Derivative(double t, const Vector12& x, const Vector6& ta
 
 StepStatus PlantModel::Derivative(const Vector12& x, const Vector6& tau_applied, const Signals& signals,
                                   Vector12* x_dot_out) const noexcept {
-  if (!x.allFinite() || !tau_applied.allFinite()) return StepStatus::kNonFinite;
-  const Vector6 eta = x.head<6>();
-  const Vector6 v_r = x.tail<6>();
-  const Vector6& v_f = signals.v_f;        // inertial current v_f(t)
-  const Vector6& tau_e = signals.tau_e;    // environmental wrench τ_E(t) = τ_D(t), docs/equations.md §3.3
-  if (!v_f.allFinite()) return StepStatus::kNonFinite;
-  // One evaluation of the angles' trigonometry for both equations: J(η) = blockdiag(R, T), and g(η) reads the
-  // down axis Rᵀe_z off R's third row. kEulerSingularity at |cos θ| ≤ kEulerCosThreshold.
-  Matrix6 j;
-  if (const StepStatus s = model::Jacobian(eta, &j); s != StepStatus::kOk) return s;
-  // η̇ = J(η) v_r + v_f   [Paper, Eq. (6)], block by block.
-  Vector6 eta_dot;
-  eta_dot.head<3>().noalias() = j.topLeftCorner<3, 3>() * v_r.head<3>();
-  eta_dot.tail<3>().noalias() = j.bottomRightCorner<3, 3>() * v_r.tail<3>();
-  eta_dot += v_f;
-  // v̇_r = M⁻¹ (τ_applied + τ_E − C(v_r)v_r − D(v_r)v_r − g(η))   [Paper, Eq. (8)]
-  const Vector3 down = j.block<1, 3>(2, 0).transpose();  // Rᵀe_z = third row of R(Θ)
-  const Vector6 v_r_dot = vehicle_.AccelerationWithDown(v_r, down, tau_applied + tau_e);
-  if (!eta_dot.allFinite() || !v_r_dot.allFinite()) return StepStatus::kNonFinite;
-  x_dot_out->head<6>() = eta_dot;
-  x_dot_out->tail<6>() = v_r_dot;
-  return StepStatus::kOk;
+  return DerivativeOf<double>(x, tau_applied, signals, x_dot_out);
 }
 
 StepStatus PlantModel::QuaternionDerivative(double t, const Vector13& z, const Vector6& tau_applied,
@@ -185,24 +166,22 @@ PlantStatus Rk4Plant::Integrate(double t, X* state) noexcept {
     const double h = span / static_cast<double>(n);
     const double t0 = t_;
     X x = *state;
-    X k1, k2, k3, k4;
+    X xs;
     for (long i = 0; i < n; ++i) {
       const double ti = t0 + static_cast<double>(i) * h;
       // Classical RK4 stages; the wrench is held (ZOH), v_f(t) and τ_E(t) are evaluated at the stage times.
       // The two midpoint stages share one time, so one evaluation of the signals (the same values either way).
-      StepStatus s = Evaluate(model_, model_.EvaluateSignals(ti), x, tau_, &k1);
-      if (s != StepStatus::kOk) return Rk4Error(FromStep(s), ti, Reported(x), s, t);
-      const PlantModel::Signals mid = model_.EvaluateSignals(ti + 0.5 * h);
-      X xs = x + 0.5 * h * k1;
-      s = Evaluate(model_, mid, xs, tau_, &k2);
-      if (s != StepStatus::kOk) return Rk4Error(FromStep(s), ti + 0.5 * h, Reported(xs), s, t);
-      xs = x + 0.5 * h * k2;
-      s = Evaluate(model_, mid, xs, tau_, &k3);
-      if (s != StepStatus::kOk) return Rk4Error(FromStep(s), ti + 0.5 * h, Reported(xs), s, t);
-      xs = x + h * k3;
-      s = Evaluate(model_, model_.EvaluateSignals(ti + h), xs, tau_, &k4);
-      if (s != StepStatus::kOk) return Rk4Error(FromStep(s), ti + h, Reported(xs), s, t);
-      x += (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+      PlantModel::Signals mid;
+      const auto rhs = [&](int stage, const X& at, X* k) noexcept {
+        if (stage == 0) return Evaluate(model_, model_.EvaluateSignals(ti), at, tau_, k);
+        if (stage == 1) mid = model_.EvaluateSignals(ti + 0.5 * h);
+        if (stage < 3) return Evaluate(model_, mid, at, tau_, k);
+        return Evaluate(model_, model_.EvaluateSignals(ti + h), at, tau_, k);
+      };
+      if (const Rk4StageFailure f = Rk4Step(&x, h, rhs, &xs); f.stage >= 0) {
+        const double stage_time = f.stage == 0 ? ti : (f.stage < 3 ? ti + 0.5 * h : ti + h);
+        return Rk4Error(FromStep(f.status), stage_time, Reported(xs), f.status, t);
+      }
       // Commit each completed step, so a failure later in the interval leaves the last good point.
       *state = x;
       if constexpr (std::is_same_v<X, Vector13>) x_ = EulerState(z_, x_);

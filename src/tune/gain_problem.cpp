@@ -2,6 +2,8 @@
 // g ≥ 0 with exact sparse Jacobian, and the tracking objective's finite differences.
 #include "gain_problem.hpp"
 
+#include "uuvsmc/core/dual.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <thread>
@@ -71,17 +73,28 @@ bool GainProblem::DifferencesAt(const Eigen::VectorXd& x) {
   if (fd_x_.size() == x.size() && fd_x_ == x) return fd_ok_;
   fd_x_ = x;
   fd_ok_ = false;
+  exact_.reset();
   if (!TermsAt(x)) return false;
-  // Forward differences in the log variables (relative steps in the gains) and in m, reusing the run at x; the
-  // step is chosen from the measured noise of the objective (docs/tuning.md "Finite differences"). The runs are
-  // independent, so they are spread over threads; each result lands in its own slot (deterministic).
   fd_index_.clear();
   for (int j = 0; j < kVariables; ++j) {
     if (!Fixed(s_, j)) fd_index_.push_back(j);
   }
   const std::size_t n = fd_index_.size();
+  if (s_.gradient == GradientMethod::kExact) {
+    // Forward-mode AD through the same discretised loop (docs/tuning.md "Exact gradient").
+    exact_ = s_.tracking->SimulateWithGradient(GainsOf(x, s_.base), fd_index_, s_.threads);
+    evaluations_ += static_cast<int>((n + kDualLanes - 1) / kDualLanes);
+    fd_ok_ = exact_.has_value();
+    return fd_ok_;
+  }
+  // Differences in the log variables (relative steps in the gains) and in m; forward differences reuse the run at
+  // x. The step is chosen from the measured noise of the objective (docs/tuning.md "Finite differences"). The runs
+  // are independent, so they are spread over threads; each result lands in its own slot (deterministic).
+  const bool central = s_.gradient == GradientMethod::kCentral;
   fd_step_.assign(n, 0.0);
   fd_terms_.assign(n, TrackingTerms{});
+  fd_terms_minus_.assign(central ? n : 0, TrackingTerms{});
+  fd_central_.assign(n, 0);
   std::vector<char> ok(n, 0);
   const auto work = [&](std::size_t first, std::size_t stride) {
     for (std::size_t k = first; k < n; k += stride) {
@@ -89,12 +102,19 @@ bool GainProblem::DifferencesAt(const Eigen::VectorXd& x) {
       Eigen::VectorXd xp = x;
       // Step toward the interior so that x + h stays within the bounds.
       fd_step_[k] = xp[j] + s_.fd_step <= s_.x_upper[j] ? s_.fd_step : -s_.fd_step;
+      fd_central_[k] = central && x[j] - s_.fd_step >= s_.x_lower[j] && x[j] + s_.fd_step <= s_.x_upper[j];
       xp[j] += fd_step_[k];
       const std::optional<TrackingTerms> t = s_.tracking->Simulate(GainsOf(xp, s_.base));
-      if (t) {
-        fd_terms_[k] = *t;
-        ok[k] = 1;
+      if (!t) continue;
+      fd_terms_[k] = *t;
+      if (fd_central_[k]) {
+        Eigen::VectorXd xm = x;
+        xm[j] -= s_.fd_step;
+        const std::optional<TrackingTerms> tm = s_.tracking->Simulate(GainsOf(xm, s_.base));
+        if (!tm) continue;
+        fd_terms_minus_[k] = *tm;
       }
+      ok[k] = 1;
     }
   };
   const std::size_t threads = static_cast<std::size_t>(std::max(1, std::min(s_.threads, 64)));
@@ -108,9 +128,22 @@ bool GainProblem::DifferencesAt(const Eigen::VectorXd& x) {
     Eigen::VectorXd xp = x;
     xp[fd_index_[k]] += fd_step_[k];
     Consider(xp, TrackingCost(fd_terms_[k], s_.tracking_reference, s_.weights), fd_terms_[k]);
+    if (fd_central_[k]) {
+      ++evaluations_;
+      Eigen::VectorXd xm = x;
+      xm[fd_index_[k]] -= s_.fd_step;
+      Consider(xm, TrackingCost(fd_terms_minus_[k], s_.tracking_reference, s_.weights), fd_terms_minus_[k]);
+    }
   }
   fd_ok_ = true;
   return true;
+}
+
+template <class F>
+double GainProblem::SlotDerivative(std::size_t k, const TrackingTerms& at_x, F&& f) const {
+  if (exact_) return f(exact_->Column(fd_index_[k])) - f(TrackingTerms{});  // f is affine in the terms
+  if (fd_central_[k]) return (f(fd_terms_[k]) - f(fd_terms_minus_[k])) / (2.0 * s_.fd_step);
+  return (f(fd_terms_[k]) - f(at_x)) / fd_step_[k];
 }
 
 bool GainProblem::Objective(const Eigen::VectorXd& x, double* f) {
@@ -170,9 +203,9 @@ bool GainProblem::Gradient(const Eigen::VectorXd& x, Eigen::VectorXd* grad) {
     }
     case Objective::kTracking: {
       if (!DifferencesAt(x)) return false;
-      const double f0 = TrackingCost(*cached_terms_, s_.tracking_reference, s_.weights);
+      const auto cost = [&](const TrackingTerms& t) { return TrackingCost(t, s_.tracking_reference, s_.weights); };
       for (std::size_t k = 0; k < fd_index_.size(); ++k) {
-        (*grad)[fd_index_[k]] = (TrackingCost(fd_terms_[k], s_.tracking_reference, s_.weights) - f0) / fd_step_[k];
+        (*grad)[fd_index_[k]] = SlotDerivative(k, *cached_terms_, cost);
       }
       return grad->allFinite();
     }
@@ -200,7 +233,10 @@ bool GainProblem::Constraints(const Eigen::VectorXd& x, Eigen::VectorXd* g, Eige
   if (jac != nullptr) {
     if (!DifferencesAt(x)) return false;
     for (std::size_t k = 0; k < fd_index_.size(); ++k) {
-      jac->block(a, fd_index_[k], p, 1) = (PerformanceValues(fd_terms_[k]) - c0) / fd_step_[k];
+      for (int r = 0; r < p; ++r) {
+        (*jac)(a + r, fd_index_[k]) =
+            SlotDerivative(k, *t, [&](const TrackingTerms& terms) { return PerformanceValues(terms)[r]; });
+      }
     }
   }
   return g->allFinite() && (jac == nullptr || jac->allFinite());

@@ -29,6 +29,9 @@ struct ProblemSetup {
   TrackingTerms tracking_reference;
   TrackingWeights weights;
   double fd_step{1e-4};
+  /// kTracking: the gradient method (kForward reuses the run at x; kCentral takes 2 runs per variable; kExact one
+  /// AD run per kDualLanes variables, TrackingEvaluator::SimulateWithGradient).
+  GradientMethod gradient{GradientMethod::kForward};
   int threads{1};
   /// kTracking: performance constraints RMSEᵢ ≤ rmse_limit·RMSEᵢ⁰ (x, y, z) and S ≤ saturation_limit (smooth
   /// saturated fraction); 0 rows otherwise.
@@ -90,6 +93,12 @@ class GainProblem {
   std::vector<int> fd_index_;
   std::vector<double> fd_step_;
   std::vector<TrackingTerms> fd_terms_;
+  std::vector<TrackingTerms> fd_terms_minus_;  ///< kCentral: the runs at x − hⱼeⱼ
+  std::vector<char> fd_central_;               ///< kCentral: variable k differenced centrally (else one-sided)
+  std::optional<TrackingJacobian> exact_;      ///< kExact: the terms' Jacobian at fd_x_
+  /// ∂(cost or performance row)/∂x_k of difference slot k: the derivative of a function linear in the terms.
+  template <class F>
+  [[nodiscard]] double SlotDerivative(std::size_t k, const TrackingTerms& at_x, F&& f) const;
   std::optional<Best> best_;
 };
 

@@ -30,41 +30,26 @@ class TrackingTermsSink {
 
   void Begin(const sim::RunInfo& info) {
     sample_period_ = info.dt * kTrackingLogStride;
-    terms_ = TrackingTerms{};
-    smooth_ = 0.0;
+    sums_ = TrackingSums<double>{};
     thrust_.Begin(info);
   }
   void OnSample(const sim::SampleView& view) noexcept {
     thrust_.OnSample(view);
     if (view.k % kTrackingLogStride != 0) return;
     const sim::LogRow& row = view.row;
-    for (int i = 0; i < kDof; ++i) {
-      const double e2 = row.error[i] * row.error[i];
-      terms_.rmse[i] += e2;
-      terms_.itse[i] += row.t * e2 * sample_period_;  // ∫ t e² dt, rectangle rule on the control samples
-    }
-    // Smooth count of saturated samples: σ(excess/w_σ), σ(x) = 1/(1 + e^(−x)), with the excess of the command
-    // u = B_W⁺τ_cmd over its range, max_i max(u_i − max_i, min_i − u_i). For symmetric equal limits ±u_max it is
-    // max_i |u_i| − u_max bit for bit (each term is |u_i| − u_max, and rounding x − u_max is monotone in x).
-    const model::Allocation a = model::Allocate(*layout_, row.tau_command);
-    const ThrusterVector& lo = layout_->min_thrust();
-    const ThrusterVector& hi = layout_->max_thrust();
-    double excess = -std::numeric_limits<double>::infinity();
-    for (Eigen::Index i = 0; i < a.u_command.size(); ++i) {
-      const double ui = a.u_command[i];
-      excess = std::max(excess, std::max(ui - hi[i], lo[i] - ui));
-    }
-    smooth_ += 1.0 / (1.0 + std::exp(-excess / weights_->saturation_width));
+    sums_.Add(row.t, row.error, model::Allocate(*layout_, row.tau_command).u_command, *layout_,
+              weights_->saturation_width, sample_period_);
   }
   void End(const sim::RunStatus& status) noexcept { thrust_.End(status); }
 
   [[nodiscard]] long samples() const noexcept { return thrust_.samples(); }
   /// @pre samples() > 0.
   [[nodiscard]] TrackingTerms Terms() const {
-    TrackingTerms t = terms_;
+    TrackingTerms t;
     const double n = static_cast<double>(samples());
-    for (int i = 0; i < kDof; ++i) t.rmse[i] = std::sqrt(t.rmse[i] / n);
-    t.smooth_saturation = smooth_ / n;
+    for (int i = 0; i < kDof; ++i) t.rmse[i] = std::sqrt(sums_.e2[i] / n);
+    t.itse = sums_.te2;
+    t.smooth_saturation = sums_.smooth / n;
     const metrics::ThrustMetrics thrust = thrust_.metrics().thrust;
     t.total_variation = model::ThrustSum(thrust.total_variation_per_s);
     t.saturation_fraction = thrust.saturation_fraction;
@@ -76,8 +61,7 @@ class TrackingTermsSink {
   const TrackingWeights* weights_;
   metrics::OnlineMetricsSink thrust_;
   double sample_period_{0.0};
-  TrackingTerms terms_;
-  double smooth_{0.0};
+  TrackingSums<double> sums_;
 };
 static_assert(sim::LogSink<TrackingTermsSink>);
 

@@ -66,6 +66,22 @@ const char* ToString(ConstraintSet c) noexcept {
   return "unknown";
 }
 
+const char* ToString(GradientMethod g) noexcept {
+  switch (g) {
+    case GradientMethod::kExact: return "exact";
+    case GradientMethod::kCentral: return "central";
+    case GradientMethod::kForward: return "forward";
+  }
+  return "?";
+}
+
+GradientMethod ParseGradientMethod(const std::string& value) {
+  if (value == "exact") return GradientMethod::kExact;
+  if (value == "central") return GradientMethod::kCentral;
+  if (value == "forward") return GradientMethod::kForward;
+  throw InputError("--gradient", value, "exact, central or forward");
+}
+
 const char* ToString(Objective o) noexcept {
   switch (o) {
     case Objective::kBound: return "bound";
@@ -82,6 +98,12 @@ void GainBounds::Fix(int j, const control::FstsmcGains& gains) {
 }
 
 TuneOptions::TuneOptions() : scenario(scenario::FindBuiltinScenario("paper-s1")) {}
+
+GradientMethod TuneOptions::EffectiveGradient() const noexcept {
+  const bool differentiable = scenario.default_observer == "none" && scenario.noise_sigma.isZero(0.0);
+  if (!gradient) return differentiable ? GradientMethod::kExact : GradientMethod::kForward;
+  return *gradient == GradientMethod::kExact && !differentiable ? GradientMethod::kForward : *gradient;
+}
 
 void TuneOptions::Validate() const {
   RequireMargin("--margin", margins.eigen);
@@ -120,6 +142,13 @@ void TuneOptions::Validate() const {
   if (threads < 1 || threads > 64) throw InputError("--threads", std::to_string(threads), "an integer in [1, 64]");
   if (!(std::isfinite(fd_step) && fd_step > 0.0 && fd_step <= 0.1)) {
     throw InputError("fd_step", FormatValue(fd_step), "a step in (0, 0.1]");
+  }
+  // The exact gradient differentiates the loop without observer and noise (docs/tuning.md "Exact gradient").
+  if (objective == Objective::kTracking && gradient == GradientMethod::kExact &&
+      EffectiveGradient() != GradientMethod::kExact) {
+    throw InputError("--gradient", "exact",
+                     "central or forward for scenario " + scenario.name +
+                         " (exact needs a scenario with observer none and no measurement noise)");
   }
   if (!(std::isfinite(tol) && tol > 0.0) || !(std::isfinite(constr_viol_tol) && constr_viol_tol > 0.0)) {
     throw InputError("tol", FormatValue(tol), "positive tolerances");
@@ -174,6 +203,7 @@ ProblemSetup BaseSetup(const TuneOptions& o, double m_fixed) {
   s.weights = o.weights;
   s.fd_step = o.fd_step;
   s.threads = o.threads;
+  s.gradient = o.EffectiveGradient();
   s.base = o.start;
   return s;
 }

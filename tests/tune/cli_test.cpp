@@ -43,6 +43,8 @@ BOOST_AUTO_TEST_CASE(bad_input_is_exit_2_and_writes_nothing) {
       {"tune --thrust-fraction 2 --out g.yaml", "--thrust-fraction"},
       {"tune --scenario no-such-scenario --out g.yaml", "--scenario = no-such-scenario"},
       {"tune --out missing_dir/g.yaml", "--out"},
+      {"tune --gradient backward --out g.yaml", "--gradient = backward"},
+      {"tune --gradient exact --scenario paper-s2 --out g.yaml", "--gradient = exact"},
   };
   for (const auto& c : cases) {
     const auto r = RunCli(c.args, dir.path());

@@ -230,6 +230,7 @@ BOOST_AUTO_TEST_CASE(tracking_on_a_short_scenario_is_verified_and_deterministic)
   o.scenario.t_end = 4.0;
   o.max_iter = 2;
   o.performance_constraints = false;
+  o.gradient = tune::GradientMethod::kForward;  // this case checks the finite differences (exact: tracking_gradient_test)
   const tune::TuneResult a = tune::Tune(o);
   BOOST_TEST(a.verified);
   BOOST_TEST_REQUIRE(a.tracking_reference.has_value());

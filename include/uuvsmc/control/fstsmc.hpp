@@ -11,6 +11,7 @@
 #include <limits>
 
 #include "uuvsmc/control/controller.hpp"
+#include "uuvsmc/control/fstsmc_kernels.hpp"
 #include "uuvsmc/control/gains.hpp"
 #include "uuvsmc/core/status.hpp"
 #include "uuvsmc/core/types.hpp"
@@ -77,7 +78,8 @@ class Fstsmc {
  private:
   model::Vehicle vehicle_;
   FstsmcGains gains_;
-  double neg_inv_m_;  ///< −1/m: q = |s|^(−1/m) gives both exponents (m − 1)/m and (m − 2)/m
+  /// C, K₁…K₄ and −1/m (q = |s|^(−1/m) gives both exponents (m − 1)/m and (m − 2)/m) for kernels::FstsmcLaw.
+  kernels::FstsmcGainsOf<double> law_gains_;
   VfDotFeed feed_;
   Vector6 zeta_{Vector6::Zero()};
   Vector6 zeta_used_{Vector6::Zero()};

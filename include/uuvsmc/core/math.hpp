@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "uuvsmc/core/scalar.hpp"
 #include "uuvsmc/core/types.hpp"
 
 namespace uuvsmc {
@@ -44,18 +45,29 @@ template <int N>
 /// (multiplied in that order, so q² is never formed and cannot overflow for m > 2). x = 0 gives 0 for both.
 /// Within a few ulp of SignedPow(x, (m − 1)/m) and SignedPow(x, (m − 2)/m), plus the effect of rounding the
 /// exponents, ≈ |ln|x||·ε (tests/core/math_test.cpp).
-struct SignedPowPair {
-  double first;   ///< ⌈x⌋^((m−1)/m)
-  double second;  ///< ⌈x⌋^((m−2)/m)
+template <class S>
+struct SignedPowPairOf {
+  S first;   ///< ⌈x⌋^((m−1)/m)
+  S second;  ///< ⌈x⌋^((m−2)/m)
 };
+using SignedPowPair = SignedPowPairOf<double>;
+/// For a scalar type S (double or core/dual.hpp's Dual, whose m may be a variable too); at x = 0 both powers and
+/// their derivatives are 0 (the one-sided choice of docs/tuning.md "Non-smooth points": the true derivative of
+/// ⌈x⌋^a, a < 1, is unbounded there).
+/// @param neg_inv_m −1/m.
+template <class S>
+[[nodiscard]] inline SignedPowPairOf<S> SignedPowsOfMOf(const S& x, const S& neg_inv_m) noexcept {
+  using Ops = ScalarOps<S>;
+  if (x == 0.0) return {Ops::Constant(0.0), Ops::Constant(0.0)};
+  const S magnitude = Ops::Abs(x);
+  const S q = Ops::Pow(magnitude, neg_inv_m);  // |x|^(−1/m)
+  const S first = magnitude * q;               // |x|^((m−1)/m)
+  const S second = first * q;                  // |x|^((m−2)/m)
+  return x > 0.0 ? SignedPowPairOf<S>{first, second} : SignedPowPairOf<S>{S(-first), S(-second)};
+}
 /// @param neg_inv_m −1/m.
 [[nodiscard]] inline SignedPowPair SignedPowsOfM(double x, double neg_inv_m) noexcept {
-  if (x == 0.0) return {0.0, 0.0};
-  const double magnitude = std::fabs(x);
-  const double q = std::pow(magnitude, neg_inv_m);  // |x|^(−1/m)
-  const double first = magnitude * q;               // |x|^((m−1)/m)
-  const double second = first * q;                  // |x|^((m−2)/m)
-  return x > 0.0 ? SignedPowPair{first, second} : SignedPowPair{-first, -second};
+  return SignedPowsOfMOf<double>(x, neg_inv_m);
 }
 
 /// Smallest signed angle: maps an angle (rad) to (−π, π]. [Fossen 2011, ssa]
@@ -70,19 +82,35 @@ struct SignedPowPair {
   return wrapped;
 }
 
-/// Pose error η − η_d with the three angle components wrapped by WrapAngle [docs/equations.md §3.3 item 4].
-[[nodiscard]] inline Vector6 PoseError(const Vector6& eta, const Vector6& eta_d) noexcept {
-  Vector6 e = eta - eta_d;
-  for (int i = 3; i < 6; ++i) e[i] = WrapAngle(e[i]);
+/// WrapAngle of a scalar type S: the wrapped value with the derivatives of the angle (a shift by 2πn).
+template <class S>
+[[nodiscard]] inline S WrapAngleOf(const S& angle) noexcept {
+  return ScalarOps<S>::WithValue(angle, WrapAngle(ScalarOps<S>::Value(angle)));
+}
+
+/// Pose error η − η_d with the three angle components wrapped by WrapAngle [docs/equations.md §3.3 item 4], for a
+/// scalar type S of η (double or Dual; η_d is the reference, double).
+template <class S>
+[[nodiscard]] inline Vec6<S> PoseErrorOf(const Vec6<S>& eta, const Vector6& eta_d) noexcept {
+  Vec6<S> e = eta - eta_d.template cast<S>();
+  for (int i = 3; i < 6; ++i) e[i] = WrapAngleOf(e[i]);
   return e;
 }
 
-/// Skew-symmetric matrix S(a) with S(a) b = a × b.
-[[nodiscard]] inline Matrix3 Skew(const Vector3& a) noexcept {
-  Matrix3 s;
-  s << 0.0, -a.z(), a.y(), a.z(), 0.0, -a.x(), -a.y(), a.x(), 0.0;
+/// Pose error η − η_d with the three angle components wrapped by WrapAngle [docs/equations.md §3.3 item 4].
+[[nodiscard]] inline Vector6 PoseError(const Vector6& eta, const Vector6& eta_d) noexcept {
+  return PoseErrorOf<double>(eta, eta_d);
+}
+
+/// Skew-symmetric matrix S(a) with S(a) b = a × b, for a scalar type S (double or Dual).
+template <class S>
+[[nodiscard]] inline Mat3<S> SkewOf(const Vec3<S>& a) noexcept {
+  Mat3<S> s;
+  s << S(0.0), -a.z(), a.y(), a.z(), S(0.0), -a.x(), -a.y(), a.x(), S(0.0);
   return s;
 }
+/// Skew-symmetric matrix S(a) with S(a) b = a × b.
+[[nodiscard]] inline Matrix3 Skew(const Vector3& a) noexcept { return SkewOf<double>(a); }
 
 [[nodiscard]] constexpr double DegToRad(double deg) noexcept { return deg * std::numbers::pi / 180.0; }
 [[nodiscard]] constexpr double RadToDeg(double rad) noexcept { return rad * 180.0 / std::numbers::pi; }

@@ -42,11 +42,14 @@ inline constexpr double kEulerCosThreshold = 1e-3;
 [[nodiscard]] Vector6 BodyCurrent(const Vector6& eta, const Vector6& v_f) noexcept;
 
 /// All three at one η: J, J⁻¹ and J̇ share their trigonometry, so the control step calls this once.
-struct KinematicsTerms {
-  Matrix6 j;
-  Matrix6 j_inv;
-  Matrix6 j_dot;
+/// (A template over the scalar type for model/kinematics_kernels.hpp; KinematicsTerms is the double one.)
+template <class S>
+struct KinematicsTermsOf {
+  Eigen::Matrix<S, 6, 6> j;
+  Eigen::Matrix<S, 6, 6> j_inv;
+  Eigen::Matrix<S, 6, 6> j_dot;
 };
+using KinematicsTerms = KinematicsTermsOf<double>;
 /// Returns kEulerSingularity (|cos θ| ≤ kEulerCosThreshold) or kNonFinite (η or ν not finite) and then leaves *out
 /// untouched, J⁻¹ included; kOk otherwise.
 [[nodiscard]] StepStatus ComputeKinematics(const Vector6& eta, const Vector6& nu, KinematicsTerms* out) noexcept;

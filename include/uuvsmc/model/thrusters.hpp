@@ -10,6 +10,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "uuvsmc/core/scalar.hpp"
 #include "uuvsmc/core/types.hpp"
 
 namespace uuvsmc::model {
@@ -58,14 +59,18 @@ class ThrusterLayout {
   bool symmetric_{false};
 };
 
-/// Result of one allocation: u = sat(B_W⁺ τ_cmd), τ_applied = B u.
-struct Allocation {
-  ThrusterVector u_command;               ///< B_W⁺ τ_cmd before saturation, N (size n)
-  ThrusterVector u;                       ///< clipped to [min_i, max_i], N (size n)
-  Vector6 tau_applied{Vector6::Zero()};   ///< B u, the wrench the plant and the observer receive
+/// Result of one allocation: u = sat(B_W⁺ τ_cmd), τ_applied = B u; for a scalar type S (double, or core/dual.hpp's
+/// Dual for the tracking objective's exact gradient; Allocation is the double one).
+template <class S>
+struct AllocationOf {
+  using Thrust = Eigen::Matrix<S, Eigen::Dynamic, 1, Eigen::ColMajor, kMaxThrusters, 1>;
+  Thrust u_command;                       ///< B_W⁺ τ_cmd before saturation, N (size n)
+  Thrust u;                               ///< clipped to [min_i, max_i], N (size n)
+  Eigen::Matrix<S, 6, 1> tau_applied{Eigen::Matrix<S, 6, 1>::Zero()};  ///< B u, the wrench the plant and the observer receive
   std::uint16_t saturated_mask{0};        ///< bit i set when thruster i was clipped: u_command,i ∉ [min_i, max_i]
   [[nodiscard]] bool any_saturated() const noexcept { return saturated_mask != 0; }
 };
+using Allocation = AllocationOf<double>;
 
 /// u = sat(B_W⁺ τ) per thruster [docs/equations.md §4.4]. noexcept, allocation-free.
 [[nodiscard]] Allocation Allocate(const ThrusterLayout& layout, const Vector6& tau_command) noexcept;
@@ -94,6 +99,54 @@ void WithThrusterCount(int n, F&& f) noexcept {
       WithThrusterCount<N + 1>(n, f);
     }
   }
+}
+
+/// u = sat(u_command) per thruster and τ_applied = B u, into *out (u_command already there). A command exactly at
+/// a limit is inside (not clipped), so its derivative passes (docs/tuning.md "Non-smooth points"); a clipped one
+/// is the constant limit (derivative 0).
+template <class S>
+void SaturateInto(const ThrusterLayout& layout, AllocationOf<S>* out) noexcept {
+  const int n = layout.size();
+  out->u.resize(n);
+  const ThrusterVector& lo = layout.min_thrust();
+  const ThrusterVector& hi = layout.max_thrust();
+  for (int i = 0; i < n; ++i) {
+    const S ui = out->u_command[i];
+    // sat_[min_i, max_i](u_i)   [Paper, Sec. 5.1]; a NaN command passes through as NaN for the caller to detect.
+    if (ui > hi[i]) {
+      out->u[i] = ScalarOps<S>::Constant(hi[i]);
+      out->saturated_mask = static_cast<std::uint16_t>(out->saturated_mask | (1U << i));
+    } else if (ui < lo[i]) {
+      out->u[i] = ScalarOps<S>::Constant(lo[i]);
+      out->saturated_mask = static_cast<std::uint16_t>(out->saturated_mask | (1U << i));
+    } else {
+      out->u[i] = ui;
+    }
+  }
+  WithThrusterCount(n, [&](auto count) {
+    constexpr int kN = decltype(count)::value;
+    const Eigen::Matrix<double, 6, kN> b = layout.configuration();
+    const Eigen::Matrix<S, kN, 1> u = out->u;
+    out->tau_applied.noalias() = b * u;  // τ = B u   [Paper, Eq. (10)]
+  });
+}
+
+/// model::Allocate for a scalar type S.
+template <class S>
+[[nodiscard]] AllocationOf<S> AllocateOf(const ThrusterLayout& layout, const Eigen::Matrix<S, 6, 1>& tau_command) noexcept {
+  AllocationOf<S> out;
+  const int n = layout.size();
+  out.u_command.resize(n);
+  // The two products on fixed-size n-row copies: for the paper's 8 thrusters, the bits of the former Matrix8x6 code.
+  WithThrusterCount(n, [&](auto count) {
+    constexpr int kN = decltype(count)::value;
+    const Eigen::Matrix<double, kN, 6> pinv = layout.pseudo_inverse();
+    Eigen::Matrix<S, kN, 1> u_command;
+    u_command.noalias() = pinv * tau_command;  // u = B_W⁺ τ   docs/equations.md §4.4
+    out.u_command = u_command;
+  });
+  SaturateInto(layout, &out);
+  return out;
 }
 
 }  // namespace detail

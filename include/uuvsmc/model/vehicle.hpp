@@ -3,6 +3,9 @@
 ///   M ν̇_r + C(ν_r)ν_r + D(ν_r)ν_r + g(η) = τ_T + τ_E,   f(ν_r, η) := C(ν_r)ν_r + D(ν_r)ν_r + g(η).
 #pragma once
 
+#include <type_traits>
+
+#include "uuvsmc/core/scalar.hpp"
 #include "uuvsmc/core/types.hpp"
 #include "uuvsmc/model/vehicle_params.hpp"
 
@@ -46,6 +49,18 @@ class Vehicle {
   [[nodiscard]] Vector6 AccelerationWithDown(const Vector6& nu, const Vector3& down_in_body,
                                              const Vector6& tau) const noexcept;
 
+  /// CoriolisTimesVelocity, RestoringFromDown, FWithDown and AccelerationWithDown for a scalar type S (double or
+  /// core/dual.hpp's Dual): the double members are these templates at double (definitions below the class).
+  template <class S>
+  [[nodiscard]] Vec6<S> CoriolisTimesVelocityOf(const Vec6<S>& nu) const noexcept;
+  template <class S>
+  [[nodiscard]] Vec6<S> RestoringFromDownOf(const Vec3<S>& down_in_body) const noexcept;
+  template <class S>
+  [[nodiscard]] Vec6<S> FWithDownOf(const Vec6<S>& nu, const Vec3<S>& down_in_body) const noexcept;
+  template <class S>
+  [[nodiscard]] Vec6<S> AccelerationWithDownOf(const Vec6<S>& nu, const Vec3<S>& down_in_body,
+                                               const Vec6<S>& tau) const noexcept;
+
   /// ½ νᵀ M ν (J).
   [[nodiscard]] double KineticEnergy(const Vector6& nu) const noexcept;
   /// Potential energy of the restoring forces (J), with z_N the depth of CO (NED, z down) and e_z = [0, 0, 1]ᵀ:
@@ -64,5 +79,62 @@ class Vehicle {
   Vector6 linear_damping_diagonal_;
   bool linear_damping_is_diagonal_{true};
 };
+
+/// |v| element-wise for a scalar type S (cwiseAbs for double).
+template <class S, int N>
+[[nodiscard]] inline Eigen::Matrix<S, N, 1> CwiseAbsOf(const Eigen::Matrix<S, N, 1>& v) noexcept {
+  if constexpr (std::is_same_v<S, double>) {
+    return v.cwiseAbs();
+  } else {
+    Eigen::Matrix<S, N, 1> out;
+    for (int i = 0; i < N; ++i) out[i] = ScalarOps<S>::Abs(v[i]);
+    return out;
+  }
+}
+
+template <class S>
+Vec6<S> Vehicle::CoriolisTimesVelocityOf(const Vec6<S>& nu) const noexcept {
+  // C(ν)ν = [ν₂ × a; ν₁ × a + ν₂ × b], [a; b] = M ν (docs/equations.md §3.2; Munk moment ν₁ × a included).
+  const Vec6<S> p = m_ * nu;
+  const Vec3<S> a = p.template head<3>();
+  const Vec3<S> b = p.template tail<3>();
+  const Vec3<S> nu1 = nu.template head<3>();
+  const Vec3<S> nu2 = nu.template tail<3>();
+  Vec6<S> out;
+  out.template head<3>() = nu2.cross(a);
+  out.template tail<3>() = nu1.cross(a) + nu2.cross(b);
+  return out;
+}
+
+template <class S>
+Vec6<S> Vehicle::RestoringFromDownOf(const Vec3<S>& down_in_body) const noexcept {
+  // g(η) = −[f_g + f_b; r_G × f_g + r_B × f_b], f_g = W Rᵀe_z, f_b = −B Rᵀe_z   [Fossen 2011, Eq. (4.6)]
+  const Vec3<S>& f = down_in_body;
+  const Vector3 moment_arm = params_.weight * params_.r_g - params_.buoyancy * params_.r_b;  // W r_G − B r_B
+  Vec6<S> g;
+  g.template head<3>() = -(params_.weight - params_.buoyancy) * f;
+  g.template tail<3>() = f.cross(moment_arm.template cast<S>());
+  return g;
+}
+
+template <class S>
+Vec6<S> Vehicle::FWithDownOf(const Vec6<S>& nu, const Vec3<S>& down_in_body) const noexcept {
+  // f(ν, η) = C(ν)ν + D(ν)ν + g(η)   [Paper, Eq. (9)]
+  if (linear_damping_is_diagonal_) {
+    const Vec6<S> d = linear_damping_diagonal_ + params_.quadratic_damping.cwiseProduct(CwiseAbsOf(nu));
+    return CoriolisTimesVelocityOf(nu) + d.cwiseProduct(nu) + RestoringFromDownOf(down_in_body);
+  }
+  Vec6<S> damping;
+  damping.noalias() = params_.linear_damping * nu;
+  damping += params_.quadratic_damping.cwiseProduct(CwiseAbsOf(nu)).cwiseProduct(nu);
+  return CoriolisTimesVelocityOf(nu) + damping + RestoringFromDownOf(down_in_body);
+}
+
+template <class S>
+Vec6<S> Vehicle::AccelerationWithDownOf(const Vec6<S>& nu, const Vec3<S>& down_in_body,
+                                        const Vec6<S>& tau) const noexcept {
+  // ν̇_r = M⁻¹ (τ − f(ν_r, η))   [Paper, Eq. (8)]
+  return m_inv_ * (tau - FWithDownOf(nu, down_in_body));
+}
 
 }  // namespace uuvsmc::model

@@ -29,8 +29,10 @@
 #include <memory>
 #include <string>
 
+#include "uuvsmc/core/scalar.hpp"
 #include "uuvsmc/core/status.hpp"
 #include "uuvsmc/core/types.hpp"
+#include "uuvsmc/model/kinematics_kernels.hpp"
 #include "uuvsmc/model/vehicle.hpp"
 #include "uuvsmc/scenario/scenario.hpp"
 #include "uuvsmc/sim/run_types.hpp"
@@ -68,6 +70,12 @@ class PlantModel {
   [[nodiscard]] StepStatus QuaternionDerivative(const Vector13& z, const Vector6& tau_applied,
                                                 const Signals& signals, Vector13* z_dot_out) const noexcept;
 
+  /// Derivative for a scalar type S (double, or core/dual.hpp's Dual for the tracking objective's exact gradient):
+  /// the double Derivative is this template at double (definition below).
+  template <class S>
+  [[nodiscard]] StepStatus DerivativeOf(const Vec12<S>& x, const Vec6<S>& tau_applied, const Signals& signals,
+                                        Vec12<S>* x_dot_out) const noexcept;
+
   [[nodiscard]] const model::Vehicle& vehicle() const noexcept { return vehicle_; }
   [[nodiscard]] const scenario::Signal6& current() const noexcept { return current_; }
   [[nodiscard]] const scenario::Signal6& disturbance() const noexcept { return disturbance_; }
@@ -77,6 +85,60 @@ class PlantModel {
   scenario::Signal6 current_;
   scenario::Signal6 disturbance_;
 };
+
+template <class S>
+StepStatus PlantModel::DerivativeOf(const Vec12<S>& x, const Vec6<S>& tau_applied, const Signals& signals,
+                                    Vec12<S>* x_dot_out) const noexcept {
+  if (!AllFiniteOf(x) || !AllFiniteOf(tau_applied)) return StepStatus::kNonFinite;
+  const Vec6<S> eta = x.template head<6>();
+  const Vec6<S> v_r = x.template tail<6>();
+  const Vector6& v_f = signals.v_f;        // inertial current v_f(t)
+  const Vector6& tau_e = signals.tau_e;    // environmental wrench τ_E(t) = τ_D(t), docs/equations.md §3.3
+  if (!v_f.allFinite()) return StepStatus::kNonFinite;
+  // One evaluation of the angles' trigonometry for both equations: J(η) = blockdiag(R, T), and g(η) reads the
+  // down axis Rᵀe_z off R's third row. kEulerSingularity at |cos θ| ≤ kEulerCosThreshold.
+  Mat6<S> j;
+  if (const StepStatus s = model::kernels::JacobianOf<S>(eta, &j); s != StepStatus::kOk) return s;
+  // η̇ = J(η) v_r + v_f   [Paper, Eq. (6)], block by block.
+  Vec6<S> eta_dot;
+  eta_dot.template head<3>().noalias() = j.template topLeftCorner<3, 3>() * v_r.template head<3>();
+  eta_dot.template tail<3>().noalias() = j.template bottomRightCorner<3, 3>() * v_r.template tail<3>();
+  eta_dot += v_f.template cast<S>();
+  // v̇_r = M⁻¹ (τ_applied + τ_E − C(v_r)v_r − D(v_r)v_r − g(η))   [Paper, Eq. (8)]
+  const Vec3<S> down = j.template block<1, 3>(2, 0).transpose();  // Rᵀe_z = third row of R(Θ)
+  const Vec6<S> v_r_dot =
+      vehicle_.AccelerationWithDownOf<S>(v_r, down, Vec6<S>(tau_applied + tau_e.template cast<S>()));
+  if (!AllFiniteOf(eta_dot) || !AllFiniteOf(v_r_dot)) return StepStatus::kNonFinite;
+  x_dot_out->template head<6>() = eta_dot;
+  x_dot_out->template tail<6>() = v_r_dot;
+  return StepStatus::kOk;
+}
+
+/// Where one classical RK4 step failed: the stage (0…3; −1 for none) and its right-hand side's status.
+struct Rk4StageFailure {
+  int stage{-1};
+  StepStatus status{StepStatus::kOk};
+};
+
+/// One classical RK4 step of length h from *x (Butcher tableau 0, ½, ½, 1; weights 1/6, 1/3, 1/3, 1/6), for any
+/// state type X (Vector12, Vector13, or a Dual vector): `f(stage, xs, &k)` evaluates the right-hand side at
+/// stage 0…3 (times t, t + h/2, t + h/2, t + h) and state xs. On success *x becomes x + h/6 (k₁ + 2k₂ + 2k₃ + k₄);
+/// on failure *x is unchanged and *xs holds the failing stage's state. Rk4Plant and the tracking gradient both
+/// step with it.
+template <class X, class F>
+[[nodiscard]] Rk4StageFailure Rk4Step(X* x, double h, F&& f, X* xs) noexcept {
+  X k1, k2, k3, k4;
+  *xs = *x;
+  if (const StepStatus s = f(0, *xs, &k1); s != StepStatus::kOk) return {0, s};
+  *xs = *x + 0.5 * h * k1;
+  if (const StepStatus s = f(1, *xs, &k2); s != StepStatus::kOk) return {1, s};
+  *xs = *x + 0.5 * h * k2;
+  if (const StepStatus s = f(2, *xs, &k3); s != StepStatus::kOk) return {2, s};
+  *xs = *x + h * k3;
+  if (const StepStatus s = f(3, *xs, &k4); s != StepStatus::kOk) return {3, s};
+  *x += (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+  return {};
+}
 
 /// z = [p_N; q(Θ); v_r] of x = [η; v_r] (model::QuaternionFromEuler).
 [[nodiscard]] Vector13 QuaternionState(const Vector12& x) noexcept;

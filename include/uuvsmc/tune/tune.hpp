@@ -124,6 +124,30 @@ struct TrackingTerms {
   double saturation_fraction{0.0};  ///< fraction of samples with a thruster at its limit (docs/metrics.md)
 };
 
+/// The terms of one tracking run and their Jacobian with respect to the variables x (VariablesOf: log-gains, m),
+/// by forward-mode AD through the discretised loop (docs/tuning.md "Exact gradient"). Columns not asked for are 0.
+struct TrackingJacobian {
+  TrackingTerms terms;  ///< the values of the differentiated run (Simulate's to rounding)
+  Eigen::Matrix<double, kDof, kVariables> rmse{Eigen::Matrix<double, kDof, kVariables>::Zero()};
+  Eigen::Matrix<double, kDof, kVariables> itse{Eigen::Matrix<double, kDof, kVariables>::Zero()};
+  Eigen::Matrix<double, 1, kVariables> total_variation{Eigen::Matrix<double, 1, kVariables>::Zero()};
+  Eigen::Matrix<double, 1, kVariables> smooth_saturation{Eigen::Matrix<double, 1, kVariables>::Zero()};
+  /// Column j as terms: ∂terms/∂x_j (saturation_fraction, a count, 0). TrackingCost and the performance rows are
+  /// linear in the terms, so TrackingCost(Column(j), …) is ∂J/∂x_j.
+  [[nodiscard]] TrackingTerms Column(int j) const;
+};
+
+/// How the tracking objective's gradient (and the performance rows' Jacobian) is computed.
+enum class GradientMethod {
+  kExact,    ///< forward-mode AD through the discretised loop (TrackingEvaluator::SimulateWithGradient)
+  kCentral,  ///< central differences, step fd_step, 2 runs per variable
+  kForward,  ///< forward differences, step fd_step, 1 run per variable (the former method)
+};
+
+[[nodiscard]] const char* ToString(GradientMethod g) noexcept;
+/// "exact", "central" or "forward". @throws InputError("--gradient", value, "exact, central or forward").
+[[nodiscard]] GradientMethod ParseGradientMethod(const std::string& value);
+
 struct TuneOptions {
   Objective objective{Objective::kTracking};
   scenario::Scenario scenario;  ///< default: paper-s1 (set by the constructor)
@@ -151,6 +175,10 @@ struct TuneOptions {
   /// Forward-difference step in the log variables for the tracking gradient (docs/tuning.md: chosen from the
   /// measured noise of the objective) and in m.
   double fd_step{1e-5};
+  /// kTracking: the gradient method (`uuvsmc tune --gradient`). Unset: kExact where the scenario allows it (observer
+  /// none, no measurement noise), else kForward (EffectiveGradient). kExact on another scenario: Validate refuses.
+  std::optional<GradientMethod> gradient;
+  [[nodiscard]] GradientMethod EffectiveGradient() const noexcept;
   int threads{2};  ///< worker threads of the finite differences (results do not depend on it)
   /// Ipopt iterations of the main solve; default 40 for kTracking (each iteration costs ≈ 31 simulations), 500
   /// for the analytic objectives.

@@ -1,0 +1,221 @@
+// The exact gradient of the tracking objective (src/tune/tracking_gradient.cpp, docs/tuning.md "Exact gradient"):
+// the Dual kernels against hand derivatives, the Dual run's values against the double run, and the Jacobian
+// against central differences of the double objective (an independent evaluation: the double path Ipopt sees).
+#include <boost/test/unit_test.hpp>
+
+#include <cmath>
+
+#include <Eigen/Geometry>  // cross() of Vehicle::*Of (model/vehicle.hpp templates)
+#include <optional>
+#include <vector>
+
+#include "tune/gain_problem.hpp"
+#include "tune/tracking.hpp"
+#include "uuvsmc/core/dual.hpp"
+#include "uuvsmc/core/status.hpp"
+#include "uuvsmc/core/math.hpp"
+#include "uuvsmc/model/thrusters.hpp"
+#include "uuvsmc/model/vehicle_params.hpp"
+#include "uuvsmc/scenario/scenario.hpp"
+#include "uuvsmc/tune/tune.hpp"
+
+namespace uuvsmc::tune {
+namespace {
+
+std::vector<int> AllVariables() {
+  std::vector<int> v;
+  for (int j = 0; j < kVariables; ++j) v.push_back(j);
+  return v;
+}
+
+scenario::Scenario ShortS1(double t_end) {
+  scenario::Scenario s = scenario::FindBuiltinScenario("paper-s1");
+  s.t_end = t_end;
+  return s;
+}
+
+TrackingEvaluator Evaluator(const scenario::Scenario& s) {
+  return TrackingEvaluator(s, TrackingWeights{}, model::VehicleParams::Paper(), model::ThrusterLayout::Paper());
+}
+
+/// The paper's gains with every log-gain moved by `shift`·(a fixed pattern) and m by shift.
+control::FstsmcGains Perturbed(double shift) {
+  Eigen::VectorXd x = VariablesOf(control::FstsmcGains{});
+  for (int j = 0; j < kVariables; ++j) x[j] += shift * std::sin(1.0 + 0.7 * j);
+  return GainsOf(x, control::FstsmcGains{});
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_SUITE(tracking_gradient)
+
+// ⌈x⌋^a with a = (m−1)/m, (m−2)/m by hand: ∂/∂x = a|x|^(a−1), ∂/∂m = |x|^a ln|x| ∂a/∂m, ∂a/∂m = 1/m² and 2/m²
+// (odd in x: the x-derivative is even, the m-derivative odd); at x = 0 the one-sided choice 0 for both.
+BOOST_AUTO_TEST_CASE(signed_powers_of_m_against_hand_derivatives) {
+  for (const double m : {2.5, 3.0, 7.0}) {
+    for (const double x : {0.7, -0.7, 3.2, -1e-3}) {
+      const Dual xd = DualVariable(x, 0);
+      const Dual md = DualVariable(m, 1);
+      const SignedPowPairOf<Dual> p = SignedPowsOfMOf<Dual>(xd, Dual(-1.0 / md));
+      const double ax = std::fabs(x);
+      const double sg = x > 0.0 ? 1.0 : -1.0;
+      const double a1 = (m - 1.0) / m;
+      const double a2 = (m - 2.0) / m;
+      BOOST_TEST(p.first.value() == SignedPowsOfM(x, -1.0 / m).first);  // the double function's value, bit for bit
+      BOOST_TEST(p.second.value() == SignedPowsOfM(x, -1.0 / m).second);
+      BOOST_TEST(p.first.derivatives()[0] == a1 * std::pow(ax, a1 - 1.0), boost::test_tools::tolerance(1e-12));
+      BOOST_TEST(p.second.derivatives()[0] == a2 * std::pow(ax, a2 - 1.0), boost::test_tools::tolerance(1e-12));
+      BOOST_TEST(p.first.derivatives()[1] == sg * std::pow(ax, a1) * std::log(ax) / (m * m),
+                 boost::test_tools::tolerance(1e-12));
+      BOOST_TEST(p.second.derivatives()[1] == sg * std::pow(ax, a2) * std::log(ax) * 2.0 / (m * m),
+                 boost::test_tools::tolerance(1e-12));
+    }
+    const SignedPowPairOf<Dual> zero = SignedPowsOfMOf<Dual>(DualVariable(0.0, 0), Dual(-1.0 / DualVariable(m, 1)));
+    BOOST_TEST(zero.first.value() == 0.0);
+    BOOST_TEST(zero.first.derivatives().isZero(0.0));
+    BOOST_TEST(zero.second.derivatives().isZero(0.0));
+  }
+}
+
+// Allocation with clipping by hand: ∂u_cmd/∂τ_j = column j of B⁺; a clipped thruster is the constant limit
+// (derivative 0), an unclipped one passes; ∂τ_applied/∂τ_j = Σ over unclipped thrusters i of B_i B⁺_ij.
+BOOST_AUTO_TEST_CASE(allocation_with_clipping_against_hand_derivatives) {
+  const model::ThrusterLayout layout = model::ThrusterLayout::Paper();
+  Vector6 tau;
+  tau << 9000.0, -2000.0, 500.0, 300.0, -800.0, 1500.0;  // surge beyond what four thrusters give unclipped
+  Vec6<Dual> td;
+  for (int j = 0; j < 6; ++j) td[j] = DualVariable(tau[j], j);
+  const model::AllocationOf<Dual> a = model::detail::AllocateOf<Dual>(layout, td);
+  const model::Allocation ad = model::Allocate(layout, tau);
+  BOOST_TEST_REQUIRE(ad.saturated_mask != 0);
+  BOOST_TEST_REQUIRE(ad.saturated_mask != (1U << layout.size()) - 1U);  // some clipped, some not
+  BOOST_TEST(a.saturated_mask == ad.saturated_mask);
+  const AllocationMatrix& pinv = layout.pseudo_inverse();
+  const ConfigurationMatrix& b = layout.configuration();
+  Matrix6 expected = Matrix6::Zero();
+  for (int i = 0; i < layout.size(); ++i) {
+    const bool clipped = (ad.saturated_mask >> i) & 1U;
+    BOOST_TEST(a.u[i].value() == ad.u[i], boost::test_tools::tolerance(1e-14));  // Eigen's product order
+    for (int j = 0; j < 6; ++j) {
+      BOOST_TEST(a.u_command[i].derivatives()[j] == pinv(i, j), boost::test_tools::tolerance(1e-14));
+      BOOST_TEST(a.u[i].derivatives()[j] == (clipped ? 0.0 : pinv(i, j)), boost::test_tools::tolerance(1e-14));
+    }
+    if (!clipped) expected += b.col(i) * pinv.row(i);
+  }
+  for (int r = 0; r < 6; ++r) {
+    for (int j = 0; j < 6; ++j) {
+      BOOST_TEST(std::fabs(a.tau_applied[r].derivatives()[j] - expected(r, j)) <= 1e-13);  // entries O(1)
+    }
+    BOOST_TEST(a.tau_applied[r].value() == ad.tau_applied[r], boost::test_tools::tolerance(1e-14));
+  }
+}
+
+// The Dual run takes the double run's values (to the rounding of Eigen's product order).
+BOOST_AUTO_TEST_CASE(values_of_the_dual_run_equal_the_objective) {
+  TrackingEvaluator e = Evaluator(ShortS1(2.0));
+  const control::FstsmcGains g;
+  const std::optional<TrackingTerms> t = e.Simulate(g);
+  const std::optional<TrackingJacobian> j = e.SimulateWithGradient(g, AllVariables(), 2);
+  BOOST_TEST_REQUIRE(t.has_value());
+  BOOST_TEST_REQUIRE(j.has_value());
+  for (int i = 0; i < kDof; ++i) {
+    BOOST_TEST(j->terms.rmse[i] == t->rmse[i], boost::test_tools::tolerance(1e-12));
+    BOOST_TEST(j->terms.itse[i] == t->itse[i], boost::test_tools::tolerance(1e-12));
+  }
+  BOOST_TEST(j->terms.total_variation == t->total_variation, boost::test_tools::tolerance(1e-12));
+  BOOST_TEST(j->terms.smooth_saturation == t->smooth_saturation, boost::test_tools::tolerance(1e-12));
+}
+
+// The Jacobian against central differences of the double objective (the path Ipopt sees) at three gain sets,
+// term by term, on the first 3 s of paper-s1 (thrusters saturated in 80 % of the samples: the clip's derivative
+// is exercised). The discretised objective is piecewise smooth with kinks that are dense in the gains: a clip
+// switch at some sample, a sliding variable crossing 0 (where ⌈s⌋^a is steep), a Δu of the total variation
+// crossing 0. A step of 1e-5 crosses several (measured: errors up to 3e-5 of the largest derivative), so the
+// differences take h = 1e-7, which crosses few: relative 1e-6 of each entry plus 1e-6 of the row's largest, plus
+// the difference's own rounding 8ε|term|/h.
+BOOST_AUTO_TEST_CASE(jacobian_against_central_differences) {
+  TrackingEvaluator e = Evaluator(ShortS1(3.0));
+  const TrackingWeights w;
+  const std::optional<TrackingTerms> ref = e.Simulate(control::FstsmcGains{});
+  BOOST_TEST_REQUIRE(ref.has_value());
+  constexpr double kH = 1e-7;
+  constexpr double kEps = 2.220446049250313e-16;
+  // Rows: rmse 0…5, itse 6…11, smooth saturation 12, total variation 13, the cost J 14.
+  const auto rows = [&](const TrackingTerms& t, bool derivative) {
+    Eigen::Matrix<double, 15, 1> r;
+    const TrackingTerms zero;
+    r << t.rmse, t.itse, t.smooth_saturation, t.total_variation,
+        TrackingCost(t, *ref, w) - (derivative ? TrackingCost(zero, *ref, w) : 0.0);
+    return r;
+  };
+  for (const double shift : {0.0, 0.3, -0.4}) {
+    const control::FstsmcGains g = Perturbed(shift);
+    const std::optional<TrackingJacobian> jac = e.SimulateWithGradient(g, AllVariables(), 2);
+    const std::optional<TrackingTerms> at = e.Simulate(g);
+    BOOST_TEST_REQUIRE(jac.has_value());
+    BOOST_TEST_REQUIRE(at.has_value());
+    const Eigen::VectorXd x = VariablesOf(g);
+    Eigen::Matrix<double, 15, kVariables> fd, exact;
+    for (int j = 0; j < kVariables; ++j) {
+      exact.col(j) = rows(jac->Column(j), true);
+      Eigen::VectorXd xp = x, xm = x;
+      xp[j] += kH;
+      xm[j] -= kH;
+      const std::optional<TrackingTerms> tp = e.Simulate(GainsOf(xp, g));
+      const std::optional<TrackingTerms> tm = e.Simulate(GainsOf(xm, g));
+      BOOST_TEST_REQUIRE(tp.has_value());
+      BOOST_TEST_REQUIRE(tm.has_value());
+      fd.col(j) = (rows(*tp, false) - rows(*tm, false)) / (2.0 * kH);
+    }
+    const Eigen::Matrix<double, 15, 1> value = rows(*at, false);
+    for (int r = 0; r < 15; ++r) {
+      const double scale = fd.row(r).cwiseAbs().maxCoeff();
+      const double rounding = 8.0 * kEps * std::fabs(value[r]) / kH;
+      for (int j = 0; j < kVariables; ++j) {
+        const double err = std::fabs(exact(r, j) - fd(r, j));
+        BOOST_TEST_MESSAGE("shift " << shift << " row " << r << " j " << j << " exact " << exact(r, j) << " fd "
+                                    << fd(r, j) << " err/scale " << err / scale);
+        BOOST_TEST(err <= 1e-6 * std::fabs(fd(r, j)) + 1e-6 * scale + rounding,
+                   "shift " << shift << " row " << r << " j " << j << ": " << exact(r, j) << " vs " << fd(r, j));
+      }
+    }
+  }
+}
+
+// A tracking tune with the exact gradient (the default on paper-s1): each gradient is ⌈30/8⌉ = 4 Dual runs, the
+// result is verified and does not depend on the thread count; and the gradient GainProblem hands Ipopt is
+// TrackingCost of the Jacobian's columns at the free variables (m fixed: 0).
+BOOST_AUTO_TEST_CASE(exact_tune_on_a_short_scenario_is_verified_and_deterministic) {
+  TuneOptions o;
+  o.objective = Objective::kTracking;
+  o.scenario.t_end = 4.0;
+  o.max_iter = 2;
+  o.performance_constraints = false;
+  BOOST_TEST_REQUIRE((o.EffectiveGradient() == GradientMethod::kExact));
+  const TuneResult a = Tune(o);
+  BOOST_TEST(a.verified);
+  BOOST_TEST(a.iterations >= 1);
+  o.threads = 1;
+  const TuneResult b = Tune(o);
+  BOOST_TEST((a.gains.K1 - b.gains.K1).cwiseAbs().maxCoeff() == 0.0);
+  BOOST_TEST((a.gains.C - b.gains.C).cwiseAbs().maxCoeff() == 0.0);
+  BOOST_TEST(a.objective_final == b.objective_final);
+}
+
+BOOST_AUTO_TEST_CASE(gradient_method_words) {
+  BOOST_TEST((ParseGradientMethod("exact") == GradientMethod::kExact));
+  BOOST_TEST((ParseGradientMethod("central") == GradientMethod::kCentral));
+  BOOST_TEST((ParseGradientMethod("forward") == GradientMethod::kForward));
+  BOOST_CHECK_THROW((void)ParseGradientMethod("backward"), InputError);
+  TuneOptions o;
+  o.scenario = scenario::FindBuiltinScenario("paper-s2");  // ESHSMO: not differentiated
+  BOOST_TEST((o.EffectiveGradient() == GradientMethod::kForward));
+  o.gradient = GradientMethod::kExact;
+  BOOST_CHECK_THROW(o.Validate(), InputError);
+  o.scenario = scenario::FindBuiltinScenario("paper-s1");
+  BOOST_TEST((o.EffectiveGradient() == GradientMethod::kExact));
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+}  // namespace uuvsmc::tune
