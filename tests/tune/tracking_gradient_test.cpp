@@ -70,13 +70,6 @@ BOOST_AUTO_TEST_CASE(signed_powers_of_m_against_hand_derivatives) {
       BOOST_TEST(p.second.derivatives()[1] == sg * std::pow(ax, a2) * std::log(ax) * 2.0 / (m * m),
                  boost::test_tools::tolerance(1e-12));
     }
-    // Below 1e-150 (|x|^(a−1) would overflow) the derivative is the one at 0; the value stays the double one.
-    for (const double tiny : {1e-200, -1e-300, 5e-320}) {
-      const SignedPowPairOf<Dual> p = SignedPowsOfMOf<Dual>(DualVariable(tiny, 0), Dual(-1.0 / DualVariable(m, 1)));
-      BOOST_TEST(p.first.value() == SignedPowsOfM(tiny, -1.0 / m).first);
-      BOOST_TEST(p.first.derivatives().isZero(0.0));
-      BOOST_TEST(p.second.derivatives().isZero(0.0));
-    }
     const SignedPowPairOf<Dual> zero = SignedPowsOfMOf<Dual>(DualVariable(0.0, 0), Dual(-1.0 / DualVariable(m, 1)));
     BOOST_TEST(zero.first.value() == 0.0);
     BOOST_TEST(zero.first.derivatives().isZero(0.0));

@@ -6,8 +6,7 @@
 /// double kernel up to the summation order of Eigen's products; derivatives follow by the chain rule.
 ///
 /// One-sided derivatives at the non-smooth points (the value there is the double function's):
-///   |x| at x = 0: +∂x (the right derivative); sgn(x): 0 everywhere; ⌈x⌋^a at x = 0: 0 (SignedPowsOfM), and for
-///   0 < |x| < 1e-150, where |x|^(a−1) overflows (ScalarOps<Dual>::Pow);
+///   |x| at x = 0: +∂x (the right derivative); sgn(x): 0 everywhere; ⌈x⌋^a at x = 0: 0 (SignedPowsOfM);
 ///   a clip at its limit: the derivative of the branch the comparison takes (model::Allocate: inside at equality).
 #pragma once
 
@@ -34,13 +33,9 @@ struct ScalarOps<Dual> {
   static Dual Abs(const Dual& x) noexcept {
     return Dual(std::fabs(x.value()), x.value() < 0.0 ? DualLanes(-x.derivatives()) : x.derivatives());
   }
-  /// ∂(x^y) = x^y (y ∂x/x + ln x ∂y), x > 0, with ∂x/x formed first (both may be tiny). Below kPowTiny, where
-  /// x^(y−1) overflows for the exponents of ⌈s⌋^a (y = −1/m), the derivative is 0: the one-sided choice at x = 0
-  /// (SignedPowsOfM) extended to where the true derivative is not representable (docs/tuning.md).
-  static constexpr double kPowTiny = 1e-150;
+  /// ∂(x^y) = x^y (y ∂x/x + ln x ∂y), x > 0, with ∂x/x formed first (both may be tiny).
   static Dual Pow(const Dual& x, const Dual& y) noexcept {
     const double v = std::pow(x.value(), y.value());
-    if (x.value() < kPowTiny) return Dual(v, DualLanes::Zero());
     return Dual(v, (x.derivatives() / x.value()) * (v * y.value()) + y.derivatives() * (v * std::log(x.value())));
   }
   static Dual Sin(const Dual& x) noexcept {
