@@ -4,7 +4,6 @@
 
 #include <cmath>
 
-#include <Eigen/Geometry>  // cross() of Vehicle::*Of (model/vehicle.hpp templates)
 
 #include "uuvsmc/core/math.hpp"
 #include "uuvsmc/model/kinematics.hpp"

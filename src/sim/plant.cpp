@@ -3,7 +3,6 @@
 
 #include <cmath>
 
-#include <Eigen/Geometry>  // cross() of Vehicle::*Of (model/vehicle.hpp templates)
 #include <numbers>
 #include <type_traits>
 

@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include <Eigen/Geometry>  // cross() of Vehicle::*Of (model/vehicle.hpp templates)
 #include <thread>
 #include <vector>
 

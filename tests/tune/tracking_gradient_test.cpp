@@ -5,7 +5,6 @@
 
 #include <cmath>
 
-#include <Eigen/Geometry>  // cross() of Vehicle::*Of (model/vehicle.hpp templates)
 #include <optional>
 #include <vector>
 

@@ -5,6 +5,8 @@
 
 #include <type_traits>
 
+#include <Eigen/Geometry>  // cross() in the Vehicle::*Of templates
+
 #include "uuvsmc/core/scalar.hpp"
 #include "uuvsmc/core/types.hpp"
 #include "uuvsmc/model/vehicle_params.hpp"
