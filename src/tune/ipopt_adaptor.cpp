@@ -128,27 +128,10 @@ class GainTnlp : public Ipopt::TNLP {
                              Ipopt::Number inf_du, Ipopt::Number, Ipopt::Number, Ipopt::Number, Ipopt::Number,
                              Ipopt::Number alpha_pr, Ipopt::Index, const Ipopt::IpoptData*,
                              Ipopt::IpoptCalculatedQuantities*) override {
-    using Seconds = std::chrono::duration<double>;
     const auto now = std::chrono::steady_clock::now();
-    IterationInfo info;
-    info.iteration = iter;
-    info.objective = obj_value;
-    info.constraint_violation = inf_pr;
-    info.dual_infeasibility = inf_du;
-    info.evaluations = problem_->evaluations();
+    IterationInfo info = IterationRecord(settings_, solve_start_, now, iter, obj_value, inf_pr, inf_du, alpha_pr,
+                                         problem_->evaluations());
     info.projection = settings_.projection;
-    info.step = alpha_pr;
-    info.elapsed_s = Seconds(now - settings_.run_start).count();
-    info.max_iter = settings_.max_iter;
-    // Remaining: the iteration rate of this solve times the iterations left, capped by the deadline.
-    info.remaining_s = kNaN;
-    if (iter > 0) {
-      info.remaining_s = Seconds(now - solve_start_).count() / iter * std::max(0, settings_.max_iter - iter);
-    }
-    if (settings_.deadline) {
-      const double left = std::max(0.0, Seconds(*settings_.deadline - now).count());
-      info.remaining_s = std::isnan(info.remaining_s) ? left : std::min(info.remaining_s, left);
-    }
     outcome_->history.push_back(info);
     outcome_->iterations = iter;
     if (progress_) progress_(info);
@@ -196,6 +179,28 @@ std::string StatusText(Ipopt::ApplicationReturnStatus s) {
 }  // namespace
 
 std::string IpoptStatusText(int status) { return StatusText(static_cast<Ipopt::ApplicationReturnStatus>(status)); }
+
+IterationInfo IterationRecord(const SolveSettings& settings, std::chrono::steady_clock::time_point solve_start,
+                              std::chrono::steady_clock::time_point now, int iter, double objective, double inf_pr,
+                              double inf_du, double alpha_pr, int evaluations) {
+  using Seconds = std::chrono::duration<double>;
+  IterationInfo info;
+  info.iteration = iter;
+  info.objective = objective;
+  info.constraint_violation = inf_pr;
+  info.dual_infeasibility = inf_du;
+  info.evaluations = evaluations;
+  info.step = alpha_pr;
+  info.elapsed_s = Seconds(now - settings.run_start).count();
+  info.max_iter = settings.max_iter;
+  info.remaining_s = kNaN;
+  if (iter > 0) info.remaining_s = Seconds(now - solve_start).count() / iter * std::max(0, settings.max_iter - iter);
+  if (settings.deadline) {
+    const double left = std::max(0.0, Seconds(*settings.deadline - now).count());
+    info.remaining_s = std::isnan(info.remaining_s) ? left : std::min(info.remaining_s, left);
+  }
+  return info;
+}
 
 const char* ToString(Outcome o) noexcept {
   switch (o) {

@@ -43,6 +43,14 @@ struct SolveOutcome {
 
 /// The name of an Ipopt::ApplicationReturnStatus given as its int value ("Solve_Succeeded", …).
 [[nodiscard]] std::string IpoptStatusText(int status);
+/// The progress record of one Ipopt iteration at time `now` (every solve's intermediate_callback): Ipopt's values,
+/// the wall time since settings.run_start, and the remaining time of this solve estimated as its iteration rate
+/// since solve_start times the iterations left to settings.max_iter, capped by what settings.deadline leaves (NaN
+/// before the first iteration without a deadline).
+[[nodiscard]] IterationInfo IterationRecord(const SolveSettings& settings,
+                                            std::chrono::steady_clock::time_point solve_start,
+                                            std::chrono::steady_clock::time_point now, int iter, double objective,
+                                            double inf_pr, double inf_du, double alpha_pr, int evaluations);
 
 [[nodiscard]] SolveOutcome SolveWithIpopt(GainProblem* problem, const SolveSettings& settings,
                                           const ProgressCallback& progress);

@@ -213,24 +213,10 @@ class ObserverTnlp : public Ipopt::TNLP {
                              Ipopt::Number inf_du, Ipopt::Number, Ipopt::Number, Ipopt::Number, Ipopt::Number,
                              Ipopt::Number alpha_pr, Ipopt::Index, const Ipopt::IpoptData*,
                              Ipopt::IpoptCalculatedQuantities*) override {
-    using Seconds = std::chrono::duration<double>;
     const auto now = std::chrono::steady_clock::now();
-    IterationInfo info;
-    info.iteration = iter;
-    info.objective = obj_value;
-    info.constraint_violation = inf_pr;
-    info.dual_infeasibility = inf_du;
-    info.evaluations = evaluations_;
+    IterationInfo info =
+        IterationRecord(settings_, solve_start_, now, iter, obj_value, inf_pr, inf_du, alpha_pr, evaluations_);
     info.observer = true;
-    info.step = alpha_pr;
-    info.elapsed_s = Seconds(now - settings_.run_start).count();
-    info.max_iter = settings_.max_iter;
-    info.remaining_s = iter > 0 ? Seconds(now - solve_start_).count() / iter * std::max(0, settings_.max_iter - iter)
-                                : kNaN;
-    if (settings_.deadline) {
-      const double left = std::max(0.0, Seconds(*settings_.deadline - now).count());
-      info.remaining_s = std::isnan(info.remaining_s) ? left : std::min(info.remaining_s, left);
-    }
     result_->history.push_back(info);
     result_->iterations = iter;
     if (progress_) progress_(info);

@@ -219,17 +219,7 @@ TuneResult TuneWithPso(const TuneOptions& options, const PsoOptions& pso, const 
     }
     result.constraints = r;
   }
-  verify::VerifyOptions vo;
-  vo.assumptions = options.verify.assumptions;
-  vo.scope = verify::VerifyScope::kController;
-  result.verification = verify::RunVerification(result.gains, observer::EshsmoGains{}, vo);
-  if (options.constraints == ConstraintSet::kCertify) {
-    result.certification = verify::RunCertify(result.gains, std::nullopt, CertifyAssumptionsOf(options, result.gains),
-                                              CertifyCheckOptions());
-    result.verified = result.certification.verdict == verify::Verdict::kProven;
-  } else {
-    result.verified = result.verification.all_hold;
-  }
+  VerifyReturnedGains(options, &result);
   RecordOutcomeCheck("pso", &result);
   RecordVerifyCheck(options, &result);
   result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

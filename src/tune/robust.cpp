@@ -319,18 +319,13 @@ class RobustTnlp : public Ipopt::TNLP {
   }
   bool intermediate_callback(Ipopt::AlgorithmMode, Ipopt::Index iter, Ipopt::Number obj, Ipopt::Number inf_pr,
                              Ipopt::Number inf_du, Ipopt::Number, Ipopt::Number, Ipopt::Number, Ipopt::Number,
-                             Ipopt::Number, Ipopt::Index, const Ipopt::IpoptData*,
+                             Ipopt::Number alpha_pr, Ipopt::Index, const Ipopt::IpoptData*,
                              Ipopt::IpoptCalculatedQuantities*) override {
-    IterationInfo info;
-    info.iteration = iter;
-    info.objective = obj;
-    info.constraint_violation = inf_pr;
-    info.dual_infeasibility = inf_du;
-    info.evaluations = p_->evaluations();
+    const auto now = std::chrono::steady_clock::now();
+    const IterationInfo info =
+        IterationRecord(settings_, solve_start_, now, iter, obj, inf_pr, inf_du, alpha_pr, p_->evaluations());
     out_->history.push_back(info);
     out_->iterations = iter;
-    const auto now = std::chrono::steady_clock::now();
-    info.elapsed_s = std::chrono::duration<double>(now - settings_.run_start).count();
     if (progress_) progress_(info);
     // The wall-clock limit (TuneOptions::max_time), checked once per iteration as Tune's adaptor does.
     if (settings_.deadline && now >= *settings_.deadline) {
@@ -344,6 +339,7 @@ class RobustTnlp : public Ipopt::TNLP {
   RobustProblem* p_;
   Eigen::VectorXd start_;
   const SolveSettings& settings_;
+  std::chrono::steady_clock::time_point solve_start_{std::chrono::steady_clock::now()};
   const ProgressCallback& progress_;
   RobustOutcome* out_;
 };
@@ -529,14 +525,7 @@ RobustResult RobustTune(const TuneOptions& options, const std::vector<RobustSamp
   result.tune.evaluations = problem.evaluations() + static_cast<int>(samples.size());  // + the reference runs
 
   // Stability: Theorem 2 for the nominal vehicle by Tune's final check (the samples': campaign/robust.hpp).
-  verify::VerifyOptions vo;
-  vo.assumptions = options.verify.assumptions;
-  vo.scope = verify::VerifyScope::kController;
-  result.tune.verification = verify::RunVerification(result.tune.gains, observer::EshsmoGains{}, vo);
-  result.tune.certification = verify::RunCertify(result.tune.gains, std::nullopt,
-                                                 CertifyAssumptionsOf(options, result.tune.gains),
-                                                 CertifyCheckOptions());
-  result.tune.verified = result.tune.certification.verdict == verify::Verdict::kProven;
+  VerifyReturnedGains(options, &result.tune);  // options.constraints is kCertify (RunRobust requires it)
   RecordOutcomeCheck("ipopt", &result.tune);
   RecordVerifyCheck(options, &result.tune);
   result.tune.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -26,6 +26,9 @@ TrackingTerms AttachTracking(const TuneOptions& o, std::optional<TrackingEvaluat
 [[nodiscard]] verify::CertifyAssumptions CertifyAssumptionsOf(const TuneOptions& o, const control::FstsmcGains& gains);
 /// Certify mode's Theorem 2 without simulations and inverse margins (the final check's options).
 [[nodiscard]] verify::CertifyOptions CertifyCheckOptions();
+/// The final check of the returned gains r->gains: audit-mode verify (controller scope) always, for the report, and
+/// certify mode's Theorem 2 for ConstraintSet::kCertify; sets r->verification, r->certification and r->verified.
+void VerifyReturnedGains(const TuneOptions& o, TuneResult* r);
 /// The first of TuneResult::passed / failed: the solver's outcome (`label` "ipopt" or "pso"), holding only when
 /// it converged (docs/tuning.md "Outcomes").
 void RecordOutcomeCheck(const char* label, TuneResult* r);

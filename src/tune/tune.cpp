@@ -315,6 +315,20 @@ void RecordChecks(const TuneOptions& o, GainProblem& problem, TuneResult* r) {
 
 }  // namespace
 
+void VerifyReturnedGains(const TuneOptions& o, TuneResult* r) {
+  verify::VerifyOptions vo;  // `uuvsmc verify --mode audit`'s, with the assumptions the constraints used
+  vo.assumptions = o.verify.assumptions;
+  vo.scope = verify::VerifyScope::kController;
+  r->verification = verify::RunVerification(r->gains, observer::EshsmoGains{}, vo);
+  if (o.constraints == ConstraintSet::kCertify) {
+    r->certification =
+        verify::RunCertify(r->gains, std::nullopt, CertifyAssumptionsOf(o, r->gains), CertifyCheckOptions());
+    r->verified = r->certification.verdict == verify::Verdict::kProven;
+  } else {
+    r->verified = r->verification.all_hold;
+  }
+}
+
 void RecordOutcomeCheck(const char* label, TuneResult* r) {
   (r->outcome == Outcome::kConverged ? r->passed : r->failed)
       .push_back(std::string(label) + ": " + ToString(r->outcome) + " (" + r->outcome_reason + "; " +
@@ -428,17 +442,7 @@ TuneResult Tune(const TuneOptions& options, const ProgressCallback& progress) {
 
   // 3. Trust, then verify: the returned point against verify's own checks. Audit mode (controller scope, interval
   //    certificate) always, for the report; the final check is certify mode's Theorem 2 for kCertify.
-  verify::VerifyOptions vo;  // `uuvsmc verify --mode audit`'s, with the assumptions the constraints used
-  vo.assumptions = options.verify.assumptions;
-  vo.scope = verify::VerifyScope::kController;
-  result.verification = verify::RunVerification(result.gains, observer::EshsmoGains{}, vo);
-  if (options.constraints == ConstraintSet::kCertify) {
-    result.certification = verify::RunCertify(result.gains, std::nullopt, CertifyAssumptionsOf(options, result.gains),
-                                              CertifyCheckOptions());
-    result.verified = result.certification.verdict == verify::Verdict::kProven;
-  } else {
-    result.verified = result.verification.all_hold;
-  }
+  VerifyReturnedGains(options, &result);
   RecordChecks(options, problem, &result);
   result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return result;
