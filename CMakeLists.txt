@@ -9,6 +9,8 @@ option(UUVSMC_BUILD_PROOFS "Build the symbolic proof checks (label proofs, needs
 option(UUVSMC_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(UUVSMC_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 option(UUVSMC_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+set(UUVSMC_UNIT_TEST_AREAS "" CACHE STRING
+    "The tests/<area> folders to build as unit tests, a ;-list (empty: all); CI's sanitizer pass builds a subset")
 option(UUVSMC_BUILD_FUZZERS "Build the libFuzzer targets of fuzz/ (needs clang; label fuzz; fuzz/README.md)" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
@@ -211,6 +213,9 @@ if(UUVSMC_BUILD_TESTS)
   file(GLOB UUVSMC_TEST_AREAS LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/tests
        ${CMAKE_CURRENT_SOURCE_DIR}/tests/*)
   foreach(area IN LISTS UUVSMC_TEST_AREAS)
+    if(UUVSMC_UNIT_TEST_AREAS AND NOT area IN_LIST UUVSMC_UNIT_TEST_AREAS)
+      continue()
+    endif()
     if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/tests/${area} AND NOT area MATCHES "^(support|install)$")
       file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/${area}/*_test.cpp)
       if(test_sources)
