@@ -124,21 +124,9 @@ TuneResult TuneWithPso(const TuneOptions& options, const PsoOptions& pso, const 
   context->setup = BaseSetup(options, m_fixed);
   ProblemSetup& s = context->setup;
   const Eigen::VectorXd x0 = Clip(VariablesOf(options.start), s.x_lower, s.x_upper);
-  if (options.objective == Objective::kBound) {  // C held at the start's value, as Tune does
-    for (int i = 0; i < kDof; ++i) s.x_lower[kGainsPerDof * i] = s.x_upper[kGainsPerDof * i] = x0[kGainsPerDof * i];
-  }
-  s.objective = options.objective;
-  s.x_start = x0;
-  s.x_reference = VariablesOf(options.reference);
   TuneResult result;
   std::optional<TrackingEvaluator> tracking;
-  if (options.objective == Objective::kTracking) {
-    const TrackingTerms ref = AttachTracking(options, &tracking, &s);
-    result.tracking_reference = ref;
-    s.performance_constraints = options.performance_constraints;
-    s.rmse_limit = options.rmse_limit;
-    s.saturation_limit = options.thrust_fraction.value_or(ref.smooth_saturation);
-  }
+  AttachObjective(options, x0, &s, &tracking, &result);
   s.threads = 1;  // no nested threads: the swarm's batch is spread instead
   context->threads = options.threads;
   for (int j = 0; j < kVariables; ++j) {

@@ -26,6 +26,11 @@ TrackingTerms AttachTracking(const TuneOptions& o, std::optional<TrackingEvaluat
 [[nodiscard]] verify::CertifyAssumptions CertifyAssumptionsOf(const TuneOptions& o, const control::FstsmcGains& gains);
 /// Certify mode's Theorem 2 without simulations and inverse margins (the final check's options).
 [[nodiscard]] verify::CertifyOptions CertifyCheckOptions();
+/// The objective of the main solve on top of BaseSetup's *s, started at x0: C held fixed for kBound, the reference,
+/// and for kTracking the evaluator (into *tracking, its reference run in result->tracking_reference) and the
+/// performance rows' limits.
+void AttachObjective(const TuneOptions& o, const Eigen::VectorXd& x0, ProblemSetup* s,
+                     std::optional<TrackingEvaluator>* tracking, TuneResult* result);
 /// The final check of the returned gains r->gains: audit-mode verify (controller scope) always, for the report, and
 /// certify mode's Theorem 2 for ConstraintSet::kCertify; sets r->verification, r->certification and r->verified.
 void VerifyReturnedGains(const TuneOptions& o, TuneResult* r);

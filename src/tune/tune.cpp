@@ -315,6 +315,23 @@ void RecordChecks(const TuneOptions& o, GainProblem& problem, TuneResult* r) {
 
 }  // namespace
 
+void AttachObjective(const TuneOptions& o, const Eigen::VectorXd& x0, ProblemSetup* s,
+                     std::optional<TrackingEvaluator>* tracking, TuneResult* result) {
+  if (o.objective == Objective::kBound) {  // C held at the start's value
+    for (int i = 0; i < kDof; ++i) s->x_lower[kGainsPerDof * i] = s->x_upper[kGainsPerDof * i] = x0[kGainsPerDof * i];
+  }
+  s->objective = o.objective;
+  s->x_start = x0;
+  s->x_reference = VariablesOf(o.reference);
+  if (o.objective == Objective::kTracking) {
+    const TrackingTerms ref = AttachTracking(o, tracking, s);
+    result->tracking_reference = ref;
+    s->performance_constraints = o.performance_constraints;
+    s->rmse_limit = o.rmse_limit;
+    s->saturation_limit = o.thrust_fraction.value_or(ref.smooth_saturation);
+  }
+}
+
 void VerifyReturnedGains(const TuneOptions& o, TuneResult* r) {
   verify::VerifyOptions vo;  // `uuvsmc verify --mode audit`'s, with the assumptions the constraints used
   vo.assumptions = o.verify.assumptions;
@@ -389,20 +406,8 @@ TuneResult Tune(const TuneOptions& options, const ProgressCallback& progress) {
   //    falls monotonically as C → 0 (s(0) = ė(0) + C e(0) shrinks), while the sliding phase e → 0 at rate C,
   //    which the bound does not see, slows down (docs/tuning.md).
   ProblemSetup s = base;
-  if (options.objective == Objective::kBound) {
-    for (int i = 0; i < kDof; ++i) s.x_lower[kGainsPerDof * i] = s.x_upper[kGainsPerDof * i] = x[kGainsPerDof * i];
-  }
-  s.objective = options.objective;
-  s.x_start = x;
-  s.x_reference = VariablesOf(options.reference);
   std::optional<TrackingEvaluator> tracking;
-  if (options.objective == Objective::kTracking) {
-    const TrackingTerms ref = AttachTracking(options, &tracking, &s);
-    result.tracking_reference = ref;
-    s.performance_constraints = options.performance_constraints;
-    s.rmse_limit = options.rmse_limit;
-    s.saturation_limit = options.thrust_fraction.value_or(ref.smooth_saturation);
-  }
+  AttachObjective(options, x, &s, &tracking, &result);
   GainProblem problem(s);
   {
     double f0 = 0.0;
