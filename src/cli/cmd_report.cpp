@@ -16,7 +16,9 @@ namespace uuvsmc::cli {
 namespace {
 
 std::filesystem::path DefaultReportPath(const std::filesystem::path& source, report::SourceKind kind) {
-  if (kind == report::SourceKind::kVerify) {
+  // A file (verify --json, a tune history or gains file, a benchmark JSON): beside it, with the extension .html.
+  if (kind == report::SourceKind::kVerify || kind == report::SourceKind::kTune ||
+      (kind == report::SourceKind::kBenchmark && !std::filesystem::is_directory(source))) {
     std::filesystem::path p = source;
     p.replace_extension(".html");
     return p;

@@ -1,6 +1,6 @@
 // `uuvsmc tune [--tune controller|observer|both] [--objective bound|tracking] [--constraints certify|audit]
 // [--scenario NAME] [--margin X] [--out FILE] [--max-iter N] [--max-time S] [--write-best] [--free-m] [--threads N]
-// [--quiet]` (docs/tuning.md): Ipopt gain synthesis under Theorem 2's conditions (and the ESHSMO's under Theorem 1);
+// [--quiet] [--history]` (docs/tuning.md): Ipopt gain synthesis under Theorem 2's conditions (and the ESHSMO's under Theorem 1);
 // the run's outcome is classified, the returned point re-checked (tracking constraints by simulation, verify), and
 // the file written only when the run is accepted (or with --write-best, its header saying what it is).
 #include <fmt/format.h>
@@ -22,6 +22,7 @@
 #include "uuvsmc/io/gains_yaml.hpp"
 #include "uuvsmc/io/output.hpp"
 #include "uuvsmc/io/scenario_yaml.hpp"
+#include "uuvsmc/io/tune_history.hpp"
 #include "uuvsmc/io/tune_report.hpp"
 #include "uuvsmc/model/vehicle.hpp"
 #include "uuvsmc/scenario/scenario.hpp"
@@ -48,6 +49,34 @@ std::string ControllerOnlyYaml(const control::FstsmcGains& gains, const std::str
     throw std::runtime_error("the gains YAML does not round-trip");
   }
   return text;
+}
+
+/// Writes the run's files as one transaction: the gains file (when `gains` is given) and, with --history, its history
+/// document beside it (FILE.history.json, for every outcome; docs/tuning.md "History"). Without --history exactly the
+/// one-file transaction of the gains file.
+void WriteTuneFiles(const TuneArgs& args, const std::filesystem::path& out_path, const std::optional<std::string>& gains,
+                    const io::TuneHistoryRun& run) {
+  if (!args.history) {
+    if (!gains) return;
+    io::OutputSet outputs(out_path, io::OutputKind::kFile);
+    outputs.Add({}, *gains);
+    outputs.Commit();
+    return;
+  }
+  const std::string history = io::TuneHistoryJson(run);
+  const std::filesystem::path history_path(io::TuneHistoryPath(out_path.string()));
+  if (!gains) {
+    io::OutputSet outputs(history_path, io::OutputKind::kFile);
+    outputs.Add({}, history);
+    outputs.Commit();
+    return;
+  }
+  // Both in the gains file's folder: each staged complete there, then renamed into place together.
+  const std::filesystem::path dir = out_path.has_parent_path() ? out_path.parent_path() : std::filesystem::path(".");
+  io::OutputSet outputs(dir, io::OutputKind::kDirectory);
+  outputs.Add(out_path.filename(), *gains);
+  outputs.Add(history_path.filename(), history);
+  outputs.Commit();
 }
 
 // ---------------------------------------------------------------------------------------------------------------
@@ -112,26 +141,30 @@ int RunObserverTune(const TuneArgs& args, const tune::TuneOptions& o, const io::
   out << io::TuneObserverResultText(r);
   const tune::TuneResult* c = controller ? &*controller : nullptr;
   const bool accepted = r.accepted() && (c == nullptr || c->accepted());
+  io::TuneHistoryRun history{tune_controller ? &o : nullptr, o.scenario.name, "ipopt", c, &r, "", accepted};
   if (!accepted) {
     std::string written;
+    std::optional<std::string> gains;
     if (args.write_best) {
-      io::OutputSet outputs(out_path, io::OutputKind::kFile);
-      outputs.Add({}, ControllerAndObserverYaml(controller_gains, r.gains,
-                                                io::TuneObserverFileHeader(r, c, "the best point of a run that is "
-                                                                                 "not accepted (--write-best)")));
-      outputs.Commit();
+      gains = ControllerAndObserverYaml(controller_gains, r.gains,
+                                        io::TuneObserverFileHeader(r, c, "the best point of a run that is "
+                                                                         "not accepted (--write-best)"));
       written = out_path.string();
+      history.gains_file = written;
     }
+    WriteTuneFiles(args, out_path, gains, history);
     err << io::TuneObserverNotAcceptedLine(r, c, written);
     return 1;
   }
-  io::OutputSet outputs(out_path, io::OutputKind::kFile);
-  outputs.Add({}, ControllerAndObserverYaml(
-                      controller_gains, r.gains,
-                      io::TuneObserverFileHeader(r, c, tune_controller ? "FSTSMC and ESHSMO gains (tuned together)"
-                                                                       : "ESHSMO gains tuned under Theorem 1 with "
-                                                                         "the paper's FSTSMC gains")));
-  outputs.Commit();
+  history.gains_file = out_path.string();
+  WriteTuneFiles(args, out_path,
+                 ControllerAndObserverYaml(controller_gains, r.gains,
+                                           io::TuneObserverFileHeader(r, c, tune_controller
+                                                                                ? "FSTSMC and ESHSMO gains (tuned "
+                                                                                  "together)"
+                                                                                : "ESHSMO gains tuned under Theorem 1 "
+                                                                                  "with the paper's FSTSMC gains")),
+                 history);
   out << io::TuneObserverWrittenLine(r, out_path.string());
   return 0;
 }
@@ -139,8 +172,8 @@ int RunObserverTune(const TuneArgs& args, const tune::TuneOptions& o, const io::
 /// The end of a controller tune (Ipopt's, robust or PSO): the outcome and every check printed; exit 0 and the gains
 /// file only when the run is accepted (converged and every re-check holds), otherwise exit 1 and the best point only
 /// with --write-best, its header saying what it is (docs/tuning.md "Outcomes").
-int FinishControllerTune(const TuneArgs& args, const tune::TuneResult& r, const std::filesystem::path& out_path,
-                         std::ostream& out, std::ostream& err);
+int FinishControllerTune(const TuneArgs& args, const tune::TuneOptions& o, const tune::TuneResult& r,
+                         const std::filesystem::path& out_path, std::ostream& out, std::ostream& err);
 
 }  // namespace
 
@@ -213,11 +246,14 @@ int RunTuneCommand(const TuneArgs& args, std::ostream& out, std::ostream& err) {
   o.Validate();
   // Checked (probed in its directory) before the solve; a device node, FIFO or directory is refused, never replaced.
   io::CheckOutputTarget(out_path, io::OutputKind::kFile, "--out");
+  if (args.history) {
+    io::CheckOutputTarget(io::TuneHistoryPath(out_path.string()), io::OutputKind::kFile, "--history");
+  }
   if (IsTuneVariant(args)) {  // robust tuning or the PSO baseline (cmd_tune_variants.cpp), judged as Ipopt's run
     const tune::TuneResult r =
         RunTuneVariant(args, o, io::TuneAssumptionsText(vehicle.vehicle.name, vehicle.source, o, derived.provenance),
                        out, err);
-    return FinishControllerTune(args, r, out_path, out, err);
+    return FinishControllerTune(args, o, r, out_path, out, err);
   }
 
   // One progress line per Ipopt iteration on stderr (the report stays on stdout).
@@ -233,33 +269,36 @@ int RunTuneCommand(const TuneArgs& args, std::ostream& out, std::ostream& err) {
   const tune::TuneResult r = tune::Tune(o, progress);
 
   out << io::TuneResultText(o, r);
-  return FinishControllerTune(args, r, out_path, out, err);
+  return FinishControllerTune(args, o, r, out_path, out, err);
 }
 
 namespace {
 
-int FinishControllerTune(const TuneArgs& args, const tune::TuneResult& r, const std::filesystem::path& out_path,
-                         std::ostream& out, std::ostream& err) {
+int FinishControllerTune(const TuneArgs& args, const tune::TuneOptions& o, const tune::TuneResult& r,
+                         const std::filesystem::path& out_path, std::ostream& out, std::ostream& err) {
   out << io::TuneOutcomeText(r);
   const std::string what = "FSTSMC gains satisfying Theorem 2's conditions (controller scope)";
+  io::TuneHistoryRun history{&o, o.scenario.name,
+                             args.method == "pso" ? "pso" : (args.robust.empty() ? "ipopt" : "robust"), &r, nullptr,
+                             "", r.accepted()};
   // Accepted: converged and every re-checked constraint holds; only then the success line. Otherwise exit 1, and
   // the best point only on request, its header saying what it is.
   if (!r.accepted()) {
     std::string written;
+    std::optional<std::string> gains;
     if (args.write_best) {
-      io::OutputSet outputs(out_path, io::OutputKind::kFile);
-      outputs.Add({}, ControllerOnlyYaml(r.gains, io::TuneFileHeader(r, "the best point of a run that is not "
-                                                                         "accepted (--write-best)")));
-      outputs.Commit();
+      gains = ControllerOnlyYaml(r.gains, io::TuneFileHeader(r, "the best point of a run that is not "
+                                                                "accepted (--write-best)"));
       written = out_path.string();
+      history.gains_file = written;
     }
+    WriteTuneFiles(args, out_path, gains, history);
     err << io::TuneNotAcceptedLine(r, written);
     if (!r.verified) err << io::TuneVerifyFailureLine(r, written);
     return 1;
   }
-  io::OutputSet outputs(out_path, io::OutputKind::kFile);
-  outputs.Add({}, ControllerOnlyYaml(r.gains, io::TuneFileHeader(r, what)));
-  outputs.Commit();
+  history.gains_file = out_path.string();
+  WriteTuneFiles(args, out_path, ControllerOnlyYaml(r.gains, io::TuneFileHeader(r, what)), history);
   out << io::TuneWrittenLine(r, out_path.string());
   return 0;
 }

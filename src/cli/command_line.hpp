@@ -192,6 +192,9 @@ class CommandLine {
                       "wall-clock limit in seconds; the run then stops with the best feasible point (default none)");
     tune_->add_flag("--write-best", tune_args_.write_best,
                     "write the best point even when the run is not accepted (exit 1); the file's header says so");
+    tune_->add_flag("--history", tune_args_.history,
+                    "also write OUT.history.json (every Ipopt iteration, the outcome and its checks, the gains; "
+                    "for every outcome): `uuvsmc report` draws it");
     // Observer gains (docs/tuning.md "Observer gains").
     tune_->add_option("--tune", tune_args_.target,
                       "controller | observer | both: the FSTSMC gains, the ESHSMO's beta1..beta3 under Theorem 1, "

@@ -65,6 +65,8 @@ struct TuneArgs {
   // not accepted.
   std::string max_time;  // empty: no limit
   bool write_best{false};
+  // The history document beside the gains file, FILE.history.json, for every outcome (docs/tuning.md "History").
+  bool history{false};
   // Observer gains (docs/tuning.md "Observer gains"): which gains to tune.
   std::string target{"controller"};  // controller | observer | both
   // Robust tuning and the PSO baseline (cmd_tune_variants.cpp; docs/tuning.md "Robust objectives", "Global

@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "csv.hpp"
+#include "docs.hpp"
 #include "uuvsmc/build_info.hpp"
 #include "uuvsmc/core/errors.hpp"
 #include "uuvsmc/core/status.hpp"
@@ -866,7 +867,8 @@ bool IsRegular(const std::filesystem::path& p) {
 
 constexpr const char* kAllowed =
     "a simulate --out folder (metrics.json, trajectory.csv), a reproduce --out folder (tables.json), a campaign "
-    "--out folder (summary.json, results.csv) or a verify --json file";
+    "--out folder (summary.json, results.csv), a benchmark results folder (report.json), a verify --json file, a "
+    "tune --history file (or a gains file with FILE.history.json beside it) or a benchmark JSON";
 
 }  // namespace
 
@@ -876,6 +878,8 @@ const char* ToString(SourceKind kind) noexcept {
     case SourceKind::kReproduce: return "reproduce";
     case SourceKind::kCampaign: return "campaign";
     case SourceKind::kVerify: return "verify";
+    case SourceKind::kTune: return "tune";
+    case SourceKind::kBenchmark: return "benchmark";
   }
   return "?";
 }
@@ -911,9 +915,12 @@ SourceKind DetectKind(const std::filesystem::path& path, const std::string& fiel
     if (IsRegular(path / "tables.json")) return SourceKind::kReproduce;
     if (IsRegular(path / "summary.json") && IsRegular(path / "results.csv")) return SourceKind::kCampaign;
     if (IsRegular(path / "metrics.json") && IsRegular(path / "trajectory.csv")) return SourceKind::kSimulate;
+    if (IsRegular(path / "report.json")) return SourceKind::kBenchmark;
     throw InputError(field, path.string(), std::string(kAllowed) + "; this folder holds none of them");
   }
   if (IsRegular(path)) {
+    const std::string ext = path.extension().string();
+    if ((ext == ".yaml" || ext == ".yml") && IsRegular(path.string() + ".history.json")) return SourceKind::kTune;
     const FileSource f{path, nullptr};
     const std::optional<std::string> text = f.Read("");
     json j;
@@ -926,6 +933,7 @@ SourceKind DetectKind(const std::filesystem::path& path, const std::string& fiel
                           (j.contains("checks") && j["checks"].is_array() && j.contains("all_hold")))) {
       return SourceKind::kVerify;
     }
+    if (const std::optional<SourceKind> k = DetectTuneOrBenchmark(j)) return *k;
     throw InputError(field, path.string(), std::string(kAllowed) + "; this JSON file is none of them");
   }
   throw InputError(field, path.string(), std::string(kAllowed) + "; nothing is there");
@@ -943,6 +951,8 @@ std::string BuildReport(SourceKind kind, const FileSource& files, const ReportOp
       doc = VerifyDoc(files, ParseJson(text.value_or(""), files.Display("")));
       break;
     }
+    case SourceKind::kTune: doc = TuneDoc(files); break;
+    case SourceKind::kBenchmark: doc = BenchmarkDoc(files); break;
   }
   } catch (const json::exception& e) {
     // A JSON file that parses but is not as uuvsmc writes it (a key of another type).

@@ -16,6 +16,7 @@ import { spawnSync } from 'node:child_process';
 import fs from 'node:fs';
 import path from 'node:path';
 import { createRequire } from 'node:module';
+import { fileURLToPath } from 'node:url';
 
 const cli = process.env.UUVSMC_CLI;
 const work = process.env.UUVSMC_REPORT_WORK;
@@ -25,6 +26,7 @@ assert.ok(cli && work && modules, 'UUVSMC_CLI, UUVSMC_REPORT_WORK and UUVSMC_NOD
 const require = createRequire(path.join(modules, 'noop.js'));
 const { chromium } = require('playwright-core');
 
+const repo = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..', '..');
 const BUCKETS = 500;  // report::ReportOptions::buckets
 let browser;
 
@@ -65,11 +67,17 @@ async function openReport(file, shot) {
   page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
   page.on('pageerror', (e) => errors.push(String(e)));
   await page.goto(url, { waitUntil: 'load' });
+  // Lazy rendering: the first screen's figures first (data-interactive), the rest as they near the viewport; the
+  // page's hook draws every figure, so every assertion below runs on all of them.
+  await page.waitForSelector('body[data-interactive]', { timeout: 240000 });
+  const atInteractive = await page.evaluate(() => document.querySelectorAll('.plot.js-plotly-plot').length);
+  await page.evaluate(() => window.uuvsmcRenderAll());
   await page.waitForSelector('body[data-rendered]', { timeout: 240000 });
   const figures = await page.evaluate(() => {
     const out = {};
     for (const gd of document.querySelectorAll('.plot')) {
-      out[gd.id] = gd.data.map((t) => ({ name: t.name, type: t.type, x: t.x, y: t.y, z: t.z, meta: t.meta }));
+      out[gd.id] = gd.data.map((t) => ({ name: t.name, type: t.type, x: t.x, y: t.y, z: t.z, meta: t.meta,
+        error_y: t.error_y, error_x: t.error_x, yaxis: t.yaxis, layoutYType: (gd.layout.yaxis || {}).type }));
     }
     return out;
   });
@@ -82,7 +90,7 @@ async function openReport(file, shot) {
   assert.equal(Number(rendered), Object.keys(figures).length, 'every figure rendered');
   assert.deepEqual(errors, [], 'no console error');
   assert.deepEqual(requests, [], 'no request left the page');
-  return { page, context, figures };
+  return { page, context, figures, atInteractive };
 }
 
 const csvCache = new Map();
@@ -166,6 +174,14 @@ before(async () => {
   ].join('\n'));
   run(['campaign', 'tiny.yaml', '--out', 'camp']);
   run(['report', 'camp']);
+  // tune --history: an audit run (projection and solve phases, constraint rows) reported through its gains file, an
+  // observer run through its history file; the committed benchmark results.
+  fs.mkdirSync(path.join(work, 'tune'));
+  run(['tune', '--objective', 'bound', '--constraints', 'audit', '--history', '--quiet', '--out', 'tune/audit.yaml']);
+  run(['report', 'tune/audit.yaml']);
+  run(['tune', '--tune', 'observer', '--history', '--quiet', '--out', 'tune/obs.yaml']);
+  run(['report', 'tune/obs.yaml.history.json', '--out', 'tune/obs.html']);
+  run(['report', path.join(repo, 'benchmarks', 'results'), '--out', 'bench.html']);
   browser = await chromium.launch({
     executablePath: chromiumPath,
     args: ['--no-sandbox', '--use-angle=swiftshader', '--enable-unsafe-swiftshader'],
@@ -200,7 +216,10 @@ test('simulate report: every figure, every trace a CSV column, every row shown',
 });
 
 test('reproduce report: Figs. 3-16 counterparts, and Tables 2 and 3 equal tables.json', async () => {
-  const { page, figures, context } = await openReport('repro/report.html', 'reproduce');
+  const { page, figures, context, atInteractive } = await openReport('repro/report.html', 'reproduce');
+  // Lazy: interactive once the first screen is drawn, before the figures further down.
+  assert.ok(atInteractive >= 1 && atInteractive < Object.keys(figures).length,
+    `figures drawn at data-interactive: ${atInteractive} of ${Object.keys(figures).length}`);
   for (const id of ['fig-3', 'fig-4', 'fig-5', 'fig-6', 'fig-7', 'fig-8', 'fig-9', 'fig-10', 'fig-11', 'fig-13',
     'fig-15', 'fig-16']) {
     assert.ok(figures[id], `${id} present`);
@@ -292,4 +311,113 @@ test('--figures: each figure as SVG and PNG, with the page\'s content', () => {
   assert.ok(svg.includes(j.theorems[0].conditions[0].id), 'the SVG names the conditions');
   assert.deepEqual([...png.subarray(0, 8)], [0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a], 'a PNG file');
   assert.deepEqual(fs.readdirSync(path.join(work, 'figs')).sort(), ['fig-margins.png', 'fig-margins.svg']);
+});
+
+/// The history figures of one solve equal its records: one trace per phase, x the iterations, y the field.
+function checkHistory(figures, prefix, solve) {
+  const phases = [...new Set(solve.history.map((r) => r.phase))];
+  for (const [fig, field] of [['objective', 'objective'], ['constraint', 'constraint_violation']]) {
+    const traces = figures[prefix + fig];
+    assert.ok(traces, `${prefix}${fig} present`);
+    assert.deepEqual(traces.map((t) => t.name), phases, `${prefix}${fig}: one trace per phase`);
+    for (const t of traces) {
+      const records = solve.history.filter((r) => r.phase === t.name);
+      assert.deepEqual(t.x, records.map((r) => r.iteration), `${prefix}${fig} ${t.name}: iterations`);
+      assert.deepEqual(t.y, records.map((r) => r[field]), `${prefix}${fig} ${t.name}: ${field}`);
+    }
+  }
+  const positive = solve.history.some((r) => r.constraint_violation > 0);
+  assert.equal(figures[prefix + 'constraint'][0].layoutYType, positive ? 'log' : 'linear');
+}
+
+/// The checks table lists the JSON's checks, failing first, with their verdicts.
+async function checkChecks(page, id, solve) {
+  const rows = await page.evaluate((tid) => Array.from(document.querySelectorAll(`#${tid} tr`)).slice(1)
+    .map((tr) => [tr.cells[0].textContent, tr.cells[1].textContent]), id);
+  const ordered = [...solve.checks.filter((c) => !c.holds), ...solve.checks.filter((c) => c.holds)];
+  assert.deepEqual(rows, ordered.map((c) => [c.holds ? 'holds' : 'FAILS', c.text]));
+}
+
+test('tune report (audit, through the gains file): history, gains beside the paper\'s, checks', async () => {
+  const { page, figures, context } = await openReport('tune/audit.html', 'tune-audit');
+  const j = JSON.parse(fs.readFileSync(path.join(work, 'tune/audit.yaml.history.json'), 'utf8'));
+  const c = j.controller;
+  assert.ok(c.history.some((r) => r.phase === 'projection') && c.history.some((r) => r.phase === 'solve'));
+  checkHistory(figures, 'fig-', c);
+  assert.equal(figures['fig-constraint'][0].layoutYType, 'log', 'audit constraints are violated on the way');
+  // Grouped bars: 5 gains x (start, returned, paper), each the JSON's six values.
+  const bars = figures['fig-gains'];
+  assert.equal(bars.length, 15);
+  for (const t of bars) {
+    assert.equal(t.name, t.meta.which);
+    assert.deepEqual(t.x, ['x', 'y', 'z', 'φ', 'θ', 'ψ']);
+    assert.deepEqual(t.y, c.gains[t.meta.which][t.meta.gain], `${t.meta.which} ${t.meta.gain}`);
+  }
+  const table = await page.evaluate(() => Array.from(document.querySelectorAll('#table-gains tr')).slice(1)
+    .map((tr) => ({ gain: tr.cells[0].textContent, ...tr.cells[3].dataset, ...tr.cells[4].dataset })));
+  assert.equal(table.length, 31);
+  assert.equal(Number(table[0].returned), c.gains.returned.m);
+  assert.equal(Number(table[1 + 6 * 2 + 3].returned), c.gains.returned.K2[3], 'K2 of phi');
+  assert.equal(Number(table[1 + 6 * 4 + 5].paper), c.gains.paper.K4[5], 'paper K4 of psi');
+  await checkChecks(page, 'table-checks', c);
+  const history = await page.evaluate(() => document.querySelectorAll('#table-history tr').length - 1);
+  assert.equal(history, c.history.length);
+  await context.close();
+});
+
+test('tune report (observer, the history file): history, ESHSMO gains, checks', async () => {
+  const { page, figures, context } = await openReport('tune/obs.html', 'tune-observer');
+  const j = JSON.parse(fs.readFileSync(path.join(work, 'tune/obs.yaml.history.json'), 'utf8'));
+  assert.equal(j.controller, undefined);
+  checkHistory(figures, 'fig-observer-', j.observer);
+  const bars = figures['fig-observer-gains'];
+  assert.deepEqual(bars.map((t) => t.name), ['start', 'returned', 'paper']);
+  for (const t of bars) {
+    assert.deepEqual(t.y, ['beta1', 'beta2', 'beta3', 'l1', 'l2'].map((g) => j.observer.gains[t.name][g]));
+  }
+  await checkChecks(page, 'table-observer-checks', j.observer);
+  await context.close();
+});
+
+test('benchmark report: every value equals report.json (medians, CV error bars, per integrator)', async () => {
+  const { page, figures, context } = await openReport('bench.html', 'benchmarks');
+  const j = JSON.parse(fs.readFileSync(path.join(repo, 'benchmarks', 'results', 'report.json'), 'utf8'));
+  const check = (t) => {
+    const values = t.error_x ? t.x : t.y;
+    const errors = (t.error_x || t.error_y).array;
+    t.meta.benchmarks.forEach((name, i) => {
+      const m = j.medians[name];
+      assert.ok(m, `${name} is in report.json`);
+      assert.equal(values[i], m.cpu_time_s, `${name}: median CPU time`);
+      assert.equal(errors[i], m.cpu_time_cv * m.cpu_time_s, `${name}: error bar CV x median`);
+    });
+    return t.meta.benchmarks;
+  };
+  assert.deepEqual(check(figures['fig-control-step'][0]), ['ControlFixture/BM_ControlStepNaive',
+    'ControlFixture/BM_ControlStep', 'ControlFixture/BM_LibmCallsOfLibraryPeriod',
+    'ControlFixture/BM_TranscendentalFloor']);
+  const runs = figures['fig-runs'];
+  assert.deepEqual(runs.map((t) => t.name), ['rk4', 'cvode', 'arkode']);
+  const shown = [];
+  for (const t of runs) {
+    const names = check(t);
+    names.forEach((n, i) => {
+      assert.ok(n.startsWith('BM_Run/') && n.includes('_' + t.name), n);
+      assert.equal(n.replace('_' + t.name, ''), `BM_Run/${t.x[i]}`, `${n}: its scenario`);
+    });
+    shown.push(...names);
+  }
+  assert.deepEqual(shown.sort(), Object.keys(j.medians).filter((n) => n.startsWith('BM_Run/')).sort());
+  const pieces = check(figures['fig-pieces'][0]);
+  assert.equal(pieces.length + 4 + shown.length, Object.keys(j.medians).length);
+  const cells = await page.evaluate(() => Array.from(document.querySelectorAll('#table-medians tr')).slice(1)
+    .map((tr) => [tr.cells[0].textContent, Number(tr.cells[1].dataset.cpu), Number(tr.cells[2].dataset.real)]));
+  const byName = Object.entries(j.medians).sort(([a], [b]) => (a < b ? -1 : a > b ? 1 : 0));  // the page's order
+  assert.deepEqual(cells, byName.map(([n, m]) => [n, m.cpu_time_s, m.real_time_s]));
+  const targets = await page.evaluate(() => Array.from(document.querySelectorAll('#table-targets tr')).slice(1)
+    .map((tr) => [tr.cells[0].textContent, tr.cells[3].textContent]));
+  assert.deepEqual(targets, j.targets.map((t) => [t.target, t.met ? 'met' : 'NOT met']));
+  const machine = await page.evaluate(() => document.querySelector('#table-machine').textContent);
+  assert.ok(machine.includes(j.machine.cpu_model) && machine.includes(j.machine.date));
+  await context.close();
 });

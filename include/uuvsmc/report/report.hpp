@@ -1,7 +1,7 @@
 /// @file
 /// `uuvsmc report`: one self-contained HTML page (plotly.js, the renderer, the style and the data inline; no
 /// network, no file at run time) for what the other commands write (docs/report.md): a `simulate` folder, a
-/// `reproduce` folder, a `campaign` folder or a `verify --json` file. The figures' data is decimated by
+/// `reproduce` folder, a `campaign` folder, a `verify --json` file, a `tune --history` file or benchmark results. The figures' data is decimated by
 /// MinMaxDecimate (report/decimate.hpp) and every trace carries the CSV or JSON name it came from.
 #pragma once
 
@@ -14,7 +14,7 @@
 namespace uuvsmc::report {
 
 /// What a PATH holds.
-enum class SourceKind { kSimulate, kReproduce, kCampaign, kVerify };
+enum class SourceKind { kSimulate, kReproduce, kCampaign, kVerify, kTune, kBenchmark };
 
 [[nodiscard]] const char* ToString(SourceKind kind) noexcept;
 
@@ -36,8 +36,10 @@ struct FileSource {
 };
 
 /// The kind of output at `path`: a directory with tables.json (reproduce), with summary.json and results.csv
-/// (campaign), with metrics.json and trajectory.csv (simulate); a file holding `verify --json` (certify or
-/// audit). @throws InputError(field, path, what is allowed) for anything else.
+/// (campaign), with metrics.json and trajectory.csv (simulate), with report.json (benchmark results); a file holding
+/// `verify --json` (certify or audit), a `tune --history` document (or a gains file with FILE.history.json beside
+/// it), benchmarks/report.py's report.json or a Google Benchmark --benchmark_out JSON.
+/// @throws InputError(field, path, what is allowed) for anything else.
 [[nodiscard]] SourceKind DetectKind(const std::filesystem::path& path, const std::string& field);
 
 /// The HTML report of the output at `path` (DetectKind). @throws InputError for an unknown output, a file that
