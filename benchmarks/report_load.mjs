@@ -1,14 +1,21 @@
-// How fast a report page becomes interactive in headless Chromium (docs/report.md "Sizes and times"): for each
-// page, the time from navigation to the load event and to body[data-rendered] (every figure drawn), median of 3
-// fresh pages. A benchmark, never a test gate.
+// How fast a report page becomes interactive in headless Chromium (docs/report.md "Sizes and times"). For each page,
+// from navigation: the load event, the first figure drawn (body's data-first-figure-ms), body[data-interactive] (the
+// figures of the first screen drawn, data-interactive-ms: the page answers input; the others are drawn as they near
+// the viewport), and every figure drawn
+// (window.uuvsmcRenderAll() called at data-interactive, until body[data-rendered]); median of 3 fresh pages. First
+// the floor: a page holding only plotly.js (tools/report/node_modules), to its load event. A benchmark, never a
+// test gate.
 //   node benchmarks/report_load.mjs out/reproduce/report.html [more.html ...]
 // Environment: UUVSMC_CHROMIUM (default /usr/bin/chromium).
+import fs from 'node:fs';
+import os from 'node:os';
 import { createRequire } from 'node:module';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 
 const root = path.dirname(path.dirname(fileURLToPath(import.meta.url)));
-const require = createRequire(path.join(root, 'tools', 'report', 'node_modules', 'noop.js'));
+const modules = path.join(root, 'tools', 'report', 'node_modules');
+const require = createRequire(path.join(modules, 'noop.js'));
 const { chromium } = require('playwright-core');
 
 const browser = await chromium.launch({
@@ -16,19 +23,50 @@ const browser = await chromium.launch({
   args: ['--no-sandbox', '--use-angle=swiftshader', '--enable-unsafe-swiftshader'],
 });
 const median = (v) => [...v].sort((a, b) => a - b)[Math.floor(v.length / 2)];
+const ms = (v) => `${median(v).toFixed(0)} ms`;
+
+// The floor: plotly.js alone, inline as in a report.
+const floor = path.join(fs.mkdtempSync(path.join(os.tmpdir(), 'uuvsmc-load-')), 'plotly-only.html');
+fs.writeFileSync(floor, '<!DOCTYPE html><html><head><meta charset="utf-8"><script>\n' +
+  fs.readFileSync(path.join(modules, 'plotly.js-dist-min', 'plotly.min.js'), 'utf8') +
+  '\n</script></head><body></body></html>\n');
+{
+  const loads = [];
+  for (let i = 0; i < 3; ++i) {
+    const page = await browser.newPage({ viewport: { width: 1280, height: 900 } });
+    const t0 = performance.now();
+    await page.goto('file://' + floor, { waitUntil: 'load' });
+    loads.push(performance.now() - t0);
+    await page.close();
+  }
+  console.log(`floor (plotly.js only, ${(fs.statSync(floor).size / 1e6).toFixed(1)} MB): load ${ms(loads)} (median of 3)`);
+  fs.rmSync(path.dirname(floor), { recursive: true, force: true });
+}
+
 for (const file of process.argv.slice(2)) {
   const loads = [];
+  const firsts = [];
+  const interactives = [];
   const renders = [];
+  let counts = '';
   for (let i = 0; i < 3; ++i) {
     const page = await browser.newPage({ viewport: { width: 1280, height: 900 } });
     const t0 = performance.now();
     await page.goto('file://' + path.resolve(file), { waitUntil: 'load' });
     loads.push(performance.now() - t0);
-    await page.waitForSelector('body[data-rendered]', { timeout: 600000 });
+    await page.waitForSelector('body[data-interactive]', { state: 'attached', timeout: 600000 });
+    // The page's own clock (ms since navigation) for the first figure and the first screen.
+    interactives.push(Number(await page.evaluate(() => document.body.dataset.interactiveMs)));
+    const drawn = await page.evaluate(() => document.querySelectorAll('.plot.js-plotly-plot').length);
+    await page.evaluate(() => window.uuvsmcRenderAll());
+    await page.waitForSelector('body[data-rendered]', { state: 'attached', timeout: 600000 });
     renders.push(performance.now() - t0);
+    firsts.push(Number(await page.evaluate(() => document.body.dataset.firstFigureMs)));
+    counts = `${drawn} of ${await page.evaluate(() => document.body.dataset.rendered)} figures at interactive`;
     await page.close();
   }
-  console.log(`${file}: load ${median(loads).toFixed(0)} ms, every figure drawn ${median(renders).toFixed(0)} ms ` +
-              `(median of 3)`);
+  console.log(`${file} (${(fs.statSync(file).size / 1e6).toFixed(1)} MB): load ${ms(loads)}, first figure ` +
+              `${ms(firsts)}, interactive ${ms(interactives)} (${counts}), every figure drawn ${ms(renders)} ` +
+              '(median of 3)');
 }
 await browser.close();

@@ -49,7 +49,7 @@ int RunReportCommand(const ReportArgs& args, std::ostream& out, std::ostream& er
   if (!args.figures.empty()) {
     err << "uuvsmc: report: drawing the figures in headless Chromium\n";
     const std::size_t n = report::WriteFigures(target, args.figures, "--figures");
-    out << fmt::format("wrote {} figures to {} (SVG and PNG each)\n", n, args.figures);
+    out << fmt::format("wrote {} figures to {} (SVG, PNG and PDF each)\n", n, args.figures);
   }
   return 0;
 }

@@ -5,9 +5,13 @@
 #include <unistd.h>
 
 #include <array>
+#include <cerrno>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -132,6 +136,52 @@ std::string ShellQuote(const std::string& s) {
   return out + "'";
 }
 
+/// A scratch folder of the PDF pages, removed with everything in it.
+class ScratchFolder {
+ public:
+  ScratchFolder() {
+    std::string pattern = (std::filesystem::temp_directory_path() / "uuvsmc-figures-XXXXXX").string();
+    if (::mkdtemp(pattern.data()) == nullptr) throw IoError::FromErrno(pattern, "create directory", errno);
+    path_ = pattern;
+  }
+  ~ScratchFolder() {
+    std::error_code ec;
+    std::filesystem::remove_all(path_, ec);
+  }
+  ScratchFolder(const ScratchFolder&) = delete;
+  ScratchFolder& operator=(const ScratchFolder&) = delete;
+  [[nodiscard]] const std::filesystem::path& path() const { return path_; }
+
+ private:
+  std::filesystem::path path_;
+};
+
+/// The figure's SVG as a one-page PDF of its own size (width × height CSS px): headless Chromium prints a page that
+/// holds only the SVG (its text stays text) with --print-to-pdf. Empty when Chromium writes no PDF.
+std::string PrintPdf(const std::string& chromium, const ScratchFolder& scratch, const std::string& id,
+                     const std::string& svg, int width, int height) {
+  const std::filesystem::path html = scratch.path() / (id + ".html");
+  const std::filesystem::path pdf = scratch.path() / (id + ".pdf");
+  {
+    std::ofstream out(html, std::ios::binary);
+    out << "<!DOCTYPE html><html><head><meta charset=\"utf-8\"><style>@page { size: " << width << "px " << height
+        << "px; margin: 0 } html, body { margin: 0; padding: 0 } svg { display: block }</style></head><body>" << svg
+        << "</body></html>\n";
+    if (!out) throw IoError::FromErrno(html.string(), "write", errno);
+  }
+  const std::string command = ShellQuote(chromium) +
+                              " --headless --no-sandbox --disable-gpu --no-first-run --no-default-browser-check "
+                              "--disable-extensions --no-pdf-header-footer --print-to-pdf=" +
+                              ShellQuote(pdf.string()) + " " + ShellQuote("file://" + html.string()) +
+                              " >/dev/null 2>&1";
+  const int status = std::system(command.c_str());  // judged by the file it leaves
+  (void)status;
+  std::ifstream in(pdf, std::ios::binary);
+  if (!in) return {};
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return bytes.rfind("%PDF", 0) == 0 ? bytes : std::string();
+}
+
 }  // namespace
 
 std::string_view PlotlyJs() noexcept {
@@ -212,13 +262,20 @@ std::size_t WriteFigures(const std::filesystem::path& html_path, const std::file
     throw InputError(field, dir.string(), "figures drawn by headless Chromium (their export was damaged)");
   }
   io::OutputSet outputs(dir, io::OutputKind::kDirectory);
+  const ScratchFolder scratch;
   std::size_t count = 0;
   for (const auto& [id, img] : images.items()) {
     const std::string svg = DecodeDataUrl(img.value("svg", ""));
     const std::string png = DecodeDataUrl(img.value("png", ""));
     if (svg.empty() || png.empty()) continue;
+    const std::string pdf = PrintPdf(chromium, scratch, id, svg, img.value("width", 1100), img.value("height", 500));
+    if (pdf.empty()) {
+      throw InputError(field, dir.string(), "figures printed to PDF by headless Chromium (" + chromium +
+                                                " wrote no PDF of " + id + ")");
+    }
     outputs.Add(id + ".svg", svg);
     outputs.Add(id + ".png", png);
+    outputs.Add(id + ".pdf", pdf);
     ++count;
   }
   if (count == 0) throw InputError(field, dir.string(), "a report with at least one figure");

@@ -77,6 +77,8 @@
       const gd = document.getElementById(f.id);
       const size = { width: 1100, height: (f.layout && f.layout.height) || 500 };
       out[f.id] = {
+        width: size.width,
+        height: size.height,
         svg: await Plotly.toImage(gd, Object.assign({ format: 'svg' }, size)),
         png: await Plotly.toImage(gd, Object.assign({ format: 'png', scale: 2 }, size)),
       };
@@ -113,7 +115,8 @@
       const p = Plotly.newPlot(document.getElementById(f.id), f.traces, layout,
         { responsive: true, displaylogo: false });
       drawn.set(f.id, p);
-      p.catch(fail);
+      // When the first figure was drawn, in ms since navigation (benchmarks/report_load.mjs reads it).
+      p.then(() => { document.body.dataset.firstFigureMs ||= performance.now().toFixed(0); }, fail);
       done();
       return p;
     };
@@ -151,7 +154,10 @@
           }
         }, { rootMargin: `${innerHeight}px 0px` });
         for (const f of list) observer.observe(document.getElementById(f.id));
-        Promise.all(first.map(draw)).then(() => { document.body.dataset.interactive = String(first.length); });
+        Promise.all(first.map(draw)).then(() => {
+          document.body.dataset.interactiveMs = performance.now().toFixed(0);
+          document.body.dataset.interactive = String(first.length);
+        });
         // The tests' hook (and a reader's): every figure now.
         window.uuvsmcRenderAll = () => {
           list.forEach((f) => { observer.unobserve(document.getElementById(f.id)); draw(f); });

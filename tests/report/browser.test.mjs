@@ -191,7 +191,9 @@ before(async () => {
 after(async () => { if (browser) await browser.close(); });
 
 test('simulate report: every figure, every trace a CSV column, every row shown', async () => {
-  const { figures, context } = await openReport('sim/report.html', 'simulate');
+  const { figures, context, atInteractive } = await openReport('sim/report.html', 'simulate');
+  // Lazy: the first screen's figures (the 3D path at the top) drawn first, the rest after.
+  assert.ok(atInteractive >= 1 && atInteractive < Object.keys(figures).length, `at interactive: ${atInteractive}`);
   assert.deepEqual(names(figures, 'fig-trajectory-3d'), ['reference η_d', 'vehicle η']);
   assert.deepEqual(names(figures, 'fig-pose'),
     ['x', 'x_d', 'y', 'y_d', 'z', 'z_d', 'phi_deg', 'phi_deg_d', 'theta_deg', 'theta_deg_d', 'psi_deg', 'psi_deg_d']);
@@ -217,8 +219,8 @@ test('simulate report: every figure, every trace a CSV column, every row shown',
 
 test('reproduce report: Figs. 3-16 counterparts, and Tables 2 and 3 equal tables.json', async () => {
   const { page, figures, context, atInteractive } = await openReport('repro/report.html', 'reproduce');
-  // Lazy: interactive once the first screen is drawn, before the figures further down.
-  assert.ok(atInteractive >= 1 && atInteractive < Object.keys(figures).length,
+  // Lazy: interactive once the first screen is drawn (Tables 2 and 3 there), before the figures further down.
+  assert.ok(atInteractive < Object.keys(figures).length,
     `figures drawn at data-interactive: ${atInteractive} of ${Object.keys(figures).length}`);
   for (const id of ['fig-3', 'fig-4', 'fig-5', 'fig-6', 'fig-7', 'fig-8', 'fig-9', 'fig-10', 'fig-11', 'fig-13',
     'fig-15', 'fig-16']) {
@@ -302,7 +304,7 @@ test('campaign report: histograms of the ok samples, metrics against each varied
   await context.close();
 });
 
-test('--figures: each figure as SVG and PNG, with the page\'s content', () => {
+test('--figures: each figure as SVG, PNG and PDF, with the page\'s content', () => {
   run(['report', 'verify.json', '--out', 'verify-figures.html', '--figures', 'figs']);
   const svg = fs.readFileSync(path.join(work, 'figs', 'fig-margins.svg'), 'utf8');
   const png = fs.readFileSync(path.join(work, 'figs', 'fig-margins.png'));
@@ -310,7 +312,16 @@ test('--figures: each figure as SVG and PNG, with the page\'s content', () => {
   const j = JSON.parse(fs.readFileSync(path.join(work, 'verify.json'), 'utf8'));
   assert.ok(svg.includes(j.theorems[0].conditions[0].id), 'the SVG names the conditions');
   assert.deepEqual([...png.subarray(0, 8)], [0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a], 'a PNG file');
-  assert.deepEqual(fs.readdirSync(path.join(work, 'figs')).sort(), ['fig-margins.png', 'fig-margins.svg']);
+  // The PDF: one page of the SVG's size (CSS px = 0.75 pt), printed by Chromium.
+  const pdf = fs.readFileSync(path.join(work, 'figs', 'fig-margins.pdf')).toString('latin1');
+  assert.ok(pdf.startsWith('%PDF-'), 'a PDF file');
+  assert.equal((pdf.match(/\/Type\s*\/Page[^s]/g) || []).length, 1, 'one page');
+  const box = pdf.match(/\/MediaBox\s*\[\s*0\s+0\s+([\d.]+)\s+([\d.]+)\s*\]/);
+  const [w, h] = [Number(svg.match(/width="(\d+)"/)[1]), Number(svg.match(/height="(\d+)"/)[1])];
+  assert.ok(box && Math.abs(Number(box[1]) - 0.75 * w) < 0.5 && Math.abs(Number(box[2]) - 0.75 * h) < 0.5,
+    `MediaBox ${box && box.slice(1)} of the ${w} x ${h} px figure`);
+  assert.deepEqual(fs.readdirSync(path.join(work, 'figs')).sort(),
+    ['fig-margins.pdf', 'fig-margins.png', 'fig-margins.svg']);
 });
 
 /// The history figures of one solve equal its records: one trace per phase, x the iterations, y the field.

@@ -62,9 +62,10 @@ struct FileSource {
 /// @throws InputError(field, value, …) naming what is missing.
 [[nodiscard]] std::string FindChromium(const std::string& field, const std::string& value);
 
-/// Writes each figure of the report `html_path` as DIR/<figure id>.svg and .png through headless Chromium
+/// Writes each figure of the report `html_path` as DIR/<figure id>.svg, .png and .pdf through headless Chromium
 /// (`chromium` on PATH, or UUVSMC_CHROMIUM): the page's export mode renders every figure with Plotly.toImage and
-/// Chromium's --dump-dom hands the images back. Written as one transaction (io::OutputSet).
+/// Chromium's --dump-dom hands the images back; each SVG is then printed alone (--print-to-pdf) to a one-page PDF
+/// of the figure's size. Written as one transaction (io::OutputSet).
 /// @returns the number of figures written. @throws InputError("--figures", …) when Chromium is not found or
 /// hands back no figure.
 std::size_t WriteFigures(const std::filesystem::path& html_path, const std::filesystem::path& dir,
