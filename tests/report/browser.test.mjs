@@ -432,3 +432,16 @@ test('benchmark report: every value equals report.json (medians, CV error bars, 
   assert.ok(machine.includes(j.machine.cpu_model) && machine.includes(j.machine.date));
   await context.close();
 });
+
+test('lazy rendering: a figure below the first screen is drawn when it is scrolled to, without the hook', async () => {
+  const context = await browser.newContext({ viewport: { width: 1280, height: 900 } });
+  const page = await context.newPage();
+  await page.goto('file://' + path.join(work, 'sim/report.html'), { waitUntil: 'load' });
+  await page.waitForSelector('body[data-interactive]', { timeout: 240000 });
+  const last = await page.evaluate(() => Array.from(document.querySelectorAll('.plot')).pop().id);
+  assert.equal(await page.evaluate((id) => document.getElementById(id).classList.contains('js-plotly-plot'), last),
+    false, `${last} not drawn at first`);
+  await page.evaluate((id) => document.getElementById(id).scrollIntoView(), last);
+  await page.waitForSelector(`#${last}.js-plotly-plot`, { timeout: 120000 });
+  await context.close();
+});
