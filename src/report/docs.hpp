@@ -1,4 +1,4 @@
-// The data documents of the tune and benchmark reports (docs/report.md "tune", "benchmarks"), built in
+// The data documents of the tune and benchmark reports (docs/report.md "What the page shows"), built in
 // tune_bench.cpp; report.cpp dispatches to them.
 #pragma once
 

@@ -1,4 +1,4 @@
-// The tune and benchmark reports (docs/report.md "tune", "benchmarks"): the data documents of a `tune --history`
+// The tune and benchmark reports (docs/report.md "What the page shows"): the data documents of a `tune --history`
 // file and of a benchmark results folder (benchmarks/report.py's report.json, or a raw Google Benchmark JSON).
 #include <fmt/format.h>
 

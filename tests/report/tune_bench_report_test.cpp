@@ -1,4 +1,4 @@
-// `uuvsmc report` of a `tune --history` document and of benchmark results (docs/report.md "tune", "benchmarks"),
+// `uuvsmc report` of a `tune --history` document and of benchmark results (docs/report.md "What the page shows"),
 // without a browser: the data document's traces against the records written (a history built here by hand, a raw
 // Google Benchmark JSON written here), and the bad inputs: a history missing a member or with one of another type,
 // a benchmark JSON without benchmarks; each exit 2 with one line naming the file and the member, nothing written.

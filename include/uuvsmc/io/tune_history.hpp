@@ -1,8 +1,8 @@
 /// @file
-/// The history document of `uuvsmc tune --history` (docs/tuning.md "History", docs/report.md "tune"): one JSON file
-/// beside the gains file (`FILE.history.json` for `--out FILE`) with every Ipopt iteration of each solve (the fields
-/// of the progress line, tune::IterationInfo), the outcome and every check of the returned point, the start, returned
-/// and paper gains, and the tracking terms. `uuvsmc report` draws it.
+/// The history document of `uuvsmc tune --history` (docs/tuning.md "History"; drawn by `uuvsmc report`,
+/// docs/report.md "What the page shows"): one JSON file beside the gains file (`FILE.history.json` for `--out FILE`)
+/// with every Ipopt iteration of each solve (the fields of the progress line, tune::IterationInfo), the outcome and
+/// every check of the returned point, the start, returned and paper gains, and the tracking terms.
 #pragma once
 
 #include <string>
