@@ -16,7 +16,9 @@ namespace uuvsmc::cli {
 namespace {
 
 std::filesystem::path DefaultReportPath(const std::filesystem::path& source, report::SourceKind kind) {
-  if (kind == report::SourceKind::kVerify) {
+  // A file (verify --json, a tune history or gains file, a benchmark JSON): beside it, with the extension .html.
+  if (kind == report::SourceKind::kVerify || kind == report::SourceKind::kTune ||
+      (kind == report::SourceKind::kBenchmark && !std::filesystem::is_directory(source))) {
     std::filesystem::path p = source;
     p.replace_extension(".html");
     return p;
@@ -47,7 +49,7 @@ int RunReportCommand(const ReportArgs& args, std::ostream& out, std::ostream& er
   if (!args.figures.empty()) {
     err << "uuvsmc: report: drawing the figures in headless Chromium\n";
     const std::size_t n = report::WriteFigures(target, args.figures, "--figures");
-    out << fmt::format("wrote {} figures to {} (SVG and PNG each)\n", n, args.figures);
+    out << fmt::format("wrote {} figures to {} (SVG, PNG and PDF each)\n", n, args.figures);
   }
   return 0;
 }
