@@ -9,6 +9,7 @@
 
 #include "uuvsmc/build_info.hpp"
 #include "uuvsmc/campaign/campaign.hpp"
+#include "uuvsmc/campaign/envelope.hpp"
 #include "uuvsmc/campaign/sample.hpp"
 #include "uuvsmc/campaign/sampling.hpp"
 #include "uuvsmc/campaign/store.hpp"
@@ -17,6 +18,7 @@
 #include "uuvsmc/io/gains_yaml.hpp"
 #include "uuvsmc/io/output.hpp"
 #include "uuvsmc/io/scenario_yaml.hpp"
+#include "uuvsmc/sim/run_types.hpp"
 
 namespace uuvsmc::campaign {
 
@@ -28,12 +30,79 @@ std::string BuildString() { return std::string(build_info::kVersion) + " " + bui
 
 /// The meta of results.sqlite: only what identifies the campaign and the build (no times, no paths).
 std::map<std::string, std::string> ResultMeta(const CampaignSpec& spec, const std::vector<std::string>& columns) {
-  return {{"format", "1"},
-          {"campaign", spec.name},
-          {"hash", spec.hash},
-          {"canonical", spec.canonical},
-          {"columns", nlohmann::json(columns).dump()},
-          {"build", BuildString()}};
+  std::map<std::string, std::string> meta{{"format", "1"},
+                                          {"campaign", spec.name},
+                                          {"hash", spec.hash},
+                                          {"canonical", spec.canonical},
+                                          {"columns", nlohmann::json(columns).dump()},
+                                          {"build", BuildString()}};
+  if (spec.records("envelope")) {
+    meta["series"] = "table series(idx, data): per ok sample the largest |e_i| in each of M equal time buckets over "
+                     "[0, t_end], float32 little-endian, DOF-major (x, y, z in m; phi, theta, psi in deg), "
+                     "M = min(200, t_end/dt) (docs/campaigns.md \"Envelope\")";
+  }
+  return meta;
+}
+
+/// The files a campaign directory receives (checked before any work).
+const std::vector<std::string> kOutputFiles{"results.sqlite", "results.csv", "summary.json", "run.json", "envelope.csv"};
+
+/// The envelope of a campaign (docs/campaigns.md "Envelope"): envelope.csv (none without an ok sample) and
+/// summary.json's "envelope".
+struct EnvelopeOutput {
+  std::optional<std::string> csv;
+  nlohmann::json summary;
+  std::string line;  ///< for the printed table
+};
+
+/// The envelope of the series of the ok rows (rows and series in index order). @throws InputError naming `where`
+/// when an ok row has no series, a series no ok row, or a series has another length than the campaign's grid.
+EnvelopeOutput BuildEnvelope(const CampaignSpec& spec, const std::vector<nlohmann::json>& rows,
+                             const SeriesRows& series, const std::string& where) {
+  const app::Experiment base = BuildBaseExperiment(spec.base, spec.base_dir);
+  const long n = sim::CheckRunLength(base.scenario.t_end, base.scenario.dt, base.scenario.observer_substeps,
+                                     "campaign.base.t_end", "scenario.observer_substeps");
+  const long buckets = EnvelopeBucketCount(n);
+  const double t_end = static_cast<double>(n) * base.scenario.dt;
+  const std::size_t status_col = FirstMetricColumn(spec) - 4;
+  const std::string allowed = "a campaign store holding the envelope series of every ok sample, and only theirs";
+  std::vector<std::vector<float>> ok;
+  auto s = series.begin();
+  for (const nlohmann::json& r : rows) {
+    const std::int64_t idx = r[0].get<std::int64_t>();
+    const bool is_ok = r[status_col] == "ok";
+    const bool has = s != series.end() && s->first == idx;
+    if (s != series.end() && s->first < idx) throw InputError(where, fmt::format("series {}", s->first), allowed);
+    if (is_ok != has) throw InputError(where, fmt::format("sample {}", idx), allowed);
+    if (!has) continue;
+    std::vector<float> v = DecodeSeries(s->second);
+    if (v.size() != 6 * static_cast<std::size_t>(buckets)) {
+      throw InputError(where, fmt::format("series {}", idx),
+                       fmt::format("{} float32 values (6 DOF x {} buckets)", 6 * buckets, buckets));
+    }
+    ok.push_back(std::move(v));
+    ++s;
+  }
+  if (s != series.end()) throw InputError(where, fmt::format("series {}", s->first), allowed);
+  EnvelopeOutput e;
+  e.summary = {{"file", ok.empty() ? nlohmann::json(nullptr) : nlohmann::json("envelope.csv")},
+               {"samples", ok.size()},
+               {"buckets", buckets},
+               {"bucket_s", t_end / static_cast<double>(buckets)},
+               {"t_end", t_end},
+               {"value", "per ok sample and DOF the largest |e_i| = |eta_i - eta_d,i| (angles wrapped) over the "
+                         "control samples of each bucket; m for x, y, z, deg for phi, theta, psi"},
+               {"grid", "M = min(200, N) equal buckets of [0, t_end], t_end = N dt the campaign's horizon; bucket j "
+                        "holds the samples k dt in [j t_end/M, (j + 1) t_end/M), the last also t_end"},
+               {"quantiles", "type 7 over the ok samples, per bucket and DOF: min, P5, P50, P95, max"}};
+  if (ok.empty()) {
+    e.line = "envelope: no ok sample, none written\n";
+    return e;
+  }
+  e.csv = EnvelopeCsv(ComputeEnvelope(ok, buckets, t_end));
+  e.line = fmt::format("envelope: envelope.csv, P5/P50/P95 of max |e| over {} buckets of {:g} s, {} ok samples\n",
+                       buckets, t_end / static_cast<double>(buckets), ok.size());
+  return e;
 }
 
 std::string VehicleFlag(const io::ResolvedVehicle& v) {
@@ -206,16 +275,25 @@ Summary BuildSummary(const CampaignSpec& spec, const std::vector<std::string>& c
   return s;
 }
 
-/// Writes results.sqlite, results.csv, summary.json, replay/ and run.json into `out` as one transaction.
+/// Writes results.sqlite, results.csv, summary.json, replay/, envelope.csv (when recorded) and run.json into `out`
+/// as one transaction. `where` names the store(s) in an error about the series.
 Summary WriteOutputs(const std::filesystem::path& out, const CampaignSpec& spec,
-                     const std::vector<nlohmann::json>& rows, const std::string& prefix, nlohmann::json run) {
+                     const std::vector<nlohmann::json>& rows, const SeriesRows& series, const std::string& where,
+                     const std::string& prefix, nlohmann::json run) {
   const std::vector<std::string> columns = Columns(spec);
   Summary summary = BuildSummary(spec, columns, rows, prefix);
+  std::optional<EnvelopeOutput> envelope;
+  if (spec.records("envelope")) {
+    envelope = BuildEnvelope(spec, rows, series, where);
+    summary.json["envelope"] = envelope->summary;
+    summary.table += envelope->line;
+  }
   io::OutputSet outputs(out, io::OutputKind::kDirectory);
   const std::filesystem::path staged = outputs.BeginStaged("results.sqlite");
-  WriteResultDatabase(staged, columns, ResultMeta(spec, columns), rows);
+  WriteResultDatabase(staged, columns, ResultMeta(spec, columns), rows, envelope ? &series : nullptr);
   outputs.FinishStaged("results.sqlite");
   outputs.Add("results.csv", ResultsCsv(columns, rows));
+  if (envelope && envelope->csv) outputs.Add("envelope.csv", *envelope->csv);
   outputs.Add("summary.json", summary.json.dump(2) + "\n");
   for (const auto& [path, content] : summary.files) outputs.Add(path, content);
   outputs.Add("run.json", run.dump(2) + "\n");
@@ -257,7 +335,17 @@ CampaignOutcome RunCampaign(const CampaignSpec& spec, const CampaignOptions& opt
   }
   const app::Experiment base = BuildBaseExperiment(spec.base, spec.base_dir);
   const std::vector<std::vector<double>> points = SweepPoints(spec);
-  const SampleFunction sample = [&](std::int64_t index) { return RunSample(spec, base, points, index).dump(); };
+  // The row's JSON text, then for an ok sample recording the envelope a NUL (never in JSON text) and the series
+  // BLOB: one string through either executor (MPI sends it length-prefixed).
+  const SampleFunction sample = [&](std::int64_t index) {
+    std::vector<float> series;
+    std::string out = RunSample(spec, base, points, index, &series).dump();
+    if (!series.empty()) {
+      out.push_back('\0');
+      out += EncodeSeries(series);
+    }
+    return out;
+  };
   ExecutorOptions exec;
   exec.threads = options.threads;
   exec.stop = options.stop;
@@ -280,8 +368,7 @@ CampaignOutcome RunCampaign(const CampaignSpec& spec, const CampaignOptions& opt
   } else if (std::filesystem::exists(out, ec) && !std::filesystem::is_directory(out, ec)) {
     throw InputError(options.out_field, out.string(), "a directory (it is not one)");
   }
-  io::CheckOutputTarget(out, io::OutputKind::kDirectory, options.out_field,
-                        {"results.sqlite", "results.csv", "summary.json", "run.json"});
+  io::CheckOutputTarget(out, io::OutputKind::kDirectory, options.out_field, kOutputFiles);
   const std::vector<std::string> columns = Columns(spec);
   std::map<std::string, std::string> meta = ResultMeta(spec, columns);
   meta["shard"] = shard;
@@ -291,7 +378,7 @@ CampaignOutcome RunCampaign(const CampaignSpec& spec, const CampaignOptions& opt
                          .string();
   std::filesystem::create_directories(out, ec);
   if (ec) throw IoError(out.string(), "create directory", ec.message());
-  Store store(store_path, columns, meta);
+  Store store(store_path, columns, meta, spec.records("envelope"));
   const std::map<std::string, std::string> found = store.ReadMeta();
   const auto get = [&](const char* k) { return found.contains(k) ? found.at(k) : std::string("(none)"); };
   if (get("hash") != spec.hash) {
@@ -319,7 +406,10 @@ CampaignOutcome RunCampaign(const CampaignSpec& spec, const CampaignOptions& opt
   };
   std::int64_t ran = 0;
   const OutcomeSink sink = [&](const SampleOutcome& o) {
-    store.Insert(nlohmann::json::parse(o.row));
+    const std::size_t cut = o.row.find('\0');
+    const std::string_view text = std::string_view(o.row).substr(0, cut);
+    store.Insert(nlohmann::json::parse(text),
+                 cut == std::string::npos ? std::string_view() : std::string_view(o.row).substr(cut + 1));
     ++ran;
   };
   try {
@@ -347,8 +437,8 @@ CampaignOutcome RunCampaign(const CampaignSpec& spec, const CampaignOptions& opt
                         {"samples_per_s", outcome.wall_s > 0 ? static_cast<double>(ran) / outcome.wall_s : 0.0},
                         {"finished", UtcNow()},
                         {"build", BuildString()}};
-  const Summary summary =
-      WriteOutputs(out, spec, rows, options.replay_prefix.empty() ? out.string() : options.replay_prefix, run);
+  const Summary summary = WriteOutputs(out, spec, rows, store.ReadSeries(), store_path.string(),
+                                      options.replay_prefix.empty() ? out.string() : options.replay_prefix, run);
   outcome.summary = summary.json;
   outcome.table = summary.table;
   return outcome;
@@ -359,6 +449,7 @@ CampaignOutcome MergeCampaigns(const std::vector<std::filesystem::path>& dirs, c
   if (dirs.empty()) throw InputError("DIR", "(none)", "one or more shard directories");
   std::optional<CampaignSpec> spec;
   std::map<std::int64_t, nlohmann::json> rows;
+  std::map<std::int64_t, std::string> series;
   std::string hash;
   for (const std::filesystem::path& dir : dirs) {
     const std::filesystem::path store_path = dir / "store.sqlite";
@@ -388,6 +479,12 @@ CampaignOutcome MergeCampaigns(const std::vector<std::filesystem::path>& dirs, c
         throw InputError("DIR", dir.string(), fmt::format("shards that agree (sample {} differs)", idx));
       }
     }
+    for (auto& [idx, blob] : db.ReadSeries()) {
+      const auto [it, inserted] = series.emplace(idx, blob);
+      if (!inserted && it->second != blob) {
+        throw InputError("DIR", dir.string(), fmt::format("shards that agree (the series of sample {} differs)", idx));
+      }
+    }
   }
   const std::int64_t total = spec->total();
   if (static_cast<std::int64_t>(rows.size()) != total) {
@@ -400,11 +497,14 @@ CampaignOutcome MergeCampaigns(const std::vector<std::filesystem::path>& dirs, c
   std::vector<nlohmann::json> ordered;
   ordered.reserve(rows.size());
   for (auto& [idx, r] : rows) ordered.push_back(std::move(r));
-  io::CheckOutputTarget(out, io::OutputKind::kDirectory, "--out",
-                        {"results.sqlite", "results.csv", "summary.json", "run.json"});
+  io::CheckOutputTarget(out, io::OutputKind::kDirectory, "--out", kOutputFiles);
+  SeriesRows ordered_series(std::make_move_iterator(series.begin()), std::make_move_iterator(series.end()));
+  std::string where;
+  for (const std::filesystem::path& dir : dirs) where += (where.empty() ? "" : " ") + (dir / "store.sqlite").string();
   nlohmann::json run = {{"campaign", spec->name}, {"hash", hash},        {"merged", dirs.size()},
                         {"samples", total},       {"finished", UtcNow()}, {"build", BuildString()}};
-  const Summary summary = WriteOutputs(out, *spec, ordered, replay_prefix.empty() ? out.string() : replay_prefix, run);
+  const Summary summary = WriteOutputs(out, *spec, ordered, ordered_series, where,
+                                      replay_prefix.empty() ? out.string() : replay_prefix, run);
   CampaignOutcome outcome;
   outcome.total = total;
   outcome.summary = summary.json;

@@ -8,6 +8,7 @@
 #include <numbers>
 #include <utility>
 
+#include "uuvsmc/campaign/envelope.hpp"
 #include "uuvsmc/campaign/sampling.hpp"
 #include "uuvsmc/core/errors.hpp"
 #include "uuvsmc/core/format.hpp"
@@ -277,7 +278,7 @@ std::vector<std::string> Columns(const CampaignSpec& spec) {
     for (const char* d : kDofNames) c.push_back(prefix + "_" + d);
   };
   for (const std::string& r : RecordNames()) {
-    if (!spec.records(r) || r == "status") continue;
+    if (!spec.records(r) || r == "status" || r == "envelope") continue;
     if (r == "rmse" || r == "convergence_time" || r == "steady_state_error" || r == "final_error" ||
         r == "current_rmse" || r == "disturbance_rmse") {
       per_dof(r);
@@ -360,6 +361,13 @@ SlidingCertificate CertifySliding(const app::Experiment& ex) {
 
 nlohmann::json RunSample(const CampaignSpec& spec, const app::Experiment& base,
                          const std::vector<std::vector<double>>& points, std::int64_t index) {
+  return RunSample(spec, base, points, index, nullptr);
+}
+
+nlohmann::json RunSample(const CampaignSpec& spec, const app::Experiment& base,
+                         const std::vector<std::vector<double>>& points, std::int64_t index,
+                         std::vector<float>* series) {
+  if (series != nullptr) series->clear();
   nlohmann::json row = nlohmann::json::array();
   row.push_back(index);
   row.push_back(index / spec.samples);
@@ -381,8 +389,15 @@ nlohmann::json RunSample(const CampaignSpec& spec, const app::Experiment& base,
   const bool sliding = spec.records("bound_ok") || spec.records("sliding_bound");
   const SlidingCertificate certificate = sliding ? CertifySliding(ex) : SlidingCertificate{};
   SlidingMaxAfter tracker(certificate.t3);
-  const app::ExperimentResult result = certificate.proven ? app::RunExperimentOnline(ex, sim::SinkRef(tracker))
-                                                          : app::RunExperimentOnline(ex);
+  EnvelopeSink envelope;
+  const bool record_envelope = series != nullptr && spec.records("envelope");
+  sim::TeeSink<SlidingMaxAfter, EnvelopeSink> both(tracker, envelope);
+  const app::ExperimentResult result =
+      certificate.proven ? (record_envelope ? app::RunExperimentOnline(ex, sim::SinkRef(both))
+                                            : app::RunExperimentOnline(ex, sim::SinkRef(tracker)))
+                         : (record_envelope ? app::RunExperimentOnline(ex, sim::SinkRef(envelope))
+                                            : app::RunExperimentOnline(ex));
+  if (record_envelope && result.run.status.ok()) *series = envelope.Series();
   const std::array<std::optional<double>, 6> measured = tracker.max();
   const sim::RunStatus& status = result.run.status;
   row.push_back(sim::ToString(status.code));
@@ -405,7 +420,7 @@ nlohmann::json RunSample(const CampaignSpec& spec, const app::Experiment& base,
     for (const auto& x : v) row.push_back(Number(x));
   };
   for (const std::string& r : RecordNames()) {
-    if (!spec.records(r) || r == "status") continue;
+    if (!spec.records(r) || r == "status" || r == "envelope") continue;
     if (r == "rmse") {
       per_dof(m.tracking.rmse);
     } else if (r == "convergence_time") {

@@ -234,7 +234,7 @@ const std::vector<std::string>& RecordNames() {
   static const std::vector<std::string> names{
       "status",      "rmse",       "convergence_time", "steady_state_error", "final_error",     "saturation_fraction",
       "chattering",  "energy",     "current_rmse",     "disturbance_rmse",   "bound_ok",
-      "sliding_bound"};
+      "sliding_bound", "envelope"};
   return names;
 }
 
@@ -425,7 +425,8 @@ CampaignSpec ParseCampaign(const std::string& text, const std::string& source, c
     }
   }
 
-  std::vector<std::string> record{"status", "rmse", "convergence_time", "saturation_fraction", "chattering", "bound_ok"};
+  std::vector<std::string> record{"status",     "rmse",     "convergence_time", "saturation_fraction",
+                                  "chattering", "bound_ok", "envelope"};
   if (const YAML::Node r = c["record"]) {
     if (!r.IsSequence()) throw InputError("campaign.record", Shape(r), "a list of " + Join(RecordNames(), ", "));
     record.clear();

@@ -76,6 +76,17 @@ void WriteMeta(Database& db, const std::map<std::string, std::string>& meta) {
   sqlite3_finalize(st);
 }
 
+constexpr const char* kSeriesTableSql = "CREATE TABLE IF NOT EXISTS series (idx INTEGER PRIMARY KEY, data BLOB NOT NULL)";
+
+void InsertSeries(Database& db, sqlite3_stmt* st, std::int64_t idx, std::string_view blob) {
+  sqlite3_reset(st);
+  if (sqlite3_bind_int64(st, 1, idx) != SQLITE_OK ||
+      sqlite3_bind_blob(st, 2, blob.data(), static_cast<int>(blob.size()), SQLITE_TRANSIENT) != SQLITE_OK) {
+    db.Fail("bind a value in");
+  }
+  if (sqlite3_step(st) != SQLITE_DONE) db.Fail("insert a series into");
+}
+
 }  // namespace
 
 Database::Database(const std::filesystem::path& path, bool create) : path_(path) {
@@ -146,6 +157,24 @@ std::vector<nlohmann::json> Database::ReadRows(std::size_t columns) {
   return rows;
 }
 
+SeriesRows Database::ReadSeries() {
+  SeriesRows out;
+  sqlite3_stmt* st = Prepare(*this, "SELECT count(*) FROM sqlite_master WHERE type = 'table' AND name = 'series'");
+  const bool present = sqlite3_step(st) == SQLITE_ROW && sqlite3_column_int(st, 0) == 1;
+  sqlite3_finalize(st);
+  if (!present) return out;
+  st = Prepare(*this, "SELECT idx, data FROM series ORDER BY idx");
+  int rc = SQLITE_OK;
+  while ((rc = sqlite3_step(st)) == SQLITE_ROW) {
+    const auto* data = static_cast<const char*>(sqlite3_column_blob(st, 1));
+    const auto bytes = static_cast<std::size_t>(sqlite3_column_bytes(st, 1));
+    out.emplace_back(sqlite3_column_int64(st, 0), data == nullptr ? std::string() : std::string(data, bytes));
+  }
+  sqlite3_finalize(st);
+  if (rc != SQLITE_DONE) Fail("read the series of");
+  return out;
+}
+
 std::string SamplesTableSql(const std::vector<std::string>& columns) {
   std::string sql = "CREATE TABLE IF NOT EXISTS samples (";
   for (std::size_t i = 0; i < columns.size(); ++i) {
@@ -157,7 +186,7 @@ std::string SamplesTableSql(const std::vector<std::string>& columns) {
 }
 
 Store::Store(const std::filesystem::path& path, const std::vector<std::string>& columns,
-             const std::map<std::string, std::string>& meta)
+             const std::map<std::string, std::string>& meta, bool series)
     : db_(path, true), columns_(columns), last_commit_(std::chrono::steady_clock::now()) {
   db_.Exec("PRAGMA journal_mode=WAL");
   db_.Exec("PRAGMA synchronous=NORMAL");
@@ -168,6 +197,7 @@ Store::Store(const std::filesystem::path& path, const std::vector<std::string>& 
     db_.Exec("BEGIN");
     WriteMeta(db_, meta);
     db_.Exec(SamplesTableSql(columns));
+    if (series) db_.Exec(kSeriesTableSql);
     db_.Exec("COMMIT");
   }
 }
@@ -178,6 +208,7 @@ Store::~Store() {
   } catch (...) {  // the destructor of a failed run: the rows committed so far stay
   }
   sqlite3_finalize(insert_);
+  sqlite3_finalize(insert_series_);
 }
 
 std::vector<std::int64_t> Store::Indices() {
@@ -188,10 +219,12 @@ std::vector<std::int64_t> Store::Indices() {
   return out;
 }
 
-void Store::Insert(const nlohmann::json& row) {
+void Store::Insert(const nlohmann::json& row, std::string_view series) {
   if (insert_ == nullptr) insert_ = Prepare(db_, InsertSql("samples", columns_.size()));
+  if (!series.empty() && insert_series_ == nullptr) insert_series_ = Prepare(db_, InsertSql("series", 2));
   if (pending_ == 0) db_.Exec("BEGIN");
   InsertRow(db_, insert_, row);
+  if (!series.empty()) InsertSeries(db_, insert_series_, row[0].get<std::int64_t>(), series);
   ++pending_;
   const auto now = std::chrono::steady_clock::now();
   if (pending_ >= 64 || now - last_commit_ >= std::chrono::seconds(1)) Flush();
@@ -205,7 +238,8 @@ void Store::Flush() {
 }
 
 void WriteResultDatabase(const std::filesystem::path& path, const std::vector<std::string>& columns,
-                         const std::map<std::string, std::string>& meta, const std::vector<nlohmann::json>& rows) {
+                         const std::map<std::string, std::string>& meta, const std::vector<nlohmann::json>& rows,
+                         const SeriesRows* series) {
   Database db(path, true);
   db.Exec("PRAGMA journal_mode=OFF");
   db.Exec("PRAGMA page_size=4096");
@@ -220,6 +254,17 @@ void WriteResultDatabase(const std::filesystem::path& path, const std::vector<st
     throw;
   }
   sqlite3_finalize(st);
+  if (series != nullptr) {
+    db.Exec(kSeriesTableSql);
+    st = Prepare(db, InsertSql("series", 2));
+    try {
+      for (const auto& [idx, blob] : *series) InsertSeries(db, st, idx, blob);
+    } catch (...) {
+      sqlite3_finalize(st);
+      throw;
+    }
+    sqlite3_finalize(st);
+  }
   db.Exec("COMMIT");
 }
 

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "campaign_envelope.hpp"
 #include "csv.hpp"
 #include "uuvsmc/build_info.hpp"
 #include "uuvsmc/core/errors.hpp"
@@ -769,7 +770,7 @@ json CampaignDoc(const FileSource& files) {
     }
     return v;
   };
-  json items = json::array();
+  json items = CampaignEnvelopeItems(files, summary);  // the envelope over time first (campaign_envelope.cpp)
   // Summary table.
   json rows = json::array();
   for (const json& m : summary.value("metrics", json::array())) {
@@ -846,10 +847,10 @@ json CampaignDoc(const FileSource& files) {
           {"title", fmt::format("uuvsmc campaign: {}", summary.value("campaign", ""))},
           {"subtitle", files.root.string()},
           {"sections", json::array({Section("Campaign",
-                                            fmt::format("{} samples. The time series of the samples are not "
-                                                        "stored by a campaign (only their metrics), so no "
-                                                        "envelope over time is drawn; replay a sample for its "
-                                                        "trajectory.",
+                                            fmt::format("{} samples. A campaign stores each sample's metrics "
+                                                        "and, with envelope recorded, its coarse tracking-error "
+                                                        "series (the envelope below), not its trajectory: replay "
+                                                        "a sample for that.",
                                                         t.rows.size()),
                                             items)})}};
 }

@@ -67,5 +67,11 @@ struct SlidingCertificate {
 /// with status "invalid" and the message.
 [[nodiscard]] nlohmann::json RunSample(const CampaignSpec& spec, const app::Experiment& base,
                                        const std::vector<std::vector<double>>& points, std::int64_t index);
+/// RunSample, and with `envelope` recorded the sample's tracking-error series (campaign/envelope.hpp,
+/// EnvelopeSink::Series) in `*series` when the run is ok (left empty otherwise, and without `envelope`); the row
+/// is the same as without the series.
+[[nodiscard]] nlohmann::json RunSample(const CampaignSpec& spec, const app::Experiment& base,
+                                       const std::vector<std::vector<double>>& points, std::int64_t index,
+                                       std::vector<float>* series);
 
 }  // namespace uuvsmc::campaign
