@@ -1,6 +1,7 @@
 // Campaigns end to end (docs/campaigns.md): a sampled field really changes the run (a heavier plant tracks a depth
 // step worse; an eta0 sample is the run's initial state); the result files are byte-identical for 1 and 2 threads,
-// for two shards merged, and for a run interrupted by SIGINT and resumed; a worst sample replayed with its printed
+// for two shards merged, and for a run interrupted by SIGINT and resumed (the envelope's series and envelope.csv
+// included); a worst sample replayed with its printed
 // `uuvsmc simulate` command reproduces its recorded metrics bit for bit; bad input is exit 2 with one line naming
 // the field.
 #include <boost/test/unit_test.hpp>
@@ -53,12 +54,13 @@ const char* const kSmoke = R"(campaign:
     noise.seed: per_sample
   sweep:
     gains.controller.K1: { log_grid: [0.5, 2, 2] }
-  record: [rmse, convergence_time, saturation_fraction, chattering, energy, status, bound_ok]
+  record: [rmse, convergence_time, saturation_fraction, chattering, energy, status, bound_ok, envelope]
 )";
 
-/// The bytes of DIR/results.sqlite and DIR/results.csv.
+/// The bytes of DIR/results.sqlite (with the envelope's series), DIR/results.csv and DIR/envelope.csv.
 std::string Results(const fs::path& dir) {
-  return ReadAll(dir / "results.sqlite") + "\n--\n" + ReadAll(dir / "results.csv");
+  return ReadAll(dir / "results.sqlite") + "\n--\n" + ReadAll(dir / "results.csv") + "\n--\n" +
+         ReadAll(dir / "envelope.csv");
 }
 
 /// Exit code 2 and exactly one line on stderr that contains `needle`.
@@ -131,6 +133,7 @@ BOOST_AUTO_TEST_CASE(results_are_byte_identical_for_threads_and_merged_shards, *
   BOOST_TEST((Results(dir.path() / "two") == one));
   BOOST_TEST((Results(dir.path() / "merged") == one));
   BOOST_TEST((Results(dir.path() / "s0") != one));  // a shard alone holds half of the rows
+  BOOST_TEST(uuvsmc::test::CountLines(ReadAll(dir.path() / "one" / "envelope.csv")) == 201);  // header + 200 buckets
   // Eight rows, in index order, with the columns documented.
   const std::string csv = ReadAll(dir.path() / "one" / "results.csv");
   BOOST_TEST(uuvsmc::test::CountLines(csv) == 9);

@@ -1,5 +1,5 @@
-# ctest campaign_mpi_hash (label mpi): the campaign's result files (results.sqlite, results.csv) are byte-identical
-# whether it runs with 1 thread in a plain process or on 2 MPI ranks (1 and 2 threads per rank).
+# ctest campaign_mpi_hash (label mpi): the campaign's result files (results.sqlite, results.csv, envelope.csv) are
+# byte-identical whether it runs with 1 thread in a plain process or on 2 MPI ranks (1 and 2 threads per rank).
 #   cmake -DCLI=… -DMPIRUN="mpirun;--allow-run-as-root;…;-np;2" -DCAMPAIGN=….yaml -DWORK_DIR=… -P campaign_hash.cmake
 file(REMOVE_RECURSE ${WORK_DIR})
 file(MAKE_DIRECTORY ${WORK_DIR})
@@ -23,7 +23,7 @@ endfunction()
 
 function(results_hash out var)
   set(hash "")
-  foreach(name results.sqlite results.csv)
+  foreach(name results.sqlite results.csv envelope.csv)
     if(NOT EXISTS ${WORK_DIR}/${out}/${name})
       message(FATAL_ERROR "${out}/${name} was not written")
     endif()

@@ -14,4 +14,4 @@ campaign:
     noise.seed: per_sample
   sweep:
     gains.controller.K1: { log_grid: [0.5, 2, 2] }
-  record: [rmse, convergence_time, saturation_fraction, chattering, energy, status, bound_ok]
+  record: [rmse, convergence_time, saturation_fraction, chattering, energy, status, bound_ok, envelope]

@@ -46,7 +46,7 @@ class EnvelopeSink {
     for (std::size_t i = 0; i < 6; ++i) {
       const double a = std::abs(view.row.error[static_cast<Eigen::Index>(i)]);
       double& m = max_[i * static_cast<std::size_t>(buckets_) + j];
-      if (!(a <= m)) m = a;  // a NaN replaces and then keeps the bucket NaN (NaN <= x is false, x <= NaN too)
+      if (!(a <= m) && !std::isnan(m)) m = a;  // a NaN a replaces m (NaN <= m is false), and a NaN m stays
     }
   }
   void End(const sim::RunStatus& /*status*/) noexcept {}
