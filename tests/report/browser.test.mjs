@@ -5,7 +5,8 @@
 // expected figure is present with its trace names; every point of every time-series trace is a row of the CSV it
 // names (times and values equal), a trace of a short series has exactly the CSV's rows, a decimated one keeps the
 // column's global min and max; Table 2/3 cells equal tables.json; verify's conditions are listed failing first with
-// the JSON's margins; a campaign's histograms hold the ok samples of results.csv. A screenshot of each report is
+// the JSON's margins; a campaign's histograms hold the ok samples of results.csv, its envelope figure the P5, P50,
+// P95, min and max columns of envelope.csv. A screenshot of each report is
 // written to UUVSMC_REPORT_WORK/screenshots/.
 //
 // Environment: UUVSMC_CLI (the uuvsmc executable), UUVSMC_REPORT_WORK (a scratch folder, emptied first),
@@ -161,7 +162,7 @@ before(async () => {
     '  vary:',
     '    plant.mass: { relative_uniform: 0.1 }',
     '    eta0[5]: { uniform: [-30, 30] }',
-    '  record: [rmse, saturation_fraction, status]',
+    '  record: [rmse, saturation_fraction, status, envelope]',
     '',
   ].join('\n'));
   run(['campaign', 'tiny.yaml', '--out', 'camp']);
@@ -261,7 +262,7 @@ for (const [file, shot] of [['verify.html', 'verify-certify'], ['audit.html', 'v
   });
 }
 
-test('campaign report: histograms of the ok samples, metrics against each varied parameter', async () => {
+test('campaign report: the envelope of envelope.csv, histograms of the ok samples, metrics against each varied parameter', async () => {
   const { page, figures, context } = await openReport('camp/report.html', 'campaign');
   const lines = fs.readFileSync(path.join(work, 'camp/results.csv'), 'utf8').trim().split('\n');
   const header = lines[0].split(',');
@@ -277,6 +278,25 @@ test('campaign report: histograms of the ok samples, metrics against each varied
     assert.deepEqual(f[0].y, col('rmse_x'));
   }
   const summary = JSON.parse(fs.readFileSync(path.join(work, 'camp/summary.json'), 'utf8'));
+  // The envelope: per DOF min, P5, P95 (filled down to P5), P50 and max, every point a row of envelope.csv.
+  const env = csv('camp/envelope.csv');
+  assert.equal(env.rows, summary.envelope.buckets);
+  const fig = figures['fig-envelope'];
+  assert.ok(fig, 'fig-envelope');
+  assert.equal(fig.length, 30);
+  const dofs = ['x', 'y', 'z', 'phi', 'theta', 'psi'];
+  fig.forEach((t, i) => {
+    const column = `${dofs[Math.floor(i / 5)]}_${['min', 'p5', 'p95', 'p50', 'max'][i % 5]}`;
+    assert.equal(t.meta.column, column, `trace ${i}`);
+    assert.deepEqual(t.x, Array.from(env.cols.get('t')), `${column}: times`);
+    assert.deepEqual(t.y, Array.from(env.cols.get(column)), `${column}: values`);
+  });
+  assert.deepEqual(fig.slice(0, 5).map((t) => t.name), ['min', 'P5', 'P95', 'P50 (median)', 'max']);
+  const fills = await page.evaluate(() => document.getElementById('fig-envelope').data.map((t) => t.fill || ''));
+  assert.deepEqual(fills.filter((f, i) => f === 'tonexty' && i % 5 === 2).length, 6, 'six P5–P95 bands');
+  const caption = await page.evaluate(() => document.querySelector('#box-fig-envelope .caption').textContent);
+  assert.ok(caption.includes(`over the ${summary.envelope.samples} ok samples`), caption);
+  assert.ok(caption.includes('type 7') && caption.includes(`${summary.envelope.buckets} equal time buckets`), caption);
   const replay = await page.evaluate(() => Array.from(document.querySelectorAll('#table-worst td.command'))
     .map((td) => td.textContent));
   assert.deepEqual(replay, summary.worst.map((w) => w.command));
