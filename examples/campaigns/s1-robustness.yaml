@@ -14,4 +14,4 @@ campaign:
     current.offset[0]: { uniform: [-0.1, 0.1] }
     current.offset[1]: { uniform: [-0.1, 0.1] }
     eta0[5]: { uniform: [-30, 30] }    # deg
-  record: [rmse, convergence_time, saturation_fraction, chattering, energy, status, bound_ok, sliding_bound]
+  record: [rmse, convergence_time, saturation_fraction, chattering, energy, status, bound_ok, sliding_bound, envelope]
