@@ -76,7 +76,7 @@ Envelope ComputeEnvelope(const std::vector<std::vector<float>>& series, long buc
 std::string EnvelopeCsv(const Envelope& e) {
   std::string out = "t,t_from,t_to";
   for (const char* d : kDofNames) {
-    for (const char* q : {"min", "p5", "p50", "p95", "max"}) out += fmt::format(",{}_{}", d, q);
+    for (const char* q : {"min", "p5", "p50", "p95", "max", "nominal"}) out += fmt::format(",{}_{}", d, q);
   }
   out += "\n";
   const auto m = static_cast<std::size_t>(e.buckets);
@@ -91,6 +91,7 @@ std::string EnvelopeCsv(const Envelope& e) {
     number(e.t_end * static_cast<double>(j + 1) / static_cast<double>(m), true);
     for (std::size_t d = 0; d < 6; ++d) {
       for (const double v : e.stats[d * m + j]) number(v, true);
+      number(e.nominal.size() == 6 * m ? static_cast<double>(e.nominal[d * m + j]) : std::nan(""), true);
     }
     out.push_back('\n');
   }

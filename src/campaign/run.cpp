@@ -99,7 +99,15 @@ EnvelopeOutput BuildEnvelope(const CampaignSpec& spec, const std::vector<nlohman
     e.line = "envelope: no ok sample, none written\n";
     return e;
   }
-  e.csv = EnvelopeCsv(ComputeEnvelope(ok, buckets, t_end));
+  Envelope envelope = ComputeEnvelope(ok, buckets, t_end);
+  // The nominal run: the base experiment itself, recorded by the same sink (a pure function of the campaign file).
+  EnvelopeSink nominal;
+  const app::ExperimentResult run = app::RunExperimentOnline(base, sim::SinkRef(nominal));
+  if (run.run.status.ok()) envelope.nominal = nominal.Series();
+  e.summary["nominal"] = "the base experiment (every varied and swept field at its base value), the same value per "
+                         "bucket; empty when it does not end ok";
+  e.summary["nominal_status"] = sim::ToString(run.run.status.code);
+  e.csv = EnvelopeCsv(envelope);
   e.line = fmt::format("envelope: envelope.csv, P5/P50/P95 of max |e| over {} buckets of {:g} s, {} ok samples\n",
                        buckets, t_end / static_cast<double>(buckets), ok.size());
   return e;

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <string>
@@ -89,6 +90,10 @@ json CampaignEnvelopeItems(const FileSource& files, const json& summary) {
     add("p95", "P95", {{"color", kBand}, {"width", 0.5}}, "tonexty");  // the band down to the P5 trace before it
     add("p50", "P50 (median)", {{"color", kBand}, {"width", 2}}, nullptr);
     add("max", "max", {{"color", "#7f7f7f"}, {"width", 1}, {"dash", "dot"}}, nullptr);
+    const std::vector<double>* nominal = t.Find(dof + "_nominal");
+    if (nominal != nullptr && std::any_of(nominal->begin(), nominal->end(), [](double v) { return std::isfinite(v); })) {
+      add("nominal", "nominal run", {{"color", "#000000"}, {"width", 1.2}, {"dash", "dash"}}, nullptr);
+    }
     layout[AxisName('y', k)] = {{"title", {{"text", fmt::format("|e_{}| ({})", kSymbol[d], kUnit[d])}}},
                                 {"rangemode", "tozero"}};
     json xa = {{"title", {{"text", "t (s)"}}}};
@@ -98,7 +103,8 @@ json CampaignEnvelopeItems(const FileSource& files, const json& summary) {
   const std::string caption = fmt::format(
       "Per DOF, over the {} ok samples: the largest tracking error |e| = |η − η_d| (angles wrapped; m, and deg for "
       "φ, θ, ψ) in each of {} equal time buckets of {:g} s over [0, {:g}] s, drawn at the middle of its bucket: the "
-      "band from P5 to P95 (filled), the median P50, and the minimum and maximum (dotted). Percentiles of type 7 "
+      "band from P5 to P95 (filled), the median P50, the minimum and maximum (dotted), and the nominal run (the base "
+      "experiment, dashed, when it ended ok). Percentiles of type 7 "
       "(Hyndman and Fan: linear interpolation between order statistics, h = (n − 1)p, "
       "P = x_⌊h⌋ + (h − ⌊h⌋)(x_⌊h⌋+1 − x_⌊h⌋) of the n sorted values).",
       samples, t.rows, bucket_s, t_end);

@@ -3,7 +3,7 @@
 // bit); the sink's buckets against hand-counted bucket contents, its NaN, its units and that it allocates nothing
 // per sample; a small campaign's stored series against the full logs of the same samples (an independent run
 // path), its envelope.csv against the envelope recomputed here from the stored series by sorting, ok samples only
-// (invalid ones have no series); a damaged series is refused naming the store.
+// (invalid ones have no series), and its nominal column against the base experiment's full log; a damaged series is refused naming the store.
 #include <boost/test/unit_test.hpp>
 
 #include <algorithm>
@@ -264,11 +264,27 @@ BOOST_AUTO_TEST_CASE(a_campaign_envelope_is_that_of_its_stored_series, *boost::u
   // envelope.csv: per bucket and DOF min, P5, P50, P95, max of the ok samples' stored values, sorted here.
   std::vector<std::string> header;
   const std::vector<std::vector<double>> csv = ReadCsv(ReadAll(dir.path() / "out" / "envelope.csv"), &header);
-  BOOST_REQUIRE(header.size() == 33u);
+  BOOST_REQUIRE(header.size() == 39u);
   BOOST_TEST(header[0] == "t");
   BOOST_TEST(header[3] == "x_min");
-  BOOST_TEST(header[32] == "psi_max");
+  BOOST_TEST(header[8] == "x_nominal");
+  BOOST_TEST(header[37] == "psi_max");
+  BOOST_TEST(header[38] == "psi_nominal");
   BOOST_REQUIRE(csv.size() == 200u);
+  // The nominal run: the base experiment's full log, bucketed here.
+  const std::vector<double> nominal = [&] {
+    const uuvsmc::app::ExperimentResult full = uuvsmc::app::RunExperiment(base);
+    BOOST_REQUIRE(full.run.status.ok());
+    std::vector<double> largest(1200, 0.0);
+    for (std::size_t k = 0; k < full.run.log.size(); ++k) {
+      const std::size_t j = std::min<std::size_t>(199, 200 * k / 1500);
+      for (std::size_t i = 0; i < 6; ++i) {
+        const double unit = i >= 3 ? 180.0 / std::numbers::pi : 1.0;
+        largest[i * 200 + j] = std::max(largest[i * 200 + j], std::abs(full.run.log[k].error[static_cast<int>(i)]) * unit);
+      }
+    }
+    return largest;
+  }();
   for (std::size_t j = 0; j < 200; ++j) {
     BOOST_TEST(csv[j][1] == 1.5 * static_cast<double>(j) / 200.0);  // t_from
     BOOST_TEST(csv[j][2] == 1.5 * static_cast<double>(j + 1) / 200.0);  // t_to
@@ -279,10 +295,11 @@ BOOST_AUTO_TEST_CASE(a_campaign_envelope_is_that_of_its_stored_series, *boost::u
                                   SortedType7(column, 0.5), SortedType7(column, 0.95),
                                   *std::max_element(column.begin(), column.end())};
       for (std::size_t q = 0; q < 5; ++q) {
-        BOOST_TEST_CONTEXT("bucket " << j << ", " << header[3 + 5 * d + q]) {
-          BOOST_TEST(csv[j][3 + 5 * d + q] == expected[q]);
+        BOOST_TEST_CONTEXT("bucket " << j << ", " << header[3 + 6 * d + q]) {
+          BOOST_TEST(csv[j][3 + 6 * d + q] == expected[q]);
         }
       }
+      BOOST_TEST(csv[j][3 + 6 * d + 5] == static_cast<double>(static_cast<float>(nominal[d * 200 + j])));
     }
   }
   // summary.json states the grid and the count.
@@ -291,6 +308,7 @@ BOOST_AUTO_TEST_CASE(a_campaign_envelope_is_that_of_its_stored_series, *boost::u
   BOOST_TEST(summary["envelope"]["buckets"] == 200);
   BOOST_TEST(summary["envelope"]["t_end"].get<double>() == 1.5);
   BOOST_TEST(summary["envelope"]["file"] == "envelope.csv");
+  BOOST_TEST(summary["envelope"]["nominal_status"] == "ok");
 }
 
 BOOST_AUTO_TEST_CASE(a_store_with_a_damaged_series_is_refused_naming_it, *boost::unit_test::label("slow")) {

@@ -6,7 +6,7 @@
 // names (times and values equal), a trace of a short series has exactly the CSV's rows, a decimated one keeps the
 // column's global min and max; Table 2/3 cells equal tables.json; verify's conditions are listed failing first with
 // the JSON's margins; a campaign's histograms hold the ok samples of results.csv, its envelope figure the P5, P50,
-// P95, min and max columns of envelope.csv. A screenshot of each report is
+// P95, min, max and nominal columns of envelope.csv. A screenshot of each report is
 // written to UUVSMC_REPORT_WORK/screenshots/.
 //
 // Environment: UUVSMC_CLI (the uuvsmc executable), UUVSMC_REPORT_WORK (a scratch folder, emptied first),
@@ -278,22 +278,24 @@ test('campaign report: the envelope of envelope.csv, histograms of the ok sample
     assert.deepEqual(f[0].y, col('rmse_x'));
   }
   const summary = JSON.parse(fs.readFileSync(path.join(work, 'camp/summary.json'), 'utf8'));
-  // The envelope: per DOF min, P5, P95 (filled down to P5), P50 and max, every point a row of envelope.csv.
+  // The envelope: per DOF min, P5, P95 (filled down to P5), P50, max and the nominal run, every point a row of
+  // envelope.csv.
   const env = csv('camp/envelope.csv');
   assert.equal(env.rows, summary.envelope.buckets);
   const fig = figures['fig-envelope'];
   assert.ok(fig, 'fig-envelope');
-  assert.equal(fig.length, 30);
+  assert.equal(fig.length, 36);
   const dofs = ['x', 'y', 'z', 'phi', 'theta', 'psi'];
   fig.forEach((t, i) => {
-    const column = `${dofs[Math.floor(i / 5)]}_${['min', 'p5', 'p95', 'p50', 'max'][i % 5]}`;
+    const column = `${dofs[Math.floor(i / 6)]}_${['min', 'p5', 'p95', 'p50', 'max', 'nominal'][i % 6]}`;
     assert.equal(t.meta.column, column, `trace ${i}`);
     assert.deepEqual(t.x, Array.from(env.cols.get('t')), `${column}: times`);
     assert.deepEqual(t.y, Array.from(env.cols.get(column)), `${column}: values`);
   });
-  assert.deepEqual(fig.slice(0, 5).map((t) => t.name), ['min', 'P5', 'P95', 'P50 (median)', 'max']);
+  assert.deepEqual(fig.slice(0, 6).map((t) => t.name), ['min', 'P5', 'P95', 'P50 (median)', 'max', 'nominal run']);
   const fills = await page.evaluate(() => document.getElementById('fig-envelope').data.map((t) => t.fill || ''));
-  assert.deepEqual(fills.filter((f, i) => f === 'tonexty' && i % 5 === 2).length, 6, 'six P5–P95 bands');
+  assert.deepEqual(fills.map((f, i) => [f, i % 6]).filter(([f]) => f === 'tonexty'), Array(6).fill(['tonexty', 2]),
+    'six P5–P95 bands, each the P95 trace');
   const caption = await page.evaluate(() => document.querySelector('#box-fig-envelope .caption').textContent);
   assert.ok(caption.includes(`over the ${summary.envelope.samples} ok samples`), caption);
   assert.ok(caption.includes('type 7') && caption.includes(`${summary.envelope.buckets} equal time buckets`), caption);

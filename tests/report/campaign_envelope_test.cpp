@@ -71,7 +71,7 @@ BOOST_AUTO_TEST_CASE(the_envelope_figure_carries_envelope_csv) {
   BOOST_TEST(caption.find("over the 3 ok samples") != std::string::npos, caption);
   BOOST_TEST(caption.find("200 equal time buckets of 0.005 s over [0, 1] s") != std::string::npos, caption);
   BOOST_TEST(caption.find("type 7") != std::string::npos, caption);
-  // envelope.csv by a plain splitter: header, then 200 rows of 33 numbers.
+  // envelope.csv by a plain splitter: header, then 200 rows of 39 numbers.
   std::istringstream in(ReadAll(dir.path() / "camp" / "envelope.csv"));
   std::string line;
   std::getline(in, line);
@@ -87,7 +87,7 @@ BOOST_AUTO_TEST_CASE(the_envelope_figure_carries_envelope_csv) {
   }
   BOOST_REQUIRE(rows.size() == 200u);
   const nlohmann::json& traces = fig["traces"];
-  BOOST_REQUIRE(traces.size() == 30u);  // 6 DOF × min, P5, P95, P50, max
+  BOOST_REQUIRE(traces.size() == 36u);  // 6 DOF × min, P5, P95, P50, max, nominal
   for (const nlohmann::json& t : traces) {
     const std::string column = t["meta"]["column"];
     const auto c = static_cast<std::size_t>(std::find(header.begin(), header.end(), column) - header.begin());
@@ -101,6 +101,8 @@ BOOST_AUTO_TEST_CASE(the_envelope_figure_carries_envelope_csv) {
   BOOST_TEST(traces[2]["fill"] == "tonexty");  // P95 filled down to P5, the trace before it
   BOOST_TEST(traces[1]["meta"]["column"] == "x_p5");
   BOOST_TEST(traces[2]["meta"]["column"] == "x_p95");
+  BOOST_TEST(traces[5]["meta"]["column"] == "x_nominal");
+  BOOST_TEST(traces[5]["name"] == "nominal run");
 }
 
 BOOST_AUTO_TEST_CASE(a_damaged_envelope_csv_is_bad_input_naming_the_file_and_the_line) {

@@ -73,6 +73,9 @@ struct Envelope {
   std::int64_t samples{0};    ///< ok samples it is taken over
   /// Per DOF d and bucket j (index d·M + j): min, P5, P50, P95, max of the samples' bucket maxima.
   std::vector<std::array<double, 5>> stats;
+  /// The nominal run's series (the base experiment: every varied and swept field at its base value), 6·M values as
+  /// float32 like the samples'; empty when it did not end ok.
+  std::vector<float> nominal;
 };
 
 /// The envelope of `series` (each one sample's EnvelopeSink::Series, 6·buckets values) for a horizon `t_end`.
@@ -80,7 +83,8 @@ struct Envelope {
 [[nodiscard]] Envelope ComputeEnvelope(const std::vector<std::vector<float>>& series, long buckets, double t_end);
 
 /// envelope.csv: a header, then one row per bucket j: t (its midpoint), t_from, t_to (s), then per DOF
-/// D_min, D_p5, D_p50, D_p95, D_max (D = x, y, z in m; phi, theta, psi in deg); numbers in shortest round-trip form.
+/// D_min, D_p5, D_p50, D_p95, D_max, D_nominal (D = x, y, z in m; phi, theta, psi in deg; D_nominal empty without
+/// a nominal series); numbers in shortest round-trip form.
 [[nodiscard]] std::string EnvelopeCsv(const Envelope& envelope);
 
 /// A series as its BLOB in the store: the float32 values little-endian, in order.
