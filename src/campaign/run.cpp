@@ -75,12 +75,11 @@ EnvelopeOutput BuildEnvelope(const CampaignSpec& spec, const std::vector<nlohman
     if (s != series.end() && s->first < idx) throw InputError(where, fmt::format("series {}", s->first), allowed);
     if (is_ok != has) throw InputError(where, fmt::format("sample {}", idx), allowed);
     if (!has) continue;
-    std::vector<float> v = DecodeSeries(s->second);
-    if (v.size() != 6 * static_cast<std::size_t>(buckets)) {
+    if (s->second.size() != 4 * 6 * static_cast<std::size_t>(buckets)) {  // checked before DecodeSeries
       throw InputError(where, fmt::format("series {}", idx),
                        fmt::format("{} float32 values (6 DOF x {} buckets)", 6 * buckets, buckets));
     }
-    ok.push_back(std::move(v));
+    ok.push_back(DecodeSeries(s->second));
     ++s;
   }
   if (s != series.end()) throw InputError(where, fmt::format("series {}", s->first), allowed);
