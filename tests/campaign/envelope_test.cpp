@@ -41,6 +41,21 @@ using uuvsmc::test::ScratchDir;
 
 namespace {
 
+/// The largest |e_i| (m; deg for the angles) per bucket of a 1500-period run's full log, M = 200 buckets, sample k
+/// in bucket min(199, 200k/1500): the envelope's value recomputed here from the log, DOF-major (docs/campaigns.md).
+template <class Log>
+std::vector<double> BucketMaxima(const Log& log) {
+  std::vector<double> largest(1200, 0.0);
+  for (std::size_t k = 0; k < log.size(); ++k) {
+    const std::size_t j = std::min<std::size_t>(199, 200 * k / 1500);
+    for (std::size_t i = 0; i < 6; ++i) {
+      const double unit = i >= 3 ? 180.0 / std::numbers::pi : 1.0;
+      largest[i * 200 + j] = std::max(largest[i * 200 + j], std::abs(log[k].error[static_cast<int>(i)]) * unit);
+    }
+  }
+  return largest;
+}
+
 /// 12 samples of paper-s1 (1.5 s at 1 kHz, RK4, no observer); the plant's mass factor uniform in (−0.5, 1.5), so
 /// about a quarter of the samples are invalid (a factor ≤ 0) and have no series.
 const char* const kCampaign = R"(campaign:
@@ -246,14 +261,7 @@ BOOST_AUTO_TEST_CASE(a_campaign_envelope_is_that_of_its_stored_series, *boost::u
     const uuvsmc::app::Experiment ex = uc::SampleExperiment(spec, base, uc::SampleValues(spec, base, points, ok[s]));
     const uuvsmc::app::ExperimentResult full = uuvsmc::app::RunExperiment(ex);
     BOOST_REQUIRE(full.run.log.size() == 1501u);
-    std::vector<double> largest(1200, 0.0);
-    for (std::size_t k = 0; k < full.run.log.size(); ++k) {
-      const std::size_t j = std::min<std::size_t>(199, 200 * k / 1500);
-      for (std::size_t i = 0; i < 6; ++i) {
-        const double unit = i >= 3 ? 180.0 / std::numbers::pi : 1.0;
-        largest[i * 200 + j] = std::max(largest[i * 200 + j], std::abs(full.run.log[k].error[static_cast<int>(i)]) * unit);
-      }
-    }
+    const std::vector<double> largest = BucketMaxima(full.run.log);
     for (std::size_t v = 0; v < 1200; ++v) {
       BOOST_TEST_CONTEXT("sample " << ok[s] << ", value " << v) {
         BOOST_TEST(decoded.back()[v] == static_cast<float>(largest[v]));
@@ -275,15 +283,7 @@ BOOST_AUTO_TEST_CASE(a_campaign_envelope_is_that_of_its_stored_series, *boost::u
   const std::vector<double> nominal = [&] {
     const uuvsmc::app::ExperimentResult full = uuvsmc::app::RunExperiment(base);
     BOOST_REQUIRE(full.run.status.ok());
-    std::vector<double> largest(1200, 0.0);
-    for (std::size_t k = 0; k < full.run.log.size(); ++k) {
-      const std::size_t j = std::min<std::size_t>(199, 200 * k / 1500);
-      for (std::size_t i = 0; i < 6; ++i) {
-        const double unit = i >= 3 ? 180.0 / std::numbers::pi : 1.0;
-        largest[i * 200 + j] = std::max(largest[i * 200 + j], std::abs(full.run.log[k].error[static_cast<int>(i)]) * unit);
-      }
-    }
-    return largest;
+    return BucketMaxima(full.run.log);
   }();
   for (std::size_t j = 0; j < 200; ++j) {
     BOOST_TEST(csv[j][1] == 1.5 * static_cast<double>(j) / 200.0);  // t_from

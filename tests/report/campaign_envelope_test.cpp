@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "report_data.hpp"
 #include "run_cli.hpp"
 
 namespace {
@@ -19,6 +20,7 @@ namespace fs = std::filesystem;
 using uuvsmc::test::CliResult;
 using uuvsmc::test::CountLines;
 using uuvsmc::test::ReadAll;
+using uuvsmc::test::ReportData;
 using uuvsmc::test::RunCli;
 using uuvsmc::test::ScratchDir;
 using uuvsmc::test::Snapshot;
@@ -31,14 +33,6 @@ void Campaign(const fs::path& dir, const std::string& record) {
                         "[-30, 30] }\n  record: " + record + "\n");
   const CliResult r = RunCli("campaign c.yaml --out camp", dir);
   BOOST_REQUIRE_MESSAGE(r.exit_code == 0, "stderr: " << r.err);
-}
-
-nlohmann::json ReportData(const std::string& html) {
-  const std::string open = "<script id=\"uuvsmc-data\" type=\"application/json\">";
-  const std::size_t begin = html.find(open);
-  BOOST_REQUIRE(begin != std::string::npos);
-  const std::size_t end = html.find("</script>", begin);
-  return nlohmann::json::parse(html.substr(begin + open.size(), end - begin - open.size()));
 }
 
 /// The first item of the report's campaign section.

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "report/csv.hpp"
+#include "report_data.hpp"
 #include "run_cli.hpp"
 #include "uuvsmc/core/status.hpp"
 
@@ -23,6 +24,7 @@ namespace fs = std::filesystem;
 using uuvsmc::test::CliResult;
 using uuvsmc::test::CountLines;
 using uuvsmc::test::ReadAll;
+using uuvsmc::test::ReportData;
 using uuvsmc::test::RunCli;
 using uuvsmc::test::ScratchDir;
 using uuvsmc::test::Snapshot;
@@ -31,15 +33,6 @@ using uuvsmc::test::Snapshot;
 void Simulate(const fs::path& dir) {
   const CliResult r = RunCli("simulate paper-s2 --t-end 1 --csv-every 100 --log-sliding --out o", dir);
   BOOST_REQUIRE_MESSAGE(r.exit_code == 0, "stderr: " << r.err);
-}
-
-/// The data document inside a report page.
-nlohmann::json ReportData(const std::string& html) {
-  const std::string open = "<script id=\"uuvsmc-data\" type=\"application/json\">";
-  const std::size_t begin = html.find(open);
-  BOOST_REQUIRE(begin != std::string::npos);
-  const std::size_t end = html.find("</script>", begin);
-  return nlohmann::json::parse(html.substr(begin + open.size(), end - begin - open.size()));
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "report_data.hpp"
 #include "run_cli.hpp"
 #include "uuvsmc/io/tune_history.hpp"
 
@@ -20,17 +21,10 @@ using nlohmann::json;
 using uuvsmc::test::CliResult;
 using uuvsmc::test::CountLines;
 using uuvsmc::test::ReadAll;
+using uuvsmc::test::ReportData;
 using uuvsmc::test::RunCli;
 using uuvsmc::test::ScratchDir;
 using uuvsmc::test::Snapshot;
-
-json ReportData(const std::string& html) {
-  const std::string open = "<script id=\"uuvsmc-data\" type=\"application/json\">";
-  const std::size_t begin = html.find(open);
-  BOOST_REQUIRE(begin != std::string::npos);
-  const std::size_t end = html.find("</script>", begin);
-  return json::parse(html.substr(begin + open.size(), end - begin - open.size()));
-}
 
 /// Every figure of a data document by id.
 json Figures(const json& doc) {
