@@ -18,6 +18,7 @@
 #include "cli/parse.hpp"
 #include "uuvsmc/app/certify_defaults.hpp"
 #include "uuvsmc/app/experiment.hpp"
+#include "uuvsmc/core/format.hpp"
 #include "uuvsmc/core/status.hpp"
 #include "uuvsmc/io/gains_yaml.hpp"
 #include "uuvsmc/io/output.hpp"
@@ -196,6 +197,19 @@ int RunTuneCommand(const TuneArgs& args, std::ostream& out, std::ostream& err) {
     o.threads = static_cast<int>(ParseUnsigned("--threads", args.threads, 1, 64, "an integer in [1, 64]"));
   }
   if (!args.gradient.empty()) o.gradient = tune::ParseGradientMethod(args.gradient);
+  if (!args.smoothing.empty() || !args.smooth_clip.empty() || !args.smooth_tv.empty() ||
+      !args.smooth_excess.empty()) {
+    // Unset widths keep their defaults (docs/tuning.md "Smooth surrogate").
+    tune::TrackingSmoothing sm = tune::kDefaultSmoothing;
+    const auto width = [](const char* field, const std::string& text, double hi, double* v) {
+      if (!text.empty()) *v = ParseDouble(field, text, 0.0, hi, "0 (exact) or a width in (0, " + FormatValue(hi) + "]");
+    };
+    width("--smoothing", args.smoothing, 1.0, &sm.epsilon);
+    width("--smooth-clip", args.smooth_clip, 1000.0, &sm.clip_width);
+    width("--smooth-tv", args.smooth_tv, 1000.0, &sm.tv_delta);
+    width("--smooth-excess", args.smooth_excess, 1000.0, &sm.excess_width);
+    o.smoothing = sm;
+  }
   if (!args.ipopt_print_level.empty()) {
     o.ipopt_print_level = static_cast<int>(
         ParseUnsigned("--ipopt-print-level", args.ipopt_print_level, 0, 12, "an integer in [0, 12]"));

@@ -30,6 +30,10 @@ void RequireWith(const std::string& value, const char* option, const char* mode)
   if (!value.empty()) throw InputError(option, value, std::string("only with ") + mode);
 }
 
+void RequireUnset(const std::string& value, const char* option, const char* allowed) {
+  if (!value.empty()) throw InputError(option, value, allowed);
+}
+
 std::string CostsLine(const char* label, const std::vector<double>& costs) {
   std::string out = fmt::format("  {:<6}", label);
   for (const double c : costs) out += fmt::format(" {:.6g}", c);
@@ -170,6 +174,14 @@ void CheckTuneVariantArgs(const TuneArgs& args) {
     RequireWith(args.seed, "--seed", "--method pso");
   }
   if (!args.risk.empty()) (void)tune::ParseRisk(args.risk);
+  // Robust tuning and PSO run the exact loop (docs/tuning.md "Smooth surrogate").
+  if (!args.robust.empty() || pso) {
+    const char* with = pso ? "unset with --method pso (it runs the exact loop)" : "unset with --robust (it runs the exact loop)";
+    RequireUnset(args.smoothing, "--smoothing", with);
+    RequireUnset(args.smooth_clip, "--smooth-clip", with);
+    RequireUnset(args.smooth_tv, "--smooth-tv", with);
+    RequireUnset(args.smooth_excess, "--smooth-excess", with);
+  }
   if ((!args.robust.empty() || pso) && args.target != "controller") {
     throw InputError("--tune", args.target, "controller (with --robust or --method pso)");
   }

@@ -178,6 +178,16 @@ class CommandLine {
     tune_->add_option("--gradient", tune_args_.gradient,
                       "tracking gradient: exact (forward-mode AD; no observer, no noise) | central | forward "
                       "(default forward)");
+    tune_->add_option("--smoothing", tune_args_.smoothing,
+                      "tracking: relative boundary layer of the signed powers in the smooth surrogate Ipopt "
+                      "optimises (default 1e-2 with --gradient exact, no observer; 0 and the widths 0: the exact "
+                      "loop); the gains are re-checked on the exact loop");
+    tune_->add_option("--smooth-clip", tune_args_.smooth_clip, "tracking surrogate: smooth thrust clip width, N "
+                      "(default 20; 0: the exact clip)");
+    tune_->add_option("--smooth-tv", tune_args_.smooth_tv, "tracking surrogate: smooth |du| width in the total "
+                      "variation, N (default 5)");
+    tune_->add_option("--smooth-excess", tune_args_.smooth_excess, "tracking surrogate: log-sum-exp width of the "
+                      "saturation excess, N (default 10)");
     tune_->add_option("--thrust-fraction", tune_args_.thrust_fraction,
                       "tracking: largest (smooth) fraction of samples with a saturated thruster (default: the paper "
                       "gains')");

@@ -58,6 +58,11 @@ struct TuneArgs {
   std::string gradient;  // empty: exact where the scenario allows it, else forward
   std::string ipopt_print_level;  // empty: 0
   std::string thrust_fraction;    // empty: the paper gains' smooth saturated fraction
+  // The smooth surrogate (docs/tuning.md "Smooth surrogate"). Empty: the defaults (observer-free scenarios).
+  std::string smoothing;      // --smoothing EPS (relative ε of ⌈s⌋^a; 0 with every width unset: the exact loop)
+  std::string smooth_clip;    // --smooth-clip W (N)
+  std::string smooth_tv;      // --smooth-tv D (N)
+  std::string smooth_excess;  // --smooth-excess W (N)
   std::string vehicle;  // empty: the scenario's, else paper
   bool free_m{false};
   bool quiet{false};

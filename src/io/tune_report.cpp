@@ -68,6 +68,15 @@ std::string TuneResultText(const tune::TuneOptions& o, const tune::TuneResult& r
   if (r.tracking_reference) out += TermsLine("paper", *r.tracking_reference);
   if (r.tracking_start) out += TermsLine("start", *r.tracking_start);
   if (r.tracking_final) out += TermsLine("tuned", *r.tracking_final);
+  if (r.smoothing.active()) {
+    // The surrogate Ipopt optimised against the exact loop the gains are re-checked on (docs/tuning.md).
+    out += fmt::format("smooth surrogate (epsilon {}, clip {} N, tv {} N, excess {} N): the terms above are the "
+                       "surrogate's; on the exact loop: objective {}\n",
+                       G(r.smoothing.epsilon), G(r.smoothing.clip_width), G(r.smoothing.tv_delta),
+                       G(r.smoothing.excess_width), r.objective_final_exact ? G(*r.objective_final_exact) : "n/a");
+    if (r.tracking_reference_exact) out += TermsLine("paper (exact loop)", *r.tracking_reference_exact);
+    if (r.tracking_final_exact) out += TermsLine("tuned (exact loop)", *r.tracking_final_exact);
+  }
   out += (o.constraints == tune::ConstraintSet::kCertify
               ? std::string("start (the paper's gains, clipped into the bounds: feasible, no projection):\n")
               : std::string("start (the paper's gains projected into the feasible set):\n")) +

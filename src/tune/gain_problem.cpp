@@ -53,9 +53,14 @@ void GainProblem::Consider(const Eigen::VectorXd& x, double f, const std::option
 }
 
 Eigen::Vector4d GainProblem::PerformanceValues(const TrackingTerms& t) const {
+  return PerformanceValues(t, s_.tracking_reference, s_.rmse_limit, s_.saturation_limit);
+}
+
+Eigen::Vector4d GainProblem::PerformanceValues(const TrackingTerms& t, const TrackingTerms& ref, double rmse_limit,
+                                               double saturation_limit) {
   Eigen::Vector4d c;
-  for (int i = 0; i < 3; ++i) c[i] = 1.0 - t.rmse[i] / (s_.rmse_limit * s_.tracking_reference.rmse[i]);
-  c[3] = 1.0 - t.smooth_saturation / s_.saturation_limit;
+  for (int i = 0; i < 3; ++i) c[i] = 1.0 - t.rmse[i] / (rmse_limit * ref.rmse[i]);
+  c[3] = 1.0 - t.smooth_saturation / saturation_limit;
   return c;
 }
 
@@ -82,7 +87,7 @@ bool GainProblem::DifferencesAt(const Eigen::VectorXd& x) {
   const std::size_t n = fd_index_.size();
   if (s_.gradient == GradientMethod::kExact) {
     // Forward-mode AD through the same discretised loop (docs/tuning.md "Exact gradient").
-    exact_ = s_.tracking->SimulateWithGradient(GainsOf(x, s_.base), fd_index_, s_.threads);
+    exact_ = s_.tracking->SimulateWithGradient(GainsOf(x, s_.base), fd_index_, s_.threads, s_.dual_lanes);
     evaluations_ += static_cast<int>((n + kDualLanes - 1) / kDualLanes);
     fd_ok_ = exact_.has_value();
     return fd_ok_;

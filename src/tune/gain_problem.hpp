@@ -26,13 +26,15 @@ struct ProblemSetup {
   Eigen::VectorXd x_reference;       ///< kProjection target
   Vector6 e0{Vector6::Zero()}, e0_dot{Vector6::Zero()};
   TrackingEvaluator* tracking{nullptr};  ///< kTracking only, not owned
-  TrackingTerms tracking_reference;
+  TrackingTerms tracking_reference;        ///< the reference gains' terms on the loop Ipopt sees (the surrogate)
+  TrackingTerms tracking_reference_exact;  ///< the same on the exact loop (the re-check's normaliser)
   TrackingWeights weights;
   double fd_step{1e-4};
   /// kTracking: the gradient method (kForward reuses the run at x; kCentral takes 2 runs per variable; kExact one
   /// AD run per kDualLanes variables, TrackingEvaluator::SimulateWithGradient).
   GradientMethod gradient{GradientMethod::kForward};
   int threads{1};
+  int dual_lanes{8};  ///< kExact: derivative lanes per Dual run
   /// kTracking: performance constraints RMSEᵢ ≤ rmse_limit·RMSEᵢ⁰ (x, y, z) and S ≤ saturation_limit (smooth
   /// saturated fraction); 0 rows otherwise.
   bool performance_constraints{false};
@@ -60,6 +62,10 @@ class GainProblem {
   }
   /// The performance constraint values (≥ 0 holds) of tracking terms.
   [[nodiscard]] Eigen::Vector4d PerformanceValues(const TrackingTerms& t) const;
+  /// The same against the reference terms `ref` and the limits `rmse_limit`, `saturation_limit` (the re-check on
+  /// the exact loop).
+  [[nodiscard]] static Eigen::Vector4d PerformanceValues(const TrackingTerms& t, const TrackingTerms& ref,
+                                                         double rmse_limit, double saturation_limit);
   /// (row, column) of every structural non-zero of the constraint Jacobian, row by row: an analytic row 6i + r
   /// depends on log K₁ᵢ … log K₄ᵢ and m (C enters no constraint); a performance row is dense. Every entry of
   /// Constraints' Jacobian outside this list is zero.

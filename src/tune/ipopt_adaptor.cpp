@@ -256,6 +256,7 @@ SolveOutcome SolveWithIpopt(GainProblem* problem, const SolveSettings& settings,
   o.SetIntegerValue("print_level", std::max(0, std::min(settings.print_level, 12)));
   o.SetStringValue("sb", "yes");
   o.SetStringValue("hessian_approximation", "limited-memory");
+  o.SetIntegerValue("limited_memory_max_history", settings.lbfgs_history);
   o.SetIntegerValue("max_iter", settings.derivative_test ? 0 : settings.max_iter);
   o.SetNumericValue("tol", settings.tol);
   o.SetNumericValue("acceptable_tol", settings.acceptable_tol);

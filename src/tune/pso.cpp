@@ -126,7 +126,10 @@ TuneResult TuneWithPso(const TuneOptions& options, const PsoOptions& pso, const 
   const Eigen::VectorXd x0 = Clip(VariablesOf(options.start), s.x_lower, s.x_upper);
   TuneResult result;
   std::optional<TrackingEvaluator> tracking;
-  AttachObjective(options, x0, &s, &tracking, &result);
+  // The swarm needs no gradient: it sees the exact loop (no smooth surrogate; docs/tuning.md "Smooth surrogate").
+  TuneOptions exact_loop = options;
+  exact_loop.smoothing = TrackingSmoothing{};
+  AttachObjective(exact_loop, x0, &s, &tracking, &result);
   s.threads = 1;  // no nested threads: the swarm's batch is spread instead
   context->threads = options.threads;
   for (int j = 0; j < kVariables; ++j) {

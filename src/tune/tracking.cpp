@@ -88,6 +88,10 @@ TrackingEvaluator::TrackingEvaluator(scenario::Scenario scenario, TrackingWeight
 }
 
 std::optional<TrackingTerms> TrackingEvaluator::Simulate(const control::FstsmcGains& gains) {
+  return smoothing_.active() ? SimulateOwnLoop(gains) : SimulateExact(gains);
+}
+
+std::optional<TrackingTerms> TrackingEvaluator::SimulateExact(const control::FstsmcGains& gains) {
   ++simulations_;
   try {
     gains.Validate();

@@ -7,6 +7,7 @@
 #include <optional>
 #include <vector>
 
+#include "uuvsmc/core/dual.hpp"
 #include "uuvsmc/core/scalar.hpp"
 #include "uuvsmc/model/thrusters.hpp"
 #include "uuvsmc/model/vehicle.hpp"
@@ -32,9 +33,11 @@ struct TrackingSums {
   Vec6<S> te2{Vec6<S>::Zero()};
   S smooth{0.0};
 
+  /// `excess_width` > 0 (the smooth surrogate, TrackingSmoothing::excess_width) replaces the max of the excess
+  /// by its log-sum-exp over the 2n terms, w·ln Σ e^(x_j/w) (formed about the max: ≥ the max, by ≤ w ln 2n).
   template <class U>
   void Add(double t, const Vec6<S>& error, const U& u_command, const model::ThrusterLayout& layout,
-           double saturation_width, double sample_period) noexcept {
+           double saturation_width, double sample_period, double excess_width = 0.0) noexcept {
     for (int i = 0; i < kDof; ++i) {
       const S ei2 = error[i] * error[i];
       e2[i] += ei2;
@@ -47,6 +50,16 @@ struct TrackingSums {
     for (Eigen::Index i = 0; i < u_command.size(); ++i) {
       const S ui = u_command[i];
       excess = max(excess, max(S(ui - hi[i]), S(lo[i] - ui)));
+    }
+    if (excess_width > 0.0) {
+      const double top = ScalarOps<S>::Value(excess);
+      S sum = ScalarOps<S>::Constant(0.0);
+      for (Eigen::Index i = 0; i < u_command.size(); ++i) {
+        const S ui = u_command[i];
+        sum += ScalarOps<S>::Exp(S((ui - hi[i] - top) / excess_width)) +
+               ScalarOps<S>::Exp(S((lo[i] - ui - top) / excess_width));
+      }
+      excess = top + excess_width * ScalarOps<S>::Log(sum);
     }
     smooth += 1.0 / (1.0 + ScalarOps<S>::Exp(S(-excess / saturation_width)));
   }
@@ -73,11 +86,30 @@ class TrackingEvaluator {
   /// period, FSTSMC, allocation with clipping, the tracking sums; docs/tuning.md "Exact gradient"): ⌈n/kDualLanes⌉
   /// runs, spread over `threads`. nullopt when the gains are invalid or the run fails.
   /// @throws InputError ("--gradient") when the scenario has an observer or measurement noise (not differentiated).
+  /// `lanes`: derivative lanes per Dual run, 8 (kDualLanes), 16 or 32 (another value: 8); docs/tuning.md "cost
+  /// per lane count".
   [[nodiscard]] std::optional<TrackingJacobian> SimulateWithGradient(const control::FstsmcGains& gains,
                                                                      const std::vector<int>& variables,
-                                                                     int threads);
+                                                                     int threads, int lanes = kDualLanes);
   /// True when SimulateWithGradient can differentiate this scenario (observer none, no measurement noise).
   [[nodiscard]] bool Differentiable() const noexcept;
+  /// From now on Simulate and SimulateWithGradient run the smooth surrogate (docs/tuning.md "Smooth surrogate"):
+  /// the tuner's own loop (RK4, FSTSMC, allocation, the tracking sums) at double or Dual with the widths of
+  /// `smoothing`, ε_i relative to the RMS of s_i in the exact run of `reference`. Inactive widths: the exact
+  /// loop again. @throws InputError ("--smoothing") when the scenario is not Differentiable() or the reference
+  /// run fails.
+  void SetSmoothing(const TrackingSmoothing& smoothing, const control::FstsmcGains& reference);
+  [[nodiscard]] const TrackingSmoothing& smoothing() const noexcept { return smoothing_; }
+  /// The absolute boundary layers ε_i of ⌈s⌋^a (0 when the surrogate is off).
+  [[nodiscard]] const Vector6& epsilon() const noexcept { return epsilon_; }
+  /// One run of the exact loop (the registry's dispatch, as Simulate without smoothing), whatever the smoothing:
+  /// the re-check of the returned gains.
+  [[nodiscard]] std::optional<TrackingTerms> SimulateExact(const control::FstsmcGains& gains);
+  /// One run of the tuner's own loop at double with the current smoothing (also with none: the second
+  /// implementation of the exact loop that the tests compare Simulate with). nullopt as Simulate.
+  [[nodiscard]] std::optional<TrackingTerms> SimulateOwnLoop(const control::FstsmcGains& gains);
+  /// The RMS of each s_i over the samples of the own loop's exact run of `gains` (the scale of ε).
+  [[nodiscard]] std::optional<Vector6> SlidingScale(const control::FstsmcGains& gains);
   [[nodiscard]] int simulations() const noexcept { return simulations_.load(); }
 
  private:
@@ -88,6 +120,8 @@ class TrackingEvaluator {
   model::ThrusterLayout layout_;
   sim::SimOptions options_;
   registry::GainSet gains_;  ///< the paper's observer gains; the controller's are set per run
+  TrackingSmoothing smoothing_;
+  Vector6 epsilon_{Vector6::Zero()};
   std::atomic<int> simulations_{0};  ///< Simulate is called from several threads (finite differences)
 };
 

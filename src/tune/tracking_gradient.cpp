@@ -12,6 +12,8 @@
 #include "tracking.hpp"
 #include "uuvsmc/control/fstsmc_kernels.hpp"
 #include "uuvsmc/core/dual.hpp"
+#include "uuvsmc/core/errors.hpp"
+#include "uuvsmc/core/format.hpp"
 #include "uuvsmc/core/status.hpp"
 #include "uuvsmc/sim/closed_loop.hpp"
 #include "uuvsmc/sim/plant.hpp"
@@ -19,58 +21,93 @@
 namespace uuvsmc::tune {
 namespace {
 
-using DualThrust = model::AllocationOf<Dual>::Thrust;
+template <class S>
+using ThrustOf = typename model::AllocationOf<S>::Thrust;
 
-/// The terms of one run as Duals (before the square roots and the division by the sample count).
-struct DualRun {
-  TrackingSums<Dual> sums;
-  DualThrust total_variation;
+/// The terms of one run as scalars S (before the square roots and the division by the sample count).
+template <class S>
+struct RunOf {
+  TrackingSums<S> sums;
+  ThrustOf<S> total_variation;
   long samples{0};
+  long saturated{0};  ///< samples with a thruster at its limit (the exact clip's mask)
+  Vec6<double> s2{Vec6<double>::Zero()};  ///< Σ s_i² over the samples (values): the scale of ε
   double sample_period{0.0};
 };
 
+/// sp_w(z) = w ln(1 + e^(z/w)), formed without overflow.
+template <class S>
+S Softplus(const S& z, double w) noexcept {
+  const double v = ScalarOps<S>::Value(z);
+  if (v > 0.0) return z + w * ScalarOps<S>::Log(S(1.0 + ScalarOps<S>::Exp(S(-z / w))));
+  return w * ScalarOps<S>::Log(S(1.0 + ScalarOps<S>::Exp(S(z / w))));
+}
+
 /// The closed loop of sim::detail::RunLoop for the tracking objective's settings (RK4 with h_max = dt/rk4_substeps,
-/// no observer, no noise, Euler attitude), with every quantity that depends on the gains a Dual. false when the
-/// run stops (a state check, a kinematics singularity or a non-finite value), as the double run would.
-bool RunDual(const scenario::Scenario& sc, const model::Vehicle& vehicle, const model::ThrusterLayout& layout,
-             const sim::SimOptions& options, const TrackingWeights& weights,
-             const control::kernels::FstsmcGainsOf<Dual>& gains, DualRun* out) {
+/// no observer, no noise, Euler attitude), with every quantity that depends on the gains an S (double: the tuner's
+/// own double run of the surrogate; a Dual: its exact gradient), and the smooth surrogate's pieces where
+/// `smoothing` has a width (`epsilon` the absolute ε_i, or nullptr). false when the run stops (a state check, a
+/// kinematics singularity or a non-finite value), as the double run would.
+template <class S>
+bool RunLoopOf(const scenario::Scenario& sc, const model::Vehicle& vehicle, const model::ThrusterLayout& layout,
+               const sim::SimOptions& options, const TrackingWeights& weights, const TrackingSmoothing& smoothing,
+               const Vector6* epsilon, const control::kernels::FstsmcGainsOf<S>& gains, RunOf<S>* out) {
   const double dt = sc.dt;
   const int n_sub = sc.observer_substeps;
   const double h_sub = dt / static_cast<double>(n_sub);
   const long n_periods = sim::detail::NumberOfPeriods(sc.t_end, dt);
   const double max_step = dt / static_cast<double>(options.rk4_substeps);
   const sim::PlantModel plant(vehicle, sc.current, sc.disturbance);
+  const ThrusterVector& lo = layout.min_thrust();
+  const ThrusterVector& hi = layout.max_thrust();
+  const double w_clip = smoothing.clip_width;
+  const double delta = smoothing.tv_delta;
   Vector12 x0;
   x0 << sc.eta0, sc.v_r0;
-  Vec12<Dual> x = Lift<Dual>(x0);
+  Vec12<S> x = Lift<S>(x0);
   double t_plant = 0.0;
-  const Vec6<Dual> zero = Lift<Dual>(Vector6(Vector6::Zero()));
-  Vec6<Dual> zeta = zero;
-  DualThrust last_u;
+  const Vec6<S> zero = Lift<S>(Vector6(Vector6::Zero()));
+  Vec6<S> zeta = zero;
+  ThrustOf<S> last_u;
   out->sample_period = dt * kTrackingLogStride;
   for (long k = 0;; ++k) {
     const double t = static_cast<double>(k) * dt;
     if (sim::detail::CheckState(ValuesOf(x), options.divergence, true) != sim::RunStatusCode::kOk) return false;
     // The measurement is the state (no noise); without an observer every estimate, hence v̂̇_f, is 0.
-    const Vec6<Dual> eta = x.head<6>();
-    const Vec6<Dual> v_r = x.tail<6>();
+    const Vec6<S> eta = x.template head<6>();
+    const Vec6<S> v_r = x.template tail<6>();
     const signals::Reference ref = sc.reference->Evaluate(t);
-    control::kernels::FstsmcStepOf<Dual> step;
-    if (control::kernels::FstsmcLaw<Dual>(vehicle, gains, eta, v_r, ref, zero, zero, zero, zeta, &step) !=
+    control::kernels::FstsmcStepOf<S> step;
+    if (control::kernels::FstsmcLaw<S>(vehicle, gains, eta, v_r, ref, zero, zero, zero, zeta, &step, epsilon) !=
         StepStatus::kOk) {
       return false;
     }
-    const model::AllocationOf<Dual> alloc = model::detail::AllocateOf<Dual>(layout, step.tau);
+    model::AllocationOf<S> alloc = model::detail::AllocateOf<S>(layout, step.tau);
+    if (w_clip > 0.0) {
+      // The smooth clip u − sp(u − hi) + sp(lo − u) and τ = B u (docs/tuning.md "Smooth surrogate").
+      const auto& b = layout.configuration();
+      Vec6<S> tau = zero;
+      for (Eigen::Index i = 0; i < alloc.u_command.size(); ++i) {
+        const S ui = alloc.u_command[i];
+        alloc.u[i] = ui - Softplus<S>(S(ui - hi[i]), w_clip) + Softplus<S>(S(lo[i] - ui), w_clip);
+        for (int r = 0; r < 6; ++r) tau[r] += b(r, i) * alloc.u[i];
+      }
+      alloc.tau_applied = tau;
+    }
     if (!AllFiniteOf(alloc.u) || !AllFiniteOf(alloc.tau_applied)) return false;
     if (k % kTrackingLogStride == 0) {
       // The error of the row (η − η_d of the true state) is the controller's e: the measurement is the state.
-      out->sums.Add(t, step.e, alloc.u_command, layout, weights.saturation_width, out->sample_period);
+      out->sums.Add(t, step.e, alloc.u_command, layout, weights.saturation_width, out->sample_period,
+                    smoothing.excess_width);
+      for (int i = 0; i < kDof; ++i) out->s2[i] += ValueOf(step.s[i]) * ValueOf(step.s[i]);
+      if (alloc.saturated_mask != 0) ++out->saturated;
       if (out->samples == 0) {
-        out->total_variation = DualThrust::Constant(alloc.u.size(), Dual(0.0, DualLanes::Zero()));
+        out->total_variation = ThrustOf<S>::Constant(alloc.u.size(), ScalarOps<S>::Constant(0.0));
       } else {
         for (Eigen::Index i = 0; i < alloc.u.size(); ++i) {
-          out->total_variation[i] += ScalarOps<Dual>::Abs(Dual(alloc.u[i] - last_u[i]));
+          const S d = alloc.u[i] - last_u[i];
+          out->total_variation[i] +=
+              delta > 0.0 ? S(ScalarOps<S>::Sqrt(S(d * d + delta * delta)) - delta) : ScalarOps<S>::Abs(d);
         }
       }
       last_u = alloc.u;
@@ -89,13 +126,13 @@ bool RunDual(const scenario::Scenario& sc, const model::Vehicle& vehicle, const 
       for (long i = 0; i < n; ++i) {
         const double ti = t0 + static_cast<double>(i) * h;
         sim::PlantModel::Signals mid;
-        const auto rhs = [&](int stage, const Vec12<Dual>& at, Vec12<Dual>* kk) noexcept {
-          if (stage == 0) return plant.DerivativeOf<Dual>(at, alloc.tau_applied, plant.EvaluateSignals(ti), kk);
+        const auto rhs = [&](int stage, const Vec12<S>& at, Vec12<S>* kk) noexcept {
+          if (stage == 0) return plant.DerivativeOf<S>(at, alloc.tau_applied, plant.EvaluateSignals(ti), kk);
           if (stage == 1) mid = plant.EvaluateSignals(ti + 0.5 * h);
-          if (stage < 3) return plant.DerivativeOf<Dual>(at, alloc.tau_applied, mid, kk);
-          return plant.DerivativeOf<Dual>(at, alloc.tau_applied, plant.EvaluateSignals(ti + h), kk);
+          if (stage < 3) return plant.DerivativeOf<S>(at, alloc.tau_applied, mid, kk);
+          return plant.DerivativeOf<S>(at, alloc.tau_applied, plant.EvaluateSignals(ti + h), kk);
         };
-        Vec12<Dual> xs;
+        Vec12<S> xs;
         if (sim::Rk4Step(&x, h, rhs, &xs).stage >= 0) return false;
         t_plant = i + 1 == n ? t_sub : t0 + static_cast<double>(i + 1) * h;
       }
@@ -105,11 +142,24 @@ bool RunDual(const scenario::Scenario& sc, const model::Vehicle& vehicle, const 
   return true;
 }
 
-/// The gain of x_j as a Dual: value e^(x_j) (GainsOf), derivative e^(x_j) in `lane` (∂e^y/∂y), or none.
-Dual GainVariable(double gain, int lane) {
-  DualLanes d = DualLanes::Zero();
+/// The gain of x_j as a Dual of L lanes: value e^(x_j) (GainsOf), derivative e^(x_j) in `lane` (∂e^y/∂y), or none.
+template <int L>
+DualOf<L> GainVariable(double gain, int lane) {
+  Eigen::Matrix<double, L, 1> d = Eigen::Matrix<double, L, 1>::Zero();
   if (lane >= 0) d[lane] = gain;
-  return Dual(gain, d);
+  return DualOf<L>(gain, d);
+}
+
+/// The double gains of (41).
+control::kernels::FstsmcGainsOf<double> DoubleGains(const control::FstsmcGains& g) {
+  control::kernels::FstsmcGainsOf<double> k;
+  k.c = g.C;
+  k.k1 = g.K1;
+  k.k2 = g.K2;
+  k.k3 = g.K3;
+  k.k4 = g.K4;
+  k.neg_inv_m = -1.0 / g.m;
+  return k;
 }
 
 }  // namespace
@@ -128,47 +178,126 @@ bool TrackingEvaluator::Differentiable() const noexcept {
          options_.attitude == sim::AttitudeKind::kEuler;
 }
 
-std::optional<TrackingJacobian> TrackingEvaluator::SimulateWithGradient(const control::FstsmcGains& gains,
-                                                                        const std::vector<int>& variables,
-                                                                        int threads) {
-  if (!Differentiable()) {
-    throw InputError("--gradient", "exact",
-                     "central or forward for scenario " + scenario_.name +
-                         " (exact needs observer none and no measurement noise)");
-  }
+namespace {
+
+/// The terms of a finished double run of RunLoopOf.
+TrackingTerms TermsOf(const RunOf<double>& r) {
+  TrackingTerms t;
+  const double n = static_cast<double>(r.samples);
+  for (int i = 0; i < kDof; ++i) t.rmse[i] = std::sqrt(r.sums.e2[i] / n);
+  t.itse = r.sums.te2;
+  t.smooth_saturation = r.sums.smooth / n;
+  const double duration = n * r.sample_period;
+  double tv = 0.0;
+  for (Eigen::Index i = 0; i < r.total_variation.size(); ++i) tv += r.total_variation[i] / duration;
+  t.total_variation = tv;
+  t.saturation_fraction = static_cast<double>(r.saturated) / n;
+  return t;
+}
+
+}  // namespace
+
+std::optional<TrackingTerms> TrackingEvaluator::SimulateOwnLoop(const control::FstsmcGains& gains) {
+  ++simulations_;
   try {
     gains.Validate();
   } catch (const InputError&) {
     return std::nullopt;
   }
+  RunOf<double> r;
+  if (!RunLoopOf<double>(scenario_, vehicle_, layout_, options_, weights_, smoothing_,
+                         smoothing_.epsilon > 0.0 ? &epsilon_ : nullptr, DoubleGains(gains), &r) ||
+      r.samples == 0) {
+    return std::nullopt;
+  }
+  TrackingTerms t = TermsOf(r);
+  if (!(t.rmse.allFinite() && t.itse.allFinite() && std::isfinite(t.total_variation) &&
+        std::isfinite(t.smooth_saturation))) {
+    return std::nullopt;
+  }
+  return t;
+}
+
+std::optional<Vector6> TrackingEvaluator::SlidingScale(const control::FstsmcGains& gains) {
+  try {
+    gains.Validate();
+  } catch (const InputError&) {
+    return std::nullopt;
+  }
+  RunOf<double> r;
+  if (!RunLoopOf<double>(scenario_, vehicle_, layout_, options_, weights_, TrackingSmoothing{}, nullptr,
+                         DoubleGains(gains), &r) ||
+      r.samples == 0) {
+    return std::nullopt;
+  }
+  return Vector6((r.s2 / static_cast<double>(r.samples)).cwiseSqrt());
+}
+
+void TrackingEvaluator::SetSmoothing(const TrackingSmoothing& smoothing, const control::FstsmcGains& reference) {
+  if (!smoothing.active()) {
+    smoothing_ = TrackingSmoothing{};
+    epsilon_.setZero();
+    return;
+  }
+  if (!Differentiable() || plant_) {
+    throw InputError("--smoothing", FormatValue(smoothing.epsilon),
+                     "0 for scenario " + scenario_.name +
+                         " (the smooth surrogate needs observer none, no measurement noise and one vehicle)");
+  }
+  epsilon_.setZero();
+  if (smoothing.epsilon > 0.0) {
+    const std::optional<Vector6> scale = SlidingScale(reference);
+    if (!scale || !scale->allFinite()) throw InputError("reference", "gains", "reference gains whose tracking run succeeds");
+    for (int i = 0; i < kDof; ++i) epsilon_[i] = smoothing.epsilon * ((*scale)[i] > 0.0 ? (*scale)[i] : 1.0);
+  }
+  smoothing_ = smoothing;
+}
+
+namespace {
+
+/// The Dual runs of SimulateWithGradient with L lanes per run.
+template <int L>
+std::optional<TrackingJacobian> GradientWithLanes(const scenario::Scenario& sc, const model::Vehicle& vehicle,
+                                                  const model::ThrusterLayout& layout,
+                                                  const sim::SimOptions& options, const TrackingWeights& weights,
+                                                  const TrackingSmoothing& smoothing, const Vector6* epsilon,
+                                                  const control::FstsmcGains& gains,
+                                                  const std::vector<int>& variables, int threads,
+                                                  std::atomic<int>* simulations) {
+  using D = DualOf<L>;
+  using Lanes = Eigen::Matrix<double, L, 1>;
   const int n_vars = static_cast<int>(variables.size());
-  const int chunks = std::max(1, (n_vars + kDualLanes - 1) / kDualLanes);
-  std::vector<DualRun> runs(static_cast<std::size_t>(chunks));
+  const int chunks = std::max(1, (n_vars + L - 1) / L);
+  std::vector<RunOf<D>> runs(static_cast<std::size_t>(chunks));
   std::vector<char> ok(static_cast<std::size_t>(chunks), 0);
   const auto work = [&](int first, int stride) {
     for (int c = first; c < chunks; c += stride) {
-      // Lane l of chunk c carries variable variables[c·kDualLanes + l].
-      control::kernels::FstsmcGainsOf<Dual> g;
-      Vec6<Dual>* vec[kGainsPerDof] = {&g.c, &g.k1, &g.k2, &g.k3, &g.k4};
+      // Lane l of chunk c carries variable variables[c·L + l].
+      control::kernels::FstsmcGainsOf<D> g;
+      Vec6<D>* vec[kGainsPerDof] = {&g.c, &g.k1, &g.k2, &g.k3, &g.k4};
       const Vector6* value[kGainsPerDof] = {&gains.C, &gains.K1, &gains.K2, &gains.K3, &gains.K4};
       const auto lane_of = [&](int var) {
-        for (int l = 0; l < kDualLanes; ++l) {
-          const int k = c * kDualLanes + l;
+        for (int l = 0; l < L; ++l) {
+          const int k = c * L + l;
           if (k < n_vars && variables[static_cast<std::size_t>(k)] == var) return l;
         }
         return -1;
       };
       for (int i = 0; i < kDof; ++i) {
-        for (int j = 0; j < kGainsPerDof; ++j) (*vec[j])[i] = GainVariable((*value[j])[i], lane_of(kGainsPerDof * i + j));
+        for (int j = 0; j < kGainsPerDof; ++j) {
+          (*vec[j])[i] = GainVariable<L>((*value[j])[i], lane_of(kGainsPerDof * i + j));
+        }
       }
       const int m_lane = lane_of(kMIndex);
-      DualLanes dm = DualLanes::Zero();
+      Lanes dm = Lanes::Zero();
       if (m_lane >= 0) dm[m_lane] = 1.0;
-      const Dual m(gains.m, dm);
+      const D m(gains.m, dm);
       g.neg_inv_m = -1.0 / m;
-      ok[static_cast<std::size_t>(c)] =
-          RunDual(scenario_, vehicle_, layout_, options_, weights_, g, &runs[static_cast<std::size_t>(c)]) ? 1 : 0;
-      ++simulations_;
+      ok[static_cast<std::size_t>(c)] = RunLoopOf<D>(sc, vehicle, layout, options, weights, smoothing, epsilon, g,
+                                                     &runs[static_cast<std::size_t>(c)])
+                                            ? 1
+                                            : 0;
+      ++*simulations;
     }
   };
   const int n_threads = std::max(1, std::min({threads, chunks, 64}));
@@ -182,23 +311,24 @@ std::optional<TrackingJacobian> TrackingEvaluator::SimulateWithGradient(const co
 
   TrackingJacobian out;
   for (int c = 0; c < chunks; ++c) {
-    const DualRun& r = runs[static_cast<std::size_t>(c)];
+    const RunOf<D>& r = runs[static_cast<std::size_t>(c)];
     if (r.samples == 0) return std::nullopt;
     const double n = static_cast<double>(r.samples);
     const double duration = n * r.sample_period;
-    Vec6<Dual> rmse;
-    for (int i = 0; i < kDof; ++i) rmse[i] = ScalarOps<Dual>::Sqrt(Dual(r.sums.e2[i] / n));
-    const Dual smooth = r.sums.smooth / n;
-    Dual tv(0.0, DualLanes::Zero());
+    Vec6<D> rmse;
+    for (int i = 0; i < kDof; ++i) rmse[i] = ScalarOps<D>::Sqrt(D(r.sums.e2[i] / n));
+    const D smooth = r.sums.smooth / n;
+    D tv(0.0, Lanes::Zero());
     for (Eigen::Index i = 0; i < r.total_variation.size(); ++i) tv += r.total_variation[i] / duration;
     if (c == 0) {
       out.terms.rmse = ValuesOf(rmse);
       out.terms.itse = ValuesOf(r.sums.te2);
       out.terms.smooth_saturation = smooth.value();
       out.terms.total_variation = tv.value();
+      out.terms.saturation_fraction = static_cast<double>(r.saturated) / n;
     }
-    for (int l = 0; l < kDualLanes; ++l) {
-      const int k = c * kDualLanes + l;
+    for (int l = 0; l < L; ++l) {
+      const int k = c * L + l;
       if (k >= n_vars) break;
       const int j = variables[static_cast<std::size_t>(k)];
       for (int i = 0; i < kDof; ++i) {
@@ -214,6 +344,35 @@ std::optional<TrackingJacobian> TrackingEvaluator::SimulateWithGradient(const co
     return std::nullopt;
   }
   return out;
+}
+
+}  // namespace
+
+std::optional<TrackingJacobian> TrackingEvaluator::SimulateWithGradient(const control::FstsmcGains& gains,
+                                                                        const std::vector<int>& variables,
+                                                                        int threads, int lanes) {
+  if (!Differentiable()) {
+    throw InputError("--gradient", "exact",
+                     "central or forward for scenario " + scenario_.name +
+                         " (exact needs observer none and no measurement noise)");
+  }
+  try {
+    gains.Validate();
+  } catch (const InputError&) {
+    return std::nullopt;
+  }
+  const Vector6* eps = smoothing_.epsilon > 0.0 ? &epsilon_ : nullptr;
+  switch (lanes) {
+    case 16:
+      return GradientWithLanes<16>(scenario_, vehicle_, layout_, options_, weights_, smoothing_, eps, gains,
+                                   variables, threads, &simulations_);
+    case 32:
+      return GradientWithLanes<32>(scenario_, vehicle_, layout_, options_, weights_, smoothing_, eps, gains,
+                                   variables, threads, &simulations_);
+    default:
+      return GradientWithLanes<kDualLanes>(scenario_, vehicle_, layout_, options_, weights_, smoothing_, eps, gains,
+                                           variables, threads, &simulations_);
+  }
 }
 
 }  // namespace uuvsmc::tune

@@ -112,6 +112,14 @@ GradientMethod TuneOptions::EffectiveGradient() const noexcept {
   return *gradient == GradientMethod::kExact && !differentiable ? GradientMethod::kForward : *gradient;
 }
 
+TrackingSmoothing TuneOptions::EffectiveSmoothing() const noexcept {
+  const bool own_loop = scenario.default_observer == "none" && scenario.noise_sigma.isZero(0.0);
+  if (objective != Objective::kTracking || !own_loop) return TrackingSmoothing{};
+  // Unset: the surrogate with the exact gradient (what makes Ipopt converge), the exact loop with differences.
+  if (!smoothing) return EffectiveGradient() == GradientMethod::kExact ? kDefaultSmoothing : TrackingSmoothing{};
+  return *smoothing;
+}
+
 void TuneOptions::Validate() const {
   RequireMargin("--margin", margins.eigen);
   RequireMargin("--margin", margins.gain_condition);
@@ -159,6 +167,27 @@ void TuneOptions::Validate() const {
     throw InputError("--gradient", "exact",
                      "central or forward for scenario " + scenario.name +
                          " (exact needs a scenario with observer none and no measurement noise)");
+  }
+  if (smoothing) {
+    const TrackingSmoothing& sm = *smoothing;
+    const auto width = [](const char* field, double v, double hi) {
+      if (!(std::isfinite(v) && v >= 0.0 && v <= hi)) {
+        throw InputError(field, FormatValue(v), "0 (exact) or a width in (0, " + FormatValue(hi) + "]");
+      }
+    };
+    width("--smoothing", sm.epsilon, 1.0);
+    width("--smooth-clip", sm.clip_width, 1000.0);
+    width("--smooth-tv", sm.tv_delta, 1000.0);
+    width("--smooth-excess", sm.excess_width, 1000.0);
+    // The surrogate is the tuner's own loop: no observer, no measurement noise (docs/tuning.md "Smooth surrogate").
+    if (objective == Objective::kTracking && sm.active() && !EffectiveSmoothing().active()) {
+      throw InputError("--smoothing", FormatValue(sm.epsilon),
+                       "0 for scenario " + scenario.name + " (the smooth surrogate needs observer none and no "
+                       "measurement noise)");
+    }
+  }
+  if (dual_lanes != 8 && dual_lanes != 16 && dual_lanes != 32) {
+    throw InputError("dual_lanes", std::to_string(dual_lanes), "8, 16 or 32");
   }
   if (!(std::isfinite(tol) && tol > 0.0) || !(std::isfinite(constr_viol_tol) && constr_viol_tol > 0.0)) {
     throw InputError("tol", FormatValue(tol), "positive tolerances");
@@ -213,6 +242,7 @@ ProblemSetup BaseSetup(const TuneOptions& o, double m_fixed) {
   s.weights = o.weights;
   s.fd_step = o.fd_step;
   s.threads = o.threads;
+  s.dual_lanes = o.dual_lanes;
   s.gradient = o.EffectiveGradient();
   s.base = o.start;
   return s;
@@ -232,6 +262,9 @@ SolveSettings Settings(const TuneOptions& o, Objective objective, bool projectio
   st.constr_viol_tol = o.constr_viol_tol;
   st.projection = projection;
   st.print_level = o.ipopt_print_level;
+  // The exact gradient of the smooth surrogate: a longer quasi-Newton memory (measured, docs/tuning.md
+  // "Convergence"); the differences keep Ipopt's default.
+  if (objective == Objective::kTracking && o.EffectiveGradient() == GradientMethod::kExact) st.lbfgs_history = 30;
   return st;
 }
 
@@ -241,7 +274,13 @@ SolveSettings Settings(const TuneOptions& o, Objective objective, bool projectio
 TrackingTerms AttachTracking(const TuneOptions& o, std::optional<TrackingEvaluator>* tracking, ProblemSetup* s) {
   tracking->emplace(o.scenario, o.weights, o.vehicle, o.layout);
   s->tracking = &**tracking;
-  const std::optional<TrackingTerms> ref = (*tracking)->Simulate(o.reference);
+  const std::optional<TrackingTerms> exact = (*tracking)->SimulateExact(o.reference);
+  if (!exact) throw InputError("reference", "gains", "reference gains whose tracking run succeeds");
+  s->tracking_reference_exact = *exact;
+  // The smooth surrogate Ipopt sees (docs/tuning.md "Smooth surrogate"), normalised by its own reference run.
+  (*tracking)->SetSmoothing(o.EffectiveSmoothing(), o.reference);
+  const std::optional<TrackingTerms> ref =
+      (*tracking)->smoothing().active() ? (*tracking)->Simulate(o.reference) : exact;
   if (!ref) throw InputError("reference", "gains", "reference gains whose tracking run succeeds");
   s->tracking_reference = *ref;
   return *ref;
@@ -291,14 +330,29 @@ std::string G6(double x) { return fmt::format("{:.6g}", x); }
 void RecordChecks(const TuneOptions& o, GainProblem& problem, TuneResult* r) {
   const auto add = [r](bool holds, std::string text) { (holds ? r->passed : r->failed).push_back(std::move(text)); };
   RecordOutcomeCheck("ipopt", r);
+  // The re-check runs the exact loop (the registry's dispatch with the real controller and clip), whatever
+  // surrogate the solve saw (docs/tuning.md "Smooth surrogate").
+  std::optional<TrackingTerms> exact;
+  if (problem.setup().objective == Objective::kTracking && problem.setup().tracking != nullptr) {
+    exact = problem.setup().tracking->SimulateExact(r->gains);
+    if (problem.setup().tracking->smoothing().active()) {
+      r->tracking_reference_exact = problem.setup().tracking_reference_exact;
+      r->tracking_final_exact = exact;
+      if (exact) {
+        r->objective_final_exact = TrackingCost(*exact, problem.setup().tracking_reference_exact, o.weights);
+      }
+    }
+  }
   if (problem.performance_rows() > 0) {
-    const std::optional<TrackingTerms> terms = problem.setup().tracking->Simulate(r->gains);
+    const std::optional<TrackingTerms>& terms = exact;
+    const double saturation_limit = o.thrust_fraction.value_or(problem.setup().tracking_reference_exact.smooth_saturation);
     if (!terms) {
       add(false, "tracking constraints: the re-simulation of the returned gains failed");
     } else {
-      const Eigen::Vector4d v = problem.PerformanceValues(*terms);
+      const Eigen::Vector4d v = GainProblem::PerformanceValues(*terms, problem.setup().tracking_reference_exact,
+                                                               o.rmse_limit, saturation_limit);
       r->performance_recheck = v;
-      const TrackingTerms& ref = problem.setup().tracking_reference;
+      const TrackingTerms& ref = problem.setup().tracking_reference_exact;
       static constexpr const char* kAxis[3] = {"x", "y", "z"};
       for (int i = 0; i < 3; ++i) {
         add(v[i] >= 0.0, std::string("tracking constraint RMSE ") + kAxis[i] + " (re-simulated): " +
@@ -307,7 +361,7 @@ void RecordChecks(const TuneOptions& o, GainProblem& problem, TuneResult* r) {
       }
       add(v[3] >= 0.0, std::string("tracking constraint saturation (re-simulated): smooth fraction ") +
                            G6(terms->smooth_saturation) + (v[3] >= 0.0 ? " <= " : " > ") +
-                           G6(problem.setup().saturation_limit));
+                           G6(saturation_limit));
     }
   }
   RecordVerifyCheck(o, r);
@@ -326,9 +380,17 @@ void AttachObjective(const TuneOptions& o, const Eigen::VectorXd& x0, ProblemSet
   if (o.objective == Objective::kTracking) {
     const TrackingTerms ref = AttachTracking(o, tracking, s);
     result->tracking_reference = ref;
+    result->smoothing = (*tracking)->smoothing();
     s->performance_constraints = o.performance_constraints;
     s->rmse_limit = o.rmse_limit;
     s->saturation_limit = o.thrust_fraction.value_or(ref.smooth_saturation);
+    if ((*tracking)->smoothing().active()) {
+      // The surrogate's rows are tightened by kSurrogateRowMargin so that the exact loop's re-check, whose values
+      // differ from the surrogate's by less (measured: ~1e-5 relative at an active row), holds at an optimum where a
+      // row is active (docs/tuning.md "Smooth surrogate").
+      s->rmse_limit *= 1.0 - kSurrogateRowMargin;
+      s->saturation_limit *= 1.0 - kSurrogateRowMargin;
+    }
   }
 }
 
@@ -425,8 +487,8 @@ TuneResult Tune(const TuneOptions& options, const ProgressCallback& progress) {
   }
   result.iterations = out.iterations;
   result.history.insert(result.history.end(), out.history.begin(), out.history.end());
-  // The returned point: the evaluated point with the lowest objective among the feasible ones (Ipopt's last
-  // iterate when it converged; with finite-difference gradients the iterates need not settle on a feasible point
+  // The returned point: Ipopt's when it converged, else the evaluated point with the lowest objective among the
+  // feasible ones (with finite-difference gradients the iterates need not settle on a feasible point
   // within max_iter, and every evaluation is a candidate). Ipopt's own point if none was feasible.
   Eigen::VectorXd x_final = out.x;
   result.returned_best_feasible = false;
@@ -435,7 +497,10 @@ TuneResult Tune(const TuneOptions& options, const ProgressCallback& progress) {
     result.objective_final = problem.Objective(out.x, &f) ? f : std::numeric_limits<double>::quiet_NaN();
     if (tracking) result.tracking_final = problem.last_terms();
   }
-  if (const auto& best = problem.best_feasible(); best && !(best->x == out.x)) {
+  // A converged run returns Ipopt's point, the one that meets the tolerance (a line-search trial with a lower
+  // objective is not a KKT point); the best feasible evaluated point is for the runs that did not converge.
+  if (const auto& best = problem.best_feasible();
+      result.outcome != Outcome::kConverged && best && !(best->x == out.x)) {
     x_final = best->x;
     result.objective_final = best->f;
     result.tracking_final = best->terms;

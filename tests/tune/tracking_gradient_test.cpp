@@ -10,6 +10,7 @@
 
 #include "tune/gain_problem.hpp"
 #include "tune/tracking.hpp"
+#include "uuvsmc/control/fstsmc_kernels.hpp"
 #include "uuvsmc/core/dual.hpp"
 #include "uuvsmc/core/status.hpp"
 #include "uuvsmc/core/math.hpp"
@@ -200,6 +201,164 @@ BOOST_AUTO_TEST_CASE(exact_tune_on_a_short_scenario_is_verified_and_deterministi
   BOOST_TEST((a.gains.K1 - b.gains.K1).cwiseAbs().maxCoeff() == 0.0);
   BOOST_TEST((a.gains.C - b.gains.C).cwiseAbs().maxCoeff() == 0.0);
   BOOST_TEST(a.objective_final == b.objective_final);
+}
+
+// The boundary-layer signed powers of the smooth surrogate by hand: ⌈x⌋^a_ε = x (x² + ε²)^p, p = (a−1)/2, with
+// ∂/∂x = (x² + ε²)^p + 2p x² (x² + ε²)^(p−1) (ε^(a−1) at x = 0: finite) and ∂/∂m = x (x² + ε²)^p ln(x² + ε²) ∂p/∂m,
+// ∂p/∂m = 1/(2m²) for a = (m−1)/m and 1/m² for (m−2)/m; and within 1e-9 of ⌈x⌋^a where |x| ≫ ε.
+BOOST_AUTO_TEST_CASE(smooth_signed_powers_against_hand_derivatives) {
+  for (const double m : {2.5, 3.0, 7.0}) {
+    for (const double eps : {1e-3, 0.05}) {
+      for (const double x : {0.0, 0.7, -0.7, 3.2, -1e-3, 2e-4}) {
+        const SignedPowPairOf<Dual> p = control::kernels::SmoothSignedPowsOfMOf<Dual>(
+            DualVariable(x, 0), Dual(-1.0 / DualVariable(m, 1)), eps);
+        const double r2 = x * x + eps * eps;
+        const double p1 = -0.5 / m;  // ((m−1)/m − 1)/2
+        const double p2 = -1.0 / m;  // ((m−2)/m − 1)/2
+        BOOST_TEST(p.first.value() == x * std::pow(r2, p1), boost::test_tools::tolerance(1e-13));
+        BOOST_TEST(p.second.value() == x * std::pow(r2, p2), boost::test_tools::tolerance(1e-13));
+        BOOST_TEST(p.first.derivatives()[0] == std::pow(r2, p1) + 2.0 * p1 * x * x * std::pow(r2, p1 - 1.0),
+                   boost::test_tools::tolerance(1e-12));
+        BOOST_TEST(p.second.derivatives()[0] == std::pow(r2, p2) + 2.0 * p2 * x * x * std::pow(r2, p2 - 1.0),
+                   boost::test_tools::tolerance(1e-12));
+        BOOST_TEST(std::fabs(p.first.derivatives()[1] - x * std::pow(r2, p1) * std::log(r2) * 0.5 / (m * m)) <=
+                   1e-12 * (1.0 + std::fabs(p.first.derivatives()[1])));
+        BOOST_TEST(std::fabs(p.second.derivatives()[1] - x * std::pow(r2, p2) * std::log(r2) / (m * m)) <=
+                   1e-12 * (1.0 + std::fabs(p.second.derivatives()[1])));
+        if (x == 0.0) {  // the slope at 0: ε^(a−1), finite
+          BOOST_TEST(p.first.derivatives()[0] == std::pow(eps, 2.0 * p1), boost::test_tools::tolerance(1e-12));
+          BOOST_TEST(p.second.derivatives()[0] == std::pow(eps, 2.0 * p2), boost::test_tools::tolerance(1e-12));
+        }
+      }
+    }
+    // |x| ≫ ε: the exact pair, to the relative size of the boundary layer.
+    const SignedPowPair exact = SignedPowsOfM(2.0, -1.0 / m);
+    const SignedPowPairOf<double> near = control::kernels::SmoothSignedPowsOfMOf<double>(2.0, -1.0 / m, 1e-5);
+    BOOST_TEST(near.first == exact.first, boost::test_tools::tolerance(1e-10));
+    BOOST_TEST(near.second == exact.second, boost::test_tools::tolerance(1e-10));
+  }
+}
+
+// ε = 0 is the controller's path bit for bit: the law with a zero boundary-layer vector equals the law without one,
+// at a point where s ≠ 0 in every DOF and at one with s = 0 in a DOF.
+BOOST_AUTO_TEST_CASE(law_with_zero_epsilon_is_bit_identical) {
+  const model::Vehicle vehicle(model::VehicleParams::Paper());
+  const control::FstsmcGains gains;
+  const control::kernels::FstsmcGainsOf<double> g{gains.C, gains.K1, gains.K2, gains.K3, gains.K4, -1.0 / gains.m};
+  const scenario::Scenario sc = scenario::FindBuiltinScenario("paper-s1");
+  const signals::Reference ref = sc.reference->Evaluate(1.5);
+  Vector6 v_r;
+  v_r << 0.3, -0.1, 0.05, 0.01, -0.02, 0.03;
+  const Vector6 zero = Vector6::Zero();
+  for (const Vector6& eta : {Vector6(sc.eta0), Vector6(ref.eta_d)}) {
+    control::kernels::FstsmcStepOf<double> a;
+    control::kernels::FstsmcStepOf<double> b;
+    const Vector6 eps = Vector6::Zero();
+    BOOST_TEST_REQUIRE((control::kernels::FstsmcLaw<double>(vehicle, g, eta, v_r, ref, zero, zero, zero, zero, &a) ==
+                        StepStatus::kOk));
+    BOOST_TEST_REQUIRE((control::kernels::FstsmcLaw<double>(vehicle, g, eta, v_r, ref, zero, zero, zero, zero, &b,
+                                                            &eps) == StepStatus::kOk));
+    for (int i = 0; i < kDof; ++i) {
+      BOOST_TEST(a.tau[i] == b.tau[i]);
+      BOOST_TEST(a.zeta_dot[i] == b.zeta_dot[i]);
+    }
+  }
+}
+
+// The tuner's own double loop (the surrogate's, here with every width 0) is a second implementation of the
+// objective's run through the registry (sim::RunClosedLoop, control::Fstsmc, its sink): the same terms to the
+// rounding of Eigen's product order, and the same count of saturated samples.
+BOOST_AUTO_TEST_CASE(own_loop_equals_the_registry_run) {
+  TrackingEvaluator e = Evaluator(ShortS1(3.0));
+  for (const double shift : {0.0, 0.3}) {
+    const control::FstsmcGains g = Perturbed(shift);
+    const std::optional<TrackingTerms> t = e.Simulate(g);
+    const std::optional<TrackingTerms> own = e.SimulateOwnLoop(g);
+    BOOST_TEST_REQUIRE(t.has_value());
+    BOOST_TEST_REQUIRE(own.has_value());
+    for (int i = 0; i < kDof; ++i) {
+      BOOST_TEST(own->rmse[i] == t->rmse[i], boost::test_tools::tolerance(1e-12));
+      BOOST_TEST(own->itse[i] == t->itse[i], boost::test_tools::tolerance(1e-12));
+    }
+    BOOST_TEST(own->total_variation == t->total_variation, boost::test_tools::tolerance(1e-12));
+    BOOST_TEST(own->smooth_saturation == t->smooth_saturation, boost::test_tools::tolerance(1e-12));
+    BOOST_TEST(own->saturation_fraction == t->saturation_fraction);
+  }
+}
+
+// The exact gradient of the SMOOTHED objective against central differences of the smoothed double run, at four
+// gain sets on the first 3 s of paper-s1 (thrusters saturated in most samples): with every piece smoothed the
+// objective is smooth, so a step of 1e-5, which crosses kinks of the exact loop (errors up to 3e-5 there), agrees
+// to relative 1e-6 of each row's largest derivative (plus the difference's rounding and its h² error).
+BOOST_AUTO_TEST_CASE(smoothed_jacobian_against_central_differences) {
+  TrackingEvaluator e = Evaluator(ShortS1(3.0));
+  const TrackingWeights w;
+  TrackingSmoothing sm = kDefaultSmoothing;
+  sm.clip_width = 20.0;
+  sm.tv_delta = 1.0;
+  sm.excess_width = 5.0;
+  e.SetSmoothing(sm, control::FstsmcGains{});
+  BOOST_TEST_REQUIRE(e.epsilon().minCoeff() > 0.0);
+  const std::optional<TrackingTerms> ref = e.Simulate(control::FstsmcGains{});
+  BOOST_TEST_REQUIRE(ref.has_value());
+  constexpr double kH = 1e-5;
+  constexpr double kEps = 2.220446049250313e-16;
+  const auto rows = [&](const TrackingTerms& t, bool derivative) {
+    Eigen::Matrix<double, 15, 1> r;
+    const TrackingTerms zero;
+    r << t.rmse, t.itse, t.smooth_saturation, t.total_variation,
+        TrackingCost(t, *ref, w) - (derivative ? TrackingCost(zero, *ref, w) : 0.0);
+    return r;
+  };
+  for (const double shift : {0.0, 0.3, -0.4, 0.8}) {
+    const control::FstsmcGains g = Perturbed(shift);
+    const std::optional<TrackingJacobian> jac = e.SimulateWithGradient(g, AllVariables(), 2);
+    const std::optional<TrackingTerms> at = e.Simulate(g);
+    BOOST_TEST_REQUIRE(jac.has_value());
+    BOOST_TEST_REQUIRE(at.has_value());
+    const Eigen::VectorXd x = VariablesOf(g);
+    Eigen::Matrix<double, 15, kVariables> fd, exact;
+    for (int j = 0; j < kVariables; ++j) {
+      exact.col(j) = rows(jac->Column(j), true);
+      Eigen::VectorXd xp = x, xm = x;
+      xp[j] += kH;
+      xm[j] -= kH;
+      const std::optional<TrackingTerms> tp = e.Simulate(GainsOf(xp, g));
+      const std::optional<TrackingTerms> tm = e.Simulate(GainsOf(xm, g));
+      BOOST_TEST_REQUIRE(tp.has_value());
+      BOOST_TEST_REQUIRE(tm.has_value());
+      fd.col(j) = (rows(*tp, false) - rows(*tm, false)) / (2.0 * kH);
+    }
+    const Eigen::Matrix<double, 15, 1> value = rows(*at, false);
+    for (int r = 0; r < 15; ++r) {
+      const double scale = fd.row(r).cwiseAbs().maxCoeff();
+      const double rounding = 8.0 * kEps * std::fabs(value[r]) / kH;
+      for (int j = 0; j < kVariables; ++j) {
+        const double err = std::fabs(exact(r, j) - fd(r, j));
+        BOOST_TEST(err <= 1e-6 * scale + rounding,
+                   "shift " << shift << " row " << r << " j " << j << ": " << exact(r, j) << " vs " << fd(r, j)
+                            << " (err/scale " << err / scale << ")");
+      }
+    }
+  }
+}
+
+// The lane count changes how the directions are grouped, not the numbers: 8, 16 and 32 lanes give the same
+// Jacobian to rounding.
+BOOST_AUTO_TEST_CASE(lane_counts_give_the_same_jacobian) {
+  TrackingEvaluator e = Evaluator(ShortS1(1.0));
+  e.SetSmoothing(kDefaultSmoothing, control::FstsmcGains{});
+  const control::FstsmcGains g = Perturbed(0.2);
+  const std::optional<TrackingJacobian> j8 = e.SimulateWithGradient(g, AllVariables(), 2, 8);
+  for (const int lanes : {16, 32}) {
+    const std::optional<TrackingJacobian> j = e.SimulateWithGradient(g, AllVariables(), 2, lanes);
+    BOOST_TEST_REQUIRE(j8.has_value());
+    BOOST_TEST_REQUIRE(j.has_value());
+    BOOST_TEST((j->rmse - j8->rmse).cwiseAbs().maxCoeff() <= 1e-12 * j8->rmse.cwiseAbs().maxCoeff());
+    BOOST_TEST((j->itse - j8->itse).cwiseAbs().maxCoeff() <= 1e-12 * j8->itse.cwiseAbs().maxCoeff());
+    BOOST_TEST((j->total_variation - j8->total_variation).cwiseAbs().maxCoeff() <=
+               1e-12 * j8->total_variation.cwiseAbs().maxCoeff());
+  }
 }
 
 BOOST_AUTO_TEST_CASE(gradient_method_words) {

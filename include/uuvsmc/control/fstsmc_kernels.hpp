@@ -27,6 +27,19 @@ struct FstsmcStepOf {
   Vec6<S> tau, s, e, zeta_dot;
 };
 
+/// The boundary-layer pair of SignedPowsOfMOf for the tuner's smooth surrogate (docs/tuning.md "Smooth
+/// surrogate"): ⌈x⌋^a_ε = x (x² + ε²)^((a−1)/2) for a = (m−1)/m and (m−2)/m, both from q = (x² + ε²)^(−1/(2m)):
+/// x q and x q². Smooth in x (slope ε^(a−1) at 0 instead of unbounded), → ⌈x⌋^a as ε → 0. @pre ε > 0.
+template <class S>
+[[nodiscard]] SignedPowPairOf<S> SmoothSignedPowsOfMOf(const S& x, const S& neg_inv_m, double epsilon) noexcept {
+  using Ops = ScalarOps<S>;
+  const S r = Ops::Sqrt(S(x * x + epsilon * epsilon));  // √(x² + ε²) > 0
+  const S q = Ops::Pow(r, neg_inv_m);                    // (x² + ε²)^(−1/(2m))
+  const S first = x * q;
+  const S second = first * q;
+  return SignedPowPairOf<S>{first, second};
+}
+
 /// a v for a = blockdiag(a₁₁, a₂₂) of 3×3 blocks, as J, J⁻¹ and J̇ are [docs/equations.md §2]: two 3×3 products.
 template <class S>
 [[nodiscard]] Vec6<S> BlockDiagonalTimes(const Mat6<S>& a, const Vec6<S>& v) noexcept {
@@ -38,11 +51,13 @@ template <class S>
 
 /// (41) at the sample (η, v_r) with the reference `ref`, the estimates v̂_f, τ̂_MD, the v̂̇_f feed `vf_dot` (after
 /// its mode) and ζ_k. Returns kEulerSingularity / kNonFinite as Fstsmc::Compute does (then *out is unspecified).
+/// `epsilon` (the tuner's smooth surrogate only; nullptr, the default, or a DOF with ε_i = 0 takes the exact
+/// ⌈s⌋^a of the controller, bit for bit): per-DOF boundary layers of SmoothSignedPowsOfMOf.
 template <class S>
 [[nodiscard]] StepStatus FstsmcLaw(const model::Vehicle& vehicle, const FstsmcGainsOf<S>& g, const Vec6<S>& eta,
                                    const Vec6<S>& v_r, const signals::Reference& ref, const Vec6<S>& v_f_hat,
                                    const Vec6<S>& tau_md_hat, const Vec6<S>& vf_dot, const Vec6<S>& zeta,
-                                   FstsmcStepOf<S>* out) noexcept {
+                                   FstsmcStepOf<S>* out, const Vector6* epsilon = nullptr) noexcept {
   // J(η), J(η)⁻¹ (closed form), J̇(η, v_r) at the measured η [docs/equations.md §2]
   model::KinematicsTermsOf<S> kin;
   const StepStatus kinematics_status = model::kernels::ComputeKinematicsOf<S>(eta, v_r, &kin);
@@ -57,7 +72,9 @@ template <class S>
   Vec6<S> pow1;
   Vec6<S> pow2;
   for (int i = 0; i < 6; ++i) {
-    const SignedPowPairOf<S> p = SignedPowsOfMOf<S>(s[i], g.neg_inv_m);
+    const SignedPowPairOf<S> p = epsilon != nullptr && (*epsilon)[i] > 0.0
+                                     ? SmoothSignedPowsOfMOf<S>(s[i], g.neg_inv_m, (*epsilon)[i])
+                                     : SignedPowsOfMOf<S>(s[i], g.neg_inv_m);
     pow1[i] = p.first;
     pow2[i] = p.second;
   }

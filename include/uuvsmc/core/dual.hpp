@@ -22,36 +22,39 @@ namespace uuvsmc {
 /// Derivative lanes of one Dual: directions evaluated together (a gradient of n variables takes ⌈n/kDualLanes⌉
 /// runs, each carrying kDualLanes directions).
 inline constexpr int kDualLanes = 8;
+/// A forward-mode dual number with N inline derivative lanes (Dual is N = kDualLanes; the tracking gradient may
+/// pick another lane count per run, docs/tuning.md "Exact gradient: cost per lane count").
+template <int N>
+using DualOf = Eigen::AutoDiffScalar<Eigen::Matrix<double, N, 1>>;
 using DualLanes = Eigen::Matrix<double, kDualLanes, 1>;
-using Dual = Eigen::AutoDiffScalar<DualLanes>;
+using Dual = DualOf<kDualLanes>;
 
-template <>
-struct ScalarOps<Dual> {
-  static double Value(const Dual& x) noexcept { return x.value(); }
-  static Dual Constant(double v) noexcept { return Dual(v, DualLanes::Zero()); }
-  static Dual WithValue(const Dual& x, double v) noexcept { return Dual(v, x.derivatives()); }
-  static Dual Abs(const Dual& x) noexcept {
-    return Dual(std::fabs(x.value()), x.value() < 0.0 ? DualLanes(-x.derivatives()) : x.derivatives());
+template <int N>
+struct ScalarOps<DualOf<N>> {
+  using D = DualOf<N>;
+  using Lanes = Eigen::Matrix<double, N, 1>;
+  static double Value(const D& x) noexcept { return x.value(); }
+  static D Constant(double v) noexcept { return D(v, Lanes::Zero()); }
+  static D WithValue(const D& x, double v) noexcept { return D(v, x.derivatives()); }
+  static D Abs(const D& x) noexcept {
+    return D(std::fabs(x.value()), x.value() < 0.0 ? Lanes(-x.derivatives()) : x.derivatives());
   }
   /// ∂(x^y) = x^y (y ∂x/x + ln x ∂y), x > 0, with ∂x/x formed first (both may be tiny).
-  static Dual Pow(const Dual& x, const Dual& y) noexcept {
+  static D Pow(const D& x, const D& y) noexcept {
     const double v = std::pow(x.value(), y.value());
-    return Dual(v, (x.derivatives() / x.value()) * (v * y.value()) + y.derivatives() * (v * std::log(x.value())));
+    return D(v, (x.derivatives() / x.value()) * (v * y.value()) + y.derivatives() * (v * std::log(x.value())));
   }
-  static Dual Sin(const Dual& x) noexcept {
-    return Dual(std::sin(x.value()), x.derivatives() * std::cos(x.value()));
-  }
-  static Dual Cos(const Dual& x) noexcept {
-    return Dual(std::cos(x.value()), x.derivatives() * (-std::sin(x.value())));
-  }
-  static Dual Exp(const Dual& x) noexcept {
+  static D Sin(const D& x) noexcept { return D(std::sin(x.value()), x.derivatives() * std::cos(x.value())); }
+  static D Cos(const D& x) noexcept { return D(std::cos(x.value()), x.derivatives() * (-std::sin(x.value()))); }
+  static D Exp(const D& x) noexcept {
     const double v = std::exp(x.value());
-    return Dual(v, x.derivatives() * v);
+    return D(v, x.derivatives() * v);
   }
-  static Dual Sqrt(const Dual& x) noexcept {
+  static D Sqrt(const D& x) noexcept {
     const double v = std::sqrt(x.value());
-    return Dual(v, x.derivatives() * (0.5 / v));
+    return D(v, x.derivatives() * (0.5 / v));
   }
+  static D Log(const D& x) noexcept { return D(std::log(x.value()), x.derivatives() / x.value()); }
 };
 
 /// A Dual variable: value v, derivative 1 in `lane` (no lane: −1).

@@ -28,6 +28,7 @@ struct ScalarOps<double> {
   static double Cos(double x) noexcept { return std::cos(x); }
   static double Exp(double x) noexcept { return std::exp(x); }
   static double Sqrt(double x) noexcept { return std::sqrt(x); }
+  static double Log(double x) noexcept { return std::log(x); }
 };
 
 /// Fixed-size vectors and matrices of a scalar type S (double or Dual).

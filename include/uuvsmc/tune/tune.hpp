@@ -137,6 +137,29 @@ struct TrackingWeights {
   double saturation_width{20.0};  ///< N
 };
 
+/// The smooth surrogate of the tracking loop that Ipopt optimises (docs/tuning.md "Smooth surrogate"); every
+/// width 0 is the exact loop's piece. The returned gains are re-checked on the exact loop.
+struct TrackingSmoothing {
+  /// Boundary layer of ⌈s⌋^a in the FSTSMC law, relative: ε_i = epsilon · (RMS of s_i over the reference gains'
+  /// exact run), ⌈s⌋^a_ε = s (s² + ε²)^((a−1)/2) (control::kernels::SmoothSignedPowsOfMOf).
+  double epsilon{0.0};
+  /// N: the thrust clip sat_[lo,hi](u) replaced by u − w·sp((u − hi)/w) + w·sp((lo − u)/w), sp(z) = ln(1 + e^z).
+  double clip_width{0.0};
+  /// N: |Δu| in the total variation replaced by √(Δu² + δ²) − δ.
+  double tv_delta{0.0};
+  /// N: the max over thrusters of the saturation excess replaced by its log-sum-exp w·ln Σ e^(x_i/w).
+  double excess_width{0.0};
+  [[nodiscard]] bool active() const noexcept {
+    return epsilon > 0.0 || clip_width > 0.0 || tv_delta > 0.0 || excess_width > 0.0;
+  }
+};
+
+/// The surrogate Ipopt optimises by default on scenarios without observer and noise (docs/tuning.md "Smooth
+/// surrogate": the widths chosen by measurement).
+inline constexpr TrackingSmoothing kDefaultSmoothing{1e-2, 20.0, 5.0, 10.0};
+/// Relative tightening of the performance rows on the surrogate (the exact re-check uses the untightened limits).
+inline constexpr double kSurrogateRowMargin = 1e-3;
+
 /// The unnormalised terms of one tracking evaluation.
 /// Terms from the samples of a tracking run (every 5th control period: RMSE, ITSE and the thrust indices of
 /// these samples; docs/tuning.md).
@@ -203,7 +226,15 @@ struct TuneOptions {
   /// scenario without observer and measurement noise; on another one Validate refuses it.
   std::optional<GradientMethod> gradient;
   [[nodiscard]] GradientMethod EffectiveGradient() const noexcept;
+  /// kTracking: the smooth surrogate Ipopt optimises (`uuvsmc tune --smoothing EPS`). Unset: kDefaultSmoothing
+  /// with the exact gradient, none with differences; only on scenarios without observer and measurement noise
+  /// (the loop the tuner simulates itself): set and active on another scenario, Validate refuses it.
+  std::optional<TrackingSmoothing> smoothing;
+  [[nodiscard]] TrackingSmoothing EffectiveSmoothing() const noexcept;
   int threads{2};  ///< worker threads of the finite differences (results do not depend on it)
+  /// kTracking with kExact: derivative lanes per Dual run (8, 16 or 32; docs/tuning.md "cost per lane count":
+  /// one run of 32 lanes is the cheapest measured).
+  int dual_lanes{32};
   /// Ipopt iterations of the main solve; default 40 for kTracking (each iteration costs ≈ 31 simulations), 500
   /// for the analytic objectives.
   std::optional<int> max_iter;
@@ -264,6 +295,12 @@ struct TuneResult {
   std::optional<TrackingTerms> tracking_start;   ///< kTracking only
   std::optional<TrackingTerms> tracking_final;
   std::optional<TrackingTerms> tracking_reference;
+  /// With the smooth surrogate (TuneOptions::EffectiveSmoothing active): the exact loop's terms of the reference
+  /// and of the returned gains, and J of the returned gains on the exact loop (objective_final is the surrogate's).
+  std::optional<TrackingTerms> tracking_reference_exact;
+  std::optional<TrackingTerms> tracking_final_exact;
+  std::optional<double> objective_final_exact;
+  TrackingSmoothing smoothing;  ///< the surrogate the solve saw (all widths 0: the exact loop)
   ConstraintReport constraints;    ///< at the returned point
   std::vector<IterationInfo> history;
   /// The returned point re-checked by verify::RunVerification in controller scope (interval certificate
