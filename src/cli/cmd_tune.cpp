@@ -208,6 +208,10 @@ int RunTuneCommand(const TuneArgs& args, std::ostream& out, std::ostream& err) {
     width("--smooth-clip", args.smooth_clip, 1000.0, &sm.clip_width);
     width("--smooth-tv", args.smooth_tv, 1000.0, &sm.tv_delta);
     width("--smooth-excess", args.smooth_excess, 1000.0, &sm.excess_width);
+    // `--smoothing 0` alone is the exact loop (every width 0).
+    if (sm.epsilon == 0.0 && args.smooth_clip.empty() && args.smooth_tv.empty() && args.smooth_excess.empty()) {
+      sm = tune::TrackingSmoothing{};
+    }
     o.smoothing = sm;
   }
   if (!args.ipopt_print_level.empty()) {

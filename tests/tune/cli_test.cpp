@@ -45,6 +45,14 @@ BOOST_AUTO_TEST_CASE(bad_input_is_exit_2_and_writes_nothing) {
       {"tune --out missing_dir/g.yaml", "--out"},
       {"tune --gradient backward --out g.yaml", "--gradient = backward"},
       {"tune --gradient exact --scenario paper-s2 --out g.yaml", "--gradient = exact"},
+      {"tune --smoothing -0.1 --out g.yaml", "--smoothing = -0.1"},
+      {"tune --smoothing 2 --out g.yaml", "--smoothing = 2"},
+      {"tune --smoothing abc --out g.yaml", "--smoothing = abc"},
+      {"tune --smooth-clip nan --out g.yaml", "--smooth-clip = nan"},
+      {"tune --smooth-tv 5000 --out g.yaml", "--smooth-tv = 5000"},
+      {"tune --smooth-excess -1 --out g.yaml", "--smooth-excess = -1"},
+      {"tune --smoothing 0.01 --scenario paper-s2 --out g.yaml", "--smoothing"},
+      {"tune --smoothing 0.01 --method pso --out g.yaml", "--smoothing = 0.01"},
   };
   for (const auto& c : cases) {
     const auto r = RunCli(c.args, dir.path());
