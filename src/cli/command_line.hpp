@@ -180,7 +180,7 @@ class CommandLine {
                       "(default forward)");
     tune_->add_option("--smoothing", tune_args_.smoothing,
                       "tracking: relative boundary layer of the signed powers in the smooth surrogate Ipopt "
-                      "optimises (default 1e-2 with --gradient exact, no observer; 0 and the widths 0: the exact "
+                      "optimises (default 1e-2 with --gradient exact, no observer; --smoothing 0 alone: the exact "
                       "loop); the gains are re-checked on the exact loop");
     tune_->add_option("--smooth-clip", tune_args_.smooth_clip, "tracking surrogate: smooth thrust clip width, N "
                       "(default 20; 0: the exact clip)");
