@@ -4,6 +4,7 @@
 #include <boost/test/unit_test.hpp>
 
 #include <cmath>
+#include <initializer_list>
 
 #include <optional>
 #include <vector>
@@ -126,6 +127,57 @@ BOOST_AUTO_TEST_CASE(values_of_the_dual_run_equal_the_objective) {
   BOOST_TEST(j->terms.smooth_saturation == t->smooth_saturation, boost::test_tools::tolerance(1e-12));
 }
 
+namespace {
+
+/// The Jacobian of `e` (SimulateWithGradient) against central differences of its double run (Simulate) with step h in
+/// the log-gains, at Perturbed(shift) for each shift, row by row (rmse 0…5, itse 6…11, smooth saturation 12, total
+/// variation 13, the cost J 14 normalised by `ref`): |exact − fd| ≤ entry_rel·|fd| + 1e-6·(the row's largest |fd|) +
+/// the difference's rounding 8ε|term|/h.
+void CheckAgainstCentralDifferences(TrackingEvaluator& e, const TrackingTerms& ref, const TrackingWeights& w,
+                                    double h, std::initializer_list<double> shifts, double entry_rel) {
+  constexpr double kEps = 2.220446049250313e-16;
+  const auto rows = [&](const TrackingTerms& t, bool derivative) {
+    Eigen::Matrix<double, 15, 1> r;
+    const TrackingTerms zero;
+    r << t.rmse, t.itse, t.smooth_saturation, t.total_variation,
+        TrackingCost(t, ref, w) - (derivative ? TrackingCost(zero, ref, w) : 0.0);
+    return r;
+  };
+  for (const double shift : shifts) {
+    const control::FstsmcGains g = Perturbed(shift);
+    const std::optional<TrackingJacobian> jac = e.SimulateWithGradient(g, AllVariables(), 2);
+    const std::optional<TrackingTerms> at = e.Simulate(g);
+    BOOST_TEST_REQUIRE(jac.has_value());
+    BOOST_TEST_REQUIRE(at.has_value());
+    const Eigen::VectorXd x = VariablesOf(g);
+    Eigen::Matrix<double, 15, kVariables> fd, exact;
+    for (int j = 0; j < kVariables; ++j) {
+      exact.col(j) = rows(jac->Column(j), true);
+      Eigen::VectorXd xp = x, xm = x;
+      xp[j] += h;
+      xm[j] -= h;
+      const std::optional<TrackingTerms> tp = e.Simulate(GainsOf(xp, g));
+      const std::optional<TrackingTerms> tm = e.Simulate(GainsOf(xm, g));
+      BOOST_TEST_REQUIRE(tp.has_value());
+      BOOST_TEST_REQUIRE(tm.has_value());
+      fd.col(j) = (rows(*tp, false) - rows(*tm, false)) / (2.0 * h);
+    }
+    const Eigen::Matrix<double, 15, 1> value = rows(*at, false);
+    for (int r = 0; r < 15; ++r) {
+      const double scale = fd.row(r).cwiseAbs().maxCoeff();
+      const double rounding = 8.0 * kEps * std::fabs(value[r]) / h;
+      for (int j = 0; j < kVariables; ++j) {
+        const double err = std::fabs(exact(r, j) - fd(r, j));
+        BOOST_TEST(err <= entry_rel * std::fabs(fd(r, j)) + 1e-6 * scale + rounding,
+                   "shift " << shift << " row " << r << " j " << j << ": " << exact(r, j) << " vs " << fd(r, j)
+                            << " (err/scale " << err / scale << ")");
+      }
+    }
+  }
+}
+
+}  // namespace
+
 // The Jacobian against central differences of the double objective (the path Ipopt sees) at three gain sets,
 // term by term, on the first 3 s of paper-s1 (thrusters saturated in 80 % of the samples: the clip's derivative
 // is exercised). The discretised objective is piecewise smooth with kinks that are dense in the gains: a clip
@@ -138,48 +190,7 @@ BOOST_AUTO_TEST_CASE(jacobian_against_central_differences) {
   const TrackingWeights w;
   const std::optional<TrackingTerms> ref = e.Simulate(control::FstsmcGains{});
   BOOST_TEST_REQUIRE(ref.has_value());
-  constexpr double kH = 1e-7;
-  constexpr double kEps = 2.220446049250313e-16;
-  // Rows: rmse 0…5, itse 6…11, smooth saturation 12, total variation 13, the cost J 14.
-  const auto rows = [&](const TrackingTerms& t, bool derivative) {
-    Eigen::Matrix<double, 15, 1> r;
-    const TrackingTerms zero;
-    r << t.rmse, t.itse, t.smooth_saturation, t.total_variation,
-        TrackingCost(t, *ref, w) - (derivative ? TrackingCost(zero, *ref, w) : 0.0);
-    return r;
-  };
-  for (const double shift : {0.0, 0.3, -0.4}) {
-    const control::FstsmcGains g = Perturbed(shift);
-    const std::optional<TrackingJacobian> jac = e.SimulateWithGradient(g, AllVariables(), 2);
-    const std::optional<TrackingTerms> at = e.Simulate(g);
-    BOOST_TEST_REQUIRE(jac.has_value());
-    BOOST_TEST_REQUIRE(at.has_value());
-    const Eigen::VectorXd x = VariablesOf(g);
-    Eigen::Matrix<double, 15, kVariables> fd, exact;
-    for (int j = 0; j < kVariables; ++j) {
-      exact.col(j) = rows(jac->Column(j), true);
-      Eigen::VectorXd xp = x, xm = x;
-      xp[j] += kH;
-      xm[j] -= kH;
-      const std::optional<TrackingTerms> tp = e.Simulate(GainsOf(xp, g));
-      const std::optional<TrackingTerms> tm = e.Simulate(GainsOf(xm, g));
-      BOOST_TEST_REQUIRE(tp.has_value());
-      BOOST_TEST_REQUIRE(tm.has_value());
-      fd.col(j) = (rows(*tp, false) - rows(*tm, false)) / (2.0 * kH);
-    }
-    const Eigen::Matrix<double, 15, 1> value = rows(*at, false);
-    for (int r = 0; r < 15; ++r) {
-      const double scale = fd.row(r).cwiseAbs().maxCoeff();
-      const double rounding = 8.0 * kEps * std::fabs(value[r]) / kH;
-      for (int j = 0; j < kVariables; ++j) {
-        const double err = std::fabs(exact(r, j) - fd(r, j));
-        BOOST_TEST_MESSAGE("shift " << shift << " row " << r << " j " << j << " exact " << exact(r, j) << " fd "
-                                    << fd(r, j) << " err/scale " << err / scale);
-        BOOST_TEST(err <= 1e-6 * std::fabs(fd(r, j)) + 1e-6 * scale + rounding,
-                   "shift " << shift << " row " << r << " j " << j << ": " << exact(r, j) << " vs " << fd(r, j));
-      }
-    }
-  }
+  CheckAgainstCentralDifferences(e, *ref, w, 1e-7, {0.0, 0.3, -0.4}, 1e-6);
 }
 
 // A tracking tune with the exact gradient (asked for; the default is forward differences): each gradient is ⌈30/8⌉ = 4 Dual runs, the
@@ -301,46 +312,7 @@ BOOST_AUTO_TEST_CASE(smoothed_jacobian_against_central_differences) {
   BOOST_TEST_REQUIRE(e.epsilon().minCoeff() > 0.0);
   const std::optional<TrackingTerms> ref = e.Simulate(control::FstsmcGains{});
   BOOST_TEST_REQUIRE(ref.has_value());
-  constexpr double kH = 1e-5;
-  constexpr double kEps = 2.220446049250313e-16;
-  const auto rows = [&](const TrackingTerms& t, bool derivative) {
-    Eigen::Matrix<double, 15, 1> r;
-    const TrackingTerms zero;
-    r << t.rmse, t.itse, t.smooth_saturation, t.total_variation,
-        TrackingCost(t, *ref, w) - (derivative ? TrackingCost(zero, *ref, w) : 0.0);
-    return r;
-  };
-  for (const double shift : {0.0, 0.3, -0.4, 0.8}) {
-    const control::FstsmcGains g = Perturbed(shift);
-    const std::optional<TrackingJacobian> jac = e.SimulateWithGradient(g, AllVariables(), 2);
-    const std::optional<TrackingTerms> at = e.Simulate(g);
-    BOOST_TEST_REQUIRE(jac.has_value());
-    BOOST_TEST_REQUIRE(at.has_value());
-    const Eigen::VectorXd x = VariablesOf(g);
-    Eigen::Matrix<double, 15, kVariables> fd, exact;
-    for (int j = 0; j < kVariables; ++j) {
-      exact.col(j) = rows(jac->Column(j), true);
-      Eigen::VectorXd xp = x, xm = x;
-      xp[j] += kH;
-      xm[j] -= kH;
-      const std::optional<TrackingTerms> tp = e.Simulate(GainsOf(xp, g));
-      const std::optional<TrackingTerms> tm = e.Simulate(GainsOf(xm, g));
-      BOOST_TEST_REQUIRE(tp.has_value());
-      BOOST_TEST_REQUIRE(tm.has_value());
-      fd.col(j) = (rows(*tp, false) - rows(*tm, false)) / (2.0 * kH);
-    }
-    const Eigen::Matrix<double, 15, 1> value = rows(*at, false);
-    for (int r = 0; r < 15; ++r) {
-      const double scale = fd.row(r).cwiseAbs().maxCoeff();
-      const double rounding = 8.0 * kEps * std::fabs(value[r]) / kH;
-      for (int j = 0; j < kVariables; ++j) {
-        const double err = std::fabs(exact(r, j) - fd(r, j));
-        BOOST_TEST(err <= 1e-6 * scale + rounding,
-                   "shift " << shift << " row " << r << " j " << j << ": " << exact(r, j) << " vs " << fd(r, j)
-                            << " (err/scale " << err / scale << ")");
-      }
-    }
-  }
+  CheckAgainstCentralDifferences(e, *ref, w, 1e-5, {0.0, 0.3, -0.4, 0.8}, 0.0);
 }
 
 // The lane count changes how the directions are grouped, not the numbers: 8, 16 and 32 lanes give the same
