@@ -196,20 +196,7 @@ TuneResult TuneWithPso(const TuneOptions& options, const PsoOptions& pso, const 
     result.tracking_start = tracking->Simulate(result.start);
     result.tracking_final = tracking->Simulate(result.gains);
   }
-  {
-    ConstraintReport r;
-    Eigen::VectorXd g;
-    EvaluateConstraints(best_x, options.margins, options.verify.assumptions, &g, nullptr);
-    r.min_value = std::numeric_limits<double>::infinity();
-    for (int k = 0; k < kConstraints; ++k) {
-      r.value[k] = g[k];
-      if (!(g[k] >= r.min_value)) {
-        r.min_value = g[k];
-        r.argmin = k;
-      }
-    }
-    result.constraints = r;
-  }
+  result.constraints = ReportConstraints(best_x, options.margins, options.verify.assumptions);
   VerifyReturnedGains(options, &result);
   RecordOutcomeCheck("pso", &result);
   RecordVerifyCheck(options, &result);

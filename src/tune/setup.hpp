@@ -22,6 +22,9 @@ namespace uuvsmc::tune {
 /// Builds the tracking evaluator of o.scenario into *tracking, points the setup at it and simulates the reference
 /// gains once. @throws InputError when the reference gains' run fails.
 TrackingTerms AttachTracking(const TuneOptions& o, std::optional<TrackingEvaluator>* tracking, ProblemSetup* s);
+/// The analytic constraints g(x) of the audit rows (docs/tuning.md "The problem") at x, and the smallest with its row.
+[[nodiscard]] ConstraintReport ReportConstraints(const Eigen::VectorXd& x, const Margins& margins,
+                                                 const verify::BoundAssumptions& as);
 /// Certify mode's assumptions of the final check for a controller-only gains file (docs/tuning.md).
 [[nodiscard]] verify::CertifyAssumptions CertifyAssumptionsOf(const TuneOptions& o, const control::FstsmcGains& gains);
 /// Certify mode's Theorem 2 without simulations and inverse margins (the final check's options).

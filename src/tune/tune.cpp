@@ -39,6 +39,14 @@ void RequireMargin(const char* field, double x) {
   if (!(std::isfinite(x) && x > 0.0 && x < 1.0)) throw InputError(field, FormatValue(x), "a margin in (0, 1)");
 }
 
+/// The starting point clipped into the box bounds (log space), m into its bounds.
+Eigen::VectorXd Clip(Eigen::VectorXd x, const Eigen::VectorXd& lo, const Eigen::VectorXd& hi) {
+  for (Eigen::Index j = 0; j < x.size(); ++j) x[j] = std::clamp(x[j], lo[j], hi[j]);
+  return x;
+}
+
+}  // namespace
+
 ConstraintReport ReportConstraints(const Eigen::VectorXd& x, const Margins& margins,
                                    const verify::BoundAssumptions& as) {
   Eigen::VectorXd g;
@@ -54,14 +62,6 @@ ConstraintReport ReportConstraints(const Eigen::VectorXd& x, const Margins& marg
   }
   return r;
 }
-
-/// The starting point clipped into the box bounds (log space), m into its bounds.
-Eigen::VectorXd Clip(Eigen::VectorXd x, const Eigen::VectorXd& lo, const Eigen::VectorXd& hi) {
-  for (Eigen::Index j = 0; j < x.size(); ++j) x[j] = std::clamp(x[j], lo[j], hi[j]);
-  return x;
-}
-
-}  // namespace
 
 const char* ToString(ConstraintSet c) noexcept {
   switch (c) {
