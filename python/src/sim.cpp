@@ -28,7 +28,6 @@
 #include "uuvsmc/io/scenario_yaml.hpp"
 #include "uuvsmc/io/vehicle_yaml.hpp"
 #include "uuvsmc/core/math.hpp"
-#include "uuvsmc/metrics/metrics.hpp"
 #include "uuvsmc/model/kinematics.hpp"
 #include "uuvsmc/observer/eshsmo.hpp"
 #include "uuvsmc/observer/ffteso.hpp"
@@ -120,12 +119,7 @@ app::ExperimentResult RunWithPythonController(const app::Experiment& ex, PyContr
   app::ExperimentResult result;
   result.run = std::visit(
       [&](auto& o) { return sim::RunClosedLoop(ex.scenario, plant, layout, law, o, ex.options); }, obs);
-  const auto& log = result.run.log;
-  if (!log.empty()) {
-    result.metrics.tracking = metrics::ComputeTracking(log, ex.metrics);
-    result.metrics.thrust = metrics::ComputeThrust(log, ex.scenario.dt);
-    if (ex.observer != "none") result.metrics.observer = metrics::ComputeObserver(log, plant.mass_matrix());
-  }
+  result.metrics = app::LogMetrics(ex, plant, result.run);
   return result;
 }
 

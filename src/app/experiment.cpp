@@ -64,6 +64,17 @@ void ResolveVehicles(Experiment& ex, const std::string& vehicle_flag, const std:
   (void)ex.PlantParams();  // a perturbation that makes the plant invalid is found here, before any work
 }
 
+metrics::RunMetrics LogMetrics(const Experiment& ex, const model::Vehicle& plant, const sim::RunResult& run) {
+  metrics::RunMetrics m;
+  const auto& log = run.log;
+  if (log.empty()) return m;
+  m.tracking = metrics::ComputeTracking(log, ex.metrics);
+  m.thrust = metrics::ComputeThrust(log, ex.scenario.dt);
+  // The plant's M, as the loop's logged τ_MD and the online sink's RunInfo.
+  if (ex.observer != "none") m.observer = metrics::ComputeObserver(log, plant.mass_matrix());
+  return m;
+}
+
 ExperimentResult RunExperiment(const Experiment& ex) {
   ex.Validate();
   const model::Vehicle nominal(ex.vehicle.vehicle.params);
@@ -74,13 +85,7 @@ ExperimentResult RunExperiment(const Experiment& ex) {
                                                        plant, layout, ex.options)
                              : registry::RunClosedLoop(ex.controller, ex.observer, ex.gains, ex.scenario, nominal,
                                                        layout, ex.options);
-  const auto& log = result.run.log;
-  if (!log.empty()) {
-    result.metrics.tracking = metrics::ComputeTracking(log, ex.metrics);
-    result.metrics.thrust = metrics::ComputeThrust(log, ex.scenario.dt);
-    // The plant's M, as the loop's logged τ_MD and the online sink's RunInfo.
-    if (ex.observer != "none") result.metrics.observer = metrics::ComputeObserver(log, plant.mass_matrix());
-  }
+  result.metrics = LogMetrics(ex, plant, result.run);
   return result;
 }
 

@@ -61,6 +61,12 @@ struct ExperimentResult {
   metrics::RunMetrics metrics;
 };
 
+/// The metrics of a run's log (tracking, thrust, and the observer's when one ran, with the plant's M as the loop
+/// logs τ_MD): what RunExperiment computes after its run, for runs made another way (the Python controller). An
+/// empty log leaves them default.
+[[nodiscard]] metrics::RunMetrics LogMetrics(const Experiment& experiment, const model::Vehicle& plant,
+                                             const sim::RunResult& run);
+
 /// Runs the experiment with its vehicles (the paper's by default: registry::Vehicles() entry "paper"), through the
 /// registry's closed-loop dispatch (registry::RunClosedLoop; the two-vehicle form when ex.mismatch()).
 /// @throws InputError from Validate(); numerical failures are reported in run.status, never thrown.
