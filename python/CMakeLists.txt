@@ -3,13 +3,14 @@
 # python). Included from the top-level CMakeLists.txt when UUVSMC_BUILD_PYTHON is on.
 set(UUVSMC_PYTHON_DIR ${CMAKE_BINARY_DIR}/python/uuvsmc)
 
-# The module links the CLI's own experiment builder and verify command (src/cli/), so that it builds the same
-# experiment and prints the same verdicts for the same inputs.
+# The module links the CLI's own experiment builder, verify command and tune option resolution (src/cli/), so that
+# it builds the same experiment, prints the same verdicts and accepts the same tune options for the same inputs.
 # NO_EXTRAS: no link-time optimisation (the loop's work is in libuuvsmc.so; LTO only lengthened the link) and no strip.
 pybind11_add_module(uuvsmc_python MODULE NO_EXTRAS
                     src/module.cpp src/sim.cpp src/analysis.cpp
                     ${PROJECT_SOURCE_DIR}/src/cli/cmd_simulate.cpp ${PROJECT_SOURCE_DIR}/src/cli/cmd_verify.cpp
-                    ${PROJECT_SOURCE_DIR}/src/cli/cmd_certify.cpp)
+                    ${PROJECT_SOURCE_DIR}/src/cli/cmd_certify.cpp ${PROJECT_SOURCE_DIR}/src/cli/cmd_tune.cpp
+                    ${PROJECT_SOURCE_DIR}/src/cli/cmd_tune_variants.cpp)
 set_target_properties(uuvsmc_python PROPERTIES OUTPUT_NAME _uuvsmc LIBRARY_OUTPUT_DIRECTORY ${UUVSMC_PYTHON_DIR})
 target_include_directories(uuvsmc_python PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(uuvsmc_python PRIVATE uuvsmc fmt::fmt nlohmann_json::nlohmann_json uuvsmc_warnings)

@@ -29,6 +29,7 @@
 #include "uuvsmc/io/gains_yaml.hpp"
 #include "uuvsmc/io/read_file.hpp"
 #include "uuvsmc/io/scenario_yaml.hpp"
+#include "uuvsmc/io/tune_report.hpp"
 #include "uuvsmc/model/vehicle.hpp"
 #include "uuvsmc/tune/tune.hpp"
 #include "uuvsmc/verify/assumptions.hpp"
@@ -137,67 +138,55 @@ PyGains ControllerOnly(const control::FstsmcGains& g) {
   return out;
 }
 
-/// tune(): tune::Tune with the options `uuvsmc tune` builds from the same values (cli/cmd_tune.cpp).
-py::dict Tune(const std::string& objective, const std::string& constraints, const py::object& scenario_arg,
-              const py::object& vehicle, const py::object& margin, const py::object& max_iter,
-              const py::object& threads, const py::object& thrust_fraction, bool free_m,
+/// tune(): `uuvsmc tune` without its files. `options` maps the CLI's option names (without "--", "-" as "_") to
+/// values; each becomes the option's text and is resolved by cli::ResolveTuneOptions, the CLI's own code, so the
+/// same values are accepted and refused with the same messages. Robust tuning and the PSO baseline run through the
+/// CLI's cli::RunTuneVariant; the nominal solve through tune::Tune. `report` is what the CLI prints on stdout.
+py::dict Tune(const py::object& scenario_arg, const py::object& vehicle, const py::dict& options, bool free_m,
               const py::object& progress) {
-  tune::TuneOptions o;
-  if (objective == "bound") {
-    o.objective = tune::Objective::kBound;
-  } else if (objective == "tracking") {
-    o.objective = tune::Objective::kTracking;
-  } else {
-    throw InputError("--objective", objective, "one of bound, tracking");
-  }
-  if (constraints == "certify") {
-    o.constraints = tune::ConstraintSet::kCertify;
-  } else if (constraints == "audit") {
-    o.constraints = tune::ConstraintSet::kAudit;
-  } else {
-    throw InputError("--constraints", constraints, "one of certify, audit");
-  }
-  if (py::isinstance<scenario::Scenario>(scenario_arg)) {
-    o.scenario = scenario_arg.cast<scenario::Scenario>();
-  } else {
-    const std::string name = PathText(scenario_arg);
-    const std::filesystem::path path(name);
-    if (path.extension() == ".yaml" || path.extension() == ".yml") {
-      o.scenario = io::LoadScenarioYaml(path, "--scenario");
-    } else {
-      try {
-        o.scenario = scenario::FindBuiltinScenario(name);
-      } catch (const InputError& e) {
-        throw InputError("--scenario", name, e.allowed());
-      }
+  cli::TuneArgs args;
+  const std::pair<const char*, std::string*> fields[] = {
+      {"objective", &args.objective},         {"constraints", &args.constraints},
+      {"margin", &args.margin},               {"max_iter", &args.max_iter},
+      {"threads", &args.threads},             {"thrust_fraction", &args.thrust_fraction},
+      {"gradient", &args.gradient},           {"smoothing", &args.smoothing},
+      {"smooth_clip", &args.smooth_clip},     {"smooth_tv", &args.smooth_tv},
+      {"smooth_excess", &args.smooth_excess}, {"max_time", &args.max_time},
+      {"robust", &args.robust},               {"robust_samples", &args.robust_samples},
+      {"robust_holdout", &args.robust_holdout}, {"risk", &args.risk},
+      {"method", &args.method},               {"evaluations", &args.evaluations},
+      {"seed", &args.seed}};
+  for (const auto& [key, value] : options) {
+    const std::string name = py::str(key);
+    std::string* field = nullptr;
+    for (const auto& [n, f] : fields) {
+      if (name == n) field = f;
     }
+    if (field == nullptr) throw InputError("tune", name, "an option of uuvsmc tune");
+    if (!value.is_none()) *field = name == "robust" ? PathText(value) : OptionText(value);
   }
-  std::string vehicle_flag;
-  if (!vehicle.is_none()) {
-    vehicle_flag = py::isinstance<PyVehicle>(vehicle) ? vehicle.cast<const PyVehicle&>().spec : PathText(vehicle);
+  args.free_m = free_m;
+  // A Scenario or Vehicle object is passed as itself; its name stands for it in the CLI's messages.
+  std::optional<scenario::Scenario> scenario_object;
+  if (py::isinstance<scenario::Scenario>(scenario_arg)) {
+    scenario_object = scenario_arg.cast<scenario::Scenario>();
+    args.scenario = scenario_object->name;
+  } else if (!scenario_arg.is_none()) {
+    args.scenario = PathText(scenario_arg);
   }
-  const io::ResolvedVehicle v = vehicle.is_none() || !vehicle_flag.empty()
-                                    ? app::ResolveNominalVehicle(o.scenario, vehicle_flag)
-                                    : vehicle.cast<const PyVehicle&>().vehicle;
-  o.vehicle = v.vehicle.params;
-  o.layout = v.vehicle.layout;
-  const verify::DerivedAssumptions derived = verify::DeriveAssumptions(model::Vehicle(o.vehicle), o.scenario);
-  o.verify.assumptions = derived.assumptions;
-  if (!margin.is_none()) {
-    o.margins = tune::Margins::All(cli::ParseDouble("--margin", OptionText(margin), 1e-12, 0.5, "a margin in [1e-12, 0.5]"));
+  std::optional<io::ResolvedVehicle> vehicle_object;
+  if (py::isinstance<PyVehicle>(vehicle)) {
+    const PyVehicle& v = vehicle.cast<const PyVehicle&>();
+    args.vehicle = v.spec.empty() ? v.vehicle.vehicle.name : v.spec;
+    if (v.spec.empty()) vehicle_object = v.vehicle;
+  } else if (!vehicle.is_none()) {
+    args.vehicle = PathText(vehicle);
   }
-  if (!max_iter.is_none()) {
-    o.max_iter = static_cast<int>(cli::ParseUnsigned("--max-iter", OptionText(max_iter), 0, 10000, "an integer in [0, 10000]"));
-  }
-  if (!threads.is_none()) {
-    o.threads = static_cast<int>(cli::ParseUnsigned("--threads", OptionText(threads), 1, 64, "an integer in [1, 64]"));
-  }
-  if (!thrust_fraction.is_none()) {
-    o.thrust_fraction =
-        cli::ParseDouble("--thrust-fraction", OptionText(thrust_fraction), 1e-6, 1.0, "a fraction in [1e-6, 1]");
-  }
-  o.free_m = free_m;
-  o.Validate();
+  const cli::ResolvedTune resolved = cli::ResolveTuneOptions(args, scenario_object ? &*scenario_object : nullptr,
+                                                             vehicle_object ? &*vehicle_object : nullptr);
+  const tune::TuneOptions& o = resolved.options;
+  const std::string assumptions_text = io::TuneAssumptionsText(resolved.vehicle.vehicle.name, resolved.vehicle.source,
+                                                               o, resolved.derived.provenance);
   std::exception_ptr callback_error;
   tune::ProgressCallback cb;
   if (!progress.is_none()) {
@@ -219,12 +208,29 @@ py::dict Tune(const std::string& objective, const std::string& constraints, cons
     };
   }
   tune::TuneResult r;
+  std::ostringstream report;
   {
     py::gil_scoped_release release;
-    r = tune::Tune(o, cb);
+    if (cli::IsTuneVariant(args)) {
+      std::ostringstream variant_progress;  // the CLI's progress lines on stderr; `progress` is Ipopt's callback
+      r = cli::RunTuneVariant(args, o, assumptions_text, report, variant_progress);
+    } else {
+      report << io::TuneHeaderText(o) << assumptions_text;
+      r = tune::Tune(o, cb);
+      report << io::TuneResultText(o, r);
+    }
+    report << io::TuneOutcomeText(r);
   }
   if (callback_error) std::rethrow_exception(callback_error);
   py::dict d;
+  d["outcome"] = std::string(tune::ToString(r.outcome));
+  d["outcome_reason"] = r.outcome_reason;
+  d["accepted"] = r.accepted();
+  d["passed"] = r.passed;
+  d["failed"] = r.failed;
+  d["time_limit_hit"] = r.time_limit_hit;
+  d["objective_final_exact"] = r.objective_final_exact ? py::object(py::float_(*r.objective_final_exact)) : py::none();
+  d["report"] = report.str();
   d["gains"] = ControllerOnly(r.gains);
   d["start"] = ControllerOnly(r.start);
   d["verified"] = r.verified;
@@ -298,9 +304,8 @@ void BindAnalysis(py::module_& m) {
   m.def("_verify", &Verify, py::arg("gains"), py::arg("scenario"), py::arg("vehicle"), py::arg("mode"),
         py::arg("assume"), py::arg("certificate"),
         "`uuvsmc verify --json` for the same inputs: (exit code, JSON text, gains given as an object).");
-  m.def("_tune", &Tune, py::arg("objective"), py::arg("constraints"), py::arg("scenario"), py::arg("vehicle"),
-        py::arg("margin"), py::arg("max_iter"), py::arg("threads"), py::arg("thrust_fraction"), py::arg("free_m"),
-        py::arg("progress"), "tune::Tune with the CLI's option rules; a dict of the result.");
+  m.def("_tune", &Tune, py::arg("scenario"), py::arg("vehicle"), py::arg("options"), py::arg("free_m"),
+        py::arg("progress"), "`uuvsmc tune` (the CLI's option resolution and runs) without files; a dict of the result.");
   m.def("_campaign", &Campaign, py::arg("file"), py::arg("out"), py::arg("threads"), py::arg("resume"),
         "campaign::RunCampaign as `uuvsmc campaign`; a dict of the outcome.");
 }

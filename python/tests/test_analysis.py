@@ -2,6 +2,7 @@
 
 import json
 import os
+import re
 
 import pytest
 
@@ -52,6 +53,47 @@ def test_tune_bound_objective_passes_verify():
     v = uuvsmc.verify(uuvsmc.Gains.from_yaml_text(r.gains.to_yaml()), mode="audit")
     assert v.exit_code == 0 and v.verdict == "holds"
     assert r.objective_final <= r.objective_start
+
+
+SHORT_S1 = "name: s1-short\nbase: paper-s1\nt_end: 2\n"
+ROBUST_CAMPAIGN = """campaign:
+  name: rob-small
+  base: {scenario: paper-s1, t_end: 2}
+  samples: 4
+  seed: 5
+  vary:
+    eta0[0]: {normal: {mean: 0, std: 0.2}}
+"""
+
+
+# (tune() keywords, the CLI's arguments): a run that is not accepted, once per solver (Ipopt on the bound
+# objective, the PSO baseline, robust tuning).
+TUNE_CASES = [
+    (dict(objective="bound", constraints="audit", max_iter=1),
+     ["--objective", "bound", "--constraints", "audit", "--max-iter", "1"]),
+    (dict(method="pso", evaluations=60, seed=3, scenario="short.yaml"),
+     ["--method", "pso", "--evaluations", "60", "--seed", "3", "--scenario", "short.yaml"]),
+    (dict(robust="c.yaml", robust_samples=2, max_iter=1, gradient="forward"),
+     ["--robust", "c.yaml", "--robust-samples", "2", "--max-iter", "1", "--gradient", "forward"]),
+]
+
+
+@pytest.mark.parametrize("keywords,cli_args", TUNE_CASES, ids=["ipopt", "pso", "robust"])
+def test_tune_not_accepted_equals_the_cli(tmp_path, monkeypatch, keywords, cli_args):
+    """tune() resolves and runs what `uuvsmc tune` does: the same outcome, the same report on stdout (but the wall
+    time) and the gains the CLI writes with --write-best, bit for bit."""
+    (tmp_path / "short.yaml").write_text(SHORT_S1)
+    (tmp_path / "c.yaml").write_text(ROBUST_CAMPAIGN)
+    p = run_cli("tune", *cli_args, "--write-best", "--quiet", "--out", "g.yaml", check=False, cwd=tmp_path)
+    assert p.returncode == 1, p.stderr
+    monkeypatch.chdir(tmp_path)
+    r = uuvsmc.tune(**keywords)
+    assert r.outcome == "stopped" and not r.accepted
+    assert r.failed and all(not c.startswith("verify") for c in r.failed)
+    assert "outcome: stopped (" in r.report and "returned gains (not accepted" in r.report
+    wall = re.compile(r"wall [0-9.]+ s")
+    assert wall.sub("wall T s", r.report) == wall.sub("wall T s", p.stdout)
+    assert r.gains.to_yaml() == uuvsmc.Gains.from_yaml(str(tmp_path / "g.yaml")).to_yaml()
 
 
 def test_campaign_equals_the_cli(tmp_path):

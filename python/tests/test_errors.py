@@ -28,6 +28,17 @@ CASES = [
     ("uuvsmc.simulate('paper-s1', t_end=1e9)", ["simulate", "paper-s1", "--t-end", "1000000000.0"]),
     ("uuvsmc.verify(mode='proof')", ["verify", "--mode", "proof"]),
     ("uuvsmc.verify(scenario='nowhere')", ["verify", "--scenario", "nowhere"]),
+    # tune(): every option resolved by the CLI's code (cli::ResolveTuneOptions, cli::RunTuneVariant).
+    ("uuvsmc.tune(gradient='adjoint')", ["tune", "--gradient", "adjoint"]),
+    ("uuvsmc.tune(smoothing=2.0)", ["tune", "--smoothing", "2.0"]),
+    ("uuvsmc.tune(smooth_tv=-1)", ["tune", "--smooth-tv", "-1"]),
+    ("uuvsmc.tune(max_time=0)", ["tune", "--max-time", "0"]),
+    ("uuvsmc.tune(method='cmaes')", ["tune", "--method", "cmaes"]),
+    ("uuvsmc.tune(evaluations=100)", ["tune", "--evaluations", "100"]),
+    ("uuvsmc.tune(method='pso', evaluations=10)", ["tune", "--method", "pso", "--evaluations", "10"]),
+    ("uuvsmc.tune(method='pso', smoothing=0.01)", ["tune", "--method", "pso", "--smoothing", "0.01"]),
+    ("uuvsmc.tune(risk='cvar:2')", ["tune", "--risk", "cvar:2"]),
+    ("uuvsmc.tune(robust='missing.yaml')", ["tune", "--robust", "missing.yaml"]),
 ]
 
 

@@ -155,11 +155,14 @@ def verify(gains: Any = None, scenario: Any = "paper-s2", vehicle: Any = None, m
 # -------------------------------------------------------------------------------------------------------- tune
 
 class TuneResult:
-    """The result of ``tune``: ``gains`` (a controller-only Gains: simulate keeps the scenario's observer),
-    ``verified`` (the returned point passed the final check: certify mode's Theorem 2 proven, or audit-mode verify
-    with ``constraints='audit'``), the Ipopt status and counts, the objective at start and end, the tracking terms
-    (``tracking_start`` / ``tracking_final`` / ``tracking_reference``, dicts; tracking objective only), and the
-    per-iteration ``history``. Every field is also in ``fields`` (a dict)."""
+    """The result of ``tune``, what ``uuvsmc tune`` decides and prints: ``outcome`` (converged, stopped,
+    infeasible or failed) and ``outcome_reason``; ``accepted`` (converged and every re-check holds: the CLI's exit
+    0); ``passed`` / ``failed`` (every check of the returned point, "NAME: TEXT"); ``gains`` (a controller-only
+    Gains: simulate keeps the scenario's observer); ``verified`` (the final check: certify mode's Theorem 2
+    proven, or audit-mode verify with ``constraints='audit'``); the Ipopt status and counts; the objective at start
+    and end (``objective_final_exact``: on the exact loop when the smooth surrogate ran); the tracking terms
+    (``tracking_start`` / ``tracking_final`` / ``tracking_reference``, dicts; tracking objective only); the
+    per-iteration ``history``; ``report``, the text the CLI prints on stdout. Every field is also in ``fields``."""
 
     def __init__(self, fields: Dict[str, Any]):
         self.fields = fields
@@ -167,23 +170,35 @@ class TuneResult:
             setattr(self, k, v)
 
     def __repr__(self) -> str:
-        return (f"<uuvsmc.TuneResult verified={self.fields['verified']} "
+        return (f"<uuvsmc.TuneResult {self.fields['outcome']} accepted={self.fields['accepted']} "
                 f"objective {self.fields['objective_start']:.6g} -> {self.fields['objective_final']:.6g}>")
 
 
-def tune(objective: str = "tracking", constraints: str = "certify", scenario: Any = "paper-s1",
+def tune(objective: str = "tracking", constraints: str = "certify", scenario: Any = None,
          vehicle: Any = None, margin: Optional[float] = None, max_iter: Optional[int] = None,
          threads: Optional[int] = None, thrust_fraction: Optional[float] = None, free_m: bool = False,
-         progress: Optional[Callable[[Dict[str, Any]], None]] = None) -> TuneResult:
-    """FSTSMC gain synthesis with Ipopt under Theorem 2's conditions (``uuvsmc tune``, docs/tuning.md).
+         progress: Optional[Callable[[Dict[str, Any]], None]] = None, *, gradient: Optional[str] = None,
+         smoothing: Optional[float] = None, smooth_clip: Optional[float] = None, smooth_tv: Optional[float] = None,
+         smooth_excess: Optional[float] = None, max_time: Optional[float] = None, robust: Any = None,
+         robust_samples: Optional[int] = None, robust_holdout: Optional[int] = None, risk: Optional[str] = None,
+         method: Optional[str] = None, evaluations: Optional[int] = None, seed: Optional[int] = None) -> TuneResult:
+    """FSTSMC gain synthesis (``uuvsmc tune``, docs/tuning.md), without the files.
 
-    The options are the CLI's (--objective bound|tracking, --constraints certify|audit, --scenario, --vehicle,
-    --margin, --max-iter, --threads, --thrust-fraction, --free-m) with its ranges and messages. progress, if
-    given, is called with a dict per Ipopt iteration (iteration, objective, constraint_violation,
-    dual_infeasibility, evaluations, projection). Nothing is written; ``result.gains.to_yaml()`` is the file
-    ``uuvsmc tune`` would write. The GIL is released while it runs (taken for each progress call)."""
-    return TuneResult(_uuvsmc._tune(objective, constraints, scenario, vehicle, margin, max_iter, threads,
-                                    thrust_fraction, free_m, progress))
+    Every option is the CLI's of the same name (``--objective``, ``--constraints``, ``--scenario`` (default
+    paper-s1), ``--vehicle``, ``--margin``, ``--max-iter``, ``--threads``, ``--thrust-fraction``, ``--free-m``,
+    ``--gradient``, ``--smoothing``, ``--smooth-clip``, ``--smooth-tv``, ``--smooth-excess``, ``--max-time``,
+    ``--robust`` CAMPAIGN.yaml, ``--robust-samples``, ``--robust-holdout``, ``--risk``, ``--method``,
+    ``--evaluations``, ``--seed``), resolved by the CLI's own code: the same ranges, the same messages
+    (InputError naming the flag). progress, if given, is called with a dict per Ipopt iteration of the nominal
+    solve (iteration, objective, constraint_violation, dual_infeasibility, evaluations, projection). Nothing is
+    written; ``result.gains.to_yaml()`` is the gains of the file ``uuvsmc tune`` writes when ``accepted`` (or with
+    --write-best). The GIL is released while it runs (taken for each progress call)."""
+    options = dict(objective=objective, constraints=constraints, margin=margin, max_iter=max_iter,
+                   threads=threads, thrust_fraction=thrust_fraction, gradient=gradient, smoothing=smoothing,
+                   smooth_clip=smooth_clip, smooth_tv=smooth_tv, smooth_excess=smooth_excess, max_time=max_time,
+                   robust=robust, robust_samples=robust_samples, robust_holdout=robust_holdout, risk=risk,
+                   method=method, evaluations=evaluations, seed=seed)
+    return TuneResult(_uuvsmc._tune(scenario, vehicle, options, free_m, progress))
 
 
 # ---------------------------------------------------------------------------------------------------- campaign

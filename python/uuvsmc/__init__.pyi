@@ -183,11 +183,24 @@ class TuneResult:
     history: List[Dict[str, Any]]
     certification_verdict: str
     verification_all_hold: bool
+    outcome: str
+    outcome_reason: str
+    accepted: bool
+    passed: List[str]
+    failed: List[str]
+    time_limit_hit: bool
+    objective_final_exact: Optional[float]
+    report: str
 
-def tune(objective: str = ..., constraints: str = ..., scenario: Union[Scenario, str, PathLike] = ...,
+def tune(objective: str = ..., constraints: str = ..., scenario: Union[Scenario, str, PathLike, None] = ...,
          vehicle: Union[Vehicle, str, PathLike, None] = ..., margin: Optional[float] = ...,
          max_iter: Optional[int] = ..., threads: Optional[int] = ..., thrust_fraction: Optional[float] = ...,
-         free_m: bool = ..., progress: Optional[Callable[[Dict[str, Any]], None]] = ...) -> TuneResult: ...
+         free_m: bool = ..., progress: Optional[Callable[[Dict[str, Any]], None]] = ..., *,
+         gradient: Optional[str] = ..., smoothing: Optional[float] = ..., smooth_clip: Optional[float] = ...,
+         smooth_tv: Optional[float] = ..., smooth_excess: Optional[float] = ..., max_time: Optional[float] = ...,
+         robust: Optional[_Path] = ..., robust_samples: Optional[int] = ..., robust_holdout: Optional[int] = ...,
+         risk: Optional[str] = ..., method: Optional[str] = ..., evaluations: Optional[int] = ...,
+         seed: Optional[int] = ...) -> TuneResult: ...
 
 class CampaignResult:
     fields: Dict[str, Any]

@@ -178,15 +178,16 @@ int FinishControllerTune(const TuneArgs& args, const tune::TuneOptions& o, const
 
 }  // namespace
 
-int RunTuneCommand(const TuneArgs& args, std::ostream& out, std::ostream& err) {
+ResolvedTune ResolveTuneOptions(const TuneArgs& args, const scenario::Scenario* scenario,
+                                const io::ResolvedVehicle* vehicle) {
   // Observer gains (docs/tuning.md "Observer gains"): which gains are tuned.
   if (args.target != "controller" && args.target != "observer" && args.target != "both") {
     throw InputError("--tune", args.target, "one of controller, observer, both");
   }
-  const bool tune_controller = args.target != "observer";
   const bool tune_observer = args.target != "controller";
   const std::string scenario_name = !args.scenario.empty() ? args.scenario : tune_observer ? "paper-s2" : "paper-s1";
-  tune::TuneOptions o;
+  ResolvedTune resolved;
+  tune::TuneOptions& o = resolved.options;
   if (args.objective == "bound") {
     o.objective = tune::Objective::kBound;
   } else if (args.objective == "tracking") {
@@ -201,7 +202,9 @@ int RunTuneCommand(const TuneArgs& args, std::ostream& out, std::ostream& err) {
   } else {
     throw InputError("--constraints", args.constraints, "one of certify, audit");
   }
-  {
+  if (scenario != nullptr) {
+    o.scenario = *scenario;
+  } else {
     const std::filesystem::path path(scenario_name);
     if (path.extension() == ".yaml" || path.extension() == ".yml") {
       o.scenario = io::LoadScenarioYaml(path, "--scenario");
@@ -215,11 +218,11 @@ int RunTuneCommand(const TuneArgs& args, std::ostream& out, std::ostream& err) {
   }
   // The vehicle's constants of the bounds (L_k, M_D; docs/verification.md "Vehicle-derived assumptions") are the
   // constraints' and the final verify's assumptions, as `verify --vehicle` derives them.
-  const io::ResolvedVehicle vehicle = app::ResolveNominalVehicle(o.scenario, args.vehicle);
-  o.vehicle = vehicle.vehicle.params;
-  o.layout = vehicle.vehicle.layout;
-  const verify::DerivedAssumptions derived = verify::DeriveAssumptions(model::Vehicle(o.vehicle), o.scenario);
-  o.verify.assumptions = derived.assumptions;
+  resolved.vehicle = vehicle != nullptr ? *vehicle : app::ResolveNominalVehicle(o.scenario, args.vehicle);
+  o.vehicle = resolved.vehicle.vehicle.params;
+  o.layout = resolved.vehicle.vehicle.layout;
+  resolved.derived = verify::DeriveAssumptions(model::Vehicle(o.vehicle), o.scenario);
+  o.verify.assumptions = resolved.derived.assumptions;
   if (!args.margin.empty()) {
     o.margins = tune::Margins::All(ParseDouble("--margin", args.margin, 1e-12, 0.5, "a margin in [1e-12, 0.5]"));
   }
@@ -260,8 +263,18 @@ int RunTuneCommand(const TuneArgs& args, std::ostream& out, std::ostream& err) {
     o.max_time = ParseDouble("--max-time", args.max_time, 1e-3, 1e6, "a number of seconds in [0.001, 1e6]");
   }
   CheckTuneVariantArgs(args);
-  const std::filesystem::path out_path(args.out.empty() ? std::string("tuned_gains.yaml") : args.out);
   o.Validate();
+  return resolved;
+}
+
+int RunTuneCommand(const TuneArgs& args, std::ostream& out, std::ostream& err) {
+  const ResolvedTune resolved = ResolveTuneOptions(args);
+  const tune::TuneOptions& o = resolved.options;
+  const io::ResolvedVehicle& vehicle = resolved.vehicle;
+  const verify::DerivedAssumptions& derived = resolved.derived;
+  const bool tune_controller = args.target != "observer";
+  const bool tune_observer = args.target != "controller";
+  const std::filesystem::path out_path(args.out.empty() ? std::string("tuned_gains.yaml") : args.out);
   // Checked (probed in its directory) before the solve; a device node, FIFO or directory is refused, never replaced.
   io::CheckOutputTarget(out_path, io::OutputKind::kFile, "--out");
   if (args.history) {

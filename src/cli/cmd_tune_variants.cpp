@@ -109,8 +109,7 @@ tune::TuneResult RunRobust(const TuneArgs& args, tune::TuneOptions o, std::ostre
     out << fmt::format("held-out samples {}..{}:\n", n, n + m - 1) << SummaryLine("start", before, risk)
         << SummaryLine("tuned", after, risk);
   }
-  const std::string text = io::TuneResultText(o, r.tune);  // its gains and constraints lines
-  out << text.substr(text.find("tuned gains:\n"));
+  out << io::TuneReturnedGainsText(o, r.tune);
   const std::vector<campaign::SampleCertification> certification =
       campaign::CertifyRobustSamples(ex.samples, o.layout, r.tune.gains);
   int proven = 0;
@@ -147,11 +146,10 @@ tune::TuneResult RunPso(const TuneArgs& args, const tune::TuneOptions& o,
     err.flush();
   };
   const tune::TuneResult r = tune::TuneWithPso(o, pso, progress);
-  const std::string text = io::TuneResultText(o, r);
   out << fmt::format("PSO (pagmo pso_gen, population {}, seed {}): {} generations; {} objective evaluations; "
                      "wall {:.1f} s\n",
                      pso.population, pso.seed, r.iterations, r.evaluations, r.wall_time_s);
-  out << text.substr(text.find('\n') + 1);
+  out << io::TuneResultText(o, r, /*solver_line=*/false);
   return r;
 }
 

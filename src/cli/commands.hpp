@@ -6,7 +6,10 @@
 #include <ostream>
 #include <string>
 
+#include "uuvsmc/io/vehicle_yaml.hpp"
+#include "uuvsmc/scenario/scenario.hpp"
 #include "uuvsmc/tune/tune.hpp"
+#include "uuvsmc/verify/assumptions.hpp"
 
 namespace uuvsmc::cli {
 
@@ -84,6 +87,20 @@ struct TuneArgs {
   std::string evaluations;     // --evaluations N (pso; default 2000)
   std::string seed;            // --seed S (pso; default 1)
 };
+
+/// The options of a tune resolved from `args`: the TuneOptions, the vehicle and the assumptions derived from it.
+struct ResolvedTune {
+  tune::TuneOptions options;
+  io::ResolvedVehicle vehicle;
+  verify::DerivedAssumptions derived;
+};
+
+/// Every option of `args` validated and resolved as `uuvsmc tune` does (Python's tune() calls it too, so both accept
+/// and refuse the same values with the same messages). `scenario` / `vehicle`, when given, replace args.scenario /
+/// args.vehicle (objects a caller already holds). Ends with CheckTuneVariantArgs and TuneOptions::Validate.
+/// @throws InputError for bad options.
+[[nodiscard]] ResolvedTune ResolveTuneOptions(const TuneArgs& args, const scenario::Scenario* scenario = nullptr,
+                                              const io::ResolvedVehicle* vehicle = nullptr);
 
 /// `uuvsmc tune` (docs/tuning.md): a report on `out`, per-iteration progress on `err` (unless quiet); writes the
 /// gains YAML only when the run is accepted (Ipopt converged and every re-checked constraint and the final verify

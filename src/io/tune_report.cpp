@@ -57,12 +57,14 @@ std::string TuneProgressLine(const tune::IterationInfo& i) {
                      i.objective, i.constraint_violation, i.step, i.elapsed_s, remaining, i.evaluations);
 }
 
-std::string TuneResultText(const tune::TuneOptions& o, const tune::TuneResult& r) {
+std::string TuneResultText(const tune::TuneOptions& o, const tune::TuneResult& r, bool solver_line) {
   std::string out;
-  out += fmt::format("Ipopt: {} after {} iterations (+ {} projection iterations); {} objective evaluations{}; "
-                     "wall {:.1f} s\n",
-                     r.ipopt_status_text, r.iterations, r.projection_iterations, r.evaluations,
-                     o.objective == tune::Objective::kTracking ? " (simulations)" : "", r.wall_time_s);
+  if (solver_line) {
+    out += fmt::format("Ipopt: {} after {} iterations (+ {} projection iterations); {} objective evaluations{}; "
+                       "wall {:.1f} s\n",
+                       r.ipopt_status_text, r.iterations, r.projection_iterations, r.evaluations,
+                       o.objective == tune::Objective::kTracking ? " (simulations)" : "", r.wall_time_s);
+  }
   out += fmt::format("objective: start {}, final {}{}\n", G(r.objective_start), G(r.objective_final),
                      r.returned_best_feasible ? " (the best feasible evaluated point, not Ipopt's last iterate)" : "");
   if (r.tracking_reference) out += TermsLine("paper", *r.tracking_reference);
@@ -81,6 +83,11 @@ std::string TuneResultText(const tune::TuneOptions& o, const tune::TuneResult& r
               ? std::string("start (the paper's gains, clipped into the bounds: feasible, no projection):\n")
               : std::string("start (the paper's gains projected into the feasible set):\n")) +
          GainsText(r.start);
+  return out + TuneReturnedGainsText(o, r);
+}
+
+std::string TuneReturnedGainsText(const tune::TuneOptions& o, const tune::TuneResult& r) {
+  std::string out;
   out += (r.accepted() ? std::string("tuned gains:\n")
                        : std::string("returned gains (not accepted: see the outcome below):\n")) +
          GainsText(r.gains);

@@ -162,6 +162,27 @@ BOOST_AUTO_TEST_CASE(write_best_writes_a_file_that_says_stopped, *boost::unit_te
   BOOST_TEST(!file.observer_given);
 }
 
+// Robust tuning and the PSO baseline stopped by their budgets are judged as Ipopt's run: exit 1, "stopped", the
+// returned gains under "returned gains (not accepted" and nothing written. (Both printed their gains by searching
+// the report for "tuned gains:", which a run that is not accepted no longer has: an internal error, exit 5.)
+BOOST_AUTO_TEST_CASE(stopped_robust_and_pso_runs_exit_1_and_say_so, *boost::unit_test::label("slow")) {
+  ScratchDir dir("tune_outcome_variants");
+  WriteShortScenario(dir.path());
+  std::ofstream(dir.path() / "c.yaml") << "campaign:\n  name: rob-small\n  base: {scenario: paper-s1, t_end: 2}\n"
+                                          "  samples: 4\n  seed: 5\n  vary:\n"
+                                          "    eta0[0]: {normal: {mean: 0, std: 0.2}}\n";
+  for (const char* args : {"tune --robust c.yaml --robust-samples 2 --max-iter 1 --gradient forward --quiet --out g.yaml",
+                           "tune --method pso --evaluations 60 --scenario short.yaml --quiet --out g.yaml"}) {
+    const auto r = RunCli(args, dir.path());
+    BOOST_TEST(r.exit_code == 1, args << ": " << r.out << r.err);
+    BOOST_TEST(Has(r.out, "returned gains (not accepted: see the outcome below):\n  m   3\n"), r.out);
+    BOOST_TEST(Has(r.out, "outcome: stopped ("), r.out);
+    BOOST_TEST(Has(r.err, "uuvsmc tune: stopped ("), r.err);
+    BOOST_TEST(!HasSuccessLine(r), r.out << r.err);
+    BOOST_TEST(!std::filesystem::exists(dir.path() / "g.yaml"));
+  }
+}
+
 // A tracking constraint that the returned point breaks (thrust fraction far below what any gains reach) is named
 // among the failed checks, from the re-simulation.
 BOOST_AUTO_TEST_CASE(a_broken_tracking_constraint_is_reported_from_the_re_simulation,

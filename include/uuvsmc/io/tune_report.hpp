@@ -25,10 +25,15 @@ namespace uuvsmc::io {
 /// One progress line of an Ipopt iteration (projection or solve), with a final newline.
 [[nodiscard]] std::string TuneProgressLine(const tune::IterationInfo& info);
 
-/// Ipopt's outcome, the objectives, the tracking terms (paper, start, tuned; kTracking), the start and the tuned
-/// gains, and the smallest constraint slack with its check id and DOF (ConstraintSet::kAudit; for kCertify the line
-/// that there are no constraints beyond the bounds).
-[[nodiscard]] std::string TuneResultText(const tune::TuneOptions& options, const tune::TuneResult& result);
+/// Ipopt's outcome (the first line; left out with `solver_line` false, for a solver that prints its own), the
+/// objectives, the tracking terms (paper, start, tuned; kTracking), the start gains, then TuneReturnedGainsText.
+[[nodiscard]] std::string TuneResultText(const tune::TuneOptions& options, const tune::TuneResult& result,
+                                         bool solver_line = true);
+
+/// The returned gains, headed "tuned gains:" when the run is accepted and "returned gains (not accepted: …)"
+/// otherwise, and the smallest constraint slack with its check id and DOF (ConstraintSet::kAudit; for kCertify the
+/// line that there are no constraints beyond the bounds).
+[[nodiscard]] std::string TuneReturnedGainsText(const tune::TuneOptions& options, const tune::TuneResult& result);
 
 /// The one line for stderr when the returned point fails the final check: for a certify run (certification has
 /// theorems) Theorem 2's verdict and every condition not proven with its verdict and reason; otherwise every failing
