@@ -56,13 +56,17 @@ def test_tune_bound_objective_passes_verify():
 
 
 SHORT_S1 = "name: s1-short\nbase: paper-s1\nt_end: 2\n"
-ROBUST_CAMPAIGN = """campaign:
-  name: rob-small
-  base: {scenario: paper-s1, t_end: 2}
-  samples: 4
+
+
+def small_campaign(name, t_end, samples):
+    """A campaign file's text: paper-s1 over t_end s, eta0[0] varied."""
+    return f"""campaign:
+  name: {name}
+  base: {{scenario: paper-s1, t_end: {t_end}}}
+  samples: {samples}
   seed: 5
   vary:
-    eta0[0]: {normal: {mean: 0, std: 0.2}}
+    eta0[0]: {{normal: {{mean: 0, std: 0.2}}}}
 """
 
 
@@ -83,7 +87,7 @@ def test_tune_not_accepted_equals_the_cli(tmp_path, monkeypatch, keywords, cli_a
     """tune() resolves and runs what `uuvsmc tune` does: the same outcome, the same report on stdout (but the wall
     time) and the gains the CLI writes with --write-best, bit for bit."""
     (tmp_path / "short.yaml").write_text(SHORT_S1)
-    (tmp_path / "c.yaml").write_text(ROBUST_CAMPAIGN)
+    (tmp_path / "c.yaml").write_text(small_campaign("rob-small", 2, 4))
     p = run_cli("tune", *cli_args, "--write-best", "--quiet", "--out", "g.yaml", check=False, cwd=tmp_path)
     assert p.returncode == 1, p.stderr
     monkeypatch.chdir(tmp_path)
@@ -97,14 +101,7 @@ def test_tune_not_accepted_equals_the_cli(tmp_path, monkeypatch, keywords, cli_a
 
 
 def test_campaign_equals_the_cli(tmp_path):
-    text = """campaign:
-  name: py-small
-  base: {scenario: paper-s1, t_end: 1}
-  samples: 3
-  seed: 5
-  vary:
-    eta0[0]: {normal: {mean: 0, std: 0.2}}
-"""
+    text = small_campaign("py-small", 1, 3)
     f = tmp_path / "c.yaml"
     f.write_text(text)
     run_cli("campaign", str(f), "--out", str(tmp_path / "cli"))
