@@ -230,6 +230,7 @@ int RunTuneCommand(const TuneArgs& args, std::ostream& out, std::ostream& err) {
     o.threads = static_cast<int>(ParseUnsigned("--threads", args.threads, 1, 64, "an integer in [1, 64]"));
   }
   if (!args.gradient.empty()) o.gradient = tune::ParseGradientMethod(args.gradient);
+  if (!args.hessian.empty()) o.hessian = tune::ParseHessianMethod(args.hessian);
   if (!args.smoothing.empty() || !args.smooth_clip.empty() || !args.smooth_tv.empty() ||
       !args.smooth_excess.empty()) {
     // Unset widths keep their defaults (docs/tuning.md "Smooth surrogate").

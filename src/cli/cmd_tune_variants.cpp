@@ -181,6 +181,7 @@ void CheckTuneVariantArgs(const TuneArgs& args) {
     RequireUnset(args.smooth_clip, "--smooth-clip", with);
     RequireUnset(args.smooth_tv, "--smooth-tv", with);
     RequireUnset(args.smooth_excess, "--smooth-excess", with);
+    RequireUnset(args.hessian, "--hessian", pso ? "unset with --method pso" : "unset with --robust (its solve uses lbfgs)");
   }
   if ((!args.robust.empty() || pso) && args.target != "controller") {
     throw InputError("--tune", args.target, "controller (with --robust or --method pso)");

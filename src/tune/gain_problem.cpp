@@ -87,7 +87,9 @@ bool GainProblem::DifferencesAt(const Eigen::VectorXd& x) {
   const std::size_t n = fd_index_.size();
   if (s_.gradient == GradientMethod::kExact) {
     // Forward-mode AD through the same discretised loop (docs/tuning.md "Exact gradient").
-    exact_ = s_.tracking->SimulateWithGradient(GainsOf(x, s_.base), fd_index_, s_.threads, s_.dual_lanes);
+    if (s_.gauss_newton && !gauss_newton_) gauss_newton_ = std::make_unique<TrackingGaussNewton>();
+    exact_ = s_.tracking->SimulateWithGradient(GainsOf(x, s_.base), fd_index_, s_.threads, s_.dual_lanes,
+                                               s_.gauss_newton ? gauss_newton_.get() : nullptr);
     evaluations_ += static_cast<int>((n + kDualLanes - 1) / kDualLanes);
     fd_ok_ = exact_.has_value();
     return fd_ok_;
@@ -245,6 +247,56 @@ bool GainProblem::Constraints(const Eigen::VectorXd& x, Eigen::VectorXd* g, Eige
     }
   }
   return g->allFinite() && (jac == nullptr || jac->allFinite());
+}
+
+void GainProblem::AnalyticRowsHessian(const Eigen::VectorXd& x, const Eigen::VectorXd& lambda,
+                                      Eigen::MatrixXd* h) const {
+  h->setZero(kVariables, kVariables);
+  if (analytic_rows() == 0) return;
+  // Row 6i + r depends on log K₁ᵢ…K₄ᵢ and m only; differencing the exact Jacobian in each free one of those
+  // (C enters no row) gives the columns of every row's Hessian at once.
+  constexpr double kH = kRowHessianStep;
+  for (int j = 0; j < kVariables; ++j) {
+    if (Fixed(s_, j) || (j < kMIndex && j % kGainsPerDof == 0)) continue;
+    Eigen::VectorXd xp = x, xm = x;
+    xp[j] += kH;
+    xm[j] -= kH;
+    Eigen::VectorXd gp, gm;
+    Eigen::MatrixXd jp, jm;
+    EvaluateConstraints(xp, s_.margins, s_.assumptions, &gp, &jp);
+    EvaluateConstraints(xm, s_.margins, s_.assumptions, &gm, &jm);
+    // column j of Σ λ_r ∇²g_r
+    h->col(j) = (jp - jm).transpose() * lambda.head(analytic_rows()) / (2.0 * kH);
+  }
+  for (int j = 0; j < kVariables; ++j) {  // only free variables enter
+    if (Fixed(s_, j)) h->row(j).setZero();
+  }
+  *h = 0.5 * (*h + h->transpose()).eval();
+}
+
+bool GainProblem::LagrangianHessian(const Eigen::VectorXd& x, double obj_factor, const Eigen::VectorXd& lambda,
+                                    Eigen::MatrixXd* h) {
+  if (s_.objective != Objective::kTracking || !s_.gauss_newton || s_.gradient != GradientMethod::kExact) return false;
+  // Ipopt asks for the Hessian at the point of its last gradient; DifferencesAt reruns when it is another.
+  if (!DifferencesAt(x) || gauss_newton_ == nullptr) return false;
+  const TrackingGaussNewton& gn = *gauss_newton_;
+  AnalyticRowsHessian(x, lambda, h);
+  if (obj_factor != 0.0) {
+    *h += obj_factor *
+          gn.Combine([&](const TrackingTerms& t) { return TrackingCost(t, s_.tracking_reference, s_.weights); });
+    // Levenberg–Marquardt damping ρI of f's model in the free variables (docs/tuning.md "Gauss-Newton Hessian":
+    // the GGN alone is near-singular in directions the loop hardly sees, K₃, K₄ ≈ 10⁻³, and its Newton steps of
+    // several units in the log-gains failed; ρ = 0.1 measured best of 0, 0.01, 0.1, 1).
+    for (int j = 0; j < kVariables; ++j) {
+      if (!Fixed(s_, j)) (*h)(j, j) += obj_factor * kGaussNewtonDamping;
+    }
+  }
+  const int a = analytic_rows();
+  for (int r = 0; r < performance_rows(); ++r) {
+    const double l = lambda[a + r];
+    if (l != 0.0) *h += l * gn.Combine([&](const TrackingTerms& t) { return PerformanceValues(t)[r]; });
+  }
+  return h->allFinite();
 }
 
 std::vector<std::pair<int, int>> GainProblem::JacobianStructure() const {

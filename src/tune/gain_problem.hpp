@@ -3,6 +3,7 @@
 // the constraint Jacobian. Usable and testable without Ipopt; ipopt_adaptor.hpp solves it with Ipopt.
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <utility>
 #include <vector>
@@ -35,6 +36,9 @@ struct ProblemSetup {
   GradientMethod gradient{GradientMethod::kForward};
   int threads{1};
   int dual_lanes{8};  ///< kExact: derivative lanes per Dual run
+  /// kExact with every free variable in one Dual run: the gradient run also forms the terms' Gauss-Newton matrices
+  /// (LagrangianHessian; docs/tuning.md "Gauss-Newton Hessian").
+  bool gauss_newton{false};
   /// kTracking: performance constraints RMSEᵢ ≤ rmse_limit·RMSEᵢ⁰ (x, y, z) and S ≤ saturation_limit (smooth
   /// saturated fraction); 0 rows otherwise.
   bool performance_constraints{false};
@@ -70,6 +74,22 @@ class GainProblem {
   /// depends on log K₁ᵢ … log K₄ᵢ and m (C enters no constraint); a performance row is dense. Every entry of
   /// Constraints' Jacobian outside this list is zero.
   [[nodiscard]] std::vector<std::pair<int, int>> JacobianStructure() const;
+  /// The Hessian of Ipopt's Lagrangian obj_factor·f + Σ_r λ_r g_r at x (kVariables × kVariables, symmetric;
+  /// docs/tuning.md "Gauss-Newton Hessian"): f and the performance rows by the Gauss-Newton matrices of the
+  /// gradient run at x (recomputed if x is not the last gradient's point), the analytic rows by
+  /// AnalyticRowsHessian. Needs kTracking with setup().gauss_newton; false otherwise or when the run fails.
+  bool LagrangianHessian(const Eigen::VectorXd& x, double obj_factor, const Eigen::VectorXd& lambda,
+                         Eigen::MatrixXd* h);
+  /// Σ_r λ_r ∇²g_r of the analytic rows (λ of analytic_rows() entries) by central differences, step
+  /// kRowHessianStep, of their exact Jacobian in the free variables, symmetrised.
+  void AnalyticRowsHessian(const Eigen::VectorXd& x, const Eigen::VectorXd& lambda, Eigen::MatrixXd* h) const;
+  static constexpr double kRowHessianStep = 1e-5;
+  /// The damping ρ added to the diagonal of f's Gauss-Newton Hessian in the free variables (LagrangianHessian).
+  static constexpr double kGaussNewtonDamping = 0.1;
+  /// The Gauss-Newton matrices of the last gradient run (kExact with setup().gauss_newton), else null.
+  [[nodiscard]] const TrackingGaussNewton* gauss_newton() const noexcept {
+    return fd_ok_ && exact_ ? gauss_newton_.get() : nullptr;
+  }
   [[nodiscard]] int evaluations() const noexcept { return evaluations_; }
   /// The tracking terms at the last x where the objective was evaluated (kTracking).
   [[nodiscard]] const std::optional<TrackingTerms>& last_terms() const noexcept { return cached_terms_; }
@@ -102,6 +122,7 @@ class GainProblem {
   std::vector<TrackingTerms> fd_terms_minus_;  ///< kCentral: the runs at x − hⱼeⱼ
   std::vector<char> fd_central_;               ///< kCentral: variable k differenced centrally (else one-sided)
   std::optional<TrackingJacobian> exact_;      ///< kExact: the terms' Jacobian at fd_x_
+  std::unique_ptr<TrackingGaussNewton> gauss_newton_;  ///< setup().gauss_newton: the terms' GGN at fd_x_
   /// ∂(cost or performance row)/∂x_k of difference slot k: the derivative of a function linear in the terms.
   template <class F>
   [[nodiscard]] double SlotDerivative(std::size_t k, const TrackingTerms& at_x, F&& f) const;

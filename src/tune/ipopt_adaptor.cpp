@@ -57,7 +57,7 @@ class GainTnlp : public Ipopt::TNLP {
     n = kVariables;
     m = problem_->constraint_count();
     nnz_jac_g = static_cast<Ipopt::Index>(structure_.size());
-    nnz_h_lag = 0;
+    nnz_h_lag = settings_.exact_hessian ? n * (n + 1) / 2 : 0;  // the dense lower triangle
     index_style = C_STYLE;
     return true;
   }
@@ -114,6 +114,32 @@ class GainTnlp : public Ipopt::TNLP {
     Eigen::MatrixXd jac;
     if (!problem_->Constraints(Eigen::Map<const Eigen::VectorXd>(x, n), &v, &jac)) return false;
     for (std::size_t k = 0; k < structure_.size(); ++k) values[k] = jac(structure_[k].first, structure_[k].second);
+    return true;
+  }
+
+  bool eval_h(Ipopt::Index n, const Ipopt::Number* x, bool, Ipopt::Number obj_factor, Ipopt::Index m,
+              const Ipopt::Number* lambda, bool, Ipopt::Index, Ipopt::Index* i_row, Ipopt::Index* j_col,
+              Ipopt::Number* values) override {
+    if (!settings_.exact_hessian) return false;
+    if (values == nullptr) {  // row ≥ column, row by row
+      Ipopt::Index k = 0;
+      for (Ipopt::Index r = 0; r < n; ++r) {
+        for (Ipopt::Index c = 0; c <= r; ++c, ++k) {
+          i_row[k] = r;
+          j_col[k] = c;
+        }
+      }
+      return true;
+    }
+    // x is the point of Ipopt's last gradient evaluation (new_x false) as a rule; LagrangianHessian reruns the
+    // gradient when it is not.
+    Eigen::MatrixXd h;
+    const Eigen::VectorXd l = m > 0 ? Eigen::VectorXd(Eigen::Map<const Eigen::VectorXd>(lambda, m)) : Eigen::VectorXd();
+    if (!problem_->LagrangianHessian(Eigen::Map<const Eigen::VectorXd>(x, n), obj_factor, l, &h)) return false;
+    Ipopt::Index k = 0;
+    for (Ipopt::Index r = 0; r < n; ++r) {
+      for (Ipopt::Index c = 0; c <= r; ++c, ++k) values[k] = h(r, c);
+    }
     return true;
   }
 
@@ -255,8 +281,12 @@ SolveOutcome SolveWithIpopt(GainProblem* problem, const SolveSettings& settings,
   Ipopt::OptionsList& o = *app->Options();
   o.SetIntegerValue("print_level", std::max(0, std::min(settings.print_level, 12)));
   o.SetStringValue("sb", "yes");
-  o.SetStringValue("hessian_approximation", "limited-memory");
-  o.SetIntegerValue("limited_memory_max_history", settings.lbfgs_history);
+  if (settings.exact_hessian) {
+    o.SetStringValue("hessian_approximation", "exact");
+  } else {
+    o.SetStringValue("hessian_approximation", "limited-memory");
+    o.SetIntegerValue("limited_memory_max_history", settings.lbfgs_history);
+  }
   o.SetIntegerValue("max_iter", settings.derivative_test ? 0 : settings.max_iter);
   o.SetNumericValue("tol", settings.tol);
   o.SetNumericValue("acceptable_tol", settings.acceptable_tol);

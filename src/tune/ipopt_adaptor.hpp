@@ -21,6 +21,9 @@ struct SolveSettings {
   double constr_viol_tol{1e-10};
   int print_level{0};
   int lbfgs_history{6};  ///< limited_memory_max_history (Ipopt's default 6)
+  /// hessian_approximation exact with GainProblem::LagrangianHessian (the Gauss-Newton Hessian; docs/tuning.md
+  /// "Gauss-Newton Hessian") instead of limited-memory.
+  bool exact_hessian{false};
   bool projection{false};     ///< marks the iterations reported to the progress callback
   bool derivative_test{false};  ///< run Ipopt's first-order derivative checker, max_iter 0
   double derivative_test_perturbation{1e-7};

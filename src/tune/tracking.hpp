@@ -2,6 +2,7 @@
 // once per evaluation.
 #pragma once
 
+#include <array>
 #include <atomic>
 #include <limits>
 #include <optional>
@@ -35,8 +36,9 @@ struct TrackingSums {
 
   /// `excess_width` > 0 (the smooth surrogate, TrackingSmoothing::excess_width) replaces the max of the excess
   /// by its log-sum-exp over the 2n terms, w·ln Σ e^(x_j/w) (formed about the max: ≥ the max, by ≤ w ln 2n).
+  /// Returns the sample's excess (the argument of σ; the Gauss-Newton Hessian's residual).
   template <class U>
-  void Add(double t, const Vec6<S>& error, const U& u_command, const model::ThrusterLayout& layout,
+  S Add(double t, const Vec6<S>& error, const U& u_command, const model::ThrusterLayout& layout,
            double saturation_width, double sample_period, double excess_width = 0.0) noexcept {
     for (int i = 0; i < kDof; ++i) {
       const S ei2 = error[i] * error[i];
@@ -62,7 +64,60 @@ struct TrackingSums {
       excess = top + excess_width * ScalarOps<S>::Log(sum);
     }
     smooth += 1.0 / (1.0 + ScalarOps<S>::Exp(S(-excess / saturation_width)));
+    return excess;
   }
+};
+
+/// The generalised Gauss-Newton (GGN) matrices of the tracking terms (docs/tuning.md "Gauss-Newton Hessian"): for
+/// each term T of TrackingTerms a positive semidefinite approximation of ∇²T in x (VariablesOf), rows and columns
+/// of variables not differentiated 0. Each sum Σ_t φ(r_t) contributes Σ_t φ''(r_t) ∇r_t ∇r_tᵀ; RMSE = √(Σe²/N)
+/// gets its outer chain rule, (G_Ē/2 − ∇RMSE ∇RMSEᵀ)/RMSE (PSD by Cauchy–Schwarz).
+struct TrackingGaussNewton {
+  using Matrix = Eigen::Matrix<double, kVariables, kVariables>;
+  std::array<Matrix, kDof> rmse;
+  std::array<Matrix, kDof> itse;
+  Matrix total_variation{Matrix::Zero()};
+  Matrix smooth_saturation{Matrix::Zero()};
+  TrackingGaussNewton() {
+    for (Matrix& m : rmse) m.setZero();
+    for (Matrix& m : itse) m.setZero();
+  }
+  /// Σ_k (∂f/∂T_k) H_k for f affine in the terms (TrackingCost, the performance rows): ∂f/∂T_k = f(unit_k) − f(0).
+  template <class F>
+  [[nodiscard]] Matrix Combine(F&& f) const {
+    const double f0 = f(TrackingTerms{});
+    Matrix out = Matrix::Zero();
+    const auto add = [&](TrackingTerms unit, const Matrix& h) {
+      const double c = f(unit) - f0;
+      if (c != 0.0) out += c * h;
+    };
+    for (int i = 0; i < kDof; ++i) {
+      TrackingTerms u;
+      u.rmse[i] = 1.0;
+      add(u, rmse[static_cast<std::size_t>(i)]);
+      TrackingTerms v;
+      v.itse[i] = 1.0;
+      add(v, itse[static_cast<std::size_t>(i)]);
+    }
+    TrackingTerms tv;
+    tv.total_variation = 1.0;
+    add(tv, total_variation);
+    TrackingTerms sat;
+    sat.smooth_saturation = 1.0;
+    add(sat, smooth_saturation);
+    return out;
+  }
+};
+
+/// The per-sample quantities r_t of the tracking sums of one double run of the tuner's own loop
+/// (TrackingEvaluator::SampleResiduals; the second algorithm the Gauss-Newton test builds its matrices from).
+struct TrackingResiduals {
+  std::vector<double> t;          ///< sample times
+  std::vector<Vector6> error;     ///< e_t
+  std::vector<double> excess;     ///< the argument of σ
+  std::vector<Eigen::VectorXd> delta_u;  ///< u_t − u_{t−1} per thruster (from the second sample on)
+  long samples{0};
+  double sample_period{0.0};
 };
 
 /// How the tracking objective's gradient is computed (TuneOptions::gradient).
@@ -87,10 +142,12 @@ class TrackingEvaluator {
   /// runs, spread over `threads`. nullopt when the gains are invalid or the run fails.
   /// @throws InputError ("--gradient") when the scenario has an observer or measurement noise (not differentiated).
   /// `lanes`: derivative lanes per Dual run, 8 (kDualLanes), 16 or 32 (another value: 8); docs/tuning.md "cost
-  /// per lane count".
+  /// per lane count". `gauss_newton` ≠ nullptr: also the terms' Gauss-Newton matrices from the same run (all
+  /// `variables` in one run; @throws InputError ("--hessian") when they exceed `lanes`).
   [[nodiscard]] std::optional<TrackingJacobian> SimulateWithGradient(const control::FstsmcGains& gains,
                                                                      const std::vector<int>& variables,
-                                                                     int threads, int lanes = kDualLanes);
+                                                                     int threads, int lanes = kDualLanes,
+                                                                     TrackingGaussNewton* gauss_newton = nullptr);
   /// True when SimulateWithGradient can differentiate this scenario (observer none, no measurement noise).
   [[nodiscard]] bool Differentiable() const noexcept;
   /// From now on Simulate and SimulateWithGradient run the smooth surrogate (docs/tuning.md "Smooth surrogate"):
@@ -110,6 +167,9 @@ class TrackingEvaluator {
   [[nodiscard]] std::optional<TrackingTerms> SimulateOwnLoop(const control::FstsmcGains& gains);
   /// The RMS of each s_i over the samples of the own loop's exact run of `gains` (the scale of ε).
   [[nodiscard]] std::optional<Vector6> SlidingScale(const control::FstsmcGains& gains);
+  /// The per-sample quantities of the own loop's double run at `gains` with the current smoothing; nullopt as
+  /// SimulateOwnLoop.
+  [[nodiscard]] std::optional<TrackingResiduals> SampleResiduals(const control::FstsmcGains& gains);
   [[nodiscard]] int simulations() const noexcept { return simulations_.load(); }
 
  private:

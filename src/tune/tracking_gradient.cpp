@@ -4,7 +4,11 @@
 // clipping (model::detail::AllocateOf) and the tracking sums (TrackingSums). The sequencing is that of
 // sim::RunClosedLoop for the objective's settings (RK4 with one step per control period, no observer, no noise).
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <memory>
+#include <string>
+#include <type_traits>
 
 #include <thread>
 #include <vector>
@@ -35,6 +39,56 @@ struct RunOf {
   double sample_period{0.0};
 };
 
+/// RunLoopOf's per-sample hook when nothing but the sums is wanted (the plain runs: no cost).
+struct NoHook {};
+
+/// RunLoopOf's hook of a Dual run with L lanes that accumulates the Gauss-Newton matrices of the sums
+/// (docs/tuning.md "Gauss-Newton Hessian"): Σ_t φ''(r_t) ∇r_t ∇r_tᵀ per sum, in the lanes (L × L, fixed size: no
+/// allocation per sample).
+template <int L>
+struct GaussNewtonHook {
+  using D = DualOf<L>;
+  using M = Eigen::Matrix<double, L, L>;
+  std::array<M, kDof> e2;   ///< φ = e², φ'' = 2
+  std::array<M, kDof> te2;  ///< φ = t e² Δt_s, φ'' = 2 t Δt_s
+  M tv{M::Zero()};          ///< φ = √(Δu² + δ²) − δ, φ'' = δ²/(Δu² + δ²)^(3/2); 0 for the exact |Δu| (δ = 0)
+  M smooth{M::Zero()};      ///< φ = σ(x/w), φ'' = σ(1−σ)(1−2σ)/w² where ≥ 0 (x ≤ 0), else dropped
+  double saturation_width{1.0};
+  double tv_delta{0.0};
+  GaussNewtonHook() {
+    for (M& m : e2) m.setZero();
+    for (M& m : te2) m.setZero();
+  }
+  void OnSample(double t, double sample_period, const Vec6<D>& e, const D& excess) noexcept {
+    for (int i = 0; i < kDof; ++i) {
+      const auto& g = e[i].derivatives();
+      e2[static_cast<std::size_t>(i)].noalias() += 2.0 * g * g.transpose();
+      te2[static_cast<std::size_t>(i)].noalias() += (2.0 * t * sample_period) * g * g.transpose();
+    }
+    const double w = saturation_width;
+    const double sigma = 1.0 / (1.0 + std::exp(-excess.value() / w));
+    const double curvature = sigma * (1.0 - sigma) * (1.0 - 2.0 * sigma) / (w * w);
+    if (curvature > 0.0) smooth.noalias() += curvature * excess.derivatives() * excess.derivatives().transpose();
+  }
+  void OnDeltaU(const D& d) noexcept {
+    if (!(tv_delta > 0.0)) return;
+    const double q = d.value() * d.value() + tv_delta * tv_delta;
+    const double curvature = tv_delta * tv_delta / (q * std::sqrt(q));
+    tv.noalias() += curvature * d.derivatives() * d.derivatives().transpose();
+  }
+};
+
+/// RunLoopOf's hook of a double run that records the per-sample quantities (TrackingEvaluator::SampleResiduals).
+struct RecordHook {
+  TrackingResiduals* out;
+  void OnSample(double t, double, const Vec6<double>& e, double excess) {
+    out->t.push_back(t);
+    out->error.push_back(e);
+    out->excess.push_back(excess);
+  }
+  void OnDeltaU(const Eigen::VectorXd& d) { out->delta_u.push_back(d); }
+};
+
 /// sp_w(z) = w ln(1 + e^(z/w)), formed without overflow.
 template <class S>
 S Softplus(const S& z, double w) noexcept {
@@ -47,11 +101,14 @@ S Softplus(const S& z, double w) noexcept {
 /// no observer, no noise, Euler attitude), with every quantity that depends on the gains an S (double: the tuner's
 /// own double run of the surrogate; a Dual: its exact gradient), and the smooth surrogate's pieces where
 /// `smoothing` has a width (`epsilon` the absolute ε_i, or nullptr). false when the run stops (a state check, a
-/// kinematics singularity or a non-finite value), as the double run would.
-template <class S>
+/// kinematics singularity or a non-finite value), as the double run would. `hook` (a Hook other than NoHook, not
+/// null) sees every sample's errors and excess and every Δu of the total variation.
+template <class S, class Hook = NoHook>
 bool RunLoopOf(const scenario::Scenario& sc, const model::Vehicle& vehicle, const model::ThrusterLayout& layout,
                const sim::SimOptions& options, const TrackingWeights& weights, const TrackingSmoothing& smoothing,
-               const Vector6* epsilon, const control::kernels::FstsmcGainsOf<S>& gains, RunOf<S>* out) {
+               const Vector6* epsilon, const control::kernels::FstsmcGainsOf<S>& gains, RunOf<S>* out,
+               Hook* hook = nullptr) {
+  constexpr bool kHooked = !std::is_same_v<Hook, NoHook>;
   const double dt = sc.dt;
   const int n_sub = sc.observer_substeps;
   const double h_sub = dt / static_cast<double>(n_sub);
@@ -97,15 +154,18 @@ bool RunLoopOf(const scenario::Scenario& sc, const model::Vehicle& vehicle, cons
     if (!AllFiniteOf(alloc.u) || !AllFiniteOf(alloc.tau_applied)) return false;
     if (k % kTrackingLogStride == 0) {
       // The error of the row (η − η_d of the true state) is the controller's e: the measurement is the state.
-      out->sums.Add(t, step.e, alloc.u_command, layout, weights.saturation_width, out->sample_period,
-                    smoothing.excess_width);
+      const S excess = out->sums.Add(t, step.e, alloc.u_command, layout, weights.saturation_width,
+                                     out->sample_period, smoothing.excess_width);
+      if constexpr (kHooked) hook->OnSample(t, out->sample_period, step.e, excess);
       for (int i = 0; i < kDof; ++i) out->s2[i] += ValueOf(step.s[i]) * ValueOf(step.s[i]);
       if (alloc.saturated_mask != 0) ++out->saturated;
       if (out->samples == 0) {
         out->total_variation = ThrustOf<S>::Constant(alloc.u.size(), ScalarOps<S>::Constant(0.0));
       } else {
+        if constexpr (std::is_same_v<Hook, RecordHook>) hook->OnDeltaU(Eigen::VectorXd(alloc.u - last_u));
         for (Eigen::Index i = 0; i < alloc.u.size(); ++i) {
           const S d = alloc.u[i] - last_u[i];
+          if constexpr (kHooked && !std::is_same_v<Hook, RecordHook>) hook->OnDeltaU(d);
           out->total_variation[i] +=
               delta > 0.0 ? S(ScalarOps<S>::Sqrt(S(d * d + delta * delta)) - delta) : ScalarOps<S>::Abs(d);
         }
@@ -233,6 +293,25 @@ std::optional<Vector6> TrackingEvaluator::SlidingScale(const control::FstsmcGain
   return Vector6((r.s2 / static_cast<double>(r.samples)).cwiseSqrt());
 }
 
+std::optional<TrackingResiduals> TrackingEvaluator::SampleResiduals(const control::FstsmcGains& gains) {
+  try {
+    gains.Validate();
+  } catch (const InputError&) {
+    return std::nullopt;
+  }
+  TrackingResiduals res;
+  RecordHook hook{&res};
+  RunOf<double> r;
+  if (!RunLoopOf<double, RecordHook>(scenario_, vehicle_, layout_, options_, weights_, smoothing_,
+                                     smoothing_.epsilon > 0.0 ? &epsilon_ : nullptr, DoubleGains(gains), &r, &hook) ||
+      r.samples == 0) {
+    return std::nullopt;
+  }
+  res.samples = r.samples;
+  res.sample_period = r.sample_period;
+  return res;
+}
+
 void TrackingEvaluator::SetSmoothing(const TrackingSmoothing& smoothing, const control::FstsmcGains& reference) {
   if (!smoothing.active()) {
     smoothing_ = TrackingSmoothing{};
@@ -263,13 +342,20 @@ std::optional<TrackingJacobian> GradientWithLanes(const scenario::Scenario& sc, 
                                                   const TrackingSmoothing& smoothing, const Vector6* epsilon,
                                                   const control::FstsmcGains& gains,
                                                   const std::vector<int>& variables, int threads,
-                                                  std::atomic<int>* simulations) {
+                                                  std::atomic<int>* simulations, TrackingGaussNewton* gauss_newton) {
   using D = DualOf<L>;
   using Lanes = Eigen::Matrix<double, L, 1>;
   const int n_vars = static_cast<int>(variables.size());
   const int chunks = std::max(1, (n_vars + L - 1) / L);
   std::vector<RunOf<D>> runs(static_cast<std::size_t>(chunks));
   std::vector<char> ok(static_cast<std::size_t>(chunks), 0);
+  // The Gauss-Newton matrices need every variable in one run (the cross terms of two runs' lanes are not formed).
+  std::unique_ptr<GaussNewtonHook<L>> hook;
+  if (gauss_newton != nullptr) {
+    hook = std::make_unique<GaussNewtonHook<L>>();
+    hook->saturation_width = weights.saturation_width;
+    hook->tv_delta = smoothing.tv_delta;
+  }
   const auto work = [&](int first, int stride) {
     for (int c = first; c < chunks; c += stride) {
       // Lane l of chunk c carries variable variables[c·L + l].
@@ -293,10 +379,13 @@ std::optional<TrackingJacobian> GradientWithLanes(const scenario::Scenario& sc, 
       if (m_lane >= 0) dm[m_lane] = 1.0;
       const D m(gains.m, dm);
       g.neg_inv_m = -1.0 / m;
-      ok[static_cast<std::size_t>(c)] = RunLoopOf<D>(sc, vehicle, layout, options, weights, smoothing, epsilon, g,
-                                                     &runs[static_cast<std::size_t>(c)])
-                                            ? 1
-                                            : 0;
+      ok[static_cast<std::size_t>(c)] =
+          (hook ? RunLoopOf<D, GaussNewtonHook<L>>(sc, vehicle, layout, options, weights, smoothing, epsilon, g,
+                                                  &runs[static_cast<std::size_t>(c)], hook.get())
+                : RunLoopOf<D>(sc, vehicle, layout, options, weights, smoothing, epsilon, g,
+                               &runs[static_cast<std::size_t>(c)]))
+              ? 1
+              : 0;
       ++*simulations;
     }
   };
@@ -343,6 +432,35 @@ std::optional<TrackingJacobian> GradientWithLanes(const scenario::Scenario& sc, 
         out.total_variation.allFinite() && out.smooth_saturation.allFinite())) {
     return std::nullopt;
   }
+  if (hook) {
+    // The sums' matrices through the outer functions (docs/tuning.md "Gauss-Newton Hessian"), lane l → x_{variables[l]}.
+    const RunOf<D>& r = runs[0];
+    const double n = static_cast<double>(r.samples);
+    const double duration = n * r.sample_period;
+    TrackingGaussNewton& gn = *gauss_newton;
+    gn = TrackingGaussNewton{};
+    const auto scatter = [&](const Eigen::Matrix<double, L, L>& lanes, TrackingGaussNewton::Matrix* to) {
+      for (int a = 0; a < n_vars; ++a) {
+        for (int b = 0; b < n_vars; ++b) {
+          (*to)(variables[static_cast<std::size_t>(a)], variables[static_cast<std::size_t>(b)]) = lanes(a, b);
+        }
+      }
+    };
+    for (int i = 0; i < kDof; ++i) {
+      const auto k = static_cast<std::size_t>(i);
+      // RMSE = √Ē, Ē = Σe²/N: ∇²RMSE ≈ (G_Ē/2 − ∇RMSE ∇RMSEᵀ)/RMSE (the GGN of ‖e‖/√N, PSD).
+      const double rmse = out.terms.rmse[i];
+      if (rmse > 0.0) {
+        Lanes grad = Lanes::Zero();
+        for (int l = 0; l < n_vars; ++l) grad[l] = out.rmse(i, variables[static_cast<std::size_t>(l)]);
+        const Eigen::Matrix<double, L, L> h = (hook->e2[k] / (2.0 * n) - grad * grad.transpose()) / rmse;
+        scatter(h, &gn.rmse[k]);
+      }
+      scatter(hook->te2[k], &gn.itse[k]);
+    }
+    scatter(Eigen::Matrix<double, L, L>(hook->tv / duration), &gn.total_variation);
+    scatter(Eigen::Matrix<double, L, L>(hook->smooth / n), &gn.smooth_saturation);
+  }
   return out;
 }
 
@@ -350,7 +468,8 @@ std::optional<TrackingJacobian> GradientWithLanes(const scenario::Scenario& sc, 
 
 std::optional<TrackingJacobian> TrackingEvaluator::SimulateWithGradient(const control::FstsmcGains& gains,
                                                                         const std::vector<int>& variables,
-                                                                        int threads, int lanes) {
+                                                                        int threads, int lanes,
+                                                                        TrackingGaussNewton* gauss_newton) {
   if (!Differentiable()) {
     throw InputError("--gradient", "exact",
                      "central or forward for scenario " + scenario_.name +
@@ -362,16 +481,22 @@ std::optional<TrackingJacobian> TrackingEvaluator::SimulateWithGradient(const co
     return std::nullopt;
   }
   const Vector6* eps = smoothing_.epsilon > 0.0 ? &epsilon_ : nullptr;
+  const int run_lanes = lanes == 16 || lanes == 32 ? lanes : kDualLanes;
+  if (gauss_newton != nullptr && static_cast<int>(variables.size()) > run_lanes) {
+    throw InputError("--hessian", "gauss-newton",
+                     "lbfgs for " + std::to_string(variables.size()) + " free variables in runs of " +
+                         std::to_string(run_lanes) + " lanes (gauss-newton needs all of them in one Dual run)");
+  }
   switch (lanes) {
     case 16:
       return GradientWithLanes<16>(scenario_, vehicle_, layout_, options_, weights_, smoothing_, eps, gains,
-                                   variables, threads, &simulations_);
+                                   variables, threads, &simulations_, gauss_newton);
     case 32:
       return GradientWithLanes<32>(scenario_, vehicle_, layout_, options_, weights_, smoothing_, eps, gains,
-                                   variables, threads, &simulations_);
+                                   variables, threads, &simulations_, gauss_newton);
     default:
       return GradientWithLanes<kDualLanes>(scenario_, vehicle_, layout_, options_, weights_, smoothing_, eps, gains,
-                                           variables, threads, &simulations_);
+                                           variables, threads, &simulations_, gauss_newton);
   }
 }
 

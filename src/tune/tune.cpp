@@ -87,6 +87,20 @@ GradientMethod ParseGradientMethod(const std::string& value) {
   throw InputError("--gradient", value, "exact, central or forward");
 }
 
+const char* ToString(HessianMethod h) noexcept {
+  switch (h) {
+    case HessianMethod::kLbfgs: return "lbfgs";
+    case HessianMethod::kGaussNewton: return "gauss-newton";
+  }
+  return "?";
+}
+
+HessianMethod ParseHessianMethod(const std::string& value) {
+  if (value == "gauss-newton") return HessianMethod::kGaussNewton;
+  if (value == "lbfgs") return HessianMethod::kLbfgs;
+  throw InputError("--hessian", value, "gauss-newton or lbfgs");
+}
+
 const char* ToString(Objective o) noexcept {
   switch (o) {
     case Objective::kBound: return "bound";
@@ -118,6 +132,19 @@ TrackingSmoothing TuneOptions::EffectiveSmoothing() const noexcept {
   // Unset: the surrogate with the exact gradient (what makes Ipopt converge), the exact loop with differences.
   if (!smoothing) return EffectiveGradient() == GradientMethod::kExact ? kDefaultSmoothing : TrackingSmoothing{};
   return *smoothing;
+}
+
+int TuneOptions::FreeVariables() const noexcept {
+  int n = free_m ? 1 : 0;
+  for (int j = 0; j < kGainsPerDof; ++j) {
+    for (int i = 0; i < kDof; ++i) n += bounds.lower[j][i] < bounds.upper[j][i] ? 1 : 0;
+  }
+  return n;
+}
+
+HessianMethod TuneOptions::EffectiveHessian() const noexcept {
+  if (!hessian) return HessianMethod::kLbfgs;
+  return *hessian;
 }
 
 void TuneOptions::Validate() const {
@@ -189,6 +216,24 @@ void TuneOptions::Validate() const {
   if (dual_lanes != 8 && dual_lanes != 16 && dual_lanes != 32) {
     throw InputError("dual_lanes", std::to_string(dual_lanes), "8, 16 or 32");
   }
+  // The Gauss-Newton Hessian comes from the exact gradient's Dual run, all free variables in one run
+  // (docs/tuning.md "Gauss-Newton Hessian").
+  if (hessian == HessianMethod::kGaussNewton) {
+    if (objective != Objective::kTracking) {
+      throw InputError("--hessian", "gauss-newton",
+                       std::string("lbfgs for objective ") + ToString(objective) + " (gauss-newton: tracking only)");
+    }
+    if (EffectiveGradient() != GradientMethod::kExact) {
+      throw InputError("--hessian", "gauss-newton",
+                       std::string("lbfgs with --gradient ") + ToString(EffectiveGradient()) +
+                           " (gauss-newton needs --gradient exact)");
+    }
+    if (FreeVariables() > dual_lanes) {
+      throw InputError("--hessian", "gauss-newton",
+                       "lbfgs for " + std::to_string(FreeVariables()) + " free variables in Dual runs of " +
+                           std::to_string(dual_lanes) + " lanes (gauss-newton needs all of them in one run)");
+    }
+  }
   if (!(std::isfinite(tol) && tol > 0.0) || !(std::isfinite(constr_viol_tol) && constr_viol_tol > 0.0)) {
     throw InputError("tol", FormatValue(tol), "positive tolerances");
   }
@@ -244,6 +289,7 @@ ProblemSetup BaseSetup(const TuneOptions& o, double m_fixed) {
   s.threads = o.threads;
   s.dual_lanes = o.dual_lanes;
   s.gradient = o.EffectiveGradient();
+  s.gauss_newton = o.objective == Objective::kTracking && o.EffectiveHessian() == HessianMethod::kGaussNewton;
   s.base = o.start;
   return s;
 }
@@ -265,6 +311,9 @@ SolveSettings Settings(const TuneOptions& o, Objective objective, bool projectio
   // The exact gradient of the smooth surrogate: a longer quasi-Newton memory (measured, docs/tuning.md
   // "Convergence"); the differences keep Ipopt's default.
   if (objective == Objective::kTracking && o.EffectiveGradient() == GradientMethod::kExact) st.lbfgs_history = 30;
+  // The Gauss-Newton Hessian of the main tracking solve (docs/tuning.md "Gauss-Newton Hessian").
+  st.exact_hessian = objective == Objective::kTracking && !projection &&
+                     o.EffectiveHessian() == HessianMethod::kGaussNewton;
   return st;
 }
 

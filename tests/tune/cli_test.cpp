@@ -53,6 +53,11 @@ BOOST_AUTO_TEST_CASE(bad_input_is_exit_2_and_writes_nothing) {
       {"tune --smooth-excess -1 --out g.yaml", "--smooth-excess = -1"},
       {"tune --smoothing 0.01 --scenario paper-s2 --out g.yaml", "--smoothing"},
       {"tune --smoothing 0.01 --method pso --out g.yaml", "--smoothing = 0.01"},
+      {"tune --hessian newton --out g.yaml", "--hessian = newton"},
+      {"tune --hessian gauss-newton --out g.yaml", "--hessian = gauss-newton"},  // forward differences
+      {"tune --hessian gauss-newton --gradient central --out g.yaml", "--hessian = gauss-newton"},
+      {"tune --hessian gauss-newton --objective bound --out g.yaml", "--hessian = gauss-newton"},
+      {"tune --hessian lbfgs --method pso --out g.yaml", "--hessian = lbfgs"},
   };
   for (const auto& c : cases) {
     const auto r = RunCli(c.args, dir.path());

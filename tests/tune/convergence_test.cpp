@@ -126,6 +126,17 @@ BOOST_AUTO_TEST_CASE(short_paper_s1_converges_from_three_starts, *boost::unit_te
   }
 }
 
+// Ipopt's exact-Hessian mode with the damped Gauss-Newton Hessian of the Lagrangian (--hessian gauss-newton;
+// docs/tuning.md "Gauss-Newton Hessian") from the paper's C and C × 0.5 (from C × 2 it stops at Ipopt's acceptable
+// level after 162 iterations, measured: not a converged result, so not asserted here).
+BOOST_AUTO_TEST_CASE(short_paper_s1_converges_with_the_gauss_newton_hessian, *boost::unit_test::label("slow")) {
+  for (const double c_factor : {1.0, 0.5}) {
+    TuneOptions o = ConvergenceOptions(4.0, c_factor);
+    o.hessian = HessianMethod::kGaussNewton;
+    CheckConverged(o, Tune(o));
+  }
+}
+
 // The exact loop (--smoothing 0 and every width 0) from the paper's C does not reach the tolerance in the same
 // budget: the smoothing is what makes it converge (docs/tuning.md "Convergence").
 BOOST_AUTO_TEST_CASE(the_exact_loop_does_not_converge_in_that_budget, *boost::unit_test::label("slow")) {

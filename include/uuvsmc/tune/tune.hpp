@@ -195,6 +195,17 @@ enum class GradientMethod {
 /// "exact", "central" or "forward". @throws InputError("--gradient", value, "exact, central or forward").
 [[nodiscard]] GradientMethod ParseGradientMethod(const std::string& value);
 
+/// The Hessian Ipopt uses for the tracking objective (`uuvsmc tune --hessian`; docs/tuning.md "Gauss-Newton
+/// Hessian").
+enum class HessianMethod {
+  kLbfgs,        ///< Ipopt's limited-memory quasi-Newton approximation (hessian_approximation limited-memory)
+  kGaussNewton,  ///< the generalised Gauss-Newton Hessian of the Lagrangian from the exact gradient's Dual run
+};
+
+[[nodiscard]] const char* ToString(HessianMethod h) noexcept;
+/// "gauss-newton" or "lbfgs". @throws InputError("--hessian", value, "gauss-newton or lbfgs").
+[[nodiscard]] HessianMethod ParseHessianMethod(const std::string& value);
+
 struct TuneOptions {
   Objective objective{Objective::kTracking};
   scenario::Scenario scenario;  ///< default: paper-s1 (set by the constructor)
@@ -235,6 +246,13 @@ struct TuneOptions {
   /// kTracking with kExact: derivative lanes per Dual run (8, 16 or 32; docs/tuning.md "cost per lane count":
   /// one run of 32 lanes is the cheapest measured).
   int dual_lanes{32};
+  /// kTracking: the Hessian of the main solve (`uuvsmc tune --hessian`). Unset: EffectiveHessian. kGaussNewton
+  /// needs kExact and every free variable in one Dual run (free variables ≤ dual_lanes); Validate refuses it
+  /// otherwise.
+  std::optional<HessianMethod> hessian;
+  [[nodiscard]] HessianMethod EffectiveHessian() const noexcept;
+  /// The variables of x that the bounds leave free (lower < upper; m with free_m).
+  [[nodiscard]] int FreeVariables() const noexcept;
   /// Ipopt iterations of the main solve; default 40 for kTracking (each iteration costs ≈ 31 simulations), 500
   /// for the analytic objectives.
   std::optional<int> max_iter;
