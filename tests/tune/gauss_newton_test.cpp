@@ -125,7 +125,7 @@ BOOST_AUTO_TEST_SUITE(gauss_newton)
 // differences' truncation is O(h²) and their rounding about ε|r|/h ≈ 1e-10 relative), on the first 3 s of paper-s1
 // with the default surrogate, at the paper's gains and a perturbed set: every matrix agrees to 1e-5 of its largest
 // entry.
-BOOST_AUTO_TEST_CASE(ggn_matrices_against_differences_of_per_sample_quantities) {
+BOOST_AUTO_TEST_CASE(ggn_matrices_against_differences_of_per_sample_quantities, *boost::unit_test::label("slow")) {
   scenario::Scenario s = scenario::FindBuiltinScenario("paper-s1");
   s.t_end = 3.0;
   const TrackingWeights w;
@@ -136,6 +136,11 @@ BOOST_AUTO_TEST_CASE(ggn_matrices_against_differences_of_per_sample_quantities) 
     TrackingGaussNewton ad;
     const std::optional<TrackingJacobian> jac = e.SimulateWithGradient(g, AllVariables(), 1, 32, &ad);
     BOOST_TEST_REQUIRE(jac.has_value());
+    // The hook only reads: the run with it gives the plain run's Jacobian bit for bit.
+    const std::optional<TrackingJacobian> plain = e.SimulateWithGradient(g, AllVariables(), 1, 32);
+    BOOST_TEST_REQUIRE(plain.has_value());
+    BOOST_TEST((plain->rmse == jac->rmse && plain->itse == jac->itse &&
+                plain->total_variation == jac->total_variation && plain->smooth_saturation == jac->smooth_saturation));
     const TrackingGaussNewton fd = FromDifferences(e, g, 1e-6, w, kDefaultSmoothing.tv_delta);
     BOOST_TEST_MESSAGE("shift " << shift);
     for (int i = 0; i < kDof; ++i) {
@@ -144,27 +149,15 @@ BOOST_AUTO_TEST_CASE(ggn_matrices_against_differences_of_per_sample_quantities) 
     }
     CheckMatrix("total variation", ad.total_variation, fd.total_variation, 1e-5);
     CheckMatrix("smooth saturation", ad.smooth_saturation, fd.smooth_saturation, 1e-5);
-    // Diagnostic: GGN curvature of J against the true curvature along a few directions.
-    const std::optional<TrackingTerms> ref = e.Simulate(control::FstsmcGains{});
-    const auto cost = [&](const TrackingTerms& t) { return TrackingCost(t, *ref, w); };
-    const Matrix hj = ad.Combine(cost);
-    const Eigen::VectorXd x = VariablesOf(g);
-    Eigen::VectorXd grad(kVariables);
-    for (int j = 0; j < kVariables; ++j) grad[j] = cost(jac->Column(j)) - cost(TrackingTerms{});
-    const auto jat = [&](const Eigen::VectorXd& y) { return cost(*e.Simulate(GainsOf(y, g))); };
-    for (int d = 0; d < 8; ++d) {
-      Eigen::VectorXd v = Eigen::VectorXd::Zero(kVariables);
-      if (d == 0) {
-        v = grad.normalized();
-      } else if (d < 7) {
-        v[(d - 1) * 5] = 1.0;  // C
-      } else {
-        v[3] = 1.0;
-      }
-      const double hh = 1e-3;
-      const double f0 = jat(x);
-      const double curv = (jat(x + hh * v) - 2.0 * f0 + jat(x - hh * v)) / (hh * hh);
-      BOOST_TEST_MESSAGE("direction " << d << ": true curvature " << curv << ", GGN " << v.dot(hj * v));
+    // Every matrix is positive semidefinite (RMSE's by Cauchy–Schwarz) to rounding.
+    std::vector<const Matrix*> all = {&ad.total_variation, &ad.smooth_saturation};
+    for (int i = 0; i < kDof; ++i) {
+      all.push_back(&ad.rmse[static_cast<std::size_t>(i)]);
+      all.push_back(&ad.itse[static_cast<std::size_t>(i)]);
+    }
+    for (const Matrix* m : all) {
+      const Eigen::SelfAdjointEigenSolver<Matrix> eig(*m);
+      BOOST_TEST(eig.eigenvalues().minCoeff() >= -1e-9 * m->cwiseAbs().maxCoeff());
     }
   }
 }
