@@ -278,6 +278,8 @@ bool GainProblem::LagrangianHessian(const Eigen::VectorXd& x, double obj_factor,
                                     Eigen::MatrixXd* h) {
   if (s_.objective != Objective::kTracking || !s_.gauss_newton || s_.gradient != GradientMethod::kExact) return false;
   // Ipopt asks for the Hessian at the point of its last gradient; DifferencesAt reruns when it is another.
+  ++hessian_calls_;
+  if (!(fd_x_.size() == x.size() && fd_x_ == x)) ++hessian_reruns_;
   if (!DifferencesAt(x) || gauss_newton_ == nullptr) return false;
   const TrackingGaussNewton& gn = *gauss_newton_;
   AnalyticRowsHessian(x, lambda, h);

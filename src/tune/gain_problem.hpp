@@ -84,12 +84,11 @@ class GainProblem {
   /// kRowHessianStep, of their exact Jacobian in the free variables, symmetrised.
   void AnalyticRowsHessian(const Eigen::VectorXd& x, const Eigen::VectorXd& lambda, Eigen::MatrixXd* h) const;
   static constexpr double kRowHessianStep = 1e-5;
+  /// LagrangianHessian calls so far, and those at an x other than the last gradient's (a rerun of the Dual run).
+  [[nodiscard]] int hessian_calls() const noexcept { return hessian_calls_; }
+  [[nodiscard]] int hessian_reruns() const noexcept { return hessian_reruns_; }
   /// The damping ρ added to the diagonal of f's Gauss-Newton Hessian in the free variables (LagrangianHessian).
   static constexpr double kGaussNewtonDamping = 0.1;
-  /// The Gauss-Newton matrices of the last gradient run (kExact with setup().gauss_newton), else null.
-  [[nodiscard]] const TrackingGaussNewton* gauss_newton() const noexcept {
-    return fd_ok_ && exact_ ? gauss_newton_.get() : nullptr;
-  }
   [[nodiscard]] int evaluations() const noexcept { return evaluations_; }
   /// The tracking terms at the last x where the objective was evaluated (kTracking).
   [[nodiscard]] const std::optional<TrackingTerms>& last_terms() const noexcept { return cached_terms_; }
@@ -112,6 +111,8 @@ class GainProblem {
   bool DifferencesAt(const Eigen::VectorXd& x);
   ProblemSetup s_;
   int evaluations_{0};
+  int hessian_calls_{0};
+  int hessian_reruns_{0};
   Eigen::VectorXd cached_x_;
   std::optional<TrackingTerms> cached_terms_;
   Eigen::VectorXd fd_x_;

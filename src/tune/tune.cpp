@@ -557,6 +557,8 @@ TuneResult Tune(const TuneOptions& options, const ProgressCallback& progress) {
   }
   result.gains = GainsOf(x_final, options.start);
   result.evaluations += problem.evaluations();
+  result.hessian_evaluations = problem.hessian_calls();
+  result.hessian_reruns = problem.hessian_reruns();
   result.constraints = ReportConstraints(x_final, options.margins, options.verify.assumptions);
 
   // 3. Trust, then verify: the returned point against verify's own checks. Audit mode (controller scope, interval

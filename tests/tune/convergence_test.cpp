@@ -133,7 +133,11 @@ BOOST_AUTO_TEST_CASE(short_paper_s1_converges_with_the_gauss_newton_hessian, *bo
   for (const double c_factor : {1.0, 0.5}) {
     TuneOptions o = ConvergenceOptions(4.0, c_factor);
     o.hessian = HessianMethod::kGaussNewton;
-    CheckConverged(o, Tune(o));
+    const TuneResult r = Tune(o);
+    BOOST_TEST_MESSAGE("Hessian evaluations " << r.hessian_evaluations << ", at another point than the last gradient "
+                                              << r.hessian_reruns);
+    BOOST_TEST(r.hessian_evaluations >= r.iterations);  // the exact-Hessian path ran: one per iteration at least
+    CheckConverged(o, r);
   }
 }
 

@@ -305,6 +305,10 @@ struct TuneResult {
   int iterations{0};               ///< main solve
   int projection_iterations{0};
   int evaluations{0};              ///< objective evaluations (simulations for kTracking), both phases
+  /// HessianMethod::kGaussNewton: Ipopt's Hessian evaluations of the main solve, and those at a point other than
+  /// its last gradient's (each reran the Dual run).
+  int hessian_evaluations{0};
+  int hessian_reruns{0};
   double wall_time_s{0.0};
   double objective_start{0.0};     ///< at the projected start
   double objective_final{0.0};
