@@ -107,19 +107,26 @@ foreach(area IN LISTS UUVSMC_AREAS)
   list(APPEND UUVSMC_SOURCES ${area_sources})
 endforeach()
 
-# The report's assets (docs/report.md): plotly.js, pinned in tools/report/package-lock.json and installed there by
-# scripts/setup.sh (npm ci), embedded into the library at build time with the renderer and the style of src/report/
-# (an assembler source of .incbin directives), so `uuvsmc report` needs no network and no file at run time.
-set(UUVSMC_PLOTLY_JS ${CMAKE_CURRENT_SOURCE_DIR}/tools/report/node_modules/plotly.js-dist-min/plotly.min.js
-    CACHE FILEPATH "plotly.min.js embedded into uuvsmc report's pages")
-if(NOT EXISTS ${UUVSMC_PLOTLY_JS})
-  message(FATAL_ERROR "plotly.js not found at ${UUVSMC_PLOTLY_JS}: run scripts/setup.sh (it runs npm ci in "
-                      "tools/report), or set UUVSMC_PLOTLY_JS")
-endif()
+# The report's assets (docs/report.md): plotly.js's partial bundles basic, cartesian and gl3d (each page embeds the
+# smallest that draws its traces), pinned in tools/report/package-lock.json and installed there by scripts/setup.sh
+# (npm ci), embedded into the library at build time with the renderer and the style of src/report/ (an assembler
+# source of .incbin directives), so `uuvsmc report` needs no network and no file at run time.
+set(uuvsmc_report_assets ${CMAKE_CURRENT_SOURCE_DIR}/src/report/report.js ${CMAKE_CURRENT_SOURCE_DIR}/src/report/report.css)
+foreach(bundle IN ITEMS basic cartesian gl3d)
+  string(TOUPPER ${bundle} upper)
+  set(UUVSMC_PLOTLY_${upper}_JS
+      ${CMAKE_CURRENT_SOURCE_DIR}/tools/report/node_modules/plotly.js-${bundle}-dist-min/plotly-${bundle}.min.js
+      CACHE FILEPATH "plotly-${bundle}.min.js embedded into uuvsmc report's pages")
+  if(NOT EXISTS ${UUVSMC_PLOTLY_${upper}_JS})
+    message(FATAL_ERROR "plotly.js (${bundle}) not found at ${UUVSMC_PLOTLY_${upper}_JS}: run scripts/setup.sh (it runs "
+                        "npm ci in tools/report), or set UUVSMC_PLOTLY_${upper}_JS")
+  endif()
+  list(APPEND uuvsmc_report_assets ${UUVSMC_PLOTLY_${upper}_JS})
+endforeach()
 enable_language(ASM)
 configure_file(cmake/report_assets.S.in ${CMAKE_CURRENT_BINARY_DIR}/report_assets.S @ONLY)
 set_source_files_properties(${CMAKE_CURRENT_BINARY_DIR}/report_assets.S PROPERTIES
-                            OBJECT_DEPENDS "${UUVSMC_PLOTLY_JS};${CMAKE_CURRENT_SOURCE_DIR}/src/report/report.js;${CMAKE_CURRENT_SOURCE_DIR}/src/report/report.css")
+                            OBJECT_DEPENDS "${uuvsmc_report_assets}")
 list(APPEND UUVSMC_SOURCES ${CMAKE_CURRENT_BINARY_DIR}/report_assets.S)
 
 add_library(uuvsmc SHARED ${UUVSMC_SOURCES})

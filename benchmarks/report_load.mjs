@@ -3,8 +3,8 @@
 // figures of the first screen drawn, data-interactive-ms: the page answers input; the others are drawn as they near
 // the viewport), and every figure drawn
 // (window.uuvsmcRenderAll() called at data-interactive, until body[data-rendered]); median of 3 fresh pages. First
-// the floor: a page holding only plotly.js (tools/report/node_modules), to its load event. A benchmark, never a
-// test gate.
+// the floors: a blank page, and per plotly.js bundle a report embeds (basic, cartesian, gl3d from
+// tools/report/node_modules) a page holding only that bundle, to its load event. A benchmark, never a test gate.
 //   node benchmarks/report_load.mjs out/reproduce/report.html [more.html ...]
 // Environment: UUVSMC_CHROMIUM (default /usr/bin/chromium).
 import fs from 'node:fs';
@@ -25,12 +25,17 @@ const browser = await chromium.launch({
 const median = (v) => [...v].sort((a, b) => a - b)[Math.floor(v.length / 2)];
 const ms = (v) => `${median(v).toFixed(0)} ms`;
 
-// The floor: plotly.js alone, inline as in a report.
-const floor = path.join(fs.mkdtempSync(path.join(os.tmpdir(), 'uuvsmc-load-')), 'plotly-only.html');
-fs.writeFileSync(floor, '<!DOCTYPE html><html><head><meta charset="utf-8"><script>\n' +
-  fs.readFileSync(path.join(modules, 'plotly.js-dist-min', 'plotly.min.js'), 'utf8') +
-  '\n</script></head><body></body></html>\n');
-{
+// The floors: a blank page, and each bundle alone, inline as in a report.
+const scratch = fs.mkdtempSync(path.join(os.tmpdir(), 'uuvsmc-load-'));
+const floors = [['blank page', '']];
+for (const bundle of ['basic', 'cartesian', 'gl3d']) {
+  floors.push([`plotly.js ${bundle} only`, fs.readFileSync(
+    path.join(modules, `plotly.js-${bundle}-dist-min`, `plotly-${bundle}.min.js`), 'utf8')]);
+}
+for (const [name, js] of floors) {
+  const floor = path.join(scratch, 'floor.html');
+  fs.writeFileSync(floor, '<!DOCTYPE html><html><head><meta charset="utf-8"><script>\n' + js +
+    '\n</script></head><body></body></html>\n');
   const loads = [];
   for (let i = 0; i < 3; ++i) {
     const page = await browser.newPage({ viewport: { width: 1280, height: 900 } });
@@ -39,9 +44,9 @@ fs.writeFileSync(floor, '<!DOCTYPE html><html><head><meta charset="utf-8"><scrip
     loads.push(performance.now() - t0);
     await page.close();
   }
-  console.log(`floor (plotly.js only, ${(fs.statSync(floor).size / 1e6).toFixed(1)} MB): load ${ms(loads)} (median of 3)`);
-  fs.rmSync(path.dirname(floor), { recursive: true, force: true });
+  console.log(`floor (${name}, ${(fs.statSync(floor).size / 1e6).toFixed(2)} MB): load ${ms(loads)} (median of 3)`);
 }
+fs.rmSync(scratch, { recursive: true, force: true });
 
 for (const file of process.argv.slice(2)) {
   const loads = [];
@@ -65,7 +70,8 @@ for (const file of process.argv.slice(2)) {
     counts = `${drawn} of ${await page.evaluate(() => document.body.dataset.rendered)} figures at interactive`;
     await page.close();
   }
-  console.log(`${file} (${(fs.statSync(file).size / 1e6).toFixed(1)} MB): load ${ms(loads)}, first figure ` +
+  const bundle = fs.readFileSync(file, 'utf8').match(/<script id="uuvsmc-plotly" data-bundle="([a-z0-9]+)">/);
+  console.log(`${file} (${(fs.statSync(file).size / 1e6).toFixed(1)} MB, plotly.js ${bundle ? bundle[1] : '?'}): load ${ms(loads)}, first figure ` +
               `${ms(firsts)}, interactive ${ms(interactives)} (${counts}), every figure drawn ${ms(renders)} ` +
               '(median of 3)');
 }

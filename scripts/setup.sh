@@ -63,7 +63,7 @@ fi
 # installed from this very lockfile (a copy of it is kept there).
 report_tools="$root/tools/report"
 if ! cmp -s "$report_tools/package-lock.json" "$report_tools/node_modules/.uuvsmc-package-lock.json"; then
-  echo "setup: npm ci in tools/report (plotly.js-dist-min, playwright-core)"
+  echo "setup: npm ci in tools/report (plotly.js partial bundles, playwright-core)"
   (cd "$report_tools" && npm ci --ignore-scripts --no-audit --no-fund)
   cp "$report_tools/package-lock.json" "$report_tools/node_modules/.uuvsmc-package-lock.json"
 else

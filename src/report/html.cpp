@@ -13,16 +13,23 @@
 #include <fstream>
 #include <iterator>
 #include <nlohmann/json.hpp>
+#include <set>
+#include <stdexcept>
 #include <string>
 
+#include "bundle.hpp"
 #include "uuvsmc/core/errors.hpp"
 #include "uuvsmc/core/status.hpp"
 #include "uuvsmc/io/output.hpp"
 #include "uuvsmc/report/report.hpp"
 
 // Defined by the generated report_assets.S (CMakeLists.txt): the bytes of each asset, NUL-terminated.
-extern "C" const char uuvsmc_report_plotly_js[];
-extern "C" const char uuvsmc_report_plotly_js_end[];
+extern "C" const char uuvsmc_report_plotly_basic_js[];
+extern "C" const char uuvsmc_report_plotly_basic_js_end[];
+extern "C" const char uuvsmc_report_plotly_cartesian_js[];
+extern "C" const char uuvsmc_report_plotly_cartesian_js_end[];
+extern "C" const char uuvsmc_report_plotly_gl3d_js[];
+extern "C" const char uuvsmc_report_plotly_gl3d_js_end[];
 extern "C" const char uuvsmc_report_renderer_js[];
 extern "C" const char uuvsmc_report_css[];
 
@@ -184,11 +191,79 @@ std::string PrintPdf(const std::string& chromium, const ScratchFolder& scratch, 
 
 }  // namespace
 
-std::string_view PlotlyJs() noexcept {
-  return {uuvsmc_report_plotly_js, static_cast<std::size_t>(uuvsmc_report_plotly_js_end - uuvsmc_report_plotly_js)};
+const char* ToString(PlotlyBundle bundle) noexcept {
+  switch (bundle) {
+    case PlotlyBundle::kBasic: return "basic";
+    case PlotlyBundle::kCartesian: return "cartesian";
+    case PlotlyBundle::kGl3d: return "gl3d";
+  }
+  return "?";
 }
 
-std::string WrapHtml(const std::string& title, const std::string& data_json) {
+const std::set<std::string>& PlotlyTraceTypes(PlotlyBundle bundle) noexcept {
+  // Plotly.PlotSchema.get().traces of each bundle (plotly's lib/index-basic.js, index-cartesian.js, index-gl3d.js).
+  static const std::set<std::string> kBasic{"bar", "pie", "scatter"};
+  static const std::set<std::string> kCartesian{"bar",       "box",  "contour", "heatmap",        "histogram",
+                                                "histogram2d", "histogram2dcontour", "image", "pie", "scatter",
+                                                "scatterternary", "violin"};
+  static const std::set<std::string> kGl3d{"cone",    "isosurface", "mesh3d",  "scatter",
+                                           "scatter3d", "streamtube", "surface", "volume"};
+  switch (bundle) {
+    case PlotlyBundle::kBasic: return kBasic;
+    case PlotlyBundle::kCartesian: return kCartesian;
+    case PlotlyBundle::kGl3d: return kGl3d;
+  }
+  return kBasic;
+}
+
+PlotlyBundle ChoosePlotlyBundle(const std::set<std::string>& trace_types) {
+  for (const PlotlyBundle bundle : {PlotlyBundle::kBasic, PlotlyBundle::kCartesian, PlotlyBundle::kGl3d}) {
+    const std::set<std::string>& have = PlotlyTraceTypes(bundle);
+    bool covers = true;
+    for (const std::string& type : trace_types) covers = covers && have.count(type) > 0;
+    if (covers) return bundle;
+  }
+  std::string types;
+  for (const std::string& type : trace_types) types += (types.empty() ? "" : ", ") + type;
+  throw std::logic_error("uuvsmc report: no embedded plotly.js bundle (basic, cartesian, gl3d) draws every trace "
+                         "type of the page (" + types + ")");
+}
+
+std::string_view PlotlyJs(PlotlyBundle bundle) noexcept {
+  const auto span = [](const char* begin, const char* end) {
+    return std::string_view(begin, static_cast<std::size_t>(end - begin));
+  };
+  switch (bundle) {
+    case PlotlyBundle::kBasic: return span(uuvsmc_report_plotly_basic_js, uuvsmc_report_plotly_basic_js_end);
+    case PlotlyBundle::kCartesian:
+      return span(uuvsmc_report_plotly_cartesian_js, uuvsmc_report_plotly_cartesian_js_end);
+    case PlotlyBundle::kGl3d: return span(uuvsmc_report_plotly_gl3d_js, uuvsmc_report_plotly_gl3d_js_end);
+  }
+  return {};
+}
+
+std::set<std::string> TraceTypes(const nlohmann::json& doc) {
+  std::set<std::string> types;
+  const auto sections = doc.find("sections");
+  if (sections == doc.end() || !sections->is_array()) return types;
+  for (const nlohmann::json& section : *sections) {
+    const auto items = section.find("items");
+    if (items == section.end() || !items->is_array()) continue;
+    for (const nlohmann::json& item : *items) {
+      const auto figure = item.find("figure");
+      if (figure == item.end()) continue;
+      const auto traces = figure->find("traces");
+      if (traces == figure->end() || !traces->is_array()) continue;
+      for (const nlohmann::json& trace : *traces) {
+        const auto type = trace.find("type");
+        types.insert(type != trace.end() && type->is_string() ? type->get<std::string>() : std::string("scatter"));
+      }
+    }
+  }
+  return types;
+}
+
+std::string WrapHtml(const std::string& title, const std::string& data_json, PlotlyBundle bundle) {
   // '<' never stands outside a JSON string, and inside one \u003c is the same character: the data cannot close
   // its <script> element.
   std::string data;
@@ -201,13 +276,15 @@ std::string WrapHtml(const std::string& title, const std::string& data_json) {
     }
   }
   std::string html;
-  const std::string_view plotly = PlotlyJs();
+  const std::string_view plotly = PlotlyJs(bundle);
   html.reserve(plotly.size() + data.size() + 65536);
   html += "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n";
   html += "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n";
   html += "<title>" + EscapeHtml(title) + "</title>\n<style>\n";
   html += uuvsmc_report_css;
-  html += "</style>\n<script>\n";
+  html += "</style>\n<script id=\"uuvsmc-plotly\" data-bundle=\"";
+  html += ToString(bundle);
+  html += "\">\n";
   html += plotly;
   html += "\n</script>\n</head>\n<body>\n<div id=\"app\"></div>\n";
   html += "<script id=\"uuvsmc-data\" type=\"application/json\">";

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "bundle.hpp"
 #include "campaign_envelope.hpp"
 #include "csv.hpp"
 #include "docs.hpp"
@@ -961,7 +962,8 @@ std::string BuildReport(SourceKind kind, const FileSource& files, const ReportOp
                      std::string("the files of uuvsmc ") + ToString(kind) + " as it writes them: " + e.what());
   }
   doc["build"] = fmt::format("uuvsmc {} ({})", build_info::kVersion, build_info::kGitDescribe);
-  return WrapHtml(doc.value("title", "uuvsmc report"), doc.dump(-1, ' ', false, json::error_handler_t::replace));
+  return WrapHtml(doc.value("title", "uuvsmc report"), doc.dump(-1, ' ', false, json::error_handler_t::replace),
+                  ChoosePlotlyBundle(TraceTypes(doc)));
 }
 
 std::string BuildReport(const std::filesystem::path& path, const ReportOptions& options) {

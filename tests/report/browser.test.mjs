@@ -6,7 +6,9 @@
 // names (times and values equal), a trace of a short series has exactly the CSV's rows, a decimated one keeps the
 // column's global min and max; Table 2/3 cells equal tables.json; verify's conditions are listed failing first with
 // the JSON's margins; a campaign's histograms hold the ok samples of results.csv, its envelope figure the P5, P50,
-// P95, min, max and nominal columns of envelope.csv. A screenshot of each report is
+// P95, min, max and nominal columns of envelope.csv. Each page embeds the expected plotly.js bundle (basic,
+// cartesian or gl3d: its <script id="uuvsmc-plotly"> marker and banner, and the trace types it registers), and
+// every trace type on the page is registered. A screenshot of each report is
 // written to UUVSMC_REPORT_WORK/screenshots/.
 //
 // Environment: UUVSMC_CLI (the uuvsmc executable), UUVSMC_REPORT_WORK (a scratch folder, emptied first),
@@ -52,8 +54,18 @@ function readCsv(file) {
   return { names, cols, rows };
 }
 
-/// Opens a report with the network blocked; returns { page, requests, errors, figures }.
-async function openReport(file, shot) {
+/// The trace types each of plotly's partial bundles registers (Plotly.PlotSchema.get().traces, read once by hand
+/// from plotly.js-basic-dist-min 4.1.2, -cartesian-dist-min 4.1.1, -gl3d-dist-min 4.1.1).
+const BUNDLE_TRACES = {
+  basic: ['bar', 'pie', 'scatter'],
+  cartesian: ['bar', 'box', 'contour', 'heatmap', 'histogram', 'histogram2d', 'histogram2dcontour', 'image', 'pie',
+              'scatter', 'scatterternary', 'violin'],
+  gl3d: ['cone', 'isosurface', 'mesh3d', 'scatter', 'scatter3d', 'streamtube', 'surface', 'volume'],
+};
+
+/// Opens a report with the network blocked; returns { page, requests, errors, figures }. `bundle`: the plotly.js
+/// bundle the page must embed.
+async function openReport(file, shot, bundle) {
   const context = await browser.newContext({ viewport: { width: 1280, height: 900 } });
   const page = await context.newPage();
   const url = 'file://' + path.join(work, file);
@@ -91,6 +103,18 @@ async function openReport(file, shot) {
   assert.equal(Number(rendered), Object.keys(figures).length, 'every figure rendered');
   assert.deepEqual(errors, [], 'no console error');
   assert.deepEqual(requests, [], 'no request left the page');
+  // The embedded bundle: its marker, its banner, the trace types it registers; every trace type of the page among them.
+  const embedded = await page.evaluate(() => {
+    const script = document.getElementById('uuvsmc-plotly');
+    return { bundle: script.dataset.bundle, banner: script.textContent.slice(0, 200),
+             registered: Object.keys(Plotly.PlotSchema.get().traces).sort() };
+  });
+  assert.equal(embedded.bundle, bundle, `${file} embeds the ${bundle} bundle`);
+  assert.ok(embedded.banner.includes(`plotly.js (${bundle} - minified) v`), embedded.banner);
+  assert.deepEqual(embedded.registered, BUNDLE_TRACES[bundle]);
+  const types = new Set(Object.values(figures).flatMap((traces) => traces.map((t) => t.type)));
+  assert.ok(types.size > 0);
+  for (const type of types) assert.ok(embedded.registered.includes(type), `${file}: trace type ${type} registered`);
   return { page, context, figures, atInteractive };
 }
 
@@ -192,7 +216,7 @@ before(async () => {
 after(async () => { if (browser) await browser.close(); });
 
 test('simulate report: every figure, every trace a CSV column, every row shown', async () => {
-  const { figures, context, atInteractive } = await openReport('sim/report.html', 'simulate');
+  const { figures, context, atInteractive } = await openReport('sim/report.html', 'simulate', 'gl3d');
   // Lazy: the first screen's figures (the 3D path at the top) drawn first, the rest after.
   assert.ok(atInteractive >= 1 && atInteractive < Object.keys(figures).length, `at interactive: ${atInteractive}`);
   assert.deepEqual(names(figures, 'fig-trajectory-3d'), ['reference η_d', 'vehicle η']);
@@ -219,7 +243,7 @@ test('simulate report: every figure, every trace a CSV column, every row shown',
 });
 
 test('reproduce report: Figs. 3-16 counterparts, and Tables 2 and 3 equal tables.json', async () => {
-  const { page, figures, context, atInteractive } = await openReport('repro/report.html', 'reproduce');
+  const { page, figures, context, atInteractive } = await openReport('repro/report.html', 'reproduce', 'gl3d');
   // Lazy: interactive once the first screen is drawn (Tables 2 and 3 there), before the figures further down.
   assert.ok(atInteractive < Object.keys(figures).length,
     `figures drawn at data-interactive: ${atInteractive} of ${Object.keys(figures).length}`);
@@ -259,7 +283,7 @@ test('reproduce report: Figs. 3-16 counterparts, and Tables 2 and 3 equal tables
 
 for (const [file, shot] of [['verify.html', 'verify-certify'], ['audit.html', 'verify-audit']]) {
   test(`verify report (${shot}): every condition with its margin, failing first`, async () => {
-    const { page, figures, context } = await openReport(file, shot);
+    const { page, figures, context } = await openReport(file, shot, 'basic');
     const j = JSON.parse(fs.readFileSync(path.join(work, file.replace('.html', '.json')), 'utf8'));
     const groups = j.mode === 'certify'
       ? j.theorems.map((t) => ({ id: `table-${t.id}`, items: t.conditions, ok: (c) => c.verdict === 'proven' }))
@@ -284,7 +308,7 @@ for (const [file, shot] of [['verify.html', 'verify-certify'], ['audit.html', 'v
 }
 
 test('campaign report: the envelope of envelope.csv, histograms of the ok samples, metrics against each varied parameter', async () => {
-  const { page, figures, context } = await openReport('camp/report.html', 'campaign');
+  const { page, figures, context } = await openReport('camp/report.html', 'campaign', 'cartesian');
   const lines = fs.readFileSync(path.join(work, 'camp/results.csv'), 'utf8').trim().split('\n');
   const header = lines[0].split(',');
   const rows = lines.slice(1).map((l) => l.split(','));  // no quoted fields: every sample is ok
@@ -372,7 +396,7 @@ async function checkChecks(page, id, solve) {
 }
 
 test('tune report (audit, through the gains file): history, gains beside the paper\'s, checks', async () => {
-  const { page, figures, context } = await openReport('tune/audit.html', 'tune-audit');
+  const { page, figures, context } = await openReport('tune/audit.html', 'tune-audit', 'basic');
   const j = JSON.parse(fs.readFileSync(path.join(work, 'tune/audit.yaml.history.json'), 'utf8'));
   const c = j.controller;
   assert.ok(c.history.some((r) => r.phase === 'projection') && c.history.some((r) => r.phase === 'solve'));
@@ -399,7 +423,7 @@ test('tune report (audit, through the gains file): history, gains beside the pap
 });
 
 test('tune report (observer, the history file): history, ESHSMO gains, checks', async () => {
-  const { page, figures, context } = await openReport('tune/obs.html', 'tune-observer');
+  const { page, figures, context } = await openReport('tune/obs.html', 'tune-observer', 'basic');
   const j = JSON.parse(fs.readFileSync(path.join(work, 'tune/obs.yaml.history.json'), 'utf8'));
   assert.equal(j.controller, undefined);
   checkHistory(figures, 'fig-observer-', j.observer);
@@ -413,7 +437,7 @@ test('tune report (observer, the history file): history, ESHSMO gains, checks', 
 });
 
 test('benchmark report: every value equals report.json (medians, CV error bars, per integrator)', async () => {
-  const { page, figures, context } = await openReport('bench.html', 'benchmarks');
+  const { page, figures, context } = await openReport('bench.html', 'benchmarks', 'basic');
   const j = JSON.parse(fs.readFileSync(path.join(repo, 'benchmarks', 'results', 'report.json'), 'utf8'));
   const check = (t) => {
     const values = t.error_x ? t.x : t.y;

@@ -9,7 +9,9 @@
 #include <filesystem>
 #include <map>
 #include <optional>
+#include <set>
 #include <string>
+#include <string_view>
 
 namespace uuvsmc::report {
 
@@ -50,13 +52,29 @@ struct FileSource {
 /// The report of one kind from `files` (reproduce passes what it stages).
 [[nodiscard]] std::string BuildReport(SourceKind kind, const FileSource& files, const ReportOptions& options = {});
 
-/// The page's HTML around a data document (JSON text of {"title", "kind", "sections": […]}, docs/report.md):
-/// plotly.js, the renderer and the style inline. Opened with the address ending in #export, the page also renders
-/// every figure as SVG and PNG into a <pre id="uuvsmc-export"> element (WriteFigures).
-[[nodiscard]] std::string WrapHtml(const std::string& title, const std::string& data_json);
+/// The plotly.js bundles embedded in the library, smallest first (docs/report.md "The plotting library"): plotly's
+/// partial bundles `basic` (scatter, bar, pie), `cartesian` (those and histogram, box, heatmap, …) and `gl3d`
+/// (scatter and scatter3d, surface, mesh3d, …).
+enum class PlotlyBundle { kBasic, kCartesian, kGl3d };
+
+[[nodiscard]] const char* ToString(PlotlyBundle bundle) noexcept;
+
+/// The trace types the bundle registers (its `Plotly.PlotSchema.get().traces`).
+[[nodiscard]] const std::set<std::string>& PlotlyTraceTypes(PlotlyBundle bundle) noexcept;
+
+/// The smallest bundle whose trace types hold every one of `trace_types` (none: the smallest).
+/// @throws std::logic_error when no embedded bundle holds them all (every trace is written by this library, so a
+/// type outside them is a defect of the report, not of its input).
+[[nodiscard]] PlotlyBundle ChoosePlotlyBundle(const std::set<std::string>& trace_types);
 
 /// The embedded plotly.js bundle (its version is in docs/report.md and tools/report/package.json).
-[[nodiscard]] std::string_view PlotlyJs() noexcept;
+[[nodiscard]] std::string_view PlotlyJs(PlotlyBundle bundle) noexcept;
+
+/// The page's HTML around a data document (JSON text of {"title", "kind", "sections": […]}, docs/report.md):
+/// the plotly.js bundle, the renderer and the style inline; the bundle's <script> element is
+/// `<script id="uuvsmc-plotly" data-bundle="gl3d">`. Opened with the address ending in #export, the page also
+/// renders every figure as SVG and PNG into a <pre id="uuvsmc-export"> element (WriteFigures).
+[[nodiscard]] std::string WrapHtml(const std::string& title, const std::string& data_json, PlotlyBundle bundle);
 
 /// The headless Chromium executable: UUVSMC_CHROMIUM when set, else `chromium` (or `chromium-browser`) on PATH.
 /// @throws InputError(field, value, …) naming what is missing.
