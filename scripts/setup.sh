@@ -35,9 +35,10 @@ packages=(
   python3-pytest python3-nbconvert python3-nbclient python3-ipykernel python3-matplotlib python3-pandas python3-yaml
                              # its tests, the example notebook run headless, its plots, to_pandas(), YAML in tests
   chromium                   # headless browser of the report's tests and of `uuvsmc report --figures`
+  firefox-esr                # the report's Firefox test (tests/report/firefox.test.mjs, puppeteer-core over BiDi)
 )
-# node and npm (tools/report: plotly.js embedded by the build, playwright-core for the browser tests): Debian's
-# packages unless a node with npm is already there (e.g. a NodeSource install, which conflicts with them).
+# node and npm (tools/report: plotly.js embedded by the build, playwright-core and puppeteer-core for the browser
+# tests): Debian's packages unless a node with npm is already there (e.g. a NodeSource install, which conflicts with them).
 if ! command -v node >/dev/null || ! command -v npm >/dev/null; then
   packages+=(nodejs npm)
 fi
@@ -63,7 +64,7 @@ fi
 # installed from this very lockfile (a copy of it is kept there).
 report_tools="$root/tools/report"
 if ! cmp -s "$report_tools/package-lock.json" "$report_tools/node_modules/.uuvsmc-package-lock.json"; then
-  echo "setup: npm ci in tools/report (plotly.js partial bundles, playwright-core)"
+  echo "setup: npm ci in tools/report (plotly.js partial bundles, playwright-core, puppeteer-core)"
   (cd "$report_tools" && npm ci --ignore-scripts --no-audit --no-fund)
   cp "$report_tools/package-lock.json" "$report_tools/node_modules/.uuvsmc-package-lock.json"
 else

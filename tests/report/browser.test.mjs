@@ -15,11 +15,12 @@
 // UUVSMC_NODE_MODULES (tools/report/node_modules).
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { spawnSync } from 'node:child_process';
 import fs from 'node:fs';
 import path from 'node:path';
 import { createRequire } from 'node:module';
 import { fileURLToPath } from 'node:url';
+
+import { fixtures } from './fixtures.mjs';
 
 const cli = process.env.UUVSMC_CLI;
 const work = process.env.UUVSMC_REPORT_WORK;
@@ -33,26 +34,8 @@ const repo = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..', '.
 const BUCKETS = 500;  // report::ReportOptions::buckets
 let browser;
 
-function run(args, expectCode = 0) {
-  const r = spawnSync(cli, args, { cwd: work, encoding: 'utf8', maxBuffer: 1 << 28 });
-  assert.equal(r.status, expectCode, `uuvsmc ${args.join(' ')}: exit ${r.status}\n${r.stderr}`);
-  return r;
-}
-
-/// A numeric CSV (header row) as { names, cols: Map(name -> Float64Array), rows }.
-function readCsv(file) {
-  const lines = fs.readFileSync(path.join(work, file), 'utf8').split('\n');
-  assert.equal(lines.pop(), '', `${file} ends with a newline`);
-  const names = lines[0].split(',');
-  const rows = lines.length - 1;
-  const cols = new Map(names.map((n) => [n, new Float64Array(rows)]));
-  for (let r = 0; r < rows; ++r) {
-    const f = lines[r + 1].split(',');
-    assert.equal(f.length, names.length, `${file} line ${r + 2}`);
-    names.forEach((n, c) => { cols.get(n)[r] = f[c] === '' ? NaN : Number(f[c]); });
-  }
-  return { names, cols, rows };
-}
+const fx = fixtures(cli, work);
+const { run, readCsv } = fx;
 
 /// The trace types each of plotly's partial bundles registers (Plotly.PlotSchema.get().traces, read once by hand
 /// from plotly.js-basic-dist-min 4.1.2, -cartesian-dist-min 4.1.1, -gl3d-dist-min 4.1.1).
@@ -173,40 +156,12 @@ function names(figures, id) {
 const DOF_ERRORS = ['e_x', 'e_y', 'e_z', 'e_phi_deg', 'e_theta_deg', 'e_psi_deg'];
 
 before(async () => {
-  fs.rmSync(work, { recursive: true, force: true });
-  fs.mkdirSync(work, { recursive: true });
-  run(['simulate', 'paper-s2', '--t-end', '5', '--csv-every', '5', '--log-sliding', '--out', 'sim']);
-  run(['report', 'sim']);
-  run(['reproduce', '--quick', '--out', 'repro']);
-  const certify = run(['verify', '--json']);
-  fs.writeFileSync(path.join(work, 'verify.json'), certify.stdout);
-  run(['report', 'verify.json']);
-  const audit = spawnSync(cli, ['verify', '--mode', 'audit', '--json'], { cwd: work, encoding: 'utf8' });
-  assert.ok(audit.status === 0 || audit.status === 1, audit.stderr);
-  fs.writeFileSync(path.join(work, 'audit.json'), audit.stdout);
-  run(['report', 'audit.json']);
-  fs.writeFileSync(path.join(work, 'tiny.yaml'), [
-    'campaign:',
-    '  name: tiny',
-    '  base: { scenario: paper-s1, controller: fstsmc, observer: none, gains: paper, integrator: rk4, t_end: 2 }',
-    '  samples: 6',
-    '  seed: 3',
-    '  vary:',
-    '    plant.mass: { relative_uniform: 0.1 }',
-    '    eta0[5]: { uniform: [-30, 30] }',
-    '  record: [rmse, saturation_fraction, status, envelope]',
-    '',
-  ].join('\n'));
-  run(['campaign', 'tiny.yaml', '--out', 'camp']);
-  run(['report', 'camp']);
-  // tune --history: an audit run (projection and solve phases, constraint rows) reported through its gains file, an
-  // observer run through its history file; the committed benchmark results.
-  fs.mkdirSync(path.join(work, 'tune'));
-  run(['tune', '--objective', 'bound', '--constraints', 'audit', '--history', '--quiet', '--out', 'tune/audit.yaml']);
-  run(['report', 'tune/audit.yaml']);
-  run(['tune', '--tune', 'observer', '--history', '--quiet', '--out', 'tune/obs.yaml']);
-  run(['report', 'tune/obs.yaml.history.json', '--out', 'tune/obs.html']);
-  run(['report', path.join(repo, 'benchmarks', 'results'), '--out', 'bench.html']);
+  fx.clean();
+  fx.simulate();
+  fx.reproduceQuick();
+  fx.verify();
+  fx.campaign();
+  fx.tuneAndBenchmarks(repo);
   browser = await chromium.launch({
     executablePath: chromiumPath,
     args: ['--no-sandbox', '--use-angle=swiftshader', '--enable-unsafe-swiftshader'],
