@@ -267,9 +267,15 @@ if(UUVSMC_BUILD_TESTS)
                          ENVIRONMENT "UUVSMC_CLI=$<TARGET_FILE:uuvsmc_cli>;UUVSMC_REPORT_WORK=${CMAKE_CURRENT_BINARY_DIR}/report-browser;UUVSMC_NODE_MODULES=${CMAKE_CURRENT_SOURCE_DIR}/tools/report/node_modules")
     # The same pages in Firefox (tests/report/firefox.test.mjs, puppeteer-core over WebDriver BiDi driving Debian's
     # firefox-esr): label report, in the default run (about 25 s).
-    add_test(NAME report_firefox COMMAND ${UUVSMC_NODE} --test ${CMAKE_CURRENT_SOURCE_DIR}/tests/report/firefox.test.mjs)
-    set_tests_properties(report_firefox PROPERTIES LABELS report TIMEOUT 600
-                         ENVIRONMENT "UUVSMC_CLI=$<TARGET_FILE:uuvsmc_cli>;UUVSMC_REPORT_WORK=${CMAKE_CURRENT_BINARY_DIR}/report-firefox;UUVSMC_NODE_MODULES=${CMAKE_CURRENT_SOURCE_DIR}/tools/report/node_modules")
+    find_program(UUVSMC_FIREFOX NAMES firefox-esr firefox)
+    if(UUVSMC_FIREFOX)
+      add_test(NAME report_firefox COMMAND ${UUVSMC_NODE} --test ${CMAKE_CURRENT_SOURCE_DIR}/tests/report/firefox.test.mjs)
+      set_tests_properties(report_firefox PROPERTIES LABELS report TIMEOUT 600
+                           ENVIRONMENT "UUVSMC_CLI=$<TARGET_FILE:uuvsmc_cli>;UUVSMC_REPORT_WORK=${CMAKE_CURRENT_BINARY_DIR}/report-firefox;UUVSMC_NODE_MODULES=${CMAKE_CURRENT_SOURCE_DIR}/tools/report/node_modules;UUVSMC_FIREFOX=${UUVSMC_FIREFOX}")
+    else()
+      message(WARNING "firefox-esr not found: the report's Firefox test (report_firefox) is not registered; run "
+                      "scripts/setup.sh")
+    endif()
   else()
     message(WARNING "node not found: the report's browser tests (label report) are not registered; run scripts/setup.sh")
   endif()
