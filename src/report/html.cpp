@@ -200,13 +200,13 @@ const char* ToString(PlotlyBundle bundle) noexcept {
   return "?";
 }
 
-const std::set<std::string>& PlotlyTraceTypes(PlotlyBundle bundle) noexcept {
+const std::set<std::string>& PlotlyTraceTypes(PlotlyBundle bundle) {
   // Plotly.PlotSchema.get().traces of each bundle (plotly's lib/index-basic.js, index-cartesian.js, index-gl3d.js).
   static const std::set<std::string> kBasic{"bar", "pie", "scatter"};
-  static const std::set<std::string> kCartesian{"bar",       "box",  "contour", "heatmap",        "histogram",
-                                                "histogram2d", "histogram2dcontour", "image", "pie", "scatter",
-                                                "scatterternary", "violin"};
-  static const std::set<std::string> kGl3d{"cone",    "isosurface", "mesh3d",  "scatter",
+  static const std::set<std::string> kCartesian{
+      "bar", "box", "contour", "heatmap", "histogram", "histogram2d", "histogram2dcontour", "image", "pie", "scatter",
+      "scatterternary", "violin"};
+  static const std::set<std::string> kGl3d{"cone",      "isosurface", "mesh3d",  "scatter",
                                            "scatter3d", "streamtube", "surface", "volume"};
   switch (bundle) {
     case PlotlyBundle::kBasic: return kBasic;

@@ -60,7 +60,7 @@ enum class PlotlyBundle { kBasic, kCartesian, kGl3d };
 [[nodiscard]] const char* ToString(PlotlyBundle bundle) noexcept;
 
 /// The trace types the bundle registers (its `Plotly.PlotSchema.get().traces`).
-[[nodiscard]] const std::set<std::string>& PlotlyTraceTypes(PlotlyBundle bundle) noexcept;
+[[nodiscard]] const std::set<std::string>& PlotlyTraceTypes(PlotlyBundle bundle);
 
 /// The smallest bundle whose trace types hold every one of `trace_types` (none: the smallest).
 /// @throws std::logic_error when no embedded bundle holds them all (every trace is written by this library, so a
