@@ -6,18 +6,21 @@
 // names (times and values equal), a trace of a short series has exactly the CSV's rows, a decimated one keeps the
 // column's global min and max; Table 2/3 cells equal tables.json; verify's conditions are listed failing first with
 // the JSON's margins; a campaign's histograms hold the ok samples of results.csv, its envelope figure the P5, P50,
-// P95, min, max and nominal columns of envelope.csv. A screenshot of each report is
+// P95, min, max and nominal columns of envelope.csv. Each page embeds the expected plotly.js bundle (basic,
+// cartesian or gl3d: its <script id="uuvsmc-plotly"> marker and banner, and the trace types it registers), and
+// every trace type on the page is registered. A screenshot of each report is
 // written to UUVSMC_REPORT_WORK/screenshots/.
 //
 // Environment: UUVSMC_CLI (the uuvsmc executable), UUVSMC_REPORT_WORK (a scratch folder, emptied first),
 // UUVSMC_NODE_MODULES (tools/report/node_modules).
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { spawnSync } from 'node:child_process';
 import fs from 'node:fs';
 import path from 'node:path';
 import { createRequire } from 'node:module';
 import { fileURLToPath } from 'node:url';
+
+import { fixtures } from './fixtures.mjs';
 
 const cli = process.env.UUVSMC_CLI;
 const work = process.env.UUVSMC_REPORT_WORK;
@@ -31,29 +34,21 @@ const repo = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..', '.
 const BUCKETS = 500;  // report::ReportOptions::buckets
 let browser;
 
-function run(args, expectCode = 0) {
-  const r = spawnSync(cli, args, { cwd: work, encoding: 'utf8', maxBuffer: 1 << 28 });
-  assert.equal(r.status, expectCode, `uuvsmc ${args.join(' ')}: exit ${r.status}\n${r.stderr}`);
-  return r;
-}
+const fx = fixtures(cli, work);
+const { run, readCsv } = fx;
 
-/// A numeric CSV (header row) as { names, cols: Map(name -> Float64Array), rows }.
-function readCsv(file) {
-  const lines = fs.readFileSync(path.join(work, file), 'utf8').split('\n');
-  assert.equal(lines.pop(), '', `${file} ends with a newline`);
-  const names = lines[0].split(',');
-  const rows = lines.length - 1;
-  const cols = new Map(names.map((n) => [n, new Float64Array(rows)]));
-  for (let r = 0; r < rows; ++r) {
-    const f = lines[r + 1].split(',');
-    assert.equal(f.length, names.length, `${file} line ${r + 2}`);
-    names.forEach((n, c) => { cols.get(n)[r] = f[c] === '' ? NaN : Number(f[c]); });
-  }
-  return { names, cols, rows };
-}
+/// The trace types each of plotly's partial bundles registers (Plotly.PlotSchema.get().traces, read once by hand
+/// from plotly.js-basic-dist-min 4.1.2, -cartesian-dist-min 4.1.1, -gl3d-dist-min 4.1.1).
+const BUNDLE_TRACES = {
+  basic: ['bar', 'pie', 'scatter'],
+  cartesian: ['bar', 'box', 'contour', 'heatmap', 'histogram', 'histogram2d', 'histogram2dcontour', 'image', 'pie',
+              'scatter', 'scatterternary', 'violin'],
+  gl3d: ['cone', 'isosurface', 'mesh3d', 'scatter', 'scatter3d', 'streamtube', 'surface', 'volume'],
+};
 
-/// Opens a report with the network blocked; returns { page, requests, errors, figures }.
-async function openReport(file, shot) {
+/// Opens a report with the network blocked; returns { page, requests, errors, figures }. `bundle`: the plotly.js
+/// bundle the page must embed.
+async function openReport(file, shot, bundle) {
   const context = await browser.newContext({ viewport: { width: 1280, height: 900 } });
   const page = await context.newPage();
   const url = 'file://' + path.join(work, file);
@@ -91,6 +86,18 @@ async function openReport(file, shot) {
   assert.equal(Number(rendered), Object.keys(figures).length, 'every figure rendered');
   assert.deepEqual(errors, [], 'no console error');
   assert.deepEqual(requests, [], 'no request left the page');
+  // The embedded bundle: its marker, its banner, the trace types it registers; every trace type of the page among them.
+  const embedded = await page.evaluate(() => {
+    const script = document.getElementById('uuvsmc-plotly');
+    return { bundle: script.dataset.bundle, banner: script.textContent.slice(0, 200),
+             registered: Object.keys(Plotly.PlotSchema.get().traces).sort() };
+  });
+  assert.equal(embedded.bundle, bundle, `${file} embeds the ${bundle} bundle`);
+  assert.ok(embedded.banner.includes(`plotly.js (${bundle} - minified) v`), embedded.banner);
+  assert.deepEqual(embedded.registered, BUNDLE_TRACES[bundle]);
+  const types = new Set(Object.values(figures).flatMap((traces) => traces.map((t) => t.type)));
+  assert.ok(types.size > 0);
+  for (const type of types) assert.ok(embedded.registered.includes(type), `${file}: trace type ${type} registered`);
   return { page, context, figures, atInteractive };
 }
 
@@ -149,40 +156,12 @@ function names(figures, id) {
 const DOF_ERRORS = ['e_x', 'e_y', 'e_z', 'e_phi_deg', 'e_theta_deg', 'e_psi_deg'];
 
 before(async () => {
-  fs.rmSync(work, { recursive: true, force: true });
-  fs.mkdirSync(work, { recursive: true });
-  run(['simulate', 'paper-s2', '--t-end', '5', '--csv-every', '5', '--log-sliding', '--out', 'sim']);
-  run(['report', 'sim']);
-  run(['reproduce', '--quick', '--out', 'repro']);
-  const certify = run(['verify', '--json']);
-  fs.writeFileSync(path.join(work, 'verify.json'), certify.stdout);
-  run(['report', 'verify.json']);
-  const audit = spawnSync(cli, ['verify', '--mode', 'audit', '--json'], { cwd: work, encoding: 'utf8' });
-  assert.ok(audit.status === 0 || audit.status === 1, audit.stderr);
-  fs.writeFileSync(path.join(work, 'audit.json'), audit.stdout);
-  run(['report', 'audit.json']);
-  fs.writeFileSync(path.join(work, 'tiny.yaml'), [
-    'campaign:',
-    '  name: tiny',
-    '  base: { scenario: paper-s1, controller: fstsmc, observer: none, gains: paper, integrator: rk4, t_end: 2 }',
-    '  samples: 6',
-    '  seed: 3',
-    '  vary:',
-    '    plant.mass: { relative_uniform: 0.1 }',
-    '    eta0[5]: { uniform: [-30, 30] }',
-    '  record: [rmse, saturation_fraction, status, envelope]',
-    '',
-  ].join('\n'));
-  run(['campaign', 'tiny.yaml', '--out', 'camp']);
-  run(['report', 'camp']);
-  // tune --history: an audit run (projection and solve phases, constraint rows) reported through its gains file, an
-  // observer run through its history file; the committed benchmark results.
-  fs.mkdirSync(path.join(work, 'tune'));
-  run(['tune', '--objective', 'bound', '--constraints', 'audit', '--history', '--quiet', '--out', 'tune/audit.yaml']);
-  run(['report', 'tune/audit.yaml']);
-  run(['tune', '--tune', 'observer', '--history', '--quiet', '--out', 'tune/obs.yaml']);
-  run(['report', 'tune/obs.yaml.history.json', '--out', 'tune/obs.html']);
-  run(['report', path.join(repo, 'benchmarks', 'results'), '--out', 'bench.html']);
+  fx.clean();
+  fx.simulate();
+  fx.reproduceQuick();
+  fx.verify();
+  fx.campaign();
+  fx.tuneAndBenchmarks(repo);
   browser = await chromium.launch({
     executablePath: chromiumPath,
     args: ['--no-sandbox', '--use-angle=swiftshader', '--enable-unsafe-swiftshader'],
@@ -192,7 +171,7 @@ before(async () => {
 after(async () => { if (browser) await browser.close(); });
 
 test('simulate report: every figure, every trace a CSV column, every row shown', async () => {
-  const { figures, context, atInteractive } = await openReport('sim/report.html', 'simulate');
+  const { figures, context, atInteractive } = await openReport('sim/report.html', 'simulate', 'gl3d');
   // Lazy: the first screen's figures (the 3D path at the top) drawn first, the rest after.
   assert.ok(atInteractive >= 1 && atInteractive < Object.keys(figures).length, `at interactive: ${atInteractive}`);
   assert.deepEqual(names(figures, 'fig-trajectory-3d'), ['reference η_d', 'vehicle η']);
@@ -219,7 +198,7 @@ test('simulate report: every figure, every trace a CSV column, every row shown',
 });
 
 test('reproduce report: Figs. 3-16 counterparts, and Tables 2 and 3 equal tables.json', async () => {
-  const { page, figures, context, atInteractive } = await openReport('repro/report.html', 'reproduce');
+  const { page, figures, context, atInteractive } = await openReport('repro/report.html', 'reproduce', 'gl3d');
   // Lazy: interactive once the first screen is drawn (Tables 2 and 3 there), before the figures further down.
   assert.ok(atInteractive < Object.keys(figures).length,
     `figures drawn at data-interactive: ${atInteractive} of ${Object.keys(figures).length}`);
@@ -259,7 +238,7 @@ test('reproduce report: Figs. 3-16 counterparts, and Tables 2 and 3 equal tables
 
 for (const [file, shot] of [['verify.html', 'verify-certify'], ['audit.html', 'verify-audit']]) {
   test(`verify report (${shot}): every condition with its margin, failing first`, async () => {
-    const { page, figures, context } = await openReport(file, shot);
+    const { page, figures, context } = await openReport(file, shot, 'basic');
     const j = JSON.parse(fs.readFileSync(path.join(work, file.replace('.html', '.json')), 'utf8'));
     const groups = j.mode === 'certify'
       ? j.theorems.map((t) => ({ id: `table-${t.id}`, items: t.conditions, ok: (c) => c.verdict === 'proven' }))
@@ -284,7 +263,7 @@ for (const [file, shot] of [['verify.html', 'verify-certify'], ['audit.html', 'v
 }
 
 test('campaign report: the envelope of envelope.csv, histograms of the ok samples, metrics against each varied parameter', async () => {
-  const { page, figures, context } = await openReport('camp/report.html', 'campaign');
+  const { page, figures, context } = await openReport('camp/report.html', 'campaign', 'cartesian');
   const lines = fs.readFileSync(path.join(work, 'camp/results.csv'), 'utf8').trim().split('\n');
   const header = lines[0].split(',');
   const rows = lines.slice(1).map((l) => l.split(','));  // no quoted fields: every sample is ok
@@ -372,7 +351,7 @@ async function checkChecks(page, id, solve) {
 }
 
 test('tune report (audit, through the gains file): history, gains beside the paper\'s, checks', async () => {
-  const { page, figures, context } = await openReport('tune/audit.html', 'tune-audit');
+  const { page, figures, context } = await openReport('tune/audit.html', 'tune-audit', 'basic');
   const j = JSON.parse(fs.readFileSync(path.join(work, 'tune/audit.yaml.history.json'), 'utf8'));
   const c = j.controller;
   assert.ok(c.history.some((r) => r.phase === 'projection') && c.history.some((r) => r.phase === 'solve'));
@@ -399,7 +378,7 @@ test('tune report (audit, through the gains file): history, gains beside the pap
 });
 
 test('tune report (observer, the history file): history, ESHSMO gains, checks', async () => {
-  const { page, figures, context } = await openReport('tune/obs.html', 'tune-observer');
+  const { page, figures, context } = await openReport('tune/obs.html', 'tune-observer', 'basic');
   const j = JSON.parse(fs.readFileSync(path.join(work, 'tune/obs.yaml.history.json'), 'utf8'));
   assert.equal(j.controller, undefined);
   checkHistory(figures, 'fig-observer-', j.observer);
@@ -413,7 +392,7 @@ test('tune report (observer, the history file): history, ESHSMO gains, checks', 
 });
 
 test('benchmark report: every value equals report.json (medians, CV error bars, per integrator)', async () => {
-  const { page, figures, context } = await openReport('bench.html', 'benchmarks');
+  const { page, figures, context } = await openReport('bench.html', 'benchmarks', 'basic');
   const j = JSON.parse(fs.readFileSync(path.join(repo, 'benchmarks', 'results', 'report.json'), 'utf8'));
   const check = (t) => {
     const values = t.error_x ? t.x : t.y;
