@@ -12,16 +12,11 @@ import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
-import { createRequire } from 'node:module';
 
-import { fixtures } from './fixtures.mjs';
+import { fixtures, testEnvironment } from './fixtures.mjs';
 
-const cli = process.env.UUVSMC_CLI;
-const work = process.env.UUVSMC_REPORT_WORK;
-const modules = process.env.UUVSMC_NODE_MODULES;
+const { cli, work, require } = testEnvironment();
 const firefoxPath = process.env.UUVSMC_FIREFOX || '/usr/bin/firefox-esr';
-assert.ok(cli && work && modules, 'UUVSMC_CLI, UUVSMC_REPORT_WORK and UUVSMC_NODE_MODULES must be set');
-const require = createRequire(path.join(modules, 'noop.js'));
 const puppeteer = require('puppeteer-core');
 
 const fx = fixtures(cli, work);

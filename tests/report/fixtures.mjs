@@ -3,7 +3,18 @@
 import assert from 'node:assert/strict';
 import { spawnSync } from 'node:child_process';
 import fs from 'node:fs';
+import { createRequire } from 'node:module';
 import path from 'node:path';
+
+/// The tests' environment (set by ctest): UUVSMC_CLI (the uuvsmc executable), UUVSMC_REPORT_WORK (a scratch
+/// folder) and UUVSMC_NODE_MODULES (tools/report/node_modules), with a `require` that loads from the latter.
+export function testEnvironment() {
+  const cli = process.env.UUVSMC_CLI;
+  const work = process.env.UUVSMC_REPORT_WORK;
+  const modules = process.env.UUVSMC_NODE_MODULES;
+  assert.ok(cli && work && modules, 'UUVSMC_CLI, UUVSMC_REPORT_WORK and UUVSMC_NODE_MODULES must be set');
+  return { cli, work, require: createRequire(path.join(modules, 'noop.js')) };
+}
 
 /// The fixtures of `cli` (the uuvsmc executable) in `work` (a scratch folder, emptied by clean()).
 export function fixtures(cli, work) {

@@ -20,15 +20,10 @@
 #include "uuvsmc/model/vehicle_params.hpp"
 #include "uuvsmc/scenario/scenario.hpp"
 #include "uuvsmc/tune/tune.hpp"
+#include "tune_samples.hpp"
 
 namespace uuvsmc::tune {
 namespace {
-
-std::vector<int> AllVariables() {
-  std::vector<int> v;
-  for (int j = 0; j < kVariables; ++j) v.push_back(j);
-  return v;
-}
 
 /// The paper's gains with every log-gain moved by `shift`·(a fixed pattern) and m by shift.
 control::FstsmcGains Perturbed(double shift) {
@@ -126,18 +121,17 @@ BOOST_AUTO_TEST_SUITE(gauss_newton)
 // with the default surrogate, at the paper's gains and a perturbed set: every matrix agrees to 1e-5 of its largest
 // entry.
 BOOST_AUTO_TEST_CASE(ggn_matrices_against_differences_of_per_sample_quantities, *boost::unit_test::label("slow")) {
-  scenario::Scenario s = scenario::FindBuiltinScenario("paper-s1");
-  s.t_end = 3.0;
+  const scenario::Scenario s = test::ShortPaperS1(3.0);
   const TrackingWeights w;
   TrackingEvaluator e(s, w, model::VehicleParams::Paper(), model::ThrusterLayout::Paper());
   e.SetSmoothing(kDefaultSmoothing, control::FstsmcGains{});
   for (const double shift : {0.0, 0.3}) {
     const control::FstsmcGains g = Perturbed(shift);
     TrackingGaussNewton ad;
-    const std::optional<TrackingJacobian> jac = e.SimulateWithGradient(g, AllVariables(), 1, 32, &ad);
+    const std::optional<TrackingJacobian> jac = e.SimulateWithGradient(g, test::AllTuneVariables(), 1, 32, &ad);
     BOOST_TEST_REQUIRE(jac.has_value());
     // The hook only reads: the run with it gives the plain run's Jacobian bit for bit.
-    const std::optional<TrackingJacobian> plain = e.SimulateWithGradient(g, AllVariables(), 1, 32);
+    const std::optional<TrackingJacobian> plain = e.SimulateWithGradient(g, test::AllTuneVariables(), 1, 32);
     BOOST_TEST_REQUIRE(plain.has_value());
     BOOST_TEST((plain->rmse == jac->rmse && plain->itse == jac->itse &&
                 plain->total_variation == jac->total_variation && plain->smooth_saturation == jac->smooth_saturation));
@@ -247,11 +241,10 @@ BOOST_AUTO_TEST_CASE(gauss_newton_option_is_validated) {
   o.gradient.reset();
   BOOST_CHECK_THROW(o.Validate(), InputError);
   // The Dual run itself refuses more variables than lanes.
-  scenario::Scenario s = scenario::FindBuiltinScenario("paper-s1");
-  s.t_end = 0.5;
+  const scenario::Scenario s = test::ShortPaperS1(0.5);
   TrackingEvaluator e(s, TrackingWeights{}, model::VehicleParams::Paper(), model::ThrusterLayout::Paper());
   TrackingGaussNewton gn;
-  BOOST_CHECK_THROW((void)e.SimulateWithGradient(control::FstsmcGains{}, AllVariables(), 1, 16, &gn), InputError);
+  BOOST_CHECK_THROW((void)e.SimulateWithGradient(control::FstsmcGains{}, test::AllTuneVariables(), 1, 16, &gn), InputError);
 }
 
 BOOST_AUTO_TEST_SUITE_END()

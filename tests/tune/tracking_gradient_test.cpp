@@ -19,21 +19,10 @@
 #include "uuvsmc/model/vehicle_params.hpp"
 #include "uuvsmc/scenario/scenario.hpp"
 #include "uuvsmc/tune/tune.hpp"
+#include "tune_samples.hpp"
 
 namespace uuvsmc::tune {
 namespace {
-
-std::vector<int> AllVariables() {
-  std::vector<int> v;
-  for (int j = 0; j < kVariables; ++j) v.push_back(j);
-  return v;
-}
-
-scenario::Scenario ShortS1(double t_end) {
-  scenario::Scenario s = scenario::FindBuiltinScenario("paper-s1");
-  s.t_end = t_end;
-  return s;
-}
 
 TrackingEvaluator Evaluator(const scenario::Scenario& s) {
   return TrackingEvaluator(s, TrackingWeights{}, model::VehicleParams::Paper(), model::ThrusterLayout::Paper());
@@ -113,10 +102,10 @@ BOOST_AUTO_TEST_CASE(allocation_with_clipping_against_hand_derivatives) {
 
 // The Dual run takes the double run's values (to the rounding of Eigen's product order).
 BOOST_AUTO_TEST_CASE(values_of_the_dual_run_equal_the_objective) {
-  TrackingEvaluator e = Evaluator(ShortS1(2.0));
+  TrackingEvaluator e = Evaluator(test::ShortPaperS1(2.0));
   const control::FstsmcGains g;
   const std::optional<TrackingTerms> t = e.Simulate(g);
-  const std::optional<TrackingJacobian> j = e.SimulateWithGradient(g, AllVariables(), 2);
+  const std::optional<TrackingJacobian> j = e.SimulateWithGradient(g, test::AllTuneVariables(), 2);
   BOOST_TEST_REQUIRE(t.has_value());
   BOOST_TEST_REQUIRE(j.has_value());
   for (int i = 0; i < kDof; ++i) {
@@ -145,7 +134,7 @@ void CheckAgainstCentralDifferences(TrackingEvaluator& e, const TrackingTerms& r
   };
   for (const double shift : shifts) {
     const control::FstsmcGains g = Perturbed(shift);
-    const std::optional<TrackingJacobian> jac = e.SimulateWithGradient(g, AllVariables(), 2);
+    const std::optional<TrackingJacobian> jac = e.SimulateWithGradient(g, test::AllTuneVariables(), 2);
     const std::optional<TrackingTerms> at = e.Simulate(g);
     BOOST_TEST_REQUIRE(jac.has_value());
     BOOST_TEST_REQUIRE(at.has_value());
@@ -186,7 +175,7 @@ void CheckAgainstCentralDifferences(TrackingEvaluator& e, const TrackingTerms& r
 // differences take h = 1e-7, which crosses few: relative 1e-6 of each entry plus 1e-6 of the row's largest, plus
 // the difference's own rounding 8ε|term|/h.
 BOOST_AUTO_TEST_CASE(jacobian_against_central_differences) {
-  TrackingEvaluator e = Evaluator(ShortS1(3.0));
+  TrackingEvaluator e = Evaluator(test::ShortPaperS1(3.0));
   const TrackingWeights w;
   const std::optional<TrackingTerms> ref = e.Simulate(control::FstsmcGains{});
   BOOST_TEST_REQUIRE(ref.has_value());
@@ -280,7 +269,7 @@ BOOST_AUTO_TEST_CASE(law_with_zero_epsilon_is_bit_identical) {
 // objective's run through the registry (sim::RunClosedLoop, control::Fstsmc, its sink): the same terms to the
 // rounding of Eigen's product order, and the same count of saturated samples.
 BOOST_AUTO_TEST_CASE(own_loop_equals_the_registry_run) {
-  TrackingEvaluator e = Evaluator(ShortS1(3.0));
+  TrackingEvaluator e = Evaluator(test::ShortPaperS1(3.0));
   for (const double shift : {0.0, 0.3}) {
     const control::FstsmcGains g = Perturbed(shift);
     const std::optional<TrackingTerms> t = e.Simulate(g);
@@ -302,7 +291,7 @@ BOOST_AUTO_TEST_CASE(own_loop_equals_the_registry_run) {
 // objective is smooth, so a step of 1e-5, which crosses kinks of the exact loop (errors up to 3e-5 there), agrees
 // to relative 1e-6 of each row's largest derivative (plus the difference's rounding and its h² error).
 BOOST_AUTO_TEST_CASE(smoothed_jacobian_against_central_differences) {
-  TrackingEvaluator e = Evaluator(ShortS1(3.0));
+  TrackingEvaluator e = Evaluator(test::ShortPaperS1(3.0));
   const TrackingWeights w;
   TrackingSmoothing sm = kDefaultSmoothing;
   sm.clip_width = 20.0;
@@ -318,12 +307,12 @@ BOOST_AUTO_TEST_CASE(smoothed_jacobian_against_central_differences) {
 // The lane count changes how the directions are grouped, not the numbers: 8, 16 and 32 lanes give the same
 // Jacobian to rounding.
 BOOST_AUTO_TEST_CASE(lane_counts_give_the_same_jacobian) {
-  TrackingEvaluator e = Evaluator(ShortS1(1.0));
+  TrackingEvaluator e = Evaluator(test::ShortPaperS1(1.0));
   e.SetSmoothing(kDefaultSmoothing, control::FstsmcGains{});
   const control::FstsmcGains g = Perturbed(0.2);
-  const std::optional<TrackingJacobian> j8 = e.SimulateWithGradient(g, AllVariables(), 2, 8);
+  const std::optional<TrackingJacobian> j8 = e.SimulateWithGradient(g, test::AllTuneVariables(), 2, 8);
   for (const int lanes : {16, 32}) {
-    const std::optional<TrackingJacobian> j = e.SimulateWithGradient(g, AllVariables(), 2, lanes);
+    const std::optional<TrackingJacobian> j = e.SimulateWithGradient(g, test::AllTuneVariables(), 2, lanes);
     BOOST_TEST_REQUIRE(j8.has_value());
     BOOST_TEST_REQUIRE(j.has_value());
     BOOST_TEST((j->rmse - j8->rmse).cwiseAbs().maxCoeff() <= 1e-12 * j8->rmse.cwiseAbs().maxCoeff());

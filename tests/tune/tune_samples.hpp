@@ -1,7 +1,11 @@
 // Gain sets the tuner tests share.
 #pragma once
 
+#include <vector>
+
 #include "uuvsmc/control/gains.hpp"
+#include "uuvsmc/scenario/scenario.hpp"
+#include "uuvsmc/tune/tune.hpp"
 
 namespace uuvsmc::test {
 
@@ -16,6 +20,20 @@ inline control::FstsmcGains GenericTuneGains() {
   g.K3 << 0.9, 1.7, 1.4, 2.5, 1.1, 2.6;
   g.K4 << 3.0, 9.0, 6.0, 1.5, 4.0, 20.0;
   return g;
+}
+
+/// Every variable of x (tune::VariablesOf: the 30 log-gains and m), for SimulateWithGradient.
+inline std::vector<int> AllTuneVariables() {
+  std::vector<int> v;
+  for (int j = 0; j < tune::kVariables; ++j) v.push_back(j);
+  return v;
+}
+
+/// paper-s1 over its first `t_end` s.
+inline scenario::Scenario ShortPaperS1(double t_end) {
+  scenario::Scenario s = scenario::FindBuiltinScenario("paper-s1");
+  s.t_end = t_end;
+  return s;
 }
 
 }  // namespace uuvsmc::test
