@@ -39,6 +39,7 @@ CASES = [
     ("uuvsmc.tune(method='pso', smoothing=0.01)", ["tune", "--method", "pso", "--smoothing", "0.01"]),
     ("uuvsmc.tune(risk='cvar:2')", ["tune", "--risk", "cvar:2"]),
     ("uuvsmc.tune(robust='missing.yaml')", ["tune", "--robust", "missing.yaml"]),
+    ("uuvsmc.tune(fix='C,K9')", ["tune", "--fix", "C,K9"]),
 ]
 
 

@@ -176,6 +176,33 @@ int RunObserverTune(const TuneArgs& args, const tune::TuneOptions& o, const io::
 int FinishControllerTune(const TuneArgs& args, const tune::TuneOptions& o, const tune::TuneResult& r,
                          const std::filesystem::path& out_path, std::ostream& out, std::ostream& err);
 
+/// --fix KINDS (docs/tuning.md "Fixed gains"): every gain of each listed kind held at its start value (lower = upper
+/// bound). @throws InputError naming --fix: an unknown or repeated kind, nothing left free, or --tune observer
+/// (whose controller gains are not tuned).
+void FixGainKinds(const TuneArgs& args, tune::TuneOptions* o) {
+  constexpr std::array<const char*, tune::kGainsPerDof> kKinds = {"C", "K1", "K2", "K3", "K4"};
+  const std::string allowed = "a comma-separated list of distinct gain kinds from C, K1, K2, K3, K4";
+  if (args.target == "observer") throw InputError("--fix", args.fix, "only with --tune controller or both");
+  std::array<bool, tune::kGainsPerDof> fixed{};
+  std::size_t begin = 0;
+  while (begin <= args.fix.size()) {
+    const std::size_t end = std::min(args.fix.find(',', begin), args.fix.size());
+    const std::string kind = args.fix.substr(begin, end - begin);
+    const auto it = std::find_if(kKinds.begin(), kKinds.end(), [&](const char* k) { return kind == k; });
+    if (it == kKinds.end() || fixed[static_cast<std::size_t>(it - kKinds.begin())]) {
+      throw InputError("--fix", args.fix, allowed);
+    }
+    fixed[static_cast<std::size_t>(it - kKinds.begin())] = true;
+    begin = end + 1;
+  }
+  if (std::all_of(fixed.begin(), fixed.end(), [](bool f) { return f; }) && !o->free_m) {
+    throw InputError("--fix", args.fix, "at least one gain kind left free (or --free-m)");
+  }
+  for (int j = 0; j < tune::kGainsPerDof; ++j) {
+    if (fixed[static_cast<std::size_t>(j)]) o->bounds.Fix(j, o->start);
+  }
+}
+
 }  // namespace
 
 ResolvedTune ResolveTuneOptions(const TuneArgs& args, const scenario::Scenario* scenario,
@@ -259,6 +286,7 @@ ResolvedTune ResolveTuneOptions(const TuneArgs& args, const scenario::Scenario* 
     o.thrust_fraction = ParseDouble("--thrust-fraction", args.thrust_fraction, 1e-6, 1.0, "a fraction in [1e-6, 1]");
   }
   o.free_m = args.free_m;
+  if (!args.fix.empty()) FixGainKinds(args, &o);
   // Honest outcomes: the wall-clock limit (docs/tuning.md "Outcomes").
   if (!args.max_time.empty()) {
     o.max_time = ParseDouble("--max-time", args.max_time, 1e-3, 1e6, "a number of seconds in [0.001, 1e6]");

@@ -197,6 +197,9 @@ class CommandLine {
     tune_->add_option("--vehicle", tune_args_.vehicle,
                       VehicleChoices() + " or a vehicle YAML file (default: the scenario's, else paper)");
     tune_->add_flag("--free-m", tune_args_.free_m, "let m vary (m >= 2 + margin); default m fixed at 3");
+    tune_->add_option("--fix", tune_args_.fix,
+                      "gain kinds held at the start (the paper's gains), comma-separated from C, K1, K2, K3, K4 "
+                      "(default none: all free)");
     tune_->add_flag("--quiet", tune_args_.quiet, "no per-iteration progress");
     tune_->add_option("--ipopt-print-level", tune_args_.ipopt_print_level,
                       "Ipopt's own log level (default 0: none)");

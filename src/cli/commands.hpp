@@ -69,6 +69,7 @@ struct TuneArgs {
   std::string smooth_excess;  // --smooth-excess W (N)
   std::string vehicle;  // empty: the scenario's, else paper
   bool free_m{false};
+  std::string fix;  // --fix KINDS: comma-separated gain kinds (C, K1..K4) held at the start; empty: none
   bool quiet{false};
   // Honest outcomes (docs/tuning.md "Outcomes"): a wall-clock limit, and writing the best point of a run that is
   // not accepted.

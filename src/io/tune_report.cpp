@@ -36,9 +36,18 @@ std::string TermsLine(const char* label, const tune::TrackingTerms& t) {
 }  // namespace
 
 std::string TuneHeaderText(const tune::TuneOptions& o) {
-  return fmt::format("uuvsmc tune: objective {}, constraints {}, scenario {}, margin {}, m {}\n",
+  // The gain kinds every DOF of which the bounds hold at one value (--fix).
+  constexpr const char* kKinds[tune::kGainsPerDof] = {"C", "K1", "K2", "K3", "K4"};
+  std::string fixed;
+  for (int j = 0; j < tune::kGainsPerDof; ++j) {
+    if ((o.bounds.lower[j].array() == o.bounds.upper[j].array()).all()) {
+      fixed += (fixed.empty() ? "" : ", ") + std::string(kKinds[j]);
+    }
+  }
+  return fmt::format("uuvsmc tune: objective {}, constraints {}, scenario {}, margin {}, m {}{}\n",
                      tune::ToString(o.objective), tune::ToString(o.constraints), o.scenario.name, G(o.margins.eigen),
-                     o.free_m ? "free" : "fixed at " + G(o.start.m));
+                     o.free_m ? "free" : "fixed at " + G(o.start.m),
+                     fixed.empty() ? std::string() : "; held at the start: " + fixed);
 }
 
 std::string TuneAssumptionsText(const std::string& vehicle, const std::string& vehicle_source,

@@ -261,6 +261,14 @@ control::FstsmcGains GainsOf(const Eigen::VectorXd& x, const control::FstsmcGain
   return g;
 }
 
+void HoldFixedGains(const GainBounds& bounds, control::FstsmcGains* gains) noexcept {
+  for (int j = 0; j < kGainsPerDof; ++j) {
+    for (int i = 0; i < kDof; ++i) {
+      if (bounds.lower[j][i] == bounds.upper[j][i]) GainVector(*gains, j)[i] = bounds.lower[j][i];
+    }
+  }
+}
+
 // The pieces shared with the robust and PSO solvers (src/tune/setup.hpp).
 
 ProblemSetup BaseSetup(const TuneOptions& o, double m_fixed) {
@@ -512,6 +520,7 @@ TuneResult Tune(const TuneOptions& options, const ProgressCallback& progress) {
     x = out.x;
   }
   result.start = GainsOf(x, options.start);
+  HoldFixedGains(options.bounds, &result.start);
 
   // 2. The objective. For kBound, C is held at the start's value: T₃ measures only the reaching phase of s and
   //    falls monotonically as C → 0 (s(0) = ė(0) + C e(0) shrinks), while the sliding phase e → 0 at rate C,
@@ -556,6 +565,7 @@ TuneResult Tune(const TuneOptions& options, const ProgressCallback& progress) {
     result.returned_best_feasible = true;
   }
   result.gains = GainsOf(x_final, options.start);
+  HoldFixedGains(options.bounds, &result.gains);
   result.evaluations += problem.evaluations();
   result.hessian_evaluations = problem.hessian_calls();
   result.hessian_reruns = problem.hessian_reruns();

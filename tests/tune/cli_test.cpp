@@ -9,6 +9,7 @@
 #include <string>
 
 #include "run_cli.hpp"
+#include "uuvsmc/control/gains.hpp"
 #include "uuvsmc/io/gains_yaml.hpp"
 
 namespace {
@@ -58,6 +59,12 @@ BOOST_AUTO_TEST_CASE(bad_input_is_exit_2_and_writes_nothing) {
       {"tune --hessian gauss-newton --gradient central --out g.yaml", "--hessian = gauss-newton"},
       {"tune --hessian gauss-newton --objective bound --out g.yaml", "--hessian = gauss-newton"},
       {"tune --hessian lbfgs --method pso --out g.yaml", "--hessian = lbfgs"},
+      {"tune --fix K5 --out g.yaml", "--fix = K5"},
+      {"tune --fix C,C --out g.yaml", "--fix = C,C"},
+      {"tune --fix K1, --out g.yaml", "--fix = K1,"},
+      {"tune --fix c --out g.yaml", "--fix = c"},
+      {"tune --fix C,K1,K2,K3,K4 --out g.yaml", "--fix = C,K1,K2,K3,K4"},  // nothing free
+      {"tune --tune observer --fix C --out g.yaml", "--fix = C"},
   };
   for (const auto& c : cases) {
     const auto r = RunCli(c.args, dir.path());
@@ -95,6 +102,29 @@ BOOST_AUTO_TEST_CASE(bound_run_writes_a_file_verify_passes, *boost::unit_test::l
                             dir.path())
                          .exit_code == 0);
   BOOST_TEST(uuvsmc::test::ReadAll(dir.path() / "g2.yaml") == first);
+}
+
+// --fix K1,K2,K3,K4 on the first 4 s of paper-s1 with the exact gradient: the C-only problem that Ipopt solves to
+// its tolerance (tests/tune/convergence_test.cpp, through the library), here from the CLI: exit 0, converged, K1..K4
+// exactly the paper's in the written file, C moved, and `verify --gains` proves the file on its own.
+BOOST_AUTO_TEST_CASE(fixed_gain_kinds_stay_at_the_start_and_c_only_converges, *boost::unit_test::label("slow")) {
+  ScratchDir dir("tune_fix");
+  std::ofstream(dir.path() / "s1_4s.yaml") << "name: s1-4s\nbase: paper-s1\nt_end: 4\n";
+  const auto r = RunCli("tune --scenario s1_4s.yaml --gradient exact --fix K1,K2,K3,K4 --max-iter 200 --quiet "
+                        "--out g.yaml",
+                        dir.path());
+  BOOST_TEST_REQUIRE(r.exit_code == 0, r.out << r.err);
+  BOOST_TEST(r.out.find("m fixed at 3; held at the start: K1, K2, K3, K4\n") != std::string::npos, r.out);
+  BOOST_TEST(r.out.find("outcome: converged (tolerance met)") != std::string::npos, r.out);
+  const uuvsmc::io::GainsFile file = uuvsmc::io::LoadGainsYaml((dir.path() / "g.yaml").string());
+  const uuvsmc::control::FstsmcGains paper;
+  BOOST_TEST(file.fstsmc.m == paper.m);
+  BOOST_TEST((file.fstsmc.K1.array() == paper.K1.array()).all());
+  BOOST_TEST((file.fstsmc.K2.array() == paper.K2.array()).all());
+  BOOST_TEST((file.fstsmc.K3.array() == paper.K3.array()).all());
+  BOOST_TEST((file.fstsmc.K4.array() == paper.K4.array()).all());
+  BOOST_TEST((file.fstsmc.C - paper.C).cwiseAbs().maxCoeff() > 1e-3);  // C was tuned
+  BOOST_TEST(RunCli("verify --gains g.yaml --scenario s1_4s.yaml", dir.path()).exit_code == 0);
 }
 
 BOOST_AUTO_TEST_SUITE_END()

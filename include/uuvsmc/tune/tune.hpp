@@ -361,6 +361,9 @@ using ProgressCallback = std::function<void(const IterationInfo&)>;
 [[nodiscard]] Eigen::VectorXd VariablesOf(const control::FstsmcGains& gains);
 /// The gain set of x (the other fields of `base`, e.g. vf_dot_mode, kept).
 [[nodiscard]] control::FstsmcGains GainsOf(const Eigen::VectorXd& x, const control::FstsmcGains& base);
+/// Every gain that `bounds` hold (lower = upper, --fix) set to that bound exactly: exp(log k) is k only to an ulp or
+/// two, and a held gain is reported and written as the start's, bit for bit (the start and returned gains of a run).
+void HoldFixedGains(const GainBounds& bounds, control::FstsmcGains* gains) noexcept;
 
 /// g(x) with the margins subtracted, and its exact Jacobian (kConstraints × kVariables, dense) if jac ≠ nullptr.
 void EvaluateConstraints(const Eigen::VectorXd& x, const Margins& margins, const verify::BoundAssumptions& as,
