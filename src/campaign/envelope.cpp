@@ -10,11 +10,9 @@
 #include <numbers>
 #include <stdexcept>
 
-namespace uuvsmc::campaign {
+#include "uuvsmc/core/types.hpp"
 
-namespace {
-const char* const kDofNames[6] = {"x", "y", "z", "phi", "theta", "psi"};
-}  // namespace
+namespace uuvsmc::campaign {
 
 void EnvelopeSink::Begin(const sim::RunInfo& info) {
   n_periods_ = info.n_periods > 0 ? info.n_periods : 1;

@@ -13,6 +13,7 @@
 #include "uuvsmc/core/errors.hpp"
 #include "uuvsmc/core/format.hpp"
 #include "uuvsmc/core/status.hpp"
+#include "uuvsmc/core/types.hpp"
 #include "uuvsmc/io/gains_yaml.hpp"
 #include "uuvsmc/io/scenario_yaml.hpp"
 #include "uuvsmc/model/kinematics.hpp"
@@ -29,7 +30,6 @@ namespace uuvsmc::campaign {
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
-const char* const kDofNames[6] = {"x", "y", "z", "phi", "theta", "psi"};
 
 /// The field's relative path under `base_dir` (a relative file name in the campaign file is the campaign folder's).
 std::string InBaseDir(const std::string& name_or_file, const std::filesystem::path& base_dir) {

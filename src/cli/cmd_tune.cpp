@@ -180,7 +180,7 @@ int FinishControllerTune(const TuneArgs& args, const tune::TuneOptions& o, const
 /// bound). @throws InputError naming --fix: an unknown or repeated kind, nothing left free, or --tune observer
 /// (whose controller gains are not tuned).
 void FixGainKinds(const TuneArgs& args, tune::TuneOptions* o) {
-  constexpr std::array<const char*, tune::kGainsPerDof> kKinds = {"C", "K1", "K2", "K3", "K4"};
+  const auto& kKinds = tune::kGainKindNames;
   const std::string allowed = "a comma-separated list of distinct gain kinds from C, K1, K2, K3, K4";
   if (args.target == "observer") throw InputError("--fix", args.fix, "only with --tune controller or both");
   std::array<bool, tune::kGainsPerDof> fixed{};

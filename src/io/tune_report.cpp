@@ -37,11 +37,10 @@ std::string TermsLine(const char* label, const tune::TrackingTerms& t) {
 
 std::string TuneHeaderText(const tune::TuneOptions& o) {
   // The gain kinds every DOF of which the bounds hold at one value (--fix).
-  constexpr const char* kKinds[tune::kGainsPerDof] = {"C", "K1", "K2", "K3", "K4"};
   std::string fixed;
   for (int j = 0; j < tune::kGainsPerDof; ++j) {
     if ((o.bounds.lower[j].array() == o.bounds.upper[j].array()).all()) {
-      fixed += (fixed.empty() ? "" : ", ") + std::string(kKinds[j]);
+      fixed += (fixed.empty() ? "" : ", ") + std::string(tune::kGainKindNames[static_cast<std::size_t>(j)]);
     }
   }
   return fmt::format("uuvsmc tune: objective {}, constraints {}, scenario {}, margin {}, m {}{}\n",

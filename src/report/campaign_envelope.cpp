@@ -10,13 +10,13 @@
 
 #include "csv.hpp"
 #include "uuvsmc/core/status.hpp"
+#include "uuvsmc/core/types.hpp"
 
 namespace uuvsmc::report {
 namespace {
 
 using nlohmann::json;
 
-constexpr std::array<const char*, 6> kDof{"x", "y", "z", "phi", "theta", "psi"};
 constexpr std::array<const char*, 6> kSymbol{"x", "y", "z", "φ", "θ", "ψ"};
 constexpr std::array<const char*, 6> kUnit{"m", "m", "m", "deg", "deg", "deg"};
 constexpr const char* kBand = "#1f77b4";
@@ -70,7 +70,7 @@ json CampaignEnvelopeItems(const FileSource& files, const json& summary) {
                  {"legend", {{"orientation", "h"}}}};
   for (int k = 1; k <= 6; ++k) {
     const auto d = static_cast<std::size_t>(k - 1);
-    const std::string dof = kDof[d];
+    const std::string dof = kDofNames[d];
     const auto add = [&](const std::string& q, const std::string& label, json line, const char* fill) {
       const std::string c = dof + "_" + q;
       json tr = {{"type", "scatter"}, {"mode", "lines"}, {"name", label}, {"x", Values(time)},

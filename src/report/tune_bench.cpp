@@ -10,6 +10,7 @@
 
 #include "docs.hpp"
 #include "uuvsmc/core/status.hpp"
+#include "uuvsmc/tune/tune.hpp"
 
 namespace uuvsmc::report {
 namespace {
@@ -18,7 +19,6 @@ using nlohmann::json;
 
 constexpr const char* kTuneKind = "uuvsmc tune history";  // io::kTuneHistoryKind (io/tune_history.hpp)
 constexpr std::array<const char*, 6> kDofName{"x", "y", "z", "φ", "θ", "ψ"};
-constexpr std::array<const char*, 5> kFstsmcGains{"C", "K1", "K2", "K3", "K4"};
 constexpr std::array<const char*, 5> kEshsmoGains{"beta1", "beta2", "beta3", "l1", "l2"};
 /// start, returned, paper: grey, the run's blue, the paper's red.
 constexpr std::array<const char*, 3> kWhich{"start", "returned", "paper"};
@@ -249,11 +249,13 @@ void GainItems(const Reader& rd, const json& solve, const std::string& path, boo
     rows.push_back(json::array({Cell("m"), Cell("—"), Cell(Num(*m[0]), "", {{"start", *m[0]}}),
                                 Cell(Num(*m[1]), "", {{"returned", *m[1]}}), Cell(Num(*m[2]), "", {{"paper", *m[2]}}),
                                 Cell(Num(ratio(*m[1], *m[2]), "{:.4g}"))}));
-    for (std::size_t g = 0; g < kFstsmcGains.size(); ++g) {
+    for (std::size_t g = 0; g < tune::kGainKindNames.size(); ++g) {
       std::array<const json*, 3> v{};
-      for (std::size_t w = 0; w < 3; ++w) v[w] = &rd.Numbers(*sets[w], kFstsmcGains[g], gp + "." + kWhich[w], 6);
+      for (std::size_t w = 0; w < 3; ++w) {
+        v[w] = &rd.Numbers(*sets[w], tune::kGainKindNames[g], gp + "." + kWhich[w], 6);
+      }
       for (std::size_t k = 0; k < 6; ++k) {
-        rows.push_back(json::array({Cell(kFstsmcGains[g]), Cell(kDofName[k]),
+        rows.push_back(json::array({Cell(tune::kGainKindNames[g]), Cell(kDofName[k]),
                                     Cell(Num((*v[0])[k]), "", {{"start", (*v[0])[k]}}),
                                     Cell(Num((*v[1])[k]), "", {{"returned", (*v[1])[k]}}),
                                     Cell(Num((*v[2])[k]), "", {{"paper", (*v[2])[k]}}),
@@ -264,7 +266,7 @@ void GainItems(const Reader& rd, const json& solve, const std::string& path, boo
         traces.push_back({{"type", "bar"}, {"name", kWhich[w]}, {"legendgroup", kWhich[w]}, {"showlegend", g == 0},
                           {"x", json(std::vector<std::string>(kDofName.begin(), kDofName.end()))}, {"y", *v[w]},
                           {"marker", {{"color", kWhichColour[w]}}}, {"xaxis", "x" + axis}, {"yaxis", "y" + axis},
-                          {"meta", {{"source", rd.display()}, {"gain", kFstsmcGains[g]}, {"which", kWhich[w]}}}});
+                          {"meta", {{"source", rd.display()}, {"gain", tune::kGainKindNames[g]}, {"which", kWhich[w]}}}});
       }
     }
   } else {
@@ -291,9 +293,9 @@ void GainItems(const Reader& rd, const json& solve, const std::string& path, boo
   if (fstsmc) {
     layout["height"] = 560;
     layout["grid"] = {{"rows", 2}, {"columns", 3}, {"pattern", "independent"}};
-    for (std::size_t g = 0; g < kFstsmcGains.size(); ++g) {
+    for (std::size_t g = 0; g < tune::kGainKindNames.size(); ++g) {
       const std::string axis = g == 0 ? "" : std::to_string(g + 1);
-      layout["yaxis" + axis] = {{"type", "log"}, {"title", {{"text", kFstsmcGains[g]}}}, {"exponentformat", "e"}};
+      layout["yaxis" + axis] = {{"type", "log"}, {"title", {{"text", tune::kGainKindNames[g]}}}, {"exponentformat", "e"}};
       layout["xaxis" + axis] = {{"title", {{"text", "DOF"}}}};
     }
   } else {

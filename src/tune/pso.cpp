@@ -135,8 +135,7 @@ TuneResult TuneWithPso(const TuneOptions& options, const PsoOptions& pso, const 
   for (int j = 0; j < kVariables; ++j) {
     if (s.x_lower[j] != s.x_upper[j]) context->free.push_back(j);
   }
-  result.start = GainsOf(x0, options.start);
-  HoldFixedGains(options.bounds, &result.start);
+  result.start = ReturnedGainsOf(x0, options);
   result.objective_start = Score(s, x0);
 
   const auto generations = static_cast<unsigned>(pso.evaluations / pso.population - 1);
@@ -190,8 +189,7 @@ TuneResult TuneWithPso(const TuneOptions& options, const PsoOptions& pso, const 
   // outcome is "stopped" and `uuvsmc tune --method pso` exits 1 (docs/tuning.md "Outcomes").
   result.outcome = Outcome::kStopped;
   result.outcome_reason = result.time_limit_hit ? "time limit" : "evaluation budget spent (no convergence test)";
-  result.gains = GainsOf(best_x, options.start);
-  HoldFixedGains(options.bounds, &result.gains);
+  result.gains = ReturnedGainsOf(best_x, options);
   result.objective_final = best_f;
   result.returned_best_feasible = false;  // no Ipopt iterate: the swarm's best point
   if (tracking) {

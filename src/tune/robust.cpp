@@ -474,8 +474,7 @@ RobustResult RobustTune(const TuneOptions& options, const std::vector<RobustSamp
 
   Eigen::VectorXd xg = VariablesOf(options.start);
   for (Eigen::Index j = 0; j < xg.size(); ++j) xg[j] = std::clamp(xg[j], s.x_lower[j], s.x_upper[j]);
-  result.tune.start = GainsOf(xg, options.start);
-  HoldFixedGains(options.bounds, &result.tune.start);
+  result.tune.start = ReturnedGainsOf(xg, options);
   if (!problem.CostsAt(xg, &result.costs_start)) {
     throw InputError("start", "gains", "a start whose runs on every sample succeed");
   }
@@ -519,8 +518,7 @@ RobustResult RobustTune(const TuneOptions& options, const std::vector<RobustSamp
   const auto& best = problem.best();
   const Eigen::VectorXd x_final = best ? best->x : Eigen::VectorXd(out.x.head(kVariables));
   result.tune.returned_best_feasible = best && !(best->x == out.x.head(kVariables));
-  result.tune.gains = GainsOf(x_final, options.start);
-  HoldFixedGains(options.bounds, &result.tune.gains);
+  result.tune.gains = ReturnedGainsOf(x_final, options);
   (void)problem.CostsAt(x_final, &result.costs_final);
   result.risk_final = RiskOf(result.costs_final, risk);
   result.tune.objective_final = result.risk_final;

@@ -33,7 +33,6 @@ auto& GainVector(Gains& g, int j) {
   }
 }
 
-constexpr const char* kGainNames[kGainsPerDof] = {"C", "K1", "K2", "K3", "K4"};
 
 void RequireMargin(const char* field, double x) {
   if (!(std::isfinite(x) && x > 0.0 && x < 1.0)) throw InputError(field, FormatValue(x), "a margin in (0, 1)");
@@ -158,7 +157,7 @@ void TuneOptions::Validate() const {
   reference.Validate();
   for (int j = 0; j < kGainsPerDof; ++j) {
     for (int i = 0; i < kDof; ++i) {
-      const std::string field = std::string("bounds.") + kGainNames[j] + "[" + std::to_string(i) + "]";
+      const std::string field = std::string("bounds.") + kGainKindNames[static_cast<std::size_t>(j)] + "[" + std::to_string(i) + "]";
       if (!(std::isfinite(bounds.lower[j][i]) && bounds.lower[j][i] > 0.0 && std::isfinite(bounds.upper[j][i]) &&
             bounds.upper[j][i] >= bounds.lower[j][i])) {
         throw InputError(field, FormatValue(bounds.lower[j][i]) + ".." + FormatValue(bounds.upper[j][i]),
@@ -261,12 +260,14 @@ control::FstsmcGains GainsOf(const Eigen::VectorXd& x, const control::FstsmcGain
   return g;
 }
 
-void HoldFixedGains(const GainBounds& bounds, control::FstsmcGains* gains) noexcept {
+control::FstsmcGains ReturnedGainsOf(const Eigen::VectorXd& x, const TuneOptions& options) {
+  control::FstsmcGains g = GainsOf(x, options.start);
   for (int j = 0; j < kGainsPerDof; ++j) {
     for (int i = 0; i < kDof; ++i) {
-      if (bounds.lower[j][i] == bounds.upper[j][i]) GainVector(*gains, j)[i] = bounds.lower[j][i];
+      if (options.bounds.lower[j][i] == options.bounds.upper[j][i]) GainVector(g, j)[i] = options.bounds.lower[j][i];
     }
   }
+  return g;
 }
 
 // The pieces shared with the robust and PSO solvers (src/tune/setup.hpp).
@@ -519,8 +520,7 @@ TuneResult Tune(const TuneOptions& options, const ProgressCallback& progress) {
     result.history.insert(result.history.end(), out.history.begin(), out.history.end());
     x = out.x;
   }
-  result.start = GainsOf(x, options.start);
-  HoldFixedGains(options.bounds, &result.start);
+  result.start = ReturnedGainsOf(x, options);
 
   // 2. The objective. For kBound, C is held at the start's value: T₃ measures only the reaching phase of s and
   //    falls monotonically as C → 0 (s(0) = ė(0) + C e(0) shrinks), while the sliding phase e → 0 at rate C,
@@ -564,8 +564,7 @@ TuneResult Tune(const TuneOptions& options, const ProgressCallback& progress) {
     result.tracking_final = best->terms;
     result.returned_best_feasible = true;
   }
-  result.gains = GainsOf(x_final, options.start);
-  HoldFixedGains(options.bounds, &result.gains);
+  result.gains = ReturnedGainsOf(x_final, options);
   result.evaluations += problem.evaluations();
   result.hessian_evaluations = problem.hessian_calls();
   result.hessian_reruns = problem.hessian_reruns();

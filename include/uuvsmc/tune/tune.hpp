@@ -43,6 +43,8 @@
 namespace uuvsmc::tune {
 
 inline constexpr int kGainsPerDof = 5;                     ///< C, K₁, K₂, K₃, K₄
+/// The gain kinds' names, in the order of x (as in gains files, the constraints' fields and `tune --fix`).
+inline constexpr std::array<const char*, kGainsPerDof> kGainKindNames{"C", "K1", "K2", "K3", "K4"};
 inline constexpr int kVariables = kDof * kGainsPerDof + 1;  ///< 30 log-gains and m
 inline constexpr int kMIndex = kDof * kGainsPerDof;
 inline constexpr int kConstraintsPerDof = 6;
@@ -361,9 +363,10 @@ using ProgressCallback = std::function<void(const IterationInfo&)>;
 [[nodiscard]] Eigen::VectorXd VariablesOf(const control::FstsmcGains& gains);
 /// The gain set of x (the other fields of `base`, e.g. vf_dot_mode, kept).
 [[nodiscard]] control::FstsmcGains GainsOf(const Eigen::VectorXd& x, const control::FstsmcGains& base);
-/// Every gain that `bounds` hold (lower = upper, --fix) set to that bound exactly: exp(log k) is k only to an ulp or
-/// two, and a held gain is reported and written as the start's, bit for bit (the start and returned gains of a run).
-void HoldFixedGains(const GainBounds& bounds, control::FstsmcGains* gains) noexcept;
+/// GainsOf(x, options.start) with every gain that options.bounds hold (lower = upper, --fix) set to that bound
+/// exactly: exp(log k) is k only to an ulp or two, and a held gain is reported and written as the start's, bit for
+/// bit. The start and returned gains of every solver (Ipopt, robust, PSO).
+[[nodiscard]] control::FstsmcGains ReturnedGainsOf(const Eigen::VectorXd& x, const TuneOptions& options);
 
 /// g(x) with the margins subtracted, and its exact Jacobian (kConstraints × kVariables, dense) if jac ≠ nullptr.
 void EvaluateConstraints(const Eigen::VectorXd& x, const Margins& margins, const verify::BoundAssumptions& as,
