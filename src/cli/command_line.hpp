@@ -179,8 +179,9 @@ class CommandLine {
                       "tracking gradient: exact (forward-mode AD; no observer, no noise) | central | forward "
                       "(default forward)");
     tune_->add_option("--hessian", tune_args_.hessian,
-                      "tracking: Ipopt's Hessian, gauss-newton (from the exact gradient's Dual run; needs --gradient "
-                      "exact) | lbfgs (default lbfgs)");
+                      "tracking: Ipopt's Hessian, differences (of the exact gradient, one Dual run per free "
+                      "variable) | gauss-newton (from the exact gradient's Dual run) | lbfgs (default lbfgs); "
+                      "differences and gauss-newton need --gradient exact");
     tune_->add_option("--smoothing", tune_args_.smoothing,
                       "tracking: relative boundary layer of the signed powers in the smooth surrogate Ipopt "
                       "optimises (default 1e-2 with --gradient exact, no observer; --smoothing 0 alone: the exact "

@@ -62,7 +62,7 @@ struct TuneArgs {
   std::string ipopt_print_level;  // empty: 0
   std::string thrust_fraction;    // empty: the paper gains' smooth saturated fraction
   // The smooth surrogate (docs/tuning.md "Smooth surrogate"). Empty: the defaults (observer-free scenarios).
-  std::string hessian;        // --hessian gauss-newton|lbfgs (empty: TuneOptions::EffectiveHessian)
+  std::string hessian;        // --hessian differences|gauss-newton|lbfgs (empty: TuneOptions::EffectiveHessian)
   std::string smoothing;      // --smoothing EPS (relative ε of ⌈s⌋^a; 0 with every width unset: the exact loop)
   std::string smooth_clip;    // --smooth-clip W (N)
   std::string smooth_tv;      // --smooth-tv D (N)

@@ -87,7 +87,7 @@ bool GainProblem::DifferencesAt(const Eigen::VectorXd& x) {
   const std::size_t n = fd_index_.size();
   if (s_.gradient == GradientMethod::kExact) {
     // Forward-mode AD through the same discretised loop (docs/tuning.md "Exact gradient").
-    if (s_.gauss_newton && !gauss_newton_) gauss_newton_ = std::make_unique<TrackingGaussNewton>();
+    if (s_.gauss_newton && !gauss_newton_) gauss_newton_ = std::make_unique<TrackingTermHessians>();
     exact_ = s_.tracking->SimulateWithGradient(GainsOf(x, s_.base), fd_index_, s_.threads, s_.dual_lanes,
                                                s_.gauss_newton ? gauss_newton_.get() : nullptr);
     evaluations_ += static_cast<int>((n + kDualLanes - 1) / kDualLanes);
@@ -274,29 +274,97 @@ void GainProblem::AnalyticRowsHessian(const Eigen::VectorXd& x, const Eigen::Vec
   *h = 0.5 * (*h + h->transpose()).eval();
 }
 
+const TrackingTermHessians* GainProblem::TermHessiansAt(const Eigen::VectorXd& x) {
+  if (differenced_ && differenced_x_.size() == x.size() && differenced_x_ == x) return differenced_.get();
+  differenced_.reset();
+  if (!DifferencesAt(x) || !exact_) return nullptr;
+  const std::size_t n = fd_index_.size();
+  std::vector<std::optional<TrackingJacobian>> at(n);
+  std::vector<double> step(n, 0.0);
+  // One Dual run of all free directions per differenced variable; each result lands in its own slot, so the
+  // matrices do not depend on the thread count.
+  const auto work = [&](std::size_t first, std::size_t stride) {
+    for (std::size_t k = first; k < n; k += stride) {
+      const int j = fd_index_[k];
+      step[k] = x[j] + kTermHessianStep <= s_.x_upper[j] ? kTermHessianStep : -kTermHessianStep;
+      Eigen::VectorXd xp = x;
+      xp[j] += step[k];
+      at[k] = s_.tracking->SimulateWithGradient(GainsOf(xp, s_.base), fd_index_, 1, s_.dual_lanes, nullptr);
+    }
+  };
+  const std::size_t threads = static_cast<std::size_t>(std::max(1, std::min(s_.threads, 64)));
+  std::vector<std::thread> pool;
+  for (std::size_t t = 1; t < threads; ++t) pool.emplace_back(work, t, threads);
+  work(0, threads);
+  for (std::thread& t : pool) t.join();
+  evaluations_ += static_cast<int>(n);
+  auto h = std::make_unique<TrackingTermHessians>();
+  const TrackingJacobian& j0 = *exact_;
+  for (std::size_t k = 0; k < n; ++k) {  // in index order: deterministic
+    if (!at[k]) return nullptr;
+    const TrackingJacobian& jp = *at[k];
+    Eigen::VectorXd xp = x;
+    xp[fd_index_[k]] += step[k];
+    Consider(xp, TrackingCost(jp.terms, s_.tracking_reference, s_.weights), jp.terms);
+    const int c = fd_index_[k];
+    for (int i = 0; i < kDof; ++i) {
+      const auto u = static_cast<std::size_t>(i);
+      h->rmse[u].col(c) = (jp.rmse.row(i) - j0.rmse.row(i)).transpose() / step[k];
+      h->itse[u].col(c) = (jp.itse.row(i) - j0.itse.row(i)).transpose() / step[k];
+    }
+    h->total_variation.col(c) = (jp.total_variation - j0.total_variation).transpose() / step[k];
+    h->smooth_saturation.col(c) = (jp.smooth_saturation - j0.smooth_saturation).transpose() / step[k];
+  }
+  term_hessian_asymmetry_ = 0.0;
+  const auto symmetrise = [&](TrackingTermHessians::Matrix* m) {
+    const double scale = m->cwiseAbs().maxCoeff();
+    if (scale > 0.0) {
+      term_hessian_asymmetry_ =
+          std::max(term_hessian_asymmetry_, (*m - m->transpose()).cwiseAbs().maxCoeff() / scale);
+    }
+    *m = 0.5 * (*m + m->transpose()).eval();
+  };
+  for (int i = 0; i < kDof; ++i) {
+    symmetrise(&h->rmse[static_cast<std::size_t>(i)]);
+    symmetrise(&h->itse[static_cast<std::size_t>(i)]);
+  }
+  symmetrise(&h->total_variation);
+  symmetrise(&h->smooth_saturation);
+  differenced_ = std::move(h);
+  differenced_x_ = x;
+  return differenced_.get();
+}
+
 bool GainProblem::LagrangianHessian(const Eigen::VectorXd& x, double obj_factor, const Eigen::VectorXd& lambda,
                                     Eigen::MatrixXd* h) {
-  if (s_.objective != Objective::kTracking || !s_.gauss_newton || s_.gradient != GradientMethod::kExact) return false;
+  if (s_.objective != Objective::kTracking || !(s_.gauss_newton || s_.hessian_differences) ||
+      s_.gradient != GradientMethod::kExact) {
+    return false;
+  }
   // Ipopt asks for the Hessian at the point of its last gradient; DifferencesAt reruns when it is another.
   ++hessian_calls_;
   if (!(fd_x_.size() == x.size() && fd_x_ == x)) ++hessian_reruns_;
-  if (!DifferencesAt(x) || gauss_newton_ == nullptr) return false;
-  const TrackingGaussNewton& gn = *gauss_newton_;
+  if (!DifferencesAt(x)) return false;
+  const TrackingTermHessians* terms = s_.hessian_differences ? TermHessiansAt(x) : gauss_newton_.get();
+  if (terms == nullptr) return false;
   AnalyticRowsHessian(x, lambda, h);
   if (obj_factor != 0.0) {
     *h += obj_factor *
-          gn.Combine([&](const TrackingTerms& t) { return TrackingCost(t, s_.tracking_reference, s_.weights); });
-    // Levenberg–Marquardt damping ρI of f's model in the free variables (docs/tuning.md "Gauss-Newton Hessian":
-    // the GGN alone is near-singular in directions the loop hardly sees, K₃, K₄ ≈ 10⁻³, and its Newton steps of
-    // several units in the log-gains failed; ρ = 0.1 measured best of 0, 0.01, 0.1, 1).
-    for (int j = 0; j < kVariables; ++j) {
-      if (!Fixed(s_, j)) (*h)(j, j) += obj_factor * kGaussNewtonDamping;
+          terms->Combine([&](const TrackingTerms& t) { return TrackingCost(t, s_.tracking_reference, s_.weights); });
+    // Levenberg–Marquardt damping ρI of the Gauss-Newton model in the free variables (docs/tuning.md "Gauss-Newton
+    // Hessian": the GGN alone is near-singular in directions the loop hardly sees, K₃, K₄ ≈ 10⁻³, and its Newton
+    // steps of several units in the log-gains failed; ρ = 0.1 measured best of 0, 0.01, 0.1, 1). The differenced
+    // Hessian is not damped: Ipopt's inertia correction regularises it where it is not positive definite.
+    if (s_.gauss_newton) {
+      for (int j = 0; j < kVariables; ++j) {
+        if (!Fixed(s_, j)) (*h)(j, j) += obj_factor * kGaussNewtonDamping;
+      }
     }
   }
   const int a = analytic_rows();
   for (int r = 0; r < performance_rows(); ++r) {
     const double l = lambda[a + r];
-    if (l != 0.0) *h += l * gn.Combine([&](const TrackingTerms& t) { return PerformanceValues(t)[r]; });
+    if (l != 0.0) *h += l * terms->Combine([&](const TrackingTerms& t) { return PerformanceValues(t)[r]; });
   }
   return h->allFinite();
 }

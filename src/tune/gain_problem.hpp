@@ -39,6 +39,9 @@ struct ProblemSetup {
   /// kExact with every free variable in one Dual run: the gradient run also forms the terms' Gauss-Newton matrices
   /// (LagrangianHessian; docs/tuning.md "Gauss-Newton Hessian").
   bool gauss_newton{false};
+  /// kExact with every free variable in one Dual run: LagrangianHessian differences the exact Jacobian, one Dual
+  /// run at x + h·e_j per free j (docs/tuning.md "Differenced exact gradient").
+  bool hessian_differences{false};
   /// kTracking: performance constraints RMSEᵢ ≤ rmse_limit·RMSEᵢ⁰ (x, y, z) and S ≤ saturation_limit (smooth
   /// saturated fraction); 0 rows otherwise.
   bool performance_constraints{false};
@@ -75,15 +78,25 @@ class GainProblem {
   /// Constraints' Jacobian outside this list is zero.
   [[nodiscard]] std::vector<std::pair<int, int>> JacobianStructure() const;
   /// The Hessian of Ipopt's Lagrangian obj_factor·f + Σ_r λ_r g_r at x (kVariables × kVariables, symmetric;
-  /// docs/tuning.md "Gauss-Newton Hessian"): f and the performance rows by the Gauss-Newton matrices of the
-  /// gradient run at x (recomputed if x is not the last gradient's point), the analytic rows by
-  /// AnalyticRowsHessian. Needs kTracking with setup().gauss_newton; false otherwise or when the run fails.
+  /// docs/tuning.md "Gauss-Newton Hessian", "Differenced exact gradient"): f and the performance rows by the
+  /// Gauss-Newton matrices of the gradient run at x (setup().gauss_newton, damped) or by TermHessiansAt
+  /// (setup().hessian_differences), the gradient run recomputed if x is not the last gradient's point; the
+  /// analytic rows by AnalyticRowsHessian. Needs kTracking with one of the two; false otherwise or when a run
+  /// fails.
   bool LagrangianHessian(const Eigen::VectorXd& x, double obj_factor, const Eigen::VectorXd& lambda,
                          Eigen::MatrixXd* h);
   /// Σ_r λ_r ∇²g_r of the analytic rows (λ of analytic_rows() entries) by central differences, step
   /// kRowHessianStep, of their exact Jacobian in the free variables, symmetrised.
   void AnalyticRowsHessian(const Eigen::VectorXd& x, const Eigen::VectorXd& lambda, Eigen::MatrixXd* h) const;
   static constexpr double kRowHessianStep = 1e-5;
+  /// The terms' Hessians at x by forward differences of the exact Jacobian: column j of ∇²T is
+  /// (∇T(x + h_j e_j) − ∇T(x))/h_j, h_j = ±kTermHessianStep (toward the interior of the bounds), one Dual run
+  /// per free j spread over setup().threads, then symmetrised ½(H + Hᵀ). nullptr when a run fails. Cached per x.
+  const TrackingTermHessians* TermHessiansAt(const Eigen::VectorXd& x);
+  static constexpr double kTermHessianStep = 1e-6;
+  /// The largest |H − Hᵀ| entry of the last TermHessiansAt before symmetrisation, over its largest |H| entry, for
+  /// each term (the differences' own accuracy check; docs/tuning.md).
+  [[nodiscard]] double last_term_hessian_asymmetry() const noexcept { return term_hessian_asymmetry_; }
   /// LagrangianHessian calls so far, and those at an x other than the last gradient's (a rerun of the Dual run).
   [[nodiscard]] int hessian_calls() const noexcept { return hessian_calls_; }
   [[nodiscard]] int hessian_reruns() const noexcept { return hessian_reruns_; }
@@ -123,7 +136,10 @@ class GainProblem {
   std::vector<TrackingTerms> fd_terms_minus_;  ///< kCentral: the runs at x − hⱼeⱼ
   std::vector<char> fd_central_;               ///< kCentral: variable k differenced centrally (else one-sided)
   std::optional<TrackingJacobian> exact_;      ///< kExact: the terms' Jacobian at fd_x_
-  std::unique_ptr<TrackingGaussNewton> gauss_newton_;  ///< setup().gauss_newton: the terms' GGN at fd_x_
+  std::unique_ptr<TrackingTermHessians> gauss_newton_;  ///< setup().gauss_newton: the terms' GGN at fd_x_
+  std::unique_ptr<TrackingTermHessians> differenced_;   ///< setup().hessian_differences: at differenced_x_
+  Eigen::VectorXd differenced_x_;
+  double term_hessian_asymmetry_{0.0};
   /// ∂(cost or performance row)/∂x_k of difference slot k: the derivative of a function linear in the terms.
   template <class F>
   [[nodiscard]] double SlotDerivative(std::size_t k, const TrackingTerms& at_x, F&& f) const;

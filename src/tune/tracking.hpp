@@ -68,17 +68,18 @@ struct TrackingSums {
   }
 };
 
-/// The generalised Gauss-Newton (GGN) matrices of the tracking terms (docs/tuning.md "Gauss-Newton Hessian"): for
-/// each term T of TrackingTerms a positive semidefinite approximation of ∇²T in x (VariablesOf), rows and columns
-/// of variables not differentiated 0. Each sum Σ_t φ(r_t) contributes Σ_t φ''(r_t) ∇r_t ∇r_tᵀ; RMSE = √(Σe²/N)
-/// gets its outer chain rule, (G_Ē/2 − ∇RMSE ∇RMSEᵀ)/RMSE (PSD by Cauchy–Schwarz).
-struct TrackingGaussNewton {
+/// A Hessian (or its approximation) ∇²T in x (VariablesOf) of each term T of TrackingTerms, rows and columns of
+/// variables not differentiated 0. Two sources: the generalised Gauss-Newton (GGN) matrices of the gradient's Dual
+/// run (docs/tuning.md "Gauss-Newton Hessian"; positive semidefinite: each sum Σ_t φ(r_t) contributes
+/// Σ_t φ''(r_t) ∇r_t ∇r_tᵀ, RMSE = √(Σe²/N) gets its outer chain rule, (G_Ē/2 − ∇RMSE ∇RMSEᵀ)/RMSE, PSD by
+/// Cauchy–Schwarz), or forward differences of the exact Jacobian (GainProblem, "Differenced exact gradient").
+struct TrackingTermHessians {
   using Matrix = Eigen::Matrix<double, kVariables, kVariables>;
   std::array<Matrix, kDof> rmse;
   std::array<Matrix, kDof> itse;
   Matrix total_variation{Matrix::Zero()};
   Matrix smooth_saturation{Matrix::Zero()};
-  TrackingGaussNewton() {
+  TrackingTermHessians() {
     for (Matrix& m : rmse) m.setZero();
     for (Matrix& m : itse) m.setZero();
   }
@@ -147,7 +148,7 @@ class TrackingEvaluator {
   [[nodiscard]] std::optional<TrackingJacobian> SimulateWithGradient(const control::FstsmcGains& gains,
                                                                      const std::vector<int>& variables,
                                                                      int threads, int lanes = kDualLanes,
-                                                                     TrackingGaussNewton* gauss_newton = nullptr);
+                                                                     TrackingTermHessians* gauss_newton = nullptr);
   /// True when SimulateWithGradient can differentiate this scenario (observer none, no measurement noise).
   [[nodiscard]] bool Differentiable() const noexcept;
   /// From now on Simulate and SimulateWithGradient run the smooth surrogate (docs/tuning.md "Smooth surrogate"):

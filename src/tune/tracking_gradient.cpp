@@ -342,7 +342,7 @@ std::optional<TrackingJacobian> GradientWithLanes(const scenario::Scenario& sc, 
                                                   const TrackingSmoothing& smoothing, const Vector6* epsilon,
                                                   const control::FstsmcGains& gains,
                                                   const std::vector<int>& variables, int threads,
-                                                  std::atomic<int>* simulations, TrackingGaussNewton* gauss_newton) {
+                                                  std::atomic<int>* simulations, TrackingTermHessians* gauss_newton) {
   using D = DualOf<L>;
   using Lanes = Eigen::Matrix<double, L, 1>;
   const int n_vars = static_cast<int>(variables.size());
@@ -437,9 +437,9 @@ std::optional<TrackingJacobian> GradientWithLanes(const scenario::Scenario& sc, 
     const RunOf<D>& r = runs[0];
     const double n = static_cast<double>(r.samples);
     const double duration = n * r.sample_period;
-    TrackingGaussNewton& gn = *gauss_newton;
-    gn = TrackingGaussNewton{};
-    const auto scatter = [&](const Eigen::Matrix<double, L, L>& lanes, TrackingGaussNewton::Matrix* to) {
+    TrackingTermHessians& gn = *gauss_newton;
+    gn = TrackingTermHessians{};
+    const auto scatter = [&](const Eigen::Matrix<double, L, L>& lanes, TrackingTermHessians::Matrix* to) {
       for (int a = 0; a < n_vars; ++a) {
         for (int b = 0; b < n_vars; ++b) {
           (*to)(variables[static_cast<std::size_t>(a)], variables[static_cast<std::size_t>(b)]) = lanes(a, b);
@@ -469,7 +469,7 @@ std::optional<TrackingJacobian> GradientWithLanes(const scenario::Scenario& sc, 
 std::optional<TrackingJacobian> TrackingEvaluator::SimulateWithGradient(const control::FstsmcGains& gains,
                                                                         const std::vector<int>& variables,
                                                                         int threads, int lanes,
-                                                                        TrackingGaussNewton* gauss_newton) {
+                                                                        TrackingTermHessians* gauss_newton) {
   if (!Differentiable()) {
     throw InputError("--gradient", "exact",
                      "central or forward for scenario " + scenario_.name +

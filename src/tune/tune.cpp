@@ -90,14 +90,16 @@ const char* ToString(HessianMethod h) noexcept {
   switch (h) {
     case HessianMethod::kLbfgs: return "lbfgs";
     case HessianMethod::kGaussNewton: return "gauss-newton";
+    case HessianMethod::kDifferences: return "differences";
   }
   return "?";
 }
 
 HessianMethod ParseHessianMethod(const std::string& value) {
+  if (value == "differences") return HessianMethod::kDifferences;
   if (value == "gauss-newton") return HessianMethod::kGaussNewton;
   if (value == "lbfgs") return HessianMethod::kLbfgs;
-  throw InputError("--hessian", value, "gauss-newton or lbfgs");
+  throw InputError("--hessian", value, "differences, gauss-newton or lbfgs");
 }
 
 const char* ToString(Objective o) noexcept {
@@ -215,22 +217,24 @@ void TuneOptions::Validate() const {
   if (dual_lanes != 8 && dual_lanes != 16 && dual_lanes != 32) {
     throw InputError("dual_lanes", std::to_string(dual_lanes), "8, 16 or 32");
   }
-  // The Gauss-Newton Hessian comes from the exact gradient's Dual run, all free variables in one run
-  // (docs/tuning.md "Gauss-Newton Hessian").
-  if (hessian == HessianMethod::kGaussNewton) {
+  // The Gauss-Newton Hessian comes from the exact gradient's Dual run, all free variables in one run; the
+  // differenced Hessian from one such run per free variable (docs/tuning.md "Gauss-Newton Hessian", "Differenced
+  // exact gradient").
+  if (hessian && *hessian != HessianMethod::kLbfgs) {
+    const char* name = ToString(*hessian);
     if (objective != Objective::kTracking) {
-      throw InputError("--hessian", "gauss-newton",
-                       std::string("lbfgs for objective ") + ToString(objective) + " (gauss-newton: tracking only)");
+      throw InputError("--hessian", name,
+                       std::string("lbfgs for objective ") + ToString(objective) + " (" + name + ": tracking only)");
     }
     if (EffectiveGradient() != GradientMethod::kExact) {
-      throw InputError("--hessian", "gauss-newton",
-                       std::string("lbfgs with --gradient ") + ToString(EffectiveGradient()) +
-                           " (gauss-newton needs --gradient exact)");
+      throw InputError("--hessian", name,
+                       std::string("lbfgs with --gradient ") + ToString(EffectiveGradient()) + " (" + name +
+                           " needs --gradient exact)");
     }
     if (FreeVariables() > dual_lanes) {
-      throw InputError("--hessian", "gauss-newton",
+      throw InputError("--hessian", name,
                        "lbfgs for " + std::to_string(FreeVariables()) + " free variables in Dual runs of " +
-                           std::to_string(dual_lanes) + " lanes (gauss-newton needs all of them in one run)");
+                           std::to_string(dual_lanes) + " lanes (" + name + " needs all of them in one run)");
     }
   }
   if (!(std::isfinite(tol) && tol > 0.0) || !(std::isfinite(constr_viol_tol) && constr_viol_tol > 0.0)) {
@@ -299,6 +303,8 @@ ProblemSetup BaseSetup(const TuneOptions& o, double m_fixed) {
   s.dual_lanes = o.dual_lanes;
   s.gradient = o.EffectiveGradient();
   s.gauss_newton = o.objective == Objective::kTracking && o.EffectiveHessian() == HessianMethod::kGaussNewton;
+  s.hessian_differences =
+      o.objective == Objective::kTracking && o.EffectiveHessian() == HessianMethod::kDifferences;
   s.base = o.start;
   return s;
 }
@@ -322,7 +328,7 @@ SolveSettings Settings(const TuneOptions& o, Objective objective, bool projectio
   if (objective == Objective::kTracking && o.EffectiveGradient() == GradientMethod::kExact) st.lbfgs_history = 30;
   // The Gauss-Newton Hessian of the main tracking solve (docs/tuning.md "Gauss-Newton Hessian").
   st.exact_hessian = objective == Objective::kTracking && !projection &&
-                     o.EffectiveHessian() == HessianMethod::kGaussNewton;
+                     o.EffectiveHessian() != HessianMethod::kLbfgs;
   return st;
 }
 

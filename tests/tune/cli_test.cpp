@@ -59,6 +59,8 @@ BOOST_AUTO_TEST_CASE(bad_input_is_exit_2_and_writes_nothing) {
       {"tune --hessian gauss-newton --gradient central --out g.yaml", "--hessian = gauss-newton"},
       {"tune --hessian gauss-newton --objective bound --out g.yaml", "--hessian = gauss-newton"},
       {"tune --hessian lbfgs --method pso --out g.yaml", "--hessian = lbfgs"},
+      {"tune --hessian differences --out g.yaml", "--hessian = differences"},  // forward differences
+      {"tune --hessian differences --objective bound --out g.yaml", "--hessian = differences"},
       {"tune --fix K5 --out g.yaml", "--fix = K5"},
       {"tune --fix C,C --out g.yaml", "--fix = C,C"},
       {"tune --fix K1, --out g.yaml", "--fix = K1,"},

@@ -29,15 +29,16 @@ control::FstsmcGains StartWithC(double c_factor) {
   return g;
 }
 
-/// paper-s1 over its first `t_end` s, the exact gradient (its default surrogate), only C free (K₁…K₄ fixed at the
-/// paper's), the performance rows on, from C × `c_factor`.
-TuneOptions ConvergenceOptions(double t_end, double c_factor) {
+/// paper-s1 over its first `t_end` s, the exact gradient (its default surrogate), the gain kinds from
+/// `first_fixed` on (1: K₁…K₄, only C free; 3: K₃, K₄, so C, K₁, K₂ free) fixed at the paper's, the performance
+/// rows on, from C × `c_factor`.
+TuneOptions ConvergenceOptions(double t_end, double c_factor, int first_fixed = 1) {
   TuneOptions o;
   o.objective = Objective::kTracking;
   o.scenario.t_end = t_end;
   o.gradient = GradientMethod::kExact;
   o.start = StartWithC(c_factor);
-  for (int j = 1; j < kGainsPerDof; ++j) o.bounds.Fix(j, o.start);
+  for (int j = first_fixed; j < kGainsPerDof; ++j) o.bounds.Fix(j, o.start);
   o.max_iter = 200;
   return o;
 }
@@ -65,8 +66,15 @@ double KktResidual(const TuneOptions& o, const TuneResult& r, double* max_violat
   const Eigen::VectorXd x = VariablesOf(r.gains);
   const Eigen::Matrix<double, 5, 1> at = values(x);
   *max_violation = -std::min(0.0, at.tail<4>().minCoeff());
-  std::vector<int> free;
-  for (int i = 0; i < kDof; ++i) free.push_back(kGainsPerDof * i);  // the C of each DOF
+  std::vector<int> free;  // the free log-gains (m is fixed)
+  for (int i = 0; i < kDof; ++i) {
+    for (int j = 0; j < kGainsPerDof; ++j) {
+      if (o.bounds.lower[static_cast<std::size_t>(j)][i] < o.bounds.upper[static_cast<std::size_t>(j)][i]) {
+        free.push_back(kGainsPerDof * i + j);
+      }
+    }
+  }
+  BOOST_TEST_REQUIRE(static_cast<int>(free.size()) == o.FreeVariables());
   constexpr double kH = 1e-6;
   Eigen::MatrixXd grad(5, static_cast<Eigen::Index>(free.size()));
   for (std::size_t k = 0; k < free.size(); ++k) {
@@ -122,6 +130,18 @@ BOOST_AUTO_TEST_SUITE(tune_convergence)
 BOOST_AUTO_TEST_CASE(short_paper_s1_converges_from_three_starts, *boost::unit_test::label("slow")) {
   for (const double c_factor : {1.0, 2.0, 0.5}) {
     const TuneOptions o = ConvergenceOptions(4.0, c_factor);
+    CheckConverged(o, Tune(o));
+  }
+}
+
+// C, K₁ and K₂ free (18 gains; K₃, K₄ held at the paper's, as --fix K3,K4), the same three starts, 300 iterations
+// (measured: 87, 215 and 80; 16, 38 and 15 s). With K₃ and K₄ free too (30 gains) neither L-BFGS, the Gauss-Newton
+// nor the differenced Hessian reaches the tolerance (docs/tuning.md "Convergence").
+BOOST_AUTO_TEST_CASE(short_paper_s1_converges_in_18_gains_from_three_starts, *boost::unit_test::label("slow")) {
+  for (const double c_factor : {1.0, 2.0, 0.5}) {
+    TuneOptions o = ConvergenceOptions(4.0, c_factor, 3);
+    o.max_iter = 300;
+    BOOST_TEST_REQUIRE(o.FreeVariables() == 18);
     CheckConverged(o, Tune(o));
   }
 }

@@ -32,12 +32,12 @@ control::FstsmcGains Perturbed(double shift) {
   return GainsOf(x, control::FstsmcGains{});
 }
 
-using Matrix = TrackingGaussNewton::Matrix;
+using Matrix = TrackingTermHessians::Matrix;
 
 /// The GGN matrices of the terms from central differences (step h in x) of the per-sample quantities r_t of the
 /// double runs: J_t = ∂r_t/∂x column by column, then Σ_t φ''(r_t) J_tᵀ J_t with φ'' at the run at x, and RMSE's
 /// outer chain rule with ∇RMSE from the same differences.
-TrackingGaussNewton FromDifferences(TrackingEvaluator& e, const control::FstsmcGains& g, double h,
+TrackingTermHessians FromDifferences(TrackingEvaluator& e, const control::FstsmcGains& g, double h,
                                     const TrackingWeights& w, double tv_delta) {
   const Eigen::VectorXd x = VariablesOf(g);
   const std::optional<TrackingResiduals> at = e.SampleResiduals(g);
@@ -66,7 +66,7 @@ TrackingGaussNewton FromDifferences(TrackingEvaluator& e, const control::FstsmcG
     for (std::size_t t = 0; t < n_du; ++t) jac_du[t].col(j) = (p->delta_u[t] - m->delta_u[t]) / (2.0 * h);
   }
   const double n = static_cast<double>(at->samples);
-  TrackingGaussNewton gn;
+  TrackingTermHessians gn;
   for (int i = 0; i < kDof; ++i) {
     const auto k = static_cast<std::size_t>(i);
     Matrix ge = Matrix::Zero();
@@ -127,7 +127,7 @@ BOOST_AUTO_TEST_CASE(ggn_matrices_against_differences_of_per_sample_quantities, 
   e.SetSmoothing(kDefaultSmoothing, control::FstsmcGains{});
   for (const double shift : {0.0, 0.3}) {
     const control::FstsmcGains g = Perturbed(shift);
-    TrackingGaussNewton ad;
+    TrackingTermHessians ad;
     const std::optional<TrackingJacobian> jac = e.SimulateWithGradient(g, test::AllTuneVariables(), 1, 32, &ad);
     BOOST_TEST_REQUIRE(jac.has_value());
     // The hook only reads: the run with it gives the plain run's Jacobian bit for bit.
@@ -135,7 +135,7 @@ BOOST_AUTO_TEST_CASE(ggn_matrices_against_differences_of_per_sample_quantities, 
     BOOST_TEST_REQUIRE(plain.has_value());
     BOOST_TEST((plain->rmse == jac->rmse && plain->itse == jac->itse &&
                 plain->total_variation == jac->total_variation && plain->smooth_saturation == jac->smooth_saturation));
-    const TrackingGaussNewton fd = FromDifferences(e, g, 1e-6, w, kDefaultSmoothing.tv_delta);
+    const TrackingTermHessians fd = FromDifferences(e, g, 1e-6, w, kDefaultSmoothing.tv_delta);
     BOOST_TEST_MESSAGE("shift " << shift);
     for (int i = 0; i < kDof; ++i) {
       CheckMatrix("rmse", ad.rmse[static_cast<std::size_t>(i)], fd.rmse[static_cast<std::size_t>(i)], 1e-5);
@@ -243,7 +243,7 @@ BOOST_AUTO_TEST_CASE(gauss_newton_option_is_validated) {
   // The Dual run itself refuses more variables than lanes.
   const scenario::Scenario s = test::ShortPaperS1(0.5);
   TrackingEvaluator e(s, TrackingWeights{}, model::VehicleParams::Paper(), model::ThrusterLayout::Paper());
-  TrackingGaussNewton gn;
+  TrackingTermHessians gn;
   BOOST_CHECK_THROW((void)e.SimulateWithGradient(control::FstsmcGains{}, test::AllTuneVariables(), 1, 16, &gn), InputError);
 }
 

@@ -198,14 +198,18 @@ enum class GradientMethod {
 [[nodiscard]] GradientMethod ParseGradientMethod(const std::string& value);
 
 /// The Hessian Ipopt uses for the tracking objective (`uuvsmc tune --hessian`; docs/tuning.md "Gauss-Newton
-/// Hessian").
+/// Hessian", "Differenced exact gradient").
 enum class HessianMethod {
   kLbfgs,        ///< Ipopt's limited-memory quasi-Newton approximation (hessian_approximation limited-memory)
   kGaussNewton,  ///< the generalised Gauss-Newton Hessian of the Lagrangian from the exact gradient's Dual run
+  /// the full Hessian of the Lagrangian: forward differences of the exact (AD) gradient, one Dual run per free
+  /// variable
+  kDifferences,
 };
 
 [[nodiscard]] const char* ToString(HessianMethod h) noexcept;
-/// "gauss-newton" or "lbfgs". @throws InputError("--hessian", value, "gauss-newton or lbfgs").
+/// "differences", "gauss-newton" or "lbfgs". @throws InputError("--hessian", value, "differences, gauss-newton or
+/// lbfgs").
 [[nodiscard]] HessianMethod ParseHessianMethod(const std::string& value);
 
 struct TuneOptions {
@@ -249,8 +253,8 @@ struct TuneOptions {
   /// one run of 32 lanes is the cheapest measured).
   int dual_lanes{32};
   /// kTracking: the Hessian of the main solve (`uuvsmc tune --hessian`). Unset: EffectiveHessian. kGaussNewton
-  /// needs kExact and every free variable in one Dual run (free variables ≤ dual_lanes); Validate refuses it
-  /// otherwise.
+  /// and kDifferences need kExact and every free variable in one Dual run (free variables ≤ dual_lanes); Validate
+  /// refuses them otherwise.
   std::optional<HessianMethod> hessian;
   [[nodiscard]] HessianMethod EffectiveHessian() const noexcept;
   /// The variables of x that the bounds leave free (lower < upper; m with free_m).
@@ -307,8 +311,8 @@ struct TuneResult {
   int iterations{0};               ///< main solve
   int projection_iterations{0};
   int evaluations{0};              ///< objective evaluations (simulations for kTracking), both phases
-  /// HessianMethod::kGaussNewton: Ipopt's Hessian evaluations of the main solve, and those at a point other than
-  /// its last gradient's (each reran the Dual run).
+  /// HessianMethod::kGaussNewton, kDifferences: Ipopt's Hessian evaluations of the main solve, and those at a
+  /// point other than its last gradient's (each reran the gradient's Dual run).
   int hessian_evaluations{0};
   int hessian_reruns{0};
   double wall_time_s{0.0};
