@@ -100,6 +100,13 @@ tune::TuneResult RunRobust(const TuneArgs& args, tune::TuneOptions o, std::ostre
                      tune::ToString(risk), G(r.risk_start), G(r.risk_final),
                      r.tune.returned_best_feasible ? " (the best evaluated point, not Ipopt's last iterate)" : "",
                      G(r.epigraph_last), G(r.risk_last));
+  if (r.surrogate.active()) {
+    out << fmt::format("smooth surrogate (epsilon {}, clip {} N, tv {} N, excess {} N): what Ipopt optimised (its "
+                       "last iterate's values above); the start and final risk and the costs are re-simulated on "
+                       "the exact loop; final on the surrogate: {}\n",
+                       G(r.surrogate.epsilon), G(r.surrogate.clip_width), G(r.surrogate.tv_delta),
+                       G(r.surrogate.excess_width), G(r.risk_final_surrogate));
+  }
   out << "training costs J_k:\n" << CostsLine("start", r.costs_start) << CostsLine("tuned", r.costs_final);
   if (!held_out.empty()) {
     const std::vector<double> before =
@@ -172,9 +179,11 @@ void CheckTuneVariantArgs(const TuneArgs& args) {
     RequireWith(args.seed, "--seed", "--method pso");
   }
   if (!args.risk.empty()) (void)tune::ParseRisk(args.risk);
-  // Robust tuning and PSO run the exact loop (docs/tuning.md "Smooth surrogate").
+  // PSO runs the exact loop; robust tuning the surrogate only with --gradient exact, with its default widths
+  // (docs/tuning.md "Smooth surrogate", "Robust objectives").
   if (!args.robust.empty() || pso) {
-    const char* with = pso ? "unset with --method pso (it runs the exact loop)" : "unset with --robust (it runs the exact loop)";
+    const char* with = pso ? "unset with --method pso (it runs the exact loop)"
+                           : "unset with --robust (the surrogate's default widths come with --gradient exact)";
     RequireUnset(args.smoothing, "--smoothing", with);
     RequireUnset(args.smooth_clip, "--smooth-clip", with);
     RequireUnset(args.smooth_tv, "--smooth-tv", with);

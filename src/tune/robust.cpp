@@ -1,7 +1,8 @@
 // Robust gain synthesis (docs/tuning.md "Robust objectives"): N sampled experiments, one tracking evaluator each
 // (nominal model in the controller, the sample's plant), their costs aggregated by the mean, CVaR_α (the
 // Rockafellar–Uryasev epigraph: t, z_k ≥ 0, z_k ≥ J_k − t as constraint rows) or the worst case (s ≥ J_k), solved
-// by Ipopt with forward-difference gradients of every J_k, the runs of a point spread over threads.
+// by Ipopt with forward-difference or exact (AD, on the smooth surrogate) gradients of every J_k, the runs of a
+// point spread over threads.
 #include "uuvsmc/tune/robust.hpp"
 
 #include <IpIpoptApplication.hpp>
@@ -49,11 +50,17 @@ struct SampleSet {
   std::vector<TrackingTerms> reference;
 };
 
+/// `smoothing` active: every evaluator runs the smooth surrogate (docs/tuning.md "Smooth surrogate"), its ε scaled by
+/// its own sample's exact run of the reference gains, and the reference terms are the surrogate's.
 void BuildSampleSet(const std::vector<RobustSample>& samples, const model::VehicleParams& nominal,
                     const model::ThrusterLayout& layout, const control::FstsmcGains& reference,
-                    const TrackingWeights& weights, int threads, SampleSet* set) {
+                    const TrackingWeights& weights, int threads, SampleSet* set,
+                    const TrackingSmoothing& smoothing = {}) {
   set->evaluators.clear();
-  for (const RobustSample& s : samples) set->evaluators.emplace_back(s.scenario, weights, nominal, s.plant, layout);
+  for (const RobustSample& s : samples) {
+    set->evaluators.emplace_back(s.scenario, weights, nominal, s.plant, layout);
+    if (smoothing.active()) set->evaluators.back().SetSmoothing(smoothing, reference);
+  }
   std::vector<std::optional<TrackingTerms>> ref(samples.size());
   ParallelFor(samples.size(), threads, [&](std::size_t k) { ref[k] = set->evaluators[k].Simulate(reference); });
   set->reference.clear();
@@ -116,7 +123,9 @@ class RobustProblem {
     return cached_ok_;
   }
 
-  /// ∂J_k/∂x_j for every sample k and free j by forward differences (cached per x): row k of *jac.
+  /// ∂J_k/∂x_j for every sample k and free j (cached per x): row k of *jac. Forward differences, or with
+  /// GradientMethod::kExact one Dual run per sample (TrackingEvaluator::SimulateWithGradient; J_k is affine in
+  /// the terms, so ∂J_k/∂x_j = J_k(Column(j)) − J_k(0)).
   bool DifferencesAt(const Eigen::VectorXd& xg, Eigen::MatrixXd* jac) {
     if (fd_x_.size() == xg.size() && fd_x_ == xg) {
       *jac = fd_jac_;
@@ -127,6 +136,31 @@ class RobustProblem {
     std::vector<double> c0;
     if (!CostsAt(xg, &c0)) return false;
     const std::size_t nf = free_.size();
+    if (s_.gradient == GradientMethod::kExact) {
+      const control::FstsmcGains g = GainsOf(xg, s_.base);
+      std::vector<std::optional<TrackingJacobian>> jk(n_);
+      ParallelFor(n_, s_.threads, [&](std::size_t k) {
+        jk[k] = set_->evaluators[k].SimulateWithGradient(g, free_, 1, s_.dual_lanes);
+      });
+      const int lanes = s_.dual_lanes;
+      evaluations_ += static_cast<int>(n_) * static_cast<int>((nf + static_cast<std::size_t>(lanes) - 1) /
+                                                              static_cast<std::size_t>(lanes));
+      fd_jac_.setZero(static_cast<Eigen::Index>(n_), kVariables);
+      for (std::size_t k = 0; k < n_; ++k) {
+        if (!jk[k]) {
+          *jac = fd_jac_;
+          return false;
+        }
+        const TrackingTerms& ref = set_->reference[k];
+        const double at_zero = TrackingCost(TrackingTerms{}, ref, s_.weights);
+        for (const int j : free_) {
+          fd_jac_(static_cast<Eigen::Index>(k), j) = TrackingCost(jk[k]->Column(j), ref, s_.weights) - at_zero;
+        }
+      }
+      fd_ok_ = fd_jac_.allFinite();
+      *jac = fd_jac_;
+      return fd_ok_;
+    }
     std::vector<double> step(nf);
     std::vector<control::FstsmcGains> gains(nf);
     for (std::size_t f = 0; f < nf; ++f) {
@@ -468,8 +502,22 @@ RobustResult RobustTune(const TuneOptions& options, const std::vector<RobustSamp
   result.risk = risk;
   ProblemSetup s = BaseSetup(options, m_fixed);
   s.objective = Objective::kTracking;
+  // The exact gradient needs every sample differentiable (observer none, no noise; the nominal scenario's
+  // EffectiveGradient already checks options.scenario).
+  if (s.gradient == GradientMethod::kExact) {
+    for (const RobustSample& sample : samples) {
+      if (!(sample.scenario.default_observer == "none" && sample.scenario.noise_sigma.isZero(0.0))) {
+        throw InputError("--gradient", "exact",
+                         "central or forward for sample " + std::to_string(sample.index) +
+                             " (exact needs observer none and no measurement noise in every sample)");
+      }
+    }
+  }
+  const TrackingSmoothing smoothing = options.EffectiveSmoothing();
+  result.surrogate = smoothing;
   SampleSet set;
-  BuildSampleSet(samples, options.vehicle, options.layout, options.reference, options.weights, options.threads, &set);
+  BuildSampleSet(samples, options.vehicle, options.layout, options.reference, options.weights, options.threads, &set,
+                 smoothing);
   RobustProblem problem(s, &set, risk);
 
   Eigen::VectorXd xg = VariablesOf(options.start);
@@ -514,15 +562,32 @@ RobustResult RobustTune(const TuneOptions& options, const std::vector<RobustSamp
     std::vector<double> c;
     result.risk_last = problem.CostsAt(out.x.head(kVariables), &c) ? RiskOf(c, risk) : kNaN;
   }
-  // The returned point: the evaluated point with the lowest direct risk (bounds are the only constraints).
+  // The returned point: Ipopt's last iterate when it converged (the point that meets the tolerance, as Tune
+  // returns), else the evaluated point with the lowest direct risk (bounds are the only constraints).
   const auto& best = problem.best();
-  const Eigen::VectorXd x_final = best ? best->x : Eigen::VectorXd(out.x.head(kVariables));
+  const bool converged = result.tune.outcome == Outcome::kConverged;
+  const Eigen::VectorXd x_final =
+      best && !converged ? best->x : Eigen::VectorXd(out.x.head(kVariables));
   result.tune.returned_best_feasible = best && !(best->x == out.x.head(kVariables));
   result.tune.gains = ReturnedGainsOf(x_final, options);
   (void)problem.CostsAt(x_final, &result.costs_final);
   result.risk_final = RiskOf(result.costs_final, risk);
   result.tune.objective_final = result.risk_final;
   result.tune.evaluations = problem.evaluations() + static_cast<int>(samples.size());  // + the reference runs
+  if (smoothing.active()) {
+    // What the report and the caller compare is the exact loop (the surrogate is what Ipopt saw).
+    result.costs_final_surrogate = result.costs_final;
+    result.risk_final_surrogate = result.risk_final;
+    result.costs_start = SampleCosts(samples, options.vehicle, options.layout, result.tune.start, options.reference,
+                                     options.weights, options.threads);
+    result.risk_start = RiskOf(result.costs_start, risk);
+    result.tune.objective_start = result.risk_start;
+    result.costs_final = SampleCosts(samples, options.vehicle, options.layout, result.tune.gains, options.reference,
+                                     options.weights, options.threads);
+    result.risk_final = RiskOf(result.costs_final, risk);
+    result.tune.objective_final = result.risk_final;
+    result.tune.evaluations += 4 * static_cast<int>(samples.size());
+  }
 
   // Stability: Theorem 2 for the nominal vehicle by Tune's final check (the samples': campaign/robust.hpp).
   VerifyReturnedGains(options, &result.tune);  // options.constraints is kCertify (RunRobust requires it)

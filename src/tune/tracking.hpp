@@ -178,6 +178,8 @@ class TrackingEvaluator {
   TrackingWeights weights_;
   model::Vehicle vehicle_;
   std::optional<model::Vehicle> plant_;  ///< the plant's vehicle under model mismatch
+  /// The vehicle the plant integrates: plant_ under model mismatch, else vehicle_.
+  [[nodiscard]] const model::Vehicle& PlantVehicle() const noexcept { return plant_ ? *plant_ : vehicle_; }
   model::ThrusterLayout layout_;
   sim::SimOptions options_;
   registry::GainSet gains_;  ///< the paper's observer gains; the controller's are set per run

@@ -103,8 +103,10 @@ S Softplus(const S& z, double w) noexcept {
 /// `smoothing` has a width (`epsilon` the absolute ε_i, or nullptr). false when the run stops (a state check, a
 /// kinematics singularity or a non-finite value), as the double run would. `hook` (a Hook other than NoHook, not
 /// null) sees every sample's errors and excess and every Δu of the total variation.
+/// `plant_vehicle`: the vehicle the plant integrates (`vehicle` itself without model mismatch).
 template <class S, class Hook = NoHook>
-bool RunLoopOf(const scenario::Scenario& sc, const model::Vehicle& vehicle, const model::ThrusterLayout& layout,
+bool RunLoopOf(const scenario::Scenario& sc, const model::Vehicle& vehicle, const model::Vehicle& plant_vehicle,
+               const model::ThrusterLayout& layout,
                const sim::SimOptions& options, const TrackingWeights& weights, const TrackingSmoothing& smoothing,
                const Vector6* epsilon, const control::kernels::FstsmcGainsOf<S>& gains, RunOf<S>* out,
                Hook* hook = nullptr) {
@@ -114,7 +116,9 @@ bool RunLoopOf(const scenario::Scenario& sc, const model::Vehicle& vehicle, cons
   const double h_sub = dt / static_cast<double>(n_sub);
   const long n_periods = sim::detail::NumberOfPeriods(sc.t_end, dt);
   const double max_step = dt / static_cast<double>(options.rk4_substeps);
-  const sim::PlantModel plant(vehicle, sc.current, sc.disturbance);
+  // The controller uses `vehicle` (the nominal model), the plant integrates `plant_vehicle` (the same vehicle
+  // unless the evaluator has a model mismatch, as registry::RunClosedLoop's two-vehicle form).
+  const sim::PlantModel plant(plant_vehicle, sc.current, sc.disturbance);
   const ThrusterVector& lo = layout.min_thrust();
   const ThrusterVector& hi = layout.max_thrust();
   const double w_clip = smoothing.clip_width;
@@ -265,7 +269,7 @@ std::optional<TrackingTerms> TrackingEvaluator::SimulateOwnLoop(const control::F
     return std::nullopt;
   }
   RunOf<double> r;
-  if (!RunLoopOf<double>(scenario_, vehicle_, layout_, options_, weights_, smoothing_,
+  if (!RunLoopOf<double>(scenario_, vehicle_, PlantVehicle(), layout_, options_, weights_, smoothing_,
                          smoothing_.epsilon > 0.0 ? &epsilon_ : nullptr, DoubleGains(gains), &r) ||
       r.samples == 0) {
     return std::nullopt;
@@ -285,7 +289,7 @@ std::optional<Vector6> TrackingEvaluator::SlidingScale(const control::FstsmcGain
     return std::nullopt;
   }
   RunOf<double> r;
-  if (!RunLoopOf<double>(scenario_, vehicle_, layout_, options_, weights_, TrackingSmoothing{}, nullptr,
+  if (!RunLoopOf<double>(scenario_, vehicle_, PlantVehicle(), layout_, options_, weights_, TrackingSmoothing{}, nullptr,
                          DoubleGains(gains), &r) ||
       r.samples == 0) {
     return std::nullopt;
@@ -302,7 +306,7 @@ std::optional<TrackingResiduals> TrackingEvaluator::SampleResiduals(const contro
   TrackingResiduals res;
   RecordHook hook{&res};
   RunOf<double> r;
-  if (!RunLoopOf<double, RecordHook>(scenario_, vehicle_, layout_, options_, weights_, smoothing_,
+  if (!RunLoopOf<double, RecordHook>(scenario_, vehicle_, PlantVehicle(), layout_, options_, weights_, smoothing_,
                                      smoothing_.epsilon > 0.0 ? &epsilon_ : nullptr, DoubleGains(gains), &r, &hook) ||
       r.samples == 0) {
     return std::nullopt;
@@ -318,10 +322,10 @@ void TrackingEvaluator::SetSmoothing(const TrackingSmoothing& smoothing, const c
     epsilon_.setZero();
     return;
   }
-  if (!Differentiable() || plant_) {
+  if (!Differentiable()) {
     throw InputError("--smoothing", FormatValue(smoothing.epsilon),
                      "0 for scenario " + scenario_.name +
-                         " (the smooth surrogate needs observer none, no measurement noise and one vehicle)");
+                         " (the smooth surrogate needs observer none and no measurement noise)");
   }
   epsilon_.setZero();
   if (smoothing.epsilon > 0.0) {
@@ -337,6 +341,7 @@ namespace {
 /// The Dual runs of SimulateWithGradient with L lanes per run.
 template <int L>
 std::optional<TrackingJacobian> GradientWithLanes(const scenario::Scenario& sc, const model::Vehicle& vehicle,
+                                                  const model::Vehicle& plant_vehicle,
                                                   const model::ThrusterLayout& layout,
                                                   const sim::SimOptions& options, const TrackingWeights& weights,
                                                   const TrackingSmoothing& smoothing, const Vector6* epsilon,
@@ -380,9 +385,9 @@ std::optional<TrackingJacobian> GradientWithLanes(const scenario::Scenario& sc, 
       const D m(gains.m, dm);
       g.neg_inv_m = -1.0 / m;
       ok[static_cast<std::size_t>(c)] =
-          (hook ? RunLoopOf<D, GaussNewtonHook<L>>(sc, vehicle, layout, options, weights, smoothing, epsilon, g,
+          (hook ? RunLoopOf<D, GaussNewtonHook<L>>(sc, vehicle, plant_vehicle, layout, options, weights, smoothing, epsilon, g,
                                                   &runs[static_cast<std::size_t>(c)], hook.get())
-                : RunLoopOf<D>(sc, vehicle, layout, options, weights, smoothing, epsilon, g,
+                : RunLoopOf<D>(sc, vehicle, plant_vehicle, layout, options, weights, smoothing, epsilon, g,
                                &runs[static_cast<std::size_t>(c)]))
               ? 1
               : 0;
@@ -489,13 +494,13 @@ std::optional<TrackingJacobian> TrackingEvaluator::SimulateWithGradient(const co
   }
   switch (lanes) {
     case 16:
-      return GradientWithLanes<16>(scenario_, vehicle_, layout_, options_, weights_, smoothing_, eps, gains,
+      return GradientWithLanes<16>(scenario_, vehicle_, PlantVehicle(), layout_, options_, weights_, smoothing_, eps, gains,
                                    variables, threads, &simulations_, gauss_newton);
     case 32:
-      return GradientWithLanes<32>(scenario_, vehicle_, layout_, options_, weights_, smoothing_, eps, gains,
+      return GradientWithLanes<32>(scenario_, vehicle_, PlantVehicle(), layout_, options_, weights_, smoothing_, eps, gains,
                                    variables, threads, &simulations_, gauss_newton);
     default:
-      return GradientWithLanes<kDualLanes>(scenario_, vehicle_, layout_, options_, weights_, smoothing_, eps, gains,
+      return GradientWithLanes<kDualLanes>(scenario_, vehicle_, PlantVehicle(), layout_, options_, weights_, smoothing_, eps, gains,
                                            variables, threads, &simulations_, gauss_newton);
   }
 }

@@ -11,10 +11,13 @@
 #include <string>
 #include <vector>
 
+#include <fmt/format.h>
+
 #include "run_cli.hpp"
 #include "uuvsmc/campaign/robust.hpp"
 #include "uuvsmc/campaign/spec.hpp"
 #include "uuvsmc/core/status.hpp"
+#include "uuvsmc/io/gains_yaml.hpp"
 #include "uuvsmc/tune/robust.hpp"
 #include "uuvsmc/tune/tune.hpp"
 
@@ -132,9 +135,13 @@ BOOST_AUTO_TEST_CASE(robust_tune_has_a_lower_held_out_worst_case_than_the_nomina
   const std::vector<tune::RobustSample> train(ex.samples.begin(), ex.samples.begin() + 4);
   const std::vector<tune::RobustSample> held_out(ex.samples.begin() + 4, ex.samples.end());
   tune::TuneOptions o = SmallOptions(ex);
-  o.max_iter = 20;
+  o.gradient = tune::GradientMethod::kExact;
+  o.max_iter = 200;
   const tune::TuneResult nominal = tune::Tune(o);
   const tune::RobustResult robust = tune::RobustTune(o, train, {tune::RiskKind::kWorst});
+  BOOST_TEST_MESSAGE("nominal " << nominal.iterations << " iterations, robust " << robust.tune.iterations
+                                << "; robust surrogate risk " << robust.risk_final_surrogate << ", exact "
+                                << robust.risk_final);
   const auto costs = [&](const uuvsmc::control::FstsmcGains& g) {
     return tune::SampleCosts(held_out, o.vehicle, o.layout, g, o.reference, o.weights, o.threads);
   };
@@ -144,6 +151,11 @@ BOOST_AUTO_TEST_CASE(robust_tune_has_a_lower_held_out_worst_case_than_the_nomina
   const double worst_r = *std::max_element(r.begin(), r.end());
   BOOST_TEST_MESSAGE("held-out worst: nominal " << worst_n << " (" << nominal.ipopt_status_text << "), robust "
                                                 << worst_r << " (" << robust.tune.ipopt_status_text << ")");
+  // Both solves reach Ipopt's tolerance on the surrogate, so the comparison is between two optima, not two
+  // stopped runs (docs/tuning.md "Robust vs nominal").
+  BOOST_TEST((nominal.outcome == tune::Outcome::kConverged), nominal.ipopt_status_text);
+  BOOST_TEST((robust.tune.outcome == tune::Outcome::kConverged), robust.tune.ipopt_status_text);
+  BOOST_TEST(robust.surrogate.active());
   BOOST_TEST(worst_r < worst_n);
   // thread count does not change the result
   o.threads = 1;
@@ -197,6 +209,33 @@ BOOST_AUTO_TEST_CASE(bad_input_is_exit_2_and_writes_nothing) {
     BOOST_TEST(r.err.find(c.field) != std::string::npos, c.args << ": " << r.err);
     BOOST_TEST(!std::filesystem::exists(dir.path() / "g.yaml"), c.args);
   }
+}
+
+// Robust tuning with the exact gradient from the CLI (docs/tuning.md "Robust objectives"): every sample runs the smooth
+// surrogate with its own plant; with C free it reaches Ipopt's tolerance (measured: 119 iterations, 15 s), exits 0
+// and writes a file verify proves; the report says the risks and costs are the exact loop's, and the training costs
+// it prints are those of SampleCosts on the exact loop.
+BOOST_AUTO_TEST_CASE(exact_gradient_robust_tune_converges_from_the_cli, *boost::unit_test::label("slow")) {
+  ScratchDir dir("tune_robust_exact");
+  std::ofstream(dir.path() / "c.yaml") << kCampaign;
+  const auto r = RunCli("tune --robust c.yaml --robust-samples 2 --gradient exact --fix K1,K2,K3,K4 --max-iter 200 "
+                        "--quiet --out g.yaml",
+                        dir.path());
+  BOOST_TEST(r.exit_code == 0, r.out << r.err);
+  BOOST_TEST(r.out.find("outcome: converged (tolerance met)") != std::string::npos, r.out);
+  BOOST_TEST(r.out.find("smooth surrogate (epsilon 0.01") != std::string::npos, r.out);
+  BOOST_TEST(r.out.find("re-simulated on the exact loop") != std::string::npos, r.out);
+  BOOST_REQUIRE(std::filesystem::exists(dir.path() / "g.yaml"));
+  BOOST_TEST(RunCli("verify --gains g.yaml", dir.path()).exit_code == 0);
+  // The printed tuned training costs are the exact loop's: recompute them from the written gains.
+  const uuvsmc::campaign::CampaignSpec spec = uuvsmc::campaign::ParseCampaignYaml(kCampaign, "test", ".");
+  const uuvsmc::campaign::RobustExperiments ex = uuvsmc::campaign::LoadRobustExperiments(spec, 0, 2);
+  const uuvsmc::io::GainsFile written = uuvsmc::io::LoadGainsYaml((dir.path() / "g.yaml").string());
+  const tune::TuneOptions o = SmallOptions(ex);
+  const std::vector<double> c =
+      tune::SampleCosts(ex.samples, o.vehicle, o.layout, written.fstsmc, o.reference, o.weights, 1);
+  const std::string line = fmt::format("  tuned  {:.6g} {:.6g}\n", c[0], c[1]);
+  BOOST_TEST(r.out.find(line) != std::string::npos, line << " in " << r.out);
 }
 
 // A swarm has no convergence test, so its outcome is "stopped" and it is judged as a stopped Ipopt run

@@ -69,13 +69,21 @@ struct RobustResult {
   /// of the costs at that iterate's gains (they agree at an optimum of the epigraph).
   double epigraph_last{0.0};
   double risk_last{0.0};
+  /// The smooth surrogate Ipopt optimised (options.EffectiveSmoothing(): active with the exact gradient). When
+  /// active, costs_start/costs_final and the risks above them are the exact loop's (re-simulated), and the
+  /// surrogate's own final costs are kept here; epigraph_last and risk_last stay the surrogate's.
+  TrackingSmoothing surrogate;
+  std::vector<double> costs_final_surrogate;
+  double risk_final_surrogate{0.0};
 };
 
 /// Minimises the risk of the samples' costs over the gains (options.objective must be kTracking and
 /// options.constraints kCertify; options.scenario, vehicle and layout are the nominal experiment; performance rows
 /// are not imposed). Variables: Tune's 31, then s (worst) or t, z₁…z_N (CVaR); rows s − J_k ≥ 0 or
 /// z_k + t − J_k ≥ 0. Gradients: forward differences of every J_k (options.fd_step), all N × (1 + free) runs of a
-/// point spread over options.threads. Returned: the evaluated point (iterates, trials, difference points) with
+/// point spread over options.threads; with options.EffectiveGradient() kExact one Dual run per sample, on the
+/// smooth surrogate of options.EffectiveSmoothing() (every sample's own loop with its plant; docs/tuning.md
+/// "Robust objectives"). Returned: the evaluated point (iterates, trials, difference points) with
 /// the lowest direct risk, certified for the nominal vehicle by Tune's final check (RunCertify); the samples'
 /// vehicles are certified by campaign::CertifyRobustSamples (campaign/robust.hpp).
 /// Deterministic, and independent of the thread count.
