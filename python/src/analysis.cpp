@@ -155,7 +155,8 @@ py::dict Tune(const py::object& scenario_arg, const py::object& vehicle, const p
       {"robust", &args.robust},               {"robust_samples", &args.robust_samples},
       {"robust_holdout", &args.robust_holdout}, {"risk", &args.risk},
       {"method", &args.method},               {"evaluations", &args.evaluations},
-      {"seed", &args.seed},                   {"fix", &args.fix}};
+      {"seed", &args.seed},                   {"fix", &args.fix},
+      {"hessian", &args.hessian}};
   for (const auto& [key, value] : options) {
     const std::string name = py::str(key);
     std::string* field = nullptr;

@@ -79,10 +79,13 @@ TUNE_CASES = [
      ["--method", "pso", "--evaluations", "60", "--seed", "3", "--scenario", "short.yaml"]),
     (dict(robust="c.yaml", robust_samples=2, max_iter=1, gradient="forward"),
      ["--robust", "c.yaml", "--robust-samples", "2", "--max-iter", "1", "--gradient", "forward"]),
+    (dict(scenario="short.yaml", gradient="exact", hessian="differences", fix="K1,K2,K3,K4", max_iter=1),
+     ["--scenario", "short.yaml", "--gradient", "exact", "--hessian", "differences", "--fix", "K1,K2,K3,K4",
+      "--max-iter", "1"]),
 ]
 
 
-@pytest.mark.parametrize("keywords,cli_args", TUNE_CASES, ids=["ipopt", "pso", "robust"])
+@pytest.mark.parametrize("keywords,cli_args", TUNE_CASES, ids=["ipopt", "pso", "robust", "differences"])
 def test_tune_not_accepted_equals_the_cli(tmp_path, monkeypatch, keywords, cli_args):
     """tune() resolves and runs what `uuvsmc tune` does: the same outcome, the same report on stdout (but the wall
     time) and the gains the CLI writes with --write-best, bit for bit."""

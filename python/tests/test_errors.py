@@ -40,6 +40,8 @@ CASES = [
     ("uuvsmc.tune(risk='cvar:2')", ["tune", "--risk", "cvar:2"]),
     ("uuvsmc.tune(robust='missing.yaml')", ["tune", "--robust", "missing.yaml"]),
     ("uuvsmc.tune(fix='C,K9')", ["tune", "--fix", "C,K9"]),
+    ("uuvsmc.tune(hessian='newton')", ["tune", "--hessian", "newton"]),
+    ("uuvsmc.tune(hessian='differences')", ["tune", "--hessian", "differences"]),
 ]
 
 

@@ -182,14 +182,15 @@ def tune(objective: str = "tracking", constraints: str = "certify", scenario: An
          smooth_excess: Optional[float] = None, max_time: Optional[float] = None, robust: Any = None,
          robust_samples: Optional[int] = None, robust_holdout: Optional[int] = None, risk: Optional[str] = None,
          method: Optional[str] = None, evaluations: Optional[int] = None, seed: Optional[int] = None,
-         fix: Optional[str] = None) -> TuneResult:
+         fix: Optional[str] = None, hessian: Optional[str] = None) -> TuneResult:
     """FSTSMC gain synthesis (``uuvsmc tune``, docs/tuning.md), without the files.
 
     Every option is the CLI's of the same name (``--objective``, ``--constraints``, ``--scenario`` (default
     paper-s1), ``--vehicle``, ``--margin``, ``--max-iter``, ``--threads``, ``--thrust-fraction``, ``--free-m``,
     ``--gradient``, ``--smoothing``, ``--smooth-clip``, ``--smooth-tv``, ``--smooth-excess``, ``--max-time``,
     ``--robust`` CAMPAIGN.yaml, ``--robust-samples``, ``--robust-holdout``, ``--risk``, ``--method``,
-    ``--evaluations``, ``--seed``, ``--fix`` e.g. "K1,K2,K3,K4"), resolved by the CLI's own code: the same ranges, the same messages
+    ``--evaluations``, ``--seed``, ``--fix`` e.g. "K1,K2,K3,K4", ``--hessian`` lbfgs, gauss-newton or
+    differences), resolved by the CLI's own code: the same ranges, the same messages
     (InputError naming the flag). progress, if given, is called with a dict per Ipopt iteration of the nominal
     solve (iteration, objective, constraint_violation, dual_infeasibility, evaluations, projection). Nothing is
     written; ``result.gains.to_yaml()`` is the gains of the file ``uuvsmc tune`` writes when ``accepted`` (or with
@@ -198,7 +199,7 @@ def tune(objective: str = "tracking", constraints: str = "certify", scenario: An
                    threads=threads, thrust_fraction=thrust_fraction, gradient=gradient, smoothing=smoothing,
                    smooth_clip=smooth_clip, smooth_tv=smooth_tv, smooth_excess=smooth_excess, max_time=max_time,
                    robust=robust, robust_samples=robust_samples, robust_holdout=robust_holdout, risk=risk,
-                   method=method, evaluations=evaluations, seed=seed, fix=fix)
+                   method=method, evaluations=evaluations, seed=seed, fix=fix, hessian=hessian)
     return TuneResult(_uuvsmc._tune(scenario, vehicle, options, free_m, progress))
 
 

@@ -200,7 +200,7 @@ def tune(objective: str = ..., constraints: str = ..., scenario: Union[Scenario,
          smooth_tv: Optional[float] = ..., smooth_excess: Optional[float] = ..., max_time: Optional[float] = ...,
          robust: Optional[_Path] = ..., robust_samples: Optional[int] = ..., robust_holdout: Optional[int] = ...,
          risk: Optional[str] = ..., method: Optional[str] = ..., evaluations: Optional[int] = ...,
-         seed: Optional[int] = ..., fix: Optional[str] = ...) -> TuneResult: ...
+         seed: Optional[int] = ..., fix: Optional[str] = ..., hessian: Optional[str] = ...) -> TuneResult: ...
 
 class CampaignResult:
     fields: Dict[str, Any]
