@@ -1,12 +1,12 @@
 // The gain-synthesis NLP (docs/tuning.md) without Ipopt: 31 variables (log-gains, m), 36 analytic constraints
 // g ≥ 0 with exact sparse Jacobian, and the tracking objective's finite differences.
 #include "gain_problem.hpp"
+#include "parallel.hpp"
 
 #include "uuvsmc/core/dual.hpp"
 
 #include <algorithm>
 #include <cmath>
-#include <thread>
 #include <utility>
 #include <vector>
 
@@ -103,32 +103,25 @@ bool GainProblem::DifferencesAt(const Eigen::VectorXd& x) {
   fd_terms_minus_.assign(central ? n : 0, TrackingTerms{});
   fd_central_.assign(n, 0);
   std::vector<char> ok(n, 0);
-  const auto work = [&](std::size_t first, std::size_t stride) {
-    for (std::size_t k = first; k < n; k += stride) {
-      const int j = fd_index_[k];
-      Eigen::VectorXd xp = x;
-      // Step toward the interior so that x + h stays within the bounds.
-      fd_step_[k] = xp[j] + s_.fd_step <= s_.x_upper[j] ? s_.fd_step : -s_.fd_step;
-      fd_central_[k] = central && x[j] - s_.fd_step >= s_.x_lower[j] && x[j] + s_.fd_step <= s_.x_upper[j];
-      xp[j] += fd_step_[k];
-      const std::optional<TrackingTerms> t = s_.tracking->Simulate(GainsOf(xp, s_.base));
-      if (!t) continue;
-      fd_terms_[k] = *t;
-      if (fd_central_[k]) {
-        Eigen::VectorXd xm = x;
-        xm[j] -= s_.fd_step;
-        const std::optional<TrackingTerms> tm = s_.tracking->Simulate(GainsOf(xm, s_.base));
-        if (!tm) continue;
-        fd_terms_minus_[k] = *tm;
-      }
-      ok[k] = 1;
+  ParallelFor(n, s_.threads, [&](std::size_t k) {
+    const int j = fd_index_[k];
+    Eigen::VectorXd xp = x;
+    // Step toward the interior so that x + h stays within the bounds.
+    fd_step_[k] = xp[j] + s_.fd_step <= s_.x_upper[j] ? s_.fd_step : -s_.fd_step;
+    fd_central_[k] = central && x[j] - s_.fd_step >= s_.x_lower[j] && x[j] + s_.fd_step <= s_.x_upper[j];
+    xp[j] += fd_step_[k];
+    const std::optional<TrackingTerms> t = s_.tracking->Simulate(GainsOf(xp, s_.base));
+    if (!t) return;
+    fd_terms_[k] = *t;
+    if (fd_central_[k]) {
+      Eigen::VectorXd xm = x;
+      xm[j] -= s_.fd_step;
+      const std::optional<TrackingTerms> tm = s_.tracking->Simulate(GainsOf(xm, s_.base));
+      if (!tm) return;
+      fd_terms_minus_[k] = *tm;
     }
-  };
-  const std::size_t threads = static_cast<std::size_t>(std::max(1, std::min(s_.threads, 64)));
-  std::vector<std::thread> pool;
-  for (std::size_t t = 1; t < threads; ++t) pool.emplace_back(work, t, threads);
-  work(0, threads);
-  for (std::thread& t : pool) t.join();
+    ok[k] = 1;
+  });
   evaluations_ += static_cast<int>(n);
   for (std::size_t k = 0; k < n; ++k) {  // in index order: deterministic
     if (!ok[k]) return false;
@@ -283,20 +276,13 @@ const TrackingTermHessians* GainProblem::TermHessiansAt(const Eigen::VectorXd& x
   std::vector<double> step(n, 0.0);
   // One Dual run of all free directions per differenced variable; each result lands in its own slot, so the
   // matrices do not depend on the thread count.
-  const auto work = [&](std::size_t first, std::size_t stride) {
-    for (std::size_t k = first; k < n; k += stride) {
-      const int j = fd_index_[k];
-      step[k] = x[j] + kTermHessianStep <= s_.x_upper[j] ? kTermHessianStep : -kTermHessianStep;
-      Eigen::VectorXd xp = x;
-      xp[j] += step[k];
-      at[k] = s_.tracking->SimulateWithGradient(GainsOf(xp, s_.base), fd_index_, 1, s_.dual_lanes, nullptr);
-    }
-  };
-  const std::size_t threads = static_cast<std::size_t>(std::max(1, std::min(s_.threads, 64)));
-  std::vector<std::thread> pool;
-  for (std::size_t t = 1; t < threads; ++t) pool.emplace_back(work, t, threads);
-  work(0, threads);
-  for (std::thread& t : pool) t.join();
+  ParallelFor(n, s_.threads, [&](std::size_t k) {
+    const int j = fd_index_[k];
+    step[k] = x[j] + kTermHessianStep <= s_.x_upper[j] ? kTermHessianStep : -kTermHessianStep;
+    Eigen::VectorXd xp = x;
+    xp[j] += step[k];
+    at[k] = s_.tracking->SimulateWithGradient(GainsOf(xp, s_.base), fd_index_, 1, s_.dual_lanes, nullptr);
+  });
   evaluations_ += static_cast<int>(n);
   auto h = std::make_unique<TrackingTermHessians>();
   const TrackingJacobian& j0 = *exact_;

@@ -10,7 +10,6 @@
 #include <memory>
 #include <optional>
 #include <string>
-#include <thread>
 #include <utility>
 #include <vector>
 
@@ -21,6 +20,7 @@
 #include <pagmo/types.hpp>
 
 #include "gain_problem.hpp"
+#include "parallel.hpp"
 #include "setup.hpp"
 #include "tracking.hpp"
 #include "uuvsmc/core/status.hpp"
@@ -71,16 +71,9 @@ struct SwarmProblem {
     const std::size_t n = context->free.size();
     const std::size_t count = dvs.size() / n;
     pagmo::vector_double f(count, 0.0);
-    const auto work = [&](std::size_t first, std::size_t stride) {
-      for (std::size_t k = first; k < count; k += stride) {
-        f[k] = Score(context->setup, FullVector(*context, dvs.data() + k * n));  // its own slot: deterministic
-      }
-    };
-    const std::size_t threads = static_cast<std::size_t>(std::max(1, context->threads));
-    std::vector<std::thread> pool;
-    for (std::size_t t = 1; t < threads; ++t) pool.emplace_back(work, t, threads);
-    work(0, threads);
-    for (std::thread& t : pool) t.join();
+    ParallelFor(count, context->threads, [&](std::size_t k) {
+      f[k] = Score(context->setup, FullVector(*context, dvs.data() + k * n));  // its own slot: deterministic
+    });
     return f;
   }
   [[nodiscard]] std::pair<pagmo::vector_double, pagmo::vector_double> get_bounds() const {

@@ -15,11 +15,11 @@
 #include <functional>
 #include <limits>
 #include <optional>
-#include <thread>
 #include <utility>
 #include <vector>
 
 #include "gain_problem.hpp"
+#include "parallel.hpp"
 #include "setup.hpp"
 #include "tracking.hpp"
 #include "uuvsmc/core/status.hpp"
@@ -30,19 +30,6 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInfinity = 2e19;  // beyond Ipopt's nlp_upper_bound_inf (1e19): no bound
-
-/// Runs fn(i) for i = 0 … count − 1 on `threads` threads (strided; each result in its own slot).
-template <typename Fn>
-void ParallelFor(std::size_t count, int threads, const Fn& fn) {
-  const std::size_t t = static_cast<std::size_t>(std::max(1, std::min(threads, 64)));
-  const auto work = [&](std::size_t first) {
-    for (std::size_t i = first; i < count; i += t) fn(i);
-  };
-  std::vector<std::thread> pool;
-  for (std::size_t k = 1; k < t && k < count; ++k) pool.emplace_back(work, k);
-  work(0);
-  for (std::thread& th : pool) th.join();
-}
 
 /// One evaluator per sample and its reference terms (the sample's own run with the reference gains).
 struct SampleSet {
@@ -566,9 +553,8 @@ RobustResult RobustTune(const TuneOptions& options, const std::vector<RobustSamp
   // returns), else the evaluated point with the lowest direct risk (bounds are the only constraints).
   const auto& best = problem.best();
   const bool converged = result.tune.outcome == Outcome::kConverged;
-  const Eigen::VectorXd x_final =
-      best && !converged ? best->x : Eigen::VectorXd(out.x.head(kVariables));
-  result.tune.returned_best_feasible = best && !(best->x == out.x.head(kVariables));
+  const Eigen::VectorXd x_final = best && !converged ? best->x : Eigen::VectorXd(out.x.head(kVariables));
+  result.tune.returned_best_feasible = !(x_final == out.x.head(kVariables));
   result.tune.gains = ReturnedGainsOf(x_final, options);
   (void)problem.CostsAt(x_final, &result.costs_final);
   result.risk_final = RiskOf(result.costs_final, risk);

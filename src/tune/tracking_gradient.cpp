@@ -10,9 +10,9 @@
 #include <string>
 #include <type_traits>
 
-#include <thread>
 #include <vector>
 
+#include "parallel.hpp"
 #include "tracking.hpp"
 #include "uuvsmc/control/fstsmc_kernels.hpp"
 #include "uuvsmc/core/dual.hpp"
@@ -361,44 +361,38 @@ std::optional<TrackingJacobian> GradientWithLanes(const scenario::Scenario& sc, 
     hook->saturation_width = weights.saturation_width;
     hook->tv_delta = smoothing.tv_delta;
   }
-  const auto work = [&](int first, int stride) {
-    for (int c = first; c < chunks; c += stride) {
-      // Lane l of chunk c carries variable variables[c·L + l].
-      control::kernels::FstsmcGainsOf<D> g;
-      Vec6<D>* vec[kGainsPerDof] = {&g.c, &g.k1, &g.k2, &g.k3, &g.k4};
-      const Vector6* value[kGainsPerDof] = {&gains.C, &gains.K1, &gains.K2, &gains.K3, &gains.K4};
-      const auto lane_of = [&](int var) {
-        for (int l = 0; l < L; ++l) {
-          const int k = c * L + l;
-          if (k < n_vars && variables[static_cast<std::size_t>(k)] == var) return l;
-        }
-        return -1;
-      };
-      for (int i = 0; i < kDof; ++i) {
-        for (int j = 0; j < kGainsPerDof; ++j) {
-          (*vec[j])[i] = GainVariable<L>((*value[j])[i], lane_of(kGainsPerDof * i + j));
-        }
+  ParallelFor(static_cast<std::size_t>(chunks), threads, [&](std::size_t chunk) {
+    const int c = static_cast<int>(chunk);
+    // Lane l of chunk c carries variable variables[c·L + l].
+    control::kernels::FstsmcGainsOf<D> g;
+    Vec6<D>* vec[kGainsPerDof] = {&g.c, &g.k1, &g.k2, &g.k3, &g.k4};
+    const Vector6* value[kGainsPerDof] = {&gains.C, &gains.K1, &gains.K2, &gains.K3, &gains.K4};
+    const auto lane_of = [&](int var) {
+      for (int l = 0; l < L; ++l) {
+        const int k = c * L + l;
+        if (k < n_vars && variables[static_cast<std::size_t>(k)] == var) return l;
       }
-      const int m_lane = lane_of(kMIndex);
-      Lanes dm = Lanes::Zero();
-      if (m_lane >= 0) dm[m_lane] = 1.0;
-      const D m(gains.m, dm);
-      g.neg_inv_m = -1.0 / m;
-      ok[static_cast<std::size_t>(c)] =
-          (hook ? RunLoopOf<D, GaussNewtonHook<L>>(sc, vehicle, plant_vehicle, layout, options, weights, smoothing, epsilon, g,
-                                                  &runs[static_cast<std::size_t>(c)], hook.get())
-                : RunLoopOf<D>(sc, vehicle, plant_vehicle, layout, options, weights, smoothing, epsilon, g,
-                               &runs[static_cast<std::size_t>(c)]))
-              ? 1
-              : 0;
-      ++*simulations;
+      return -1;
+    };
+    for (int i = 0; i < kDof; ++i) {
+      for (int j = 0; j < kGainsPerDof; ++j) {
+        (*vec[j])[i] = GainVariable<L>((*value[j])[i], lane_of(kGainsPerDof * i + j));
+      }
     }
-  };
-  const int n_threads = std::max(1, std::min({threads, chunks, 64}));
-  std::vector<std::thread> pool;
-  for (int t = 1; t < n_threads; ++t) pool.emplace_back(work, t, n_threads);
-  work(0, n_threads);
-  for (std::thread& t : pool) t.join();
+    const int m_lane = lane_of(kMIndex);
+    Lanes dm = Lanes::Zero();
+    if (m_lane >= 0) dm[m_lane] = 1.0;
+    const D m(gains.m, dm);
+    g.neg_inv_m = -1.0 / m;
+    ok[static_cast<std::size_t>(c)] =
+        (hook ? RunLoopOf<D, GaussNewtonHook<L>>(sc, vehicle, plant_vehicle, layout, options, weights, smoothing, epsilon, g,
+                                                &runs[static_cast<std::size_t>(c)], hook.get())
+              : RunLoopOf<D>(sc, vehicle, plant_vehicle, layout, options, weights, smoothing, epsilon, g,
+                             &runs[static_cast<std::size_t>(c)]))
+            ? 1
+            : 0;
+    ++*simulations;
+  });
   for (char o : ok) {
     if (!o) return std::nullopt;
   }

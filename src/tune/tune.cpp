@@ -143,6 +143,12 @@ int TuneOptions::FreeVariables() const noexcept {
   return n;
 }
 
+int TuneOptions::EffectiveDualLanes() const noexcept {
+  if (dual_lanes) return *dual_lanes;
+  const int n = FreeVariables();
+  return n <= 8 ? 8 : n <= 16 ? 16 : 32;
+}
+
 HessianMethod TuneOptions::EffectiveHessian() const noexcept {
   if (!hessian) return HessianMethod::kLbfgs;
   return *hessian;
@@ -214,8 +220,8 @@ void TuneOptions::Validate() const {
                        "measurement noise)");
     }
   }
-  if (dual_lanes != 8 && dual_lanes != 16 && dual_lanes != 32) {
-    throw InputError("dual_lanes", std::to_string(dual_lanes), "8, 16 or 32");
+  if (dual_lanes && *dual_lanes != 8 && *dual_lanes != 16 && *dual_lanes != 32) {
+    throw InputError("dual_lanes", std::to_string(*dual_lanes), "8, 16 or 32");
   }
   // The Gauss-Newton Hessian comes from the exact gradient's Dual run, all free variables in one run; the
   // differenced Hessian from one such run per free variable (docs/tuning.md "Gauss-Newton Hessian", "Differenced
@@ -231,10 +237,11 @@ void TuneOptions::Validate() const {
                        std::string("lbfgs with --gradient ") + ToString(EffectiveGradient()) + " (" + name +
                            " needs --gradient exact)");
     }
-    if (FreeVariables() > dual_lanes) {
+    if (FreeVariables() > EffectiveDualLanes()) {
       throw InputError("--hessian", name,
                        "lbfgs for " + std::to_string(FreeVariables()) + " free variables in Dual runs of " +
-                           std::to_string(dual_lanes) + " lanes (" + name + " needs all of them in one run)");
+                           std::to_string(EffectiveDualLanes()) + " lanes (" + name +
+                           " needs all of them in one run)");
     }
   }
   if (!(std::isfinite(tol) && tol > 0.0) || !(std::isfinite(constr_viol_tol) && constr_viol_tol > 0.0)) {
@@ -300,7 +307,7 @@ ProblemSetup BaseSetup(const TuneOptions& o, double m_fixed) {
   s.weights = o.weights;
   s.fd_step = o.fd_step;
   s.threads = o.threads;
-  s.dual_lanes = o.dual_lanes;
+  s.dual_lanes = o.EffectiveDualLanes();
   s.gradient = o.EffectiveGradient();
   s.gauss_newton = o.objective == Objective::kTracking && o.EffectiveHessian() == HessianMethod::kGaussNewton;
   s.hessian_differences =

@@ -249,9 +249,11 @@ struct TuneOptions {
   std::optional<TrackingSmoothing> smoothing;
   [[nodiscard]] TrackingSmoothing EffectiveSmoothing() const noexcept;
   int threads{2};  ///< worker threads of the finite differences (results do not depend on it)
-  /// kTracking with kExact: derivative lanes per Dual run (8, 16 or 32; docs/tuning.md "cost per lane count":
-  /// one run of 32 lanes is the cheapest measured).
-  int dual_lanes{32};
+  /// kTracking with kExact: derivative lanes per Dual run (8, 16 or 32; docs/tuning.md "cost per lane count": one
+  /// run of as many lanes as there are free variables is the cheapest measured). Unset: EffectiveDualLanes.
+  std::optional<int> dual_lanes;
+  /// dual_lanes if set, else the fewest of 8, 16, 32 that hold every free variable in one run (32 beyond).
+  [[nodiscard]] int EffectiveDualLanes() const noexcept;
   /// kTracking: the Hessian of the main solve (`uuvsmc tune --hessian`). Unset: EffectiveHessian. kGaussNewton
   /// and kDifferences need kExact and every free variable in one Dual run (free variables ≤ dual_lanes); Validate
   /// refuses them otherwise.
