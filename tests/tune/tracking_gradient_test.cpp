@@ -286,6 +286,39 @@ BOOST_AUTO_TEST_CASE(own_loop_equals_the_registry_run) {
   }
 }
 
+// Under model mismatch (robust tuning's samples: the controller keeps the paper's model, the plant integrates
+// another vehicle) the own loop integrates the plant's vehicle as the registry's two-vehicle run does: the same terms
+// to 1e-12, and different terms from the one-vehicle run (so the plant is really the other vehicle). The Dual run of
+// the same evaluator gives the double run's terms.
+BOOST_AUTO_TEST_CASE(own_loop_equals_the_registry_run_under_model_mismatch) {
+  model::VehicleParams plant = model::VehicleParams::Paper();
+  plant.added_mass *= 1.3;
+  plant.linear_damping *= 0.8;
+  TrackingEvaluator e(test::ShortPaperS1(3.0), TrackingWeights{}, model::VehicleParams::Paper(), plant,
+                      model::ThrusterLayout::Paper());
+  TrackingEvaluator one = Evaluator(test::ShortPaperS1(3.0));
+  for (const double shift : {0.0, 0.3}) {
+    const control::FstsmcGains g = Perturbed(shift);
+    const std::optional<TrackingTerms> t = e.Simulate(g);  // the registry's two-vehicle run
+    const std::optional<TrackingTerms> own = e.SimulateOwnLoop(g);
+    const std::optional<TrackingTerms> nominal = one.SimulateOwnLoop(g);
+    BOOST_TEST_REQUIRE(t.has_value());
+    BOOST_TEST_REQUIRE(own.has_value());
+    BOOST_TEST_REQUIRE(nominal.has_value());
+    for (int i = 0; i < kDof; ++i) {
+      BOOST_TEST(own->rmse[i] == t->rmse[i], boost::test_tools::tolerance(1e-12));
+      BOOST_TEST(own->itse[i] == t->itse[i], boost::test_tools::tolerance(1e-12));
+    }
+    BOOST_TEST(own->total_variation == t->total_variation, boost::test_tools::tolerance(1e-12));
+    BOOST_TEST(own->smooth_saturation == t->smooth_saturation, boost::test_tools::tolerance(1e-12));
+    BOOST_TEST(own->saturation_fraction == t->saturation_fraction);
+    BOOST_TEST(std::abs(own->rmse[0] - nominal->rmse[0]) > 1e-6 * nominal->rmse[0]);
+    const std::optional<TrackingJacobian> jac = e.SimulateWithGradient(g, test::AllTuneVariables(), 1, 32);
+    BOOST_TEST_REQUIRE(jac.has_value());
+    for (int i = 0; i < kDof; ++i) BOOST_TEST(jac->terms.rmse[i] == own->rmse[i], boost::test_tools::tolerance(1e-12));
+  }
+}
+
 // The exact gradient of the SMOOTHED objective against central differences of the smoothed double run, at four
 // gain sets on the first 3 s of paper-s1 (thrusters saturated in most samples): with every piece smoothed the
 // objective is smooth, so a step of 1e-5, which crosses kinks of the exact loop (errors up to 3e-5 there), agrees
