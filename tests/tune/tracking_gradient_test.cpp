@@ -265,6 +265,22 @@ BOOST_AUTO_TEST_CASE(law_with_zero_epsilon_is_bit_identical) {
   }
 }
 
+namespace {
+
+/// The own loop's terms equal the registry run's to 1e-12 (the rounding of Eigen's product order), the saturated
+/// count exactly.
+void CheckSameTerms(const TrackingTerms& own, const TrackingTerms& t) {
+  for (int i = 0; i < kDof; ++i) {
+    BOOST_TEST(own.rmse[i] == t.rmse[i], boost::test_tools::tolerance(1e-12));
+    BOOST_TEST(own.itse[i] == t.itse[i], boost::test_tools::tolerance(1e-12));
+  }
+  BOOST_TEST(own.total_variation == t.total_variation, boost::test_tools::tolerance(1e-12));
+  BOOST_TEST(own.smooth_saturation == t.smooth_saturation, boost::test_tools::tolerance(1e-12));
+  BOOST_TEST(own.saturation_fraction == t.saturation_fraction);
+}
+
+}  // namespace
+
 // The tuner's own double loop (the surrogate's, here with every width 0) is a second implementation of the
 // objective's run through the registry (sim::RunClosedLoop, control::Fstsmc, its sink): the same terms to the
 // rounding of Eigen's product order, and the same count of saturated samples.
@@ -276,13 +292,7 @@ BOOST_AUTO_TEST_CASE(own_loop_equals_the_registry_run) {
     const std::optional<TrackingTerms> own = e.SimulateOwnLoop(g);
     BOOST_TEST_REQUIRE(t.has_value());
     BOOST_TEST_REQUIRE(own.has_value());
-    for (int i = 0; i < kDof; ++i) {
-      BOOST_TEST(own->rmse[i] == t->rmse[i], boost::test_tools::tolerance(1e-12));
-      BOOST_TEST(own->itse[i] == t->itse[i], boost::test_tools::tolerance(1e-12));
-    }
-    BOOST_TEST(own->total_variation == t->total_variation, boost::test_tools::tolerance(1e-12));
-    BOOST_TEST(own->smooth_saturation == t->smooth_saturation, boost::test_tools::tolerance(1e-12));
-    BOOST_TEST(own->saturation_fraction == t->saturation_fraction);
+    CheckSameTerms(*own, *t);
   }
 }
 
@@ -305,13 +315,7 @@ BOOST_AUTO_TEST_CASE(own_loop_equals_the_registry_run_under_model_mismatch) {
     BOOST_TEST_REQUIRE(t.has_value());
     BOOST_TEST_REQUIRE(own.has_value());
     BOOST_TEST_REQUIRE(nominal.has_value());
-    for (int i = 0; i < kDof; ++i) {
-      BOOST_TEST(own->rmse[i] == t->rmse[i], boost::test_tools::tolerance(1e-12));
-      BOOST_TEST(own->itse[i] == t->itse[i], boost::test_tools::tolerance(1e-12));
-    }
-    BOOST_TEST(own->total_variation == t->total_variation, boost::test_tools::tolerance(1e-12));
-    BOOST_TEST(own->smooth_saturation == t->smooth_saturation, boost::test_tools::tolerance(1e-12));
-    BOOST_TEST(own->saturation_fraction == t->saturation_fraction);
+    CheckSameTerms(*own, *t);
     BOOST_TEST(std::abs(own->rmse[0] - nominal->rmse[0]) > 1e-6 * nominal->rmse[0]);
     const std::optional<TrackingJacobian> jac = e.SimulateWithGradient(g, test::AllTuneVariables(), 1, 32);
     BOOST_TEST_REQUIRE(jac.has_value());
